@@ -1,0 +1,45 @@
+cmake_minimum_required(VERSION 3.25)
+project(dyson VERSION 0.1.0 DESCRIPTION "DND block diagrams compiled to robot simulators" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+# Part libraries are shared so that `dyson build` links a simulator in a fraction of a second.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_BUILD_RPATH_USE_ORIGIN OFF)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED)
+find_package(urdfdom REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+# Warnings as errors on the project's own code only (not on generated simulators or dependencies).
+add_library(dyson_warnings INTERFACE)
+target_compile_options(dyson_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+                                                -Wno-sign-conversion -Werror)
+
+# The parts, in dependency order: the compiler checks plant bindings against dynamics models.
+foreach(part dynamics runtime compiler)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
+    add_subdirectory(${part})
+  endif()
+endforeach()
+
+option(DYSON_BUILD_TESTS "Build the test suite" ON)
+if(DYSON_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+
+option(DYSON_BUILD_BENCHMARKS "Build the benchmarks" ON)
+if(DYSON_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,87 @@
+// The seam between generated code and the runtime kernel.
+//
+// `dyson emit` writes one C++ class per DND system that implements `Network`; the runtime (the
+// simulator loop, the trace writer, parameter overrides) drives it only through this interface.
+// This header is the only Dyson header generated code includes, so it stays light: no Eigen, no
+// containers, no I/O.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string_view>
+
+namespace dyson::runtime {
+
+enum class SignalType : std::uint8_t { real, boolean };
+
+// A named signal of the network, readable after `evaluate()`: what the trace can log.
+struct SignalInfo {
+  const char* name;       // qualified DND name: "theta", "hold.force" (instance.signal)
+  SignalType type;        // real -> `const double*`, boolean -> `const bool*`
+  const void* value;      // address of the field that holds the value
+  const char* location;   // "file.dnd:LINE" where the signal is defined
+};
+
+// Supplies parameter values: a command-line override, or the DND default given here.
+// Called only from `bind_parameters()`, never on the per-step path.
+class ParameterSource {
+ public:
+  virtual ~ParameterSource() = default;
+  virtual double real(std::string_view qualified_name, double default_value) = 0;
+};
+
+// What the network's `plant` declaration asks the runtime to simulate. The URDF text is embedded
+// in the generated code, so a simulator does not depend on files that may move.
+struct PlantDescription {
+  const char* name;         // the DND name of the plant
+  const char* urdf_path;    // where the compiler read the model, for messages
+  const char* urdf_text;    // the model itself
+  std::size_t num_positions;   // nq the compiler saw; checked again when the runtime loads it
+  std::size_t num_velocities;  // nv
+};
+
+// The plant's side of one evaluation: sensors in, actuators out, all in model joint order.
+struct PlantIO {
+  const double* q = nullptr;  // joint positions (nq)
+  const double* v = nullptr;  // joint velocities (nv)
+  double* tau = nullptr;      // joint efforts (nv); zeroed by the runtime before `evaluate()`
+};
+
+// A compiled DND system. It is constructed once; `bind_parameters()` fixes its parameters before a
+// run; then the runtime calls `evaluate()` and `derivatives()` at every integration stage.
+// Continuous states live in the runtime's state vector, not in the network.
+class Network {
+ public:
+  virtual ~Network() = default;
+
+  virtual const char* name() const = 0;
+
+  // Parameters of the system and of every instance inside it, by qualified name.
+  virtual void bind_parameters(ParameterSource& source) = 0;
+
+  // Continuous states: the integrators of the network.
+  virtual std::size_t num_states() const = 0;
+  virtual void initial_state(double* x) const = 0;
+  // The DND name of each continuous state (the integrator's signal), for messages.
+  virtual std::span<const char* const> state_names() const = 0;
+
+  // The plant, or nullptr for a network without one.
+  virtual const PlantDescription* plant() const = 0;
+  // The plant's initial joint positions and velocities (parameters `plant.joint.q0` / `.v0`).
+  virtual void initial_plant_state(double* q, double* v) const = 0;
+
+  // Computes every signal at time t from the continuous states x and the plant sensors, and writes
+  // the actuator efforts into io.tau. Allocates nothing.
+  virtual void evaluate(double t, const double* x, PlantIO& io) = 0;
+  // dx/dt of the continuous states, from the signals of the last `evaluate()`.
+  virtual void derivatives(double* dxdt) const = 0;
+
+  virtual std::span<const SignalInfo> signals() const = 0;
+};
+
+}  // namespace dyson::runtime
+
+// Every generated simulator defines this factory; the runtime's `main` calls it.
+std::unique_ptr<dyson::runtime::Network> dyson_make_network();
