@@ -1,0 +1,159 @@
+// `dyson`: the command-line tool. check, emit, build and run a DND file.
+#include "compiler/driver/compilation.hpp"
+#include "compiler/driver/simulator_build.hpp"
+#include "compiler/version.hpp"
+#include "runtime/run_error.hpp"
+#include "runtime/run_options.hpp"
+
+#include <CLI/CLI.hpp>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstring>
+#include <fstream>
+#include <iostream>
+
+namespace {
+
+namespace fs = std::filesystem;
+using dyson::compiler::Compilation;
+using dyson::compiler::CompileOptions;
+
+struct CommonOptions {
+  std::string file;
+  std::string system;
+  std::vector<std::string> library_path;
+  bool dump = false;
+};
+
+void add_common(CLI::App& cmd, CommonOptions& o) {
+  cmd.add_option("file", o.file, "the DND file")->required();
+  cmd.add_option("--system", o.system, "the system to build, when the file has several");
+  cmd.add_option("-I,--library-path", o.library_path,
+                 "a folder to search for imports (before $DYSON_PATH and the block library)");
+}
+
+CompileOptions compile_options(const CommonOptions& o) {
+  CompileOptions options;
+  for (const auto& p : o.library_path) options.library_path.emplace_back(p);
+  for (auto& p : dyson::compiler::default_library_path()) options.library_path.push_back(p);
+  options.system = o.system;
+  return options;
+}
+
+// Parses, checks, elaborates; prints diagnostics. Returns the generated C++ when `emit`.
+std::optional<std::string> compile(const CommonOptions& o, bool need_system) {
+  Compilation c(compile_options(o));
+  bool ok = c.load(o.file) && c.check();
+  std::optional<std::string> cpp;
+  if (ok) {
+    bool has_system = false;
+    for (const auto& m : c.program().modules) {
+      has_system |= m->is_system && m->location.file->display_name() == o.file;
+    }
+    if (need_system || has_system) {
+      auto network = c.network();
+      if (network) cpp = c.emit(*network);
+    } else {
+      cpp = std::string();
+    }
+  }
+  c.diagnostics().print(std::cerr);
+  if (c.diagnostics().has_errors()) return std::nullopt;
+  return cpp;
+}
+
+int write_file(const std::string& path, const std::string& text) {
+  if (path.empty() || path == "-") {
+    std::cout << text;
+    return 0;
+  }
+  const std::string partial = path + ".partial";
+  std::ofstream out(partial, std::ios::binary | std::ios::trunc);
+  out << text;
+  out.close();
+  if (!out) {
+    std::cerr << "dyson: error: cannot write '" << path << "': " << std::strerror(errno) << "\n";
+    return 1;
+  }
+  fs::rename(partial, path);
+  return 0;
+}
+
+dyson::compiler::SimulatorBuild build(const std::string& cpp, const std::string& file) {
+  const auto start = std::chrono::steady_clock::now();
+  const std::string name = fs::path(file).stem().string();
+  auto result = dyson::compiler::build_simulator(cpp, name.empty() ? "simulator" : name);
+  if (!result.reused) {
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::cerr << "dyson: compiled " << file << " in " << std::fixed << std::setprecision(2)
+              << seconds << " s\n";
+  }
+  return result;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Dyson: DND block diagrams compiled into robot simulators", "dyson"};
+  app.set_version_flag("--version", std::string("dyson ") + dyson::compiler::kVersion);
+  app.require_subcommand(1);
+
+  CommonOptions common;
+  std::string output;
+  dyson::runtime::RunOptions run_options;
+
+  auto* check = app.add_subcommand("check", "parse and check a DND file; exit 1 on any error");
+  add_common(*check, common);
+  auto* emit = app.add_subcommand("emit", "write the C++ generated for a DND system");
+  add_common(*emit, common);
+  emit->add_option("-o,--output", output, "output file (default: standard output)");
+  auto* build_cmd = app.add_subcommand("build", "compile a DND system into a simulator executable");
+  add_common(*build_cmd, common);
+  build_cmd->add_option("-o,--output", output, "the simulator executable to write")->required();
+  auto* run = app.add_subcommand("run", "build (or reuse) a DND system's simulator and run it");
+  add_common(*run, common);
+  dyson::runtime::add_run_options(*run, run_options);
+
+  CLI11_PARSE(app, argc, argv);
+
+  try {
+    if (check->parsed()) return compile(common, false) ? 0 : 1;
+    auto cpp = compile(common, true);
+    if (!cpp) return 1;
+    if (emit->parsed()) return write_file(output, *cpp);
+    auto sim = build(*cpp, common.file);
+    if (build_cmd->parsed()) {
+      const std::string partial = output + ".partial";
+      std::error_code ec;
+      fs::copy_file(sim.executable, partial, fs::copy_options::overwrite_existing, ec);
+      if (!ec) fs::rename(partial, output, ec);
+      if (ec) {
+        std::cerr << "dyson: error: cannot write '" << output << "': " << ec.message() << "\n";
+        return 1;
+      }
+      return 0;
+    }
+    // run: hand over to the simulator with the same options.
+    dyson::runtime::validate(run_options);
+    std::vector<std::string> words{sim.executable.string()};
+    for (auto& w : dyson::runtime::to_arguments(run_options)) words.push_back(std::move(w));
+    std::vector<char*> args;
+    for (auto& w : words) args.push_back(w.data());
+    args.push_back(nullptr);
+    std::cout.flush();
+    execv(args[0], args.data());
+    std::cerr << "dyson: error: cannot run '" << words[0] << "': " << std::strerror(errno) << "\n";
+    return 1;
+  } catch (const dyson::compiler::BuildError& e) {
+    std::cerr << "dyson: error: " << e.what() << "\n";
+    return 2;
+  } catch (const dyson::runtime::RunError& e) {
+    std::cerr << "dyson: error: " << e.what() << "\n";
+    return 1;
+  } catch (const dyson::compiler::InternalError& e) {
+    std::cerr << "dyson: " << e.what() << "\nPlease report this as a bug in Dyson.\n";
+    return 2;
+  }
+}

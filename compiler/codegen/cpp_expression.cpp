@@ -1,0 +1,161 @@
+#include "compiler/codegen/cpp_expression.hpp"
+
+#include "compiler/diagnostics.hpp"
+
+#include <charconv>
+#include <cmath>
+
+namespace dyson::compiler::codegen {
+
+namespace {
+
+using ir::Op;
+
+// C++ precedence, higher binds tighter.
+constexpr int kTernary = 1, kOr = 2, kAnd = 3, kEquality = 5, kRelational = 6, kAdditive = 7,
+              kMultiplicative = 8, kUnary = 9, kPrimary = 10;
+
+int precedence(Op op) {
+  switch (op) {
+    case Op::logical_or: return kOr;
+    case Op::logical_and: return kAnd;
+    case Op::equal:
+    case Op::not_equal: return kEquality;
+    case Op::less:
+    case Op::less_equal:
+    case Op::greater:
+    case Op::greater_equal: return kRelational;
+    case Op::add:
+    case Op::subtract: return kAdditive;
+    case Op::multiply:
+    case Op::divide: return kMultiplicative;
+    case Op::negate:
+    case Op::logical_not: return kUnary;
+    case Op::modulo:
+    case Op::power: return kPrimary;  // printed as calls
+  }
+  return kPrimary;
+}
+
+const char* cpp_operator(Op op) {
+  switch (op) {
+    case Op::logical_or: return "||";
+    case Op::logical_and: return "&&";
+    case Op::logical_not: return "!";
+    case Op::negate: return "-";
+    default: return ir::op_spelling(op).data();
+  }
+}
+
+const char* cpp_function(ir::Function f) {
+  using F = ir::Function;
+  switch (f) {
+    case F::sin: return "std::sin";
+    case F::cos: return "std::cos";
+    case F::tan: return "std::tan";
+    case F::asin: return "std::asin";
+    case F::acos: return "std::acos";
+    case F::atan: return "std::atan";
+    case F::atan2: return "std::atan2";
+    case F::sinh: return "std::sinh";
+    case F::cosh: return "std::cosh";
+    case F::tanh: return "std::tanh";
+    case F::exp: return "std::exp";
+    case F::log: return "std::log";
+    case F::log10: return "std::log10";
+    case F::sqrt: return "std::sqrt";
+    case F::abs: return "std::fabs";
+    case F::floor: return "std::floor";
+    case F::ceil: return "std::ceil";
+    case F::min: return "std::fmin";
+    case F::max: return "std::fmax";
+    case F::pow: return "std::pow";
+    case F::hypot: return "std::hypot";
+    case F::sgn: return "dyson::runtime::sgn";
+    case F::sign: return "dyson::runtime::sign";
+    case F::clamp: return "dyson::runtime::clamp";
+  }
+  return "?";
+}
+
+}  // namespace
+
+std::string cpp_real_literal(double value) {
+  if (!std::isfinite(value)) throw InternalError("non-finite constant in generated code");
+  char buffer[64];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+  std::string text(buffer, result.ptr);
+  if (text.find_first_of(".en") == std::string::npos) text += ".0";
+  return text;
+}
+
+std::string CppExpression::emit(const ir::Expr& e) const { return emit(e, 0, false); }
+
+std::string CppExpression::emit(const ir::Expr& e, int context, bool right_side) const {
+  auto wrap = [&](int own, std::string text) {
+    const bool needs = own < context || (right_side && own == context);
+    return needs ? "(" + text + ")" : text;
+  };
+  switch (e.kind) {
+    case ir::ExprKind::constant:
+      if (e.type == ir::Type::boolean) return e.value != 0 ? "true" : "false";
+      return e.value < 0 ? wrap(kUnary, cpp_real_literal(e.value)) : cpp_real_literal(e.value);
+    case ir::ExprKind::ref:
+      return emit_ref(e);
+    case ir::ExprKind::unary:
+      // Unary operands print at the next level up, so "- -x" comes out as "-(-x)".
+      return wrap(kUnary, std::string(cpp_operator(e.op)) +
+                              emit(*e.operands[0], kUnary, true));
+    case ir::ExprKind::binary: {
+      const auto& a = *e.operands[0];
+      const auto& b = *e.operands[1];
+      if (e.op == Op::modulo || e.op == Op::power) {
+        return std::string(e.op == Op::modulo ? "std::fmod(" : "std::pow(") + emit(a) + ", " +
+               emit(b) + ")";
+      }
+      const int own = precedence(e.op);
+      // Comparisons do not chain in DND; parenthesise their comparison operands in C++ too.
+      const bool comparison = ir::is_comparison(e.op);
+      return wrap(own, emit(a, comparison ? own + 1 : own, false) + " " + cpp_operator(e.op) +
+                           " " + emit(b, comparison ? own + 1 : own, true));
+    }
+    case ir::ExprKind::select:
+      return wrap(kTernary, emit(*e.operands[0], kTernary + 1, false) + " ? " +
+                                    emit(*e.operands[1], kTernary + 1, false) + " : " +
+                                    emit(*e.operands[2], kTernary + 1, false));
+    case ir::ExprKind::call: {
+      std::string text = std::string(cpp_function(e.function)) + "(";
+      for (std::size_t i = 0; i < e.operands.size(); ++i) {
+        text += (i ? ", " : "") + emit(*e.operands[i]);
+      }
+      return text + ")";
+    }
+  }
+  throw InternalError("unknown expression kind");
+}
+
+std::string CppExpression::emit_ref(const ir::Expr& e) const {
+  const ir::Ref& r = e.ref;
+  switch (r.kind) {
+    case ir::RefKind::parameter:
+      return names_.parameter(r.index);
+    case ir::RefKind::signal:
+      return names_.signal(r.index);
+    case ir::RefKind::state:
+      return "x_[" + std::to_string(r.index) + "]";
+    case ir::RefKind::time:
+      return "t_";
+    case ir::RefKind::sensor: {
+      if (!plant_) throw InternalError("sensor read without a plant");
+      const auto& joint = plant_->joints[static_cast<std::size_t>(r.index)];
+      return r.port == static_cast<int>(ir::SensorQuantity::position)
+                 ? "io_.q[" + std::to_string(joint.q_index) + "]"
+                 : "io_.v[" + std::to_string(joint.v_index) + "]";
+    }
+    case ir::RefKind::instance_output:
+      break;
+  }
+  throw InternalError("unelaborated reference in generated code");
+}
+
+}  // namespace dyson::compiler::codegen

@@ -1,0 +1,29 @@
+// Prints IR expressions as C++ with the fewest parentheses that keep the meaning.
+#pragma once
+
+#include "compiler/codegen/cpp_names.hpp"
+#include "compiler/ir/expr.hpp"
+
+#include <string>
+
+namespace dyson::compiler::codegen {
+
+// Shortest text that reads back as exactly `value`, always a double literal ("2.0", "0.001").
+std::string cpp_real_literal(double value);
+
+class CppExpression {
+ public:
+  explicit CppExpression(const CppNames& names) : names_(names) {}
+  void set_plant(const ir::Plant* plant) { plant_ = plant; }
+
+  std::string emit(const ir::Expr& e) const;
+
+ private:
+  std::string emit(const ir::Expr& e, int context_precedence, bool right_side) const;
+  std::string emit_ref(const ir::Expr& e) const;
+
+  const CppNames& names_;
+  const ir::Plant* plant_ = nullptr;
+};
+
+}  // namespace dyson::compiler::codegen

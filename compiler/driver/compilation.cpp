@@ -1,0 +1,162 @@
+#include "compiler/driver/compilation.hpp"
+
+#include "compiler/codegen/cpp_emitter.hpp"
+#include "compiler/parser/grammar.hpp"
+#include "compiler/passes/elaborate.hpp"
+#include "compiler/passes/schedule.hpp"
+#include "compiler/version.hpp"
+#include "dynamics/urdf_loader.hpp"
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+namespace dyson::compiler {
+
+namespace fs = std::filesystem;
+
+std::vector<fs::path> default_library_path() {
+  std::vector<fs::path> path;
+  if (const char* env = std::getenv("DYSON_PATH")) {
+    std::stringstream list(env);
+    std::string item;
+    while (std::getline(list, item, ':')) {
+      if (!item.empty()) path.emplace_back(item);
+    }
+  }
+  path.emplace_back(kLibraryDirectory);
+  return path;
+}
+
+Compilation::Compilation(CompileOptions options) : options_(std::move(options)) {}
+
+const SourceFile* Compilation::load_file(const fs::path& path, std::string display_name,
+                                         SourceLocation imported_from) {
+  std::error_code ec;
+  const fs::path canonical = fs::weakly_canonical(path, ec);
+  if (const SourceFile* existing = sources_.find(ec ? path : canonical)) return existing;
+  const SourceFile* file = sources_.load(path, std::move(display_name));
+  if (!file) {
+    diagnostics_.error(imported_from, "cannot read '" + path.string() + "'");
+    return nullptr;
+  }
+  auto parsed = parser::parse(file->text());
+  if (!parsed.file) {
+    diagnostics_.error(file->location(parsed.error_offset), parsed.error_message);
+    return file;
+  }
+  files_.push_back({file, std::move(*parsed.file)});
+  // Imports after the file itself, so that files_ holds every file once, main file first.
+  std::vector<std::pair<std::string, SourceLocation>> imports;
+  for (const auto& item : files_.back().syntax.items) {
+    if (const auto* imp = boost::get<ast::Import>(&item)) {
+      imports.emplace_back(imp->path.text, file->location(static_cast<std::size_t>(imp->path.id_first)));
+    }
+  }
+  for (const auto& [name, where] : imports) {
+    auto resolved = resolve_import(*file, name);
+    if (!resolved) {
+      std::string places = file->path().parent_path().string();
+      for (const auto& dir : options_.library_path) places += ", " + dir.string();
+      diagnostics_.error(where, "cannot find '" + name + "' (looked in " + places + ")");
+      continue;
+    }
+    // Shown relative to the working directory where possible, as compilers do.
+    const fs::path relative = resolved->lexically_relative(fs::current_path());
+    const bool inside = !relative.empty() && *relative.begin() != "..";
+    load_file(*resolved, inside ? relative.string() : resolved->string(), where);
+  }
+  return file;
+}
+
+std::optional<fs::path> Compilation::resolve_import(const SourceFile& from,
+                                                    const std::string& name) const {
+  std::vector<fs::path> places{from.path().parent_path()};
+  places.insert(places.end(), options_.library_path.begin(), options_.library_path.end());
+  for (const auto& dir : places) {
+    const fs::path candidate = dir / name;
+    std::error_code ec;
+    if (fs::is_regular_file(candidate, ec)) return fs::weakly_canonical(candidate, ec);
+  }
+  return std::nullopt;
+}
+
+bool Compilation::load(const fs::path& main_file) {
+  main_ = load_file(main_file, main_file.string(), SourceLocation{});
+  return main_ && !diagnostics_.has_errors();
+}
+
+bool Compilation::check() {
+  if (diagnostics_.has_errors()) return false;
+  program_ = passes::lower(files_, load_plant_model, diagnostics_);
+  return !diagnostics_.has_errors();
+}
+
+std::optional<ir::Network> Compilation::network() {
+  if (diagnostics_.has_errors()) return std::nullopt;
+  std::vector<const ir::Module*> systems;
+  for (const auto& m : program_.modules) {
+    if (m->is_system && m->location.file == main_) systems.push_back(m.get());
+  }
+  const ir::Module* chosen = nullptr;
+  if (!options_.system.empty()) {
+    for (const auto* s : systems) {
+      if (s->name == options_.system) chosen = s;
+    }
+    if (!chosen) {
+      diagnostics_.error(main_->location(0), "no system named '" + options_.system + "' in " +
+                                                 main_->display_name());
+      return std::nullopt;
+    }
+  } else if (systems.size() == 1) {
+    chosen = systems.front();
+  } else if (systems.empty()) {
+    diagnostics_.error(main_->location(0),
+                       "no system in " + main_->display_name() +
+                           ": a simulator needs one 'system' (a file of modules can only be "
+                           "checked)");
+    return std::nullopt;
+  } else {
+    diagnostics_.error(systems[1]->location, "several systems in " + main_->display_name() +
+                                                 "; choose one with --system NAME");
+    return std::nullopt;
+  }
+  ir::Network network = passes::elaborate(*chosen, diagnostics_);
+  if (diagnostics_.has_errors()) return std::nullopt;
+  if (!passes::schedule(network, diagnostics_)) return std::nullopt;
+  return network;
+}
+
+std::string Compilation::emit(const ir::Network& network) const {
+  return codegen::emit_cpp(network, {kVersion});
+}
+
+std::optional<passes::PlantModelInfo> load_plant_model(const fs::path& path, std::string& error) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    error = "cannot read '" + path.string() + "'";
+    return std::nullopt;
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  try {
+    const dynamics::Model model = dynamics::load_urdf(text.str(), path.filename().string());
+    passes::PlantModelInfo info;
+    info.text = std::move(text).str();
+    info.num_positions = model.nq;
+    info.num_velocities = model.nv;
+    for (std::size_t j = 0; j < model.joint_names.size(); ++j) {
+      const auto type = model.bodies[j].joint.type;
+      info.joints.push_back({model.joint_names[j],
+                             type == dynamics::JointType::prismatic ? ir::JointKind::prismatic
+                                                                    : ir::JointKind::revolute,
+                             model.joint_q_index[j], model.joint_v_index[j]});
+    }
+    return info;
+  } catch (const dynamics::ModelError& e) {
+    error = e.what();
+    return std::nullopt;
+  }
+}
+
+}  // namespace dyson::compiler

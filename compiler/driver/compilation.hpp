@@ -1,0 +1,64 @@
+// The compiler pipeline, as a script: load (parse the main file and its imports), lower (names
+// and types), elaborate (flatten a system), schedule (evaluation order and loops), emit (C++).
+// Each step reports user errors to diagnostics(); internal errors throw InternalError.
+#pragma once
+
+#include "compiler/diagnostics.hpp"
+#include "compiler/ir/module.hpp"
+#include "compiler/ir/network.hpp"
+#include "compiler/passes/lower.hpp"
+#include "compiler/source.hpp"
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace dyson::compiler {
+
+struct CompileOptions {
+  // Where `import "x.dnd"` looks after the importing file's folder: then $DYSON_PATH, then the
+  // block library (lib/).
+  std::vector<std::filesystem::path> library_path;
+  std::string system;  // which system to build when a file has several; "" = the only one
+  bool dump_passes = false;  // print the IR after each pass (for Dyson's developers)
+};
+
+// The default library path: $DYSON_PATH (colon-separated), then the installed block library.
+std::vector<std::filesystem::path> default_library_path();
+
+class Compilation {
+ public:
+  explicit Compilation(CompileOptions options);
+
+  // Parses `main_file` and, transitively, everything it imports.
+  bool load(const std::filesystem::path& main_file);
+  // Resolves names and checks types in every loaded module.
+  bool check();
+  // Flattens and schedules the chosen system of the main file.
+  std::optional<ir::Network> network();
+  // Generated C++ for a network.
+  std::string emit(const ir::Network& network) const;
+
+  Diagnostics& diagnostics() { return diagnostics_; }
+  const ir::Program& program() const { return program_; }
+
+ private:
+  const SourceFile* load_file(const std::filesystem::path& path, std::string display_name,
+                              SourceLocation imported_from);
+  std::optional<std::filesystem::path> resolve_import(const SourceFile& from,
+                                                      const std::string& name) const;
+
+  CompileOptions options_;
+  SourceManager sources_;
+  Diagnostics diagnostics_;
+  std::vector<passes::ParsedFile> files_;
+  const SourceFile* main_ = nullptr;
+  ir::Program program_;
+};
+
+// The seam to the dynamics library: loads a URDF model for plant checks.
+std::optional<passes::PlantModelInfo> load_plant_model(const std::filesystem::path& path,
+                                                       std::string& error);
+
+}  // namespace dyson::compiler

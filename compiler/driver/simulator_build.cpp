@@ -1,0 +1,138 @@
+#include "compiler/driver/simulator_build.hpp"
+
+#include "compiler/toolchain_paths.hpp"
+#include "compiler/version.hpp"
+
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <vector>
+
+extern char** environ;
+
+namespace dyson::compiler {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// 64-bit FNV-1a: a cache key, not a security measure.
+std::uint64_t fnv1a(std::string_view text, std::uint64_t h = 0xcbf29ce484222325ULL) {
+  for (unsigned char c : text) {
+    h ^= c;
+    h *= 0x100000001b3ULL;
+  }
+  return h;
+}
+
+std::string hex(std::uint64_t v) {
+  static const char* digits = "0123456789abcdef";
+  std::string s(16, '0');
+  for (int i = 15; i >= 0; --i, v >>= 4) s[static_cast<std::size_t>(i)] = digits[v & 15];
+  return s;
+}
+
+// A library's identity for the cache: rebuilding it changes its size or time.
+std::string file_stamp(const fs::path& p) {
+  std::error_code ec;
+  const auto size = fs::file_size(p, ec);
+  const auto time = fs::last_write_time(p, ec);
+  return p.string() + ":" + std::to_string(size) + ":" +
+         std::to_string(time.time_since_epoch().count());
+}
+
+std::vector<std::string> compile_command(const fs::path& source, const fs::path& output) {
+  const char* cxx = std::getenv("DYSON_CXX");
+  std::vector<std::string> cmd{cxx && *cxx ? cxx : kCxxCompiler,
+                               "-std=c++20",
+                               "-O2",
+                               "-w",  // generated code is Dyson's responsibility, not the user's
+                               "-I" + std::string(kSourceRoot),
+                               source.string(),
+                               "-o",
+                               output.string(),
+                               kSimulatorMainLibrary,
+                               kRuntimeLibrary,
+                               kDynamicsLibrary,
+                               "-lfmt",
+                               "-Wl,-rpath," + fs::path(kRuntimeLibrary).parent_path().string() +
+                                   ":" + fs::path(kDynamicsLibrary).parent_path().string()};
+  return cmd;
+}
+
+int run(const std::vector<std::string>& cmd) {
+  std::vector<char*> argv;
+  for (const auto& a : cmd) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  const int rc = posix_spawnp(&pid, argv[0], nullptr, nullptr, argv.data(), environ);
+  if (rc != 0) {
+    throw BuildError("cannot run the C++ compiler '" + cmd[0] + "': " + std::strerror(rc));
+  }
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR) throw BuildError(std::string("waitpid: ") + std::strerror(errno));
+  }
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+}  // namespace
+
+fs::path cache_directory() {
+  if (const char* d = std::getenv("DYSON_CACHE_DIR"); d && *d) return d;
+  if (const char* d = std::getenv("XDG_CACHE_HOME"); d && *d) return fs::path(d) / "dyson";
+  if (const char* home = std::getenv("HOME"); home && *home) {
+    return fs::path(home) / ".cache" / "dyson";
+  }
+  return fs::temp_directory_path() / "dyson-cache";
+}
+
+SimulatorBuild build_simulator(const std::string& cpp, const std::string& system_name) {
+  const fs::path dir = cache_directory();
+  // The key covers everything the executable depends on: the code, the command, the libraries.
+  std::string key_text = cpp;
+  // (append, not operator+: g++ 12 reports a false -Wrestrict on the latter at -O3)
+  for (const auto& word : compile_command("network.cpp", "simulator")) {
+    key_text.append("\n").append(word);
+  }
+  for (const char* lib : {kSimulatorMainLibrary, kRuntimeLibrary, kDynamicsLibrary}) {
+    key_text.append("\n").append(file_stamp(lib));
+  }
+  key_text.append("\n").append(kVersion);
+  const std::string key = hex(fnv1a(key_text)) + hex(fnv1a(key_text, 0x84222325cbf29ce4ULL));
+  const fs::path entry = dir / (system_name + "-" + key.substr(0, 24));
+  const fs::path executable = entry / system_name;
+
+  std::error_code ec;
+  if (fs::is_regular_file(executable, ec)) return {executable, true};
+  fs::create_directories(entry, ec);
+  if (ec) throw BuildError("cannot create the build cache '" + entry.string() + "': " + ec.message());
+
+  const fs::path source = entry / "network.cpp";
+  {
+    std::ofstream out(source, std::ios::binary | std::ios::trunc);
+    out << cpp;
+    out.close();
+    if (!out) throw BuildError("cannot write '" + source.string() + "'");
+  }
+  // Compile to a private name and rename: a concurrent or interrupted build never leaves a
+  // half-written executable where the cache would find it.
+  const fs::path partial = entry / (system_name + ".partial." + std::to_string(getpid()));
+  const int status = run(compile_command(source, partial));
+  if (status != 0) {
+    fs::remove(partial, ec);
+    throw BuildError("internal error: the generated C++ did not compile (status " +
+                     std::to_string(status) + "); it is in " + source.string() +
+                     ". Please report this as a bug in Dyson.");
+  }
+  fs::rename(partial, executable, ec);
+  if (ec) throw BuildError("cannot move the simulator into the cache: " + ec.message());
+  return {executable, false};
+}
+
+}  // namespace dyson::compiler

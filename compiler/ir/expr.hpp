@@ -1,0 +1,95 @@
+// Expressions of Dyson's IR: immutable nodes, built only through the factories below, which
+// check the invariants (operand types, arity). A type error in user DND is diagnosed by the
+// lowering pass before any factory is called; a factory that refuses is a bug in Dyson.
+#pragma once
+
+#include "compiler/source.hpp"
+
+#include <memory>
+#include <string_view>
+#include <vector>
+
+namespace dyson::compiler::ir {
+
+enum class Type { real, boolean };
+std::string_view type_name(Type t);
+
+// What a reference names. Inside a module: its parameters, signals (inputs, outputs, locals),
+// continuous states, the outputs of its instances, the plant's sensors, and time. After
+// elaboration (passes/elaborate) only flat parameters, signals, states, sensors and time remain.
+enum class RefKind { parameter, signal, state, instance_output, sensor, time };
+
+enum class SensorQuantity { position, velocity };
+
+struct Ref {
+  RefKind kind = RefKind::time;
+  int index = 0;  // parameter/signal/state/instance index; joint index for sensors
+  int port = 0;   // instance_output: the module's signal index; sensor: SensorQuantity
+};
+
+enum class Op {
+  negate, logical_not,                      // unary
+  add, subtract, multiply, divide, modulo,  // arithmetic
+  power,
+  equal, not_equal, less, less_equal, greater, greater_equal,  // comparison
+  logical_and, logical_or
+};
+
+enum class Function {
+  sin, cos, tan, asin, acos, atan, atan2, sinh, cosh, tanh, exp, log, log10, sqrt, abs, floor,
+  ceil, min, max, pow, hypot, sgn, sign, clamp
+};
+
+struct Expr;
+using ExprPtr = std::shared_ptr<const Expr>;
+
+enum class ExprKind { constant, ref, unary, binary, select, call };
+
+struct Expr {
+  ExprKind kind;
+  Type type;
+  SourceLocation location;
+  double value = 0;  // constant (booleans: 0 or 1)
+  Ref ref;           // ref
+  Op op = Op::add;   // unary, binary
+  Function function = Function::sin;  // call
+  std::vector<ExprPtr> operands;      // unary: 1, binary: 2, select: condition, then, else
+};
+
+bool is_unary(Op op);
+bool is_comparison(Op op);
+bool is_logical(Op op);
+std::string_view op_spelling(Op op);  // as written in DND
+
+// --- Factories ---------------------------------------------------------------------------------
+ExprPtr constant(double value, Type type, SourceLocation where);
+ExprPtr reference(Ref ref, Type type, SourceLocation where);
+// Arithmetic takes real or bool operands (bool counts as 0 or 1, as the thesis' tables write
+// `(not s1) * e1`); logic takes bool operands; comparisons give bool.
+ExprPtr unary(Op op, ExprPtr operand, SourceLocation where);
+ExprPtr binary(Op op, ExprPtr lhs, ExprPtr rhs, SourceLocation where);
+ExprPtr select(ExprPtr condition, ExprPtr if_true, ExprPtr if_false, SourceLocation where);
+ExprPtr call(Function function, std::vector<ExprPtr> arguments, SourceLocation where);
+
+// Rebuilds `e` with every reference replaced by `map(ref)` (which returns a new expression):
+// elaboration uses it to move module-level expressions into the flat network.
+template <typename Map>
+ExprPtr substitute(const ExprPtr& e, const Map& map);
+
+// Calls `visit(ref)` for every reference in `e`.
+template <typename Visit>
+void for_each_ref(const Expr& e, const Visit& visit) {
+  if (e.kind == ExprKind::ref) visit(e.ref);
+  for (const auto& o : e.operands) for_each_ref(*o, visit);
+}
+
+template <typename Map>
+ExprPtr substitute(const ExprPtr& e, const Map& map) {
+  if (e->kind == ExprKind::ref) return map(e->ref, *e);
+  if (e->operands.empty()) return e;
+  auto copy = std::make_shared<Expr>(*e);
+  for (auto& o : copy->operands) o = substitute(o, map);
+  return copy;
+}
+
+}  // namespace dyson::compiler::ir

@@ -1,0 +1,34 @@
+#include "compiler/ir/module.hpp"
+
+namespace dyson::compiler::ir {
+
+int Module::find_signal(std::string_view n) const {
+  for (std::size_t i = 0; i < signals.size(); ++i) {
+    if (signals[i].name == n) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+int Module::find_parameter(std::string_view n) const {
+  for (std::size_t i = 0; i < parameters.size(); ++i) {
+    if (parameters[i].name == n) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+std::vector<int> Module::inputs() const {
+  std::vector<int> result;
+  for (std::size_t i = 0; i < signals.size(); ++i) {
+    if (signals[i].kind == SignalKind::input) result.push_back(static_cast<int>(i));
+  }
+  return result;
+}
+
+const Module* Program::find(std::string_view name) const {
+  for (const auto& m : modules) {
+    if (m->name == name) return m.get();
+  }
+  return nullptr;
+}
+
+}  // namespace dyson::compiler::ir

@@ -1,0 +1,96 @@
+// The IR of DND modules and systems, after name resolution and type checking: every name is an
+// index, every expression typed. Built by passes/lower; read by passes/elaborate.
+#pragma once
+
+#include "compiler/ir/expr.hpp"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace dyson::compiler::ir {
+
+struct Parameter {
+  std::string name;
+  Type type = Type::real;
+  ExprPtr default_value;  // may refer to earlier parameters; null: must be given per instance
+  SourceLocation location;
+};
+
+enum class SignalKind { input, output, local };
+
+struct Signal {
+  std::string name;
+  SignalKind kind = SignalKind::local;
+  Type type = Type::real;
+  ExprPtr definition;  // null for inputs
+  SourceLocation location;             // the declaration
+  SourceLocation definition_location;  // the equation that defines it
+};
+
+// A continuous state: one `integrate(...)` block.
+struct State {
+  std::string name;
+  ExprPtr derivative;
+  ExprPtr initial;  // parameters and constants only
+  SourceLocation location;
+};
+
+struct Module;
+
+struct Instance {
+  std::string name;
+  const Module* module = nullptr;
+  std::vector<ExprPtr> parameters;  // per module parameter; null: the module's default
+  std::vector<ExprPtr> inputs;      // per module signal; set for its inputs only
+  SourceLocation location;
+};
+
+enum class JointKind { revolute, prismatic };
+
+// A robot model bound to the system, loaded and checked at compile time.
+struct Plant {
+  std::string name;
+  std::string model_display_path;  // as the user's file names it, resolved for messages
+  std::string model_text;          // the URDF, embedded in the generated code
+  int num_positions = 0;
+  int num_velocities = 0;
+  struct Joint {
+    std::string name;
+    int q_index = 0;
+    int v_index = 0;
+    ExprPtr initial_position;  // null: 0
+    ExprPtr initial_velocity;  // null: 0
+  };
+  std::vector<Joint> joints;  // in model order
+  SourceLocation location;
+};
+
+struct Actuator {
+  int joint = 0;
+  ExprPtr value;
+  SourceLocation location;
+};
+
+struct Module {
+  std::string name;
+  bool is_system = false;
+  SourceLocation location;
+  std::vector<Parameter> parameters;
+  std::vector<Signal> signals;
+  std::vector<State> states;
+  std::vector<Instance> instances;
+  std::unique_ptr<Plant> plant;  // systems only
+  std::vector<Actuator> actuators;
+
+  int find_signal(std::string_view n) const;
+  int find_parameter(std::string_view n) const;
+  std::vector<int> inputs() const;  // signal indices, in declaration order
+};
+
+struct Program {
+  std::vector<std::unique_ptr<Module>> modules;  // in source order
+  const Module* find(std::string_view name) const;
+};
+
+}  // namespace dyson::compiler::ir

@@ -1,0 +1,55 @@
+// The flat network of one system: every instance expanded, every name qualified
+// ("hold.force"), in the order the generated code evaluates it. Built by passes/elaborate and
+// passes/schedule; read by codegen.
+#pragma once
+
+#include "compiler/ir/expr.hpp"
+#include "compiler/ir/module.hpp"
+
+#include <string>
+#include <vector>
+
+namespace dyson::compiler::ir {
+
+struct FlatParameter {
+  std::string name;
+  Type type = Type::real;
+  ExprPtr default_value;  // refers only to earlier flat parameters
+  SourceLocation location;
+};
+
+struct FlatSignal {
+  std::string name;
+  Type type = Type::real;
+  ExprPtr definition;       // refers to flat signals, parameters, states, sensors, time
+  SourceLocation location;  // the equation that defines it
+  std::string module;       // the module it belongs to, for messages ("LLJC")
+};
+
+struct FlatState {
+  std::string name;
+  ExprPtr initial;
+  ExprPtr derivative;
+  SourceLocation location;
+};
+
+struct FlatActuator {
+  int joint = 0;
+  ExprPtr value;
+  SourceLocation location;
+};
+
+struct Network {
+  std::string name;
+  SourceLocation location;
+  std::vector<FlatParameter> parameters;
+  std::vector<FlatSignal> signals;
+  std::vector<FlatState> states;
+  const Plant* plant = nullptr;
+  std::vector<int> plant_initial_position;  // per joint: flat parameter index of `.q0`
+  std::vector<int> plant_initial_velocity;  // per joint: flat parameter index of `.v0`
+  std::vector<FlatActuator> actuators;
+  std::vector<int> evaluation_order;  // signal indices; set by passes/schedule
+};
+
+}  // namespace dyson::compiler::ir

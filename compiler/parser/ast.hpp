@@ -1,0 +1,140 @@
+// The DND syntax tree, exactly as written: produced by the X3 grammar, consumed only by
+// `passes/lower`, which turns it into Dyson's IR at once. Every node that can be named in a
+// diagnostic derives from position_tagged; `id_first` holds the node's byte offset in its file.
+#pragma once
+
+#include <boost/optional.hpp>
+#include <boost/spirit/home/x3/support/ast/position_tagged.hpp>
+#include <boost/spirit/home/x3/support/ast/variant.hpp>
+
+#include <string>
+#include <vector>
+
+namespace dyson::compiler::ast {
+
+namespace x3 = boost::spirit::x3;
+
+struct Identifier : x3::position_tagged {
+  std::string name;
+};
+
+// a, a.b, a.b.c: a signal, an instance's port, a plant's joint sensor.
+struct Path : x3::position_tagged {
+  std::vector<Identifier> parts;
+};
+
+struct Number : x3::position_tagged {
+  double value = 0;
+};
+
+struct Boolean : x3::position_tagged {
+  bool value = false;
+};
+
+struct StringLiteral : x3::position_tagged {
+  std::string text;
+};
+
+struct Call;
+struct Unary;
+struct Conditional;
+struct Expression;
+
+using Operand = x3::variant<Number, Boolean, x3::forward_ast<Call>, Path, x3::forward_ast<Unary>,
+                            x3::forward_ast<Conditional>, x3::forward_ast<Expression>>;
+
+// One `op operand` link of a left-associative chain at one precedence level.
+struct Operation : x3::position_tagged {
+  std::string op;
+  Operand operand;
+};
+
+struct Expression : x3::position_tagged {
+  Operand first;
+  std::vector<Operation> rest;
+};
+
+struct Unary : x3::position_tagged {
+  std::string op;  // "-", "+", "not"
+  Operand operand;
+};
+
+struct Conditional : x3::position_tagged {
+  Expression condition, if_true, if_false;
+};
+
+// `name = value` or a positional `value`, in calls and instance connections.
+struct Argument : x3::position_tagged {
+  boost::optional<Identifier> name;
+  Expression value;
+};
+
+struct Call : x3::position_tagged {
+  Identifier function;
+  std::vector<Argument> arguments;
+};
+
+struct TypeName : x3::position_tagged {
+  std::string name;
+};
+
+struct Parameter : x3::position_tagged {
+  Identifier name;
+  boost::optional<TypeName> type;
+  boost::optional<Expression> default_value;
+};
+
+// input / output / signal declarations, optionally with their defining equation.
+struct Declaration : x3::position_tagged {
+  std::string kind;
+  Identifier name;
+  boost::optional<TypeName> type;
+  boost::optional<Expression> value;
+};
+
+struct Equation : x3::position_tagged {
+  Path target;
+  Expression value;
+};
+
+// instance NAME = MODULE(parameters)(inputs);  or  instance NAME = MODULE(inputs);
+struct Instance : x3::position_tagged {
+  Identifier name;
+  Identifier module;
+  std::vector<Argument> first;
+  boost::optional<std::vector<Argument>> second;
+};
+
+struct PlantSetting : x3::position_tagged {
+  Path target;
+  Expression value;
+};
+
+// plant NAME = urdf("file.urdf") { joint.q0 = ...; }
+struct Plant : x3::position_tagged {
+  Identifier name;
+  Identifier loader;
+  StringLiteral path;
+  std::vector<PlantSetting> settings;
+};
+
+using Statement = x3::variant<Declaration, Instance, Plant, Equation>;
+
+struct Module : x3::position_tagged {
+  std::string kind;  // "module" or "system"
+  Identifier name;
+  std::vector<Parameter> parameters;
+  std::vector<Statement> body;
+};
+
+struct Import : x3::position_tagged {
+  StringLiteral path;
+};
+
+using Item = x3::variant<Import, Module>;
+
+struct File {
+  std::vector<Item> items;
+};
+
+}  // namespace dyson::compiler::ast

@@ -1,0 +1,28 @@
+// Fusion adaptation of the AST, kept apart so that only the grammar sees it.
+#pragma once
+
+#include "compiler/parser/ast.hpp"
+
+#include <boost/fusion/include/adapt_struct.hpp>
+
+BOOST_FUSION_ADAPT_STRUCT(dyson::compiler::ast::Identifier, name)
+BOOST_FUSION_ADAPT_STRUCT(dyson::compiler::ast::Path, parts)
+BOOST_FUSION_ADAPT_STRUCT(dyson::compiler::ast::Number, value)
+BOOST_FUSION_ADAPT_STRUCT(dyson::compiler::ast::Boolean, value)
+BOOST_FUSION_ADAPT_STRUCT(dyson::compiler::ast::StringLiteral, text)
+BOOST_FUSION_ADAPT_STRUCT(dyson::compiler::ast::Operation, op, operand)
+BOOST_FUSION_ADAPT_STRUCT(dyson::compiler::ast::Expression, first, rest)
+BOOST_FUSION_ADAPT_STRUCT(dyson::compiler::ast::Unary, op, operand)
+BOOST_FUSION_ADAPT_STRUCT(dyson::compiler::ast::Conditional, condition, if_true, if_false)
+BOOST_FUSION_ADAPT_STRUCT(dyson::compiler::ast::Argument, name, value)
+BOOST_FUSION_ADAPT_STRUCT(dyson::compiler::ast::Call, function, arguments)
+BOOST_FUSION_ADAPT_STRUCT(dyson::compiler::ast::TypeName, name)
+BOOST_FUSION_ADAPT_STRUCT(dyson::compiler::ast::Parameter, name, type, default_value)
+BOOST_FUSION_ADAPT_STRUCT(dyson::compiler::ast::Declaration, kind, name, type, value)
+BOOST_FUSION_ADAPT_STRUCT(dyson::compiler::ast::Equation, target, value)
+BOOST_FUSION_ADAPT_STRUCT(dyson::compiler::ast::Instance, name, module, first, second)
+BOOST_FUSION_ADAPT_STRUCT(dyson::compiler::ast::PlantSetting, target, value)
+BOOST_FUSION_ADAPT_STRUCT(dyson::compiler::ast::Plant, name, loader, path, settings)
+BOOST_FUSION_ADAPT_STRUCT(dyson::compiler::ast::Module, kind, name, parameters, body)
+BOOST_FUSION_ADAPT_STRUCT(dyson::compiler::ast::Import, path)
+BOOST_FUSION_ADAPT_STRUCT(dyson::compiler::ast::File, items)

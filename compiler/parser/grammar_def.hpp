@@ -1,0 +1,323 @@
+// The DND grammar (grammar/dnd.ebnf is its readable form; keep the two in step).
+//
+// Rules are written as ID class, rule, definition. Every ID class annotates its node with its
+// byte offset on success; the file rule's ID class turns the first expectation failure into a
+// located syntax error. Expectation points (`>`) sit wherever the input can no longer be anything
+// else, so errors point at the token that went wrong.
+#pragma once
+
+#include "compiler/parser/ast.hpp"
+#include "compiler/parser/ast_adapted.hpp"
+#include "compiler/parser/config.hpp"
+
+#include <boost/spirit/home/x3/support/utility/lambda_visitor.hpp>
+
+#include <type_traits>
+
+namespace dyson::compiler::parser::grammar {
+
+using x3::alnum;
+using x3::alpha;
+using x3::char_;
+using x3::eoi;
+using x3::eol;
+using x3::lexeme;
+using x3::lit;
+using x3::raw;
+
+// ---------------------------------------------------------------------------------------------
+// Annotation and error handling
+// ---------------------------------------------------------------------------------------------
+struct annotate_position {
+  template <typename It, typename Context, typename... Types>
+  void on_success(It const& first, It const& last, x3::variant<Types...>& node,
+                  Context const& context) {
+    node.apply_visitor(x3::make_lambda_visitor<void>(
+        [&](auto& alternative) { this->on_success(first, last, alternative, context); }));
+  }
+  template <typename T, typename It, typename Context>
+  void on_success(It const& first, It const& last, x3::forward_ast<T>& node,
+                  Context const& context) {
+    on_success(first, last, node.get(), context);
+  }
+  template <typename T, typename It, typename Context>
+  void on_success(It const& first, It const&, T& node, Context const& context) {
+    if constexpr (std::is_base_of_v<x3::position_tagged, T>) {
+      ParseState& state = x3::get<parse_state_tag>(context).get();
+      node.id_first = static_cast<int>(first - state.begin);
+    }
+  }
+};
+
+struct report_syntax_error {
+  template <typename It, typename Exception, typename Context>
+  x3::error_handler_result on_error(It&, It const&, Exception const& x, Context const& context) {
+    ParseState& state = x3::get<parse_state_tag>(context).get();
+    if (!state.error) {
+      state.error = SyntaxError{static_cast<std::size_t>(x.where() - state.begin), x.which()};
+    }
+    return x3::error_handler_result::fail;
+  }
+};
+
+// ---------------------------------------------------------------------------------------------
+// Lexical rules: comments, keywords, names, literals
+// ---------------------------------------------------------------------------------------------
+struct comment_class;
+const x3::rule<comment_class> comment = "comment";
+const auto comment_def = lexeme["//" >> *(char_ - eol) >> (eol | eoi)] |
+                         lexeme["/*" >> *(char_ - "*/") > lit("*/")];
+const auto skipper = x3::space | comment;
+
+inline auto keyword(const char* word) { return lexeme[lit(word) >> !(alnum | '_')]; }
+inline auto keyword_string(const char* word) {
+  return lexeme[x3::string(word) >> !(alnum | '_')];
+}
+
+// Words that can never name a signal: the language's keywords, including those of the parts of
+// DND not implemented yet (docs/language.md), so that programs stay valid as the language grows.
+const auto reserved = lexeme[(lit("module") | "system" | "input" | "output" | "signal" |
+                              "instance" | "plant" | "import" | "if" | "then" | "else" | "and" |
+                              "or" | "not" | "true" | "false" | "machine" | "state" | "initial" |
+                              "fox" | "const" | "after" | "when" | "entry" | "rate") >>
+                             !(alnum | '_')];
+
+// Rules whose node has a single member get their attribute through a semantic action (X3
+// unwraps single-member structs, so on_success would not see the node); the action records the
+// position itself.
+template <typename Context>
+int offset_of(Context const& ctx) {
+  ParseState& state = x3::get<parse_state_tag>(ctx).get();
+  return static_cast<int>(x3::_where(ctx).begin() - state.begin);
+}
+
+struct identifier_class : annotate_position {};
+const x3::rule<identifier_class, ast::Identifier> identifier = "a name";
+const auto set_identifier = [](auto& ctx) {
+  x3::_val(ctx).name.assign(x3::_attr(ctx).begin(), x3::_attr(ctx).end());
+  x3::_val(ctx).id_first = offset_of(ctx);
+};
+const auto identifier_def =
+    lexeme[!reserved >> raw[(alpha | '_') >> *(alnum | '_')]][set_identifier];
+
+struct strict_real_policies : x3::ureal_policies<double> {
+  // `nan` and `inf` are names in DND, not numbers.
+  template <typename It, typename Attribute>
+  static bool parse_nan(It&, It const&, Attribute&) {
+    return false;
+  }
+  template <typename It, typename Attribute>
+  static bool parse_inf(It&, It const&, Attribute&) {
+    return false;
+  }
+};
+const x3::real_parser<double, strict_real_policies> unsigned_real;
+
+struct number_class : annotate_position {};
+const x3::rule<number_class, ast::Number> number = "a number";
+const auto set_number = [](auto& ctx) {
+  x3::_val(ctx).value = x3::_attr(ctx);
+  x3::_val(ctx).id_first = offset_of(ctx);
+};
+const auto number_def = lexeme[unsigned_real >> !(alpha | '_')][set_number];
+
+struct boolean_class : annotate_position {};
+const x3::rule<boolean_class, ast::Boolean> boolean = "true or false";
+const auto set_true = [](auto& ctx) {
+  x3::_val(ctx).value = true;
+  x3::_val(ctx).id_first = offset_of(ctx);
+};
+const auto set_false = [](auto& ctx) {
+  x3::_val(ctx).value = false;
+  x3::_val(ctx).id_first = offset_of(ctx);
+};
+const auto boolean_def = keyword("true")[set_true] | keyword("false")[set_false];
+
+struct string_literal_class : annotate_position {};
+const x3::rule<string_literal_class, ast::StringLiteral> string_literal = "a quoted string";
+const auto set_string = [](auto& ctx) {
+  x3::_val(ctx).text.assign(x3::_attr(ctx).begin(), x3::_attr(ctx).end());
+  x3::_val(ctx).id_first = offset_of(ctx) - 1;  // the opening quote
+};
+const auto string_literal_def =
+    lexeme['"' > raw[*(char_ - '"' - eol)][set_string] > lit('"')];
+
+struct path_class : annotate_position {};
+const x3::rule<path_class, ast::Path> path = "a name";
+const auto add_part = [](auto& ctx) {
+  if (x3::_val(ctx).parts.empty()) x3::_val(ctx).id_first = x3::_attr(ctx).id_first;
+  x3::_val(ctx).parts.push_back(x3::_attr(ctx));
+};
+const auto path_def = identifier[add_part] >> *('.' > identifier[add_part]);
+
+struct type_name_class : annotate_position {};
+const x3::rule<type_name_class, ast::TypeName> type_name = "a type (real or bool)";
+const auto set_type = [](auto& ctx) {
+  x3::_val(ctx).name = x3::_attr(ctx).name;
+  x3::_val(ctx).id_first = x3::_attr(ctx).id_first;
+};
+const auto type_name_def = identifier[set_type];
+
+// ---------------------------------------------------------------------------------------------
+// Expressions, lowest precedence first: if-then-else, or, and, not, comparison, + -, * / %,
+// unary - +, ^ (right-associative), then calls, names, literals and parentheses.
+// ---------------------------------------------------------------------------------------------
+struct expression_class : annotate_position {};
+struct and_expression_class : annotate_position {};
+struct not_expression_class : annotate_position {};
+struct not_operation_class : annotate_position {};
+struct comparison_class : annotate_position {};
+struct additive_class : annotate_position {};
+struct multiplicative_class : annotate_position {};
+struct unary_class : annotate_position {};
+struct negation_class : annotate_position {};
+struct power_class : annotate_position {};
+struct primary_class : annotate_position {};
+struct conditional_class : annotate_position {};
+struct call_class : annotate_position {};
+struct argument_class : annotate_position {};
+struct arguments_class : annotate_position {};
+struct or_operation_class : annotate_position {};
+struct and_operation_class : annotate_position {};
+struct comparison_operation_class : annotate_position {};
+struct additive_operation_class : annotate_position {};
+struct multiplicative_operation_class : annotate_position {};
+struct power_operation_class : annotate_position {};
+
+const x3::rule<expression_class, ast::Expression> expression = "an expression";
+const x3::rule<and_expression_class, ast::Expression> and_expression = "an expression";
+const x3::rule<not_expression_class, ast::Operand> not_expression = "an expression";
+const x3::rule<not_operation_class, ast::Unary> not_operation = "an expression";
+const x3::rule<comparison_class, ast::Expression> comparison = "an expression";
+const x3::rule<additive_class, ast::Expression> additive = "an expression";
+const x3::rule<multiplicative_class, ast::Expression> multiplicative = "an expression";
+const x3::rule<unary_class, ast::Operand> unary = "an expression";
+const x3::rule<negation_class, ast::Unary> negation = "an expression";
+const x3::rule<power_class, ast::Expression> power = "an expression";
+const x3::rule<primary_class, ast::Operand> primary = "an expression";
+const x3::rule<conditional_class, ast::Conditional> conditional = "an if-then-else expression";
+const x3::rule<call_class, ast::Call> call = "a function call";
+const x3::rule<argument_class, ast::Argument> argument = "an argument";
+const x3::rule<arguments_class, std::vector<ast::Argument>> arguments = "an argument list";
+const x3::rule<or_operation_class, ast::Operation> or_operation = "'or'";
+const x3::rule<and_operation_class, ast::Operation> and_operation = "'and'";
+const x3::rule<comparison_operation_class, ast::Operation> comparison_operation = "a comparison";
+const x3::rule<additive_operation_class, ast::Operation> additive_operation = "'+' or '-'";
+const x3::rule<multiplicative_operation_class, ast::Operation> multiplicative_operation = "'*'";
+const x3::rule<power_operation_class, ast::Operation> power_operation = "'^'";
+
+const auto expression_def = and_expression >> *or_operation;
+const auto or_operation_def = keyword_string("or") > not_expression;
+const auto and_expression_def = not_expression >> *and_operation;
+const auto and_operation_def = keyword_string("and") > not_expression;
+const auto not_expression_def = not_operation | comparison;
+const auto not_operation_def = keyword_string("not") > not_expression;
+const auto comparison_def = additive >> -comparison_operation;
+const auto comparison_operation_def =
+    (x3::string("==") | x3::string("!=") | x3::string("<=") | x3::string(">=") |
+     x3::string("<") | x3::string(">")) > additive;
+const auto additive_def = multiplicative >> *additive_operation;
+const auto additive_operation_def = (x3::string("+") | x3::string("-")) > multiplicative;
+const auto multiplicative_def = unary >> *multiplicative_operation;
+const auto multiplicative_operation_def =
+    (x3::string("*") | x3::string("/") | x3::string("%")) > unary;
+const auto unary_def = negation | power;
+const auto negation_def = (x3::string("-") | x3::string("+")) > unary;
+const auto power_def = primary >> -power_operation;
+const auto power_operation_def = x3::string("^") > unary;
+const auto primary_def =
+    number | boolean | conditional | call | path | ('(' > expression > ')');
+const auto conditional_def =
+    keyword("if") > expression > keyword("then") > expression > keyword("else") > expression;
+const auto call_def = identifier >> '(' > arguments > ')';
+const auto arguments_def = -(argument % ',');
+// X3 neither undoes a failed alternative's partial attribute nor maps (name, value) onto the
+// optional name reliably, so both forms set every member themselves.
+const auto set_named_argument = [](auto& ctx) {
+  x3::_val(ctx).name = boost::fusion::at_c<0>(x3::_attr(ctx));
+  x3::_val(ctx).value = boost::fusion::at_c<1>(x3::_attr(ctx));
+  x3::_val(ctx).id_first = offset_of(ctx);
+};
+const auto set_positional_argument = [](auto& ctx) {
+  x3::_val(ctx).name = boost::none;
+  x3::_val(ctx).value = x3::_attr(ctx);
+  x3::_val(ctx).id_first = offset_of(ctx);
+};
+const auto argument_def = (identifier >> '=' >> !lit('=') >> expression)[set_named_argument] |
+                          expression[set_positional_argument];
+
+// ---------------------------------------------------------------------------------------------
+// Module bodies
+// ---------------------------------------------------------------------------------------------
+struct parameter_class : annotate_position {};
+struct parameters_class : annotate_position {};
+struct declaration_class : annotate_position {};
+struct equation_class : annotate_position {};
+struct instance_class : annotate_position {};
+struct connections_class : annotate_position {};
+struct plant_setting_class : annotate_position {};
+struct plant_class : annotate_position {};
+struct plant_settings_class : annotate_position {};
+struct statement_class : annotate_position {};
+struct module_class : annotate_position {};
+struct import_class : annotate_position {};
+struct item_class : annotate_position {};
+struct file_class : annotate_position, report_syntax_error {};
+struct statement_end_class;
+struct module_end_class;
+struct file_end_class;
+
+const x3::rule<parameter_class, ast::Parameter> parameter = "a parameter";
+const x3::rule<parameters_class, std::vector<ast::Parameter>> parameters = "a parameter list";
+const x3::rule<declaration_class, ast::Declaration> declaration = "a declaration";
+const x3::rule<equation_class, ast::Equation> equation = "an equation";
+const x3::rule<instance_class, ast::Instance> instance = "an instance";
+const x3::rule<connections_class, std::vector<ast::Argument>> connections = "a connection list";
+const x3::rule<plant_setting_class, ast::PlantSetting> plant_setting = "a plant setting";
+const x3::rule<plant_settings_class, std::vector<ast::PlantSetting>> plant_settings =
+    "'{' or ';'";
+const x3::rule<plant_class, ast::Plant> plant = "a plant";
+const x3::rule<statement_class, ast::Statement> statement = "a statement";
+const x3::rule<module_class, ast::Module> module = "a module";
+const x3::rule<import_class, ast::Import> import = "an import";
+const x3::rule<item_class, ast::Item> item = "a module, system or import";
+const x3::rule<file_class, ast::File> file = "a DND file";
+const x3::rule<statement_end_class> statement_end = "';'";
+const x3::rule<module_end_class> module_end = "a statement or '}'";
+const x3::rule<file_end_class> file_end = "'module', 'system' or 'import'";
+
+const auto statement_end_def = lit(';');
+const auto module_end_def = lit('}');
+const auto file_end_def = eoi;
+
+const auto parameter_def = identifier > -(':' > type_name) > -('=' > expression);
+const auto parameters_def = ('(' > -(parameter % ',') > ')') | x3::attr(std::vector<ast::Parameter>());
+const auto declaration_def = (keyword_string("input") | keyword_string("output") |
+                              keyword_string("signal")) > identifier > -(':' > type_name) >
+                             -('=' > expression) > statement_end;
+const auto equation_def = path > '=' > expression > statement_end;
+const auto connections_def = '(' > arguments > ')';
+const auto instance_def = keyword("instance") > identifier > '=' > identifier > connections >
+                          -connections > statement_end;
+const auto plant_setting_def = path > '=' > expression > statement_end;
+const auto plant_settings_def = ('{' > *plant_setting > '}') |
+                                (lit(';') >> x3::attr(std::vector<ast::PlantSetting>()));
+const auto plant_def = keyword("plant") > identifier > '=' > identifier > '(' > string_literal >
+                       ')' > plant_settings;
+const auto statement_def = declaration | instance | plant | equation;
+const auto module_def = (keyword_string("module") | keyword_string("system")) > identifier >
+                        parameters > '{' > *statement > module_end;
+const auto import_def = keyword("import") > string_literal > statement_end;
+const auto item_def = import | module;
+const auto file_def = *item > file_end;
+
+BOOST_SPIRIT_DEFINE(comment, identifier, number, boolean, string_literal, path, type_name)
+BOOST_SPIRIT_DEFINE(expression, or_operation, and_expression, and_operation, not_expression,
+                    not_operation, comparison, comparison_operation, additive, additive_operation,
+                    multiplicative, multiplicative_operation, unary, negation, power,
+                    power_operation, primary, conditional, call, arguments, argument)
+BOOST_SPIRIT_DEFINE(parameter, parameters, declaration, equation, connections, instance,
+                    plant_setting, plant_settings, plant, statement, module, import, item, file,
+                    statement_end, module_end, file_end)
+
+}  // namespace dyson::compiler::parser::grammar

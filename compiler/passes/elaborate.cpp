@@ -1,0 +1,180 @@
+#include "compiler/passes/elaborate.hpp"
+
+#include <memory>
+
+namespace dyson::compiler::passes {
+
+namespace {
+
+using ir::RefKind;
+
+// One module instance in the expansion: where its names went in the flat network.
+struct Frame {
+  const ir::Module* module = nullptr;
+  const ir::Instance* instance = nullptr;  // in the parent; null for the system
+  const Frame* parent = nullptr;
+  std::string prefix;  // "" for the system, "hold." for its instance hold
+  std::vector<int> parameters, signals, states;
+  std::vector<std::unique_ptr<Frame>> children;  // per instance of the module
+};
+
+class Elaboration {
+ public:
+  Elaboration(ir::Network& network, Diagnostics& diagnostics)
+      : network_(network), diagnostics_(diagnostics) {}
+
+  bool allocate(Frame& frame) {
+    const ir::Module& m = *frame.module;
+    for (const auto& p : m.parameters) {
+      frame.parameters.push_back(static_cast<int>(network_.parameters.size()));
+      network_.parameters.push_back({frame.prefix + p.name, p.type, nullptr, p.location});
+    }
+    for (const auto& s : m.signals) {
+      frame.signals.push_back(static_cast<int>(network_.signals.size()));
+      network_.signals.push_back({frame.prefix + s.name, s.type, nullptr, s.location, m.name});
+    }
+    for (const auto& s : m.states) {
+      frame.states.push_back(static_cast<int>(network_.states.size()));
+      network_.states.push_back({frame.prefix + s.name, nullptr, nullptr, s.location});
+    }
+    for (const auto& inst : m.instances) {
+      for (const Frame* f = &frame; f; f = f->parent) {
+        if (f->module == inst.module) {
+          diagnostics_.error(inst.location, "module " + inst.module->name +
+                                                " contains itself through instance '" +
+                                                frame.prefix + inst.name + "'");
+          return false;
+        }
+      }
+      auto child = std::make_unique<Frame>();
+      child->module = inst.module;
+      child->instance = &inst;
+      child->parent = &frame;
+      child->prefix = frame.prefix + inst.name + ".";
+      if (!allocate(*child)) return false;
+      frame.children.push_back(std::move(child));
+    }
+    return true;
+  }
+
+  void fill(const Frame& frame) {
+    const ir::Module& m = *frame.module;
+    for (std::size_t i = 0; i < m.parameters.size(); ++i) {
+      auto& flat = network_.parameters[static_cast<std::size_t>(frame.parameters[i])];
+      if (frame.instance && frame.instance->parameters[i]) {
+        flat.default_value = rewrite(frame.instance->parameters[i], *frame.parent);
+        flat.location = frame.instance->parameters[i]->location;
+      } else if (m.parameters[i].default_value) {
+        flat.default_value = rewrite(m.parameters[i].default_value, frame);
+      }
+    }
+    for (std::size_t i = 0; i < m.signals.size(); ++i) {
+      auto& flat = network_.signals[static_cast<std::size_t>(frame.signals[i])];
+      const auto& s = m.signals[i];
+      if (s.kind == ir::SignalKind::input) {
+        if (!frame.instance) {
+          diagnostics_.error(s.location, "system " + m.name + " cannot have inputs: its signals "
+                                         "come from its plant and parameters");
+          continue;
+        }
+        const auto& connection = frame.instance->inputs[i];
+        flat.definition = rewrite(connection, *frame.parent);
+        flat.location = connection->location;
+      } else if (s.definition) {
+        flat.definition = rewrite(s.definition, frame);
+        flat.location = s.definition_location;
+      }
+    }
+    for (std::size_t i = 0; i < m.states.size(); ++i) {
+      auto& flat = network_.states[static_cast<std::size_t>(frame.states[i])];
+      flat.initial = rewrite(m.states[i].initial, frame);
+      flat.derivative = rewrite(m.states[i].derivative, frame);
+    }
+    for (const auto& child : frame.children) fill(*child);
+  }
+
+  // Moves a module-level expression into the flat network, as seen from `frame`.
+  ir::ExprPtr rewrite(const ir::ExprPtr& e, const Frame& frame) const {
+    return ir::substitute(e, [&](const ir::Ref& r, const ir::Expr& node) -> ir::ExprPtr {
+      ir::Ref flat = r;
+      switch (r.kind) {
+        case RefKind::parameter:
+          flat.index = frame.parameters[static_cast<std::size_t>(r.index)];
+          break;
+        case RefKind::signal:
+          flat.index = frame.signals[static_cast<std::size_t>(r.index)];
+          break;
+        case RefKind::state:
+          flat.index = frame.states[static_cast<std::size_t>(r.index)];
+          break;
+        case RefKind::instance_output:
+          flat.kind = RefKind::signal;
+          flat.index = frame.children[static_cast<std::size_t>(r.index)]
+                           ->signals[static_cast<std::size_t>(r.port)];
+          flat.port = 0;
+          break;
+        case RefKind::sensor:
+        case RefKind::time:
+          return std::make_shared<ir::Expr>(node);
+      }
+      return ir::reference(flat, node.type, node.location);
+    });
+  }
+
+ private:
+  ir::Network& network_;
+  Diagnostics& diagnostics_;
+};
+
+}  // namespace
+
+ir::Network elaborate(const ir::Module& system, Diagnostics& diagnostics) {
+  ir::Network network;
+  network.name = system.name;
+  network.location = system.location;
+  Elaboration elaboration(network, diagnostics);
+  Frame top;
+  top.module = &system;
+  if (!elaboration.allocate(top)) return network;
+  elaboration.fill(top);
+  // derivatives() sees only fields, so a derivative that reads a sensor or time directly gets a
+  // signal of its own, computed in evaluate().
+  for (auto& state : network.states) {
+    if (!state.derivative) continue;
+    bool reads_inputs = false;
+    ir::for_each_ref(*state.derivative, [&](const ir::Ref& r) {
+      reads_inputs |= r.kind == ir::RefKind::sensor || r.kind == ir::RefKind::time ||
+                      r.kind == ir::RefKind::state;
+    });
+    if (!reads_inputs) continue;
+    const int index = static_cast<int>(network.signals.size());
+    network.signals.push_back({state.name + ".rate", ir::Type::real, state.derivative,
+                               state.derivative->location, system.name});
+    state.derivative = ir::reference({ir::RefKind::signal, index, 0}, ir::Type::real,
+                                     state.derivative->location);
+  }
+  if (system.plant) {
+    // Initial joint states are parameters too, so `--set arm.hinge.q0=0.3` works.
+    const ir::Plant& plant = *system.plant;
+    network.plant = &plant;
+    for (const auto& joint : plant.joints) {
+      const std::string base = plant.name + "." + joint.name + ".";
+      auto add = [&](const char* suffix, const ir::ExprPtr& value) {
+        network.parameters.push_back(
+            {base + suffix, ir::Type::real,
+             value ? elaboration.rewrite(value, top)
+                   : ir::constant(0.0, ir::Type::real, plant.location),
+             value ? value->location : plant.location});
+        return static_cast<int>(network.parameters.size()) - 1;
+      };
+      network.plant_initial_position.push_back(add("q0", joint.initial_position));
+      network.plant_initial_velocity.push_back(add("v0", joint.initial_velocity));
+    }
+    for (const auto& a : system.actuators) {
+      network.actuators.push_back({a.joint, elaboration.rewrite(a.value, top), a.location});
+    }
+  }
+  return network;
+}
+
+}  // namespace dyson::compiler::passes

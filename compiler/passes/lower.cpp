@@ -1,0 +1,483 @@
+#include "compiler/passes/lower.hpp"
+
+#include "compiler/passes/lower_expression.hpp"
+#include "runtime/name_suggestions.hpp"
+
+#include <map>
+
+namespace dyson::compiler::passes {
+
+namespace {
+
+using ir::SignalKind;
+using ir::Type;
+
+// The module-level structure: declarations, instances, the plant, and the equations that define
+// signals and actuators. Expressions are lowered by ExpressionLowering (lower_expression.cpp).
+class ModuleLowering {
+ public:
+  ModuleLowering(const SourceFile& file, const ast::Module& syntax, ir::Module& module,
+                 const ir::Program& program, const PlantModelLoader& load_model,
+                 Diagnostics& diagnostics)
+      : file_(file),
+        syntax_(syntax),
+        module_(module),
+        program_(program),
+        load_model_(load_model),
+        diagnostics_(diagnostics),
+        scope_{file, module, diagnostics} {}
+
+  // Phase 1: what other modules need to know (parameters and ports with their types).
+  void declare();
+  // Phase 2: everything else.
+  void define();
+
+ private:
+  SourceLocation at(const x3::position_tagged& node) const { return located(file_, node); }
+  bool claim_name(const ast::Identifier& name, const char* what);
+  void declare_parameter(const ast::Parameter& p);
+  void declare_signal(const ast::Declaration& d);
+  void declare_instance(const ast::Instance& syntax);
+  void connect_instance(ir::Instance& inst, const ast::Instance& syntax);
+  void lower_plant(const ast::Plant& syntax);
+  void lower_equation(const ast::Path& target, const ast::Expression& value, SourceLocation loc);
+  void check_completeness();
+
+  const SourceFile& file_;
+  const ast::Module& syntax_;
+  ir::Module& module_;
+  const ir::Program& program_;
+  const PlantModelLoader& load_model_;
+  Diagnostics& diagnostics_;
+  Scope scope_;
+  std::map<std::string, SourceLocation, std::less<>> declared_;
+  std::vector<SourceLocation> actuator_drivers_;  // per plant joint: where it is driven
+  std::vector<PlantModelInfo::Joint> model_joints_;
+};
+
+bool ModuleLowering::claim_name(const ast::Identifier& name, const char* what) {
+  const SourceLocation where = at(name);
+  if (name.name.find("__") != std::string::npos || name.name.back() == '_') {
+    diagnostics_.error(where, "the name '" + name.name +
+                                  "' is reserved: names may not contain '__' or end with '_'");
+    return false;
+  }
+  if (name.name == "time" || name.name == "pi") {
+    diagnostics_.error(where, "'" + name.name + "' is a built-in name and cannot name a " + what);
+    return false;
+  }
+  const auto [it, inserted] = declared_.emplace(name.name, where);
+  if (!inserted) {
+    diagnostics_.error(where, "'" + name.name + "' is already declared in " + module_.name);
+    diagnostics_.note(it->second, "'" + name.name + "' was declared here");
+    return false;
+  }
+  return true;
+}
+
+void ModuleLowering::declare_parameter(const ast::Parameter& p) {
+  if (!claim_name(p.name, "parameter")) return;
+  ir::Parameter param;
+  param.name = p.name.name;
+  param.location = at(p.name);
+  if (p.type) {
+    auto t = parse_type(file_, *p.type, diagnostics_);
+    if (!t) return;
+    param.type = *t;
+  }
+  module_.parameters.push_back(std::move(param));
+}
+
+void ModuleLowering::declare_signal(const ast::Declaration& d) {
+  if (!claim_name(d.name, "signal")) return;
+  ir::Signal s;
+  s.name = d.name.name;
+  s.location = at(d.name);
+  s.kind = d.kind == "input" ? SignalKind::input
+           : d.kind == "output" ? SignalKind::output
+                                : SignalKind::local;
+  if (d.type) {
+    auto t = parse_type(file_, *d.type, diagnostics_);
+    if (!t) return;
+    s.type = *t;
+  } else if (s.kind != SignalKind::local) {
+    // Ports are the module's interface: other modules are checked against their types.
+    diagnostics_.error(at(d.name), d.kind + " '" + s.name + "' needs a type, e.g. '" + d.kind +
+                                       " " + s.name + ": real;'");
+    return;
+  } else if (!d.value) {
+    diagnostics_.error(at(d.name), "signal '" + s.name +
+                                       "' needs a type or a defining expression, e.g. 'signal " +
+                                       s.name + ": real;'");
+    return;
+  } else {
+    s.type = Type::real;  // refined from its definition in phase 2
+    scope_.untyped.insert(static_cast<int>(module_.signals.size()));
+  }
+  if (s.kind == SignalKind::input && d.value) {
+    diagnostics_.error(at(d), "input '" + s.name +
+                                  "' cannot have a definition: the instance that uses the module "
+                                  "connects it");
+    return;
+  }
+  module_.signals.push_back(std::move(s));
+}
+
+void ModuleLowering::declare() {
+  module_.location = at(syntax_.name);
+  module_.is_system = syntax_.kind == "system";
+  for (const auto& p : syntax_.parameters) declare_parameter(p);
+  for (const auto& statement : syntax_.body) {
+    if (const auto* d = boost::get<ast::Declaration>(&statement)) declare_signal(*d);
+  }
+}
+
+void ModuleLowering::define() {
+  // Parameter defaults may use earlier parameters only, so they can be bound in order.
+  for (std::size_t i = 0; i < syntax_.parameters.size(); ++i) {
+    const auto& p = syntax_.parameters[i];
+    const int index = module_.find_parameter(p.name.name);
+    if (index < 0 || !p.default_value) continue;
+    auto value = scope_.lower_constant(*p.default_value, index);
+    if (value) module_.parameters[static_cast<std::size_t>(index)].default_value = value;
+  }
+  if (module_.is_system) {
+    for (std::size_t i = 0; i < module_.parameters.size(); ++i) {
+      if (!module_.parameters[i].default_value) {
+        diagnostics_.error(module_.parameters[i].location,
+                           "parameter '" + module_.parameters[i].name + "' of system " +
+                               module_.name +
+                               " needs a default value (it can be changed with --set)");
+      }
+    }
+  }
+  // Instances and the plant first: equations read their outputs and sensors.
+  for (const auto& statement : syntax_.body) {
+    if (const auto* p = boost::get<ast::Plant>(&statement)) lower_plant(*p);
+  }
+  // All instances are named before any is connected: connections may read any instance.
+  std::vector<const ast::Instance*> instance_syntax;
+  for (const auto& statement : syntax_.body) {
+    if (const auto* inst = boost::get<ast::Instance>(&statement)) {
+      const std::size_t before = module_.instances.size();
+      declare_instance(*inst);
+      if (module_.instances.size() > before) instance_syntax.push_back(inst);
+    }
+  }
+  for (std::size_t i = 0; i < instance_syntax.size(); ++i) {
+    connect_instance(module_.instances[i], *instance_syntax[i]);
+  }
+  for (const auto& statement : syntax_.body) {
+    if (const auto* d = boost::get<ast::Declaration>(&statement)) {
+      const int index = module_.find_signal(d->name.name);
+      if (d->value && index >= 0 && scope_.definitions.count(index) == 0) {
+        scope_.definitions.emplace(index, PendingDefinition{&*d->value, at(*d)});
+      }
+    } else if (const auto* e = boost::get<ast::Equation>(&statement)) {
+      lower_equation(e->target, e->value, at(*e));
+    }
+  }
+  // Definitions are lowered on demand (an untyped signal takes its definition's type), so the
+  // order of equations in the text does not matter.
+  for (auto& [index, pending] : scope_.definitions) scope_.define(index);
+  check_completeness();
+}
+
+void ModuleLowering::lower_equation(const ast::Path& target, const ast::Expression& value,
+                                    SourceLocation loc) {
+  const auto& parts = target.parts;
+  const std::string& head = parts[0].name;
+  if (parts.size() == 1) {
+    const int index = module_.find_signal(head);
+    if (index < 0) {
+      if (module_.find_parameter(head) >= 0) {
+        diagnostics_.error(at(target), "cannot assign parameter '" + head +
+                                           "': parameters are set by their default, by the "
+                                           "instance, or with --set");
+      } else {
+        diagnostics_.error(at(target), "unknown signal '" + head + "'" +
+                                           scope_.suggest_signal(head) +
+                                           "; declare it with 'output' or 'signal'");
+      }
+      return;
+    }
+    const ir::Signal& s = module_.signals[static_cast<std::size_t>(index)];
+    if (s.kind == SignalKind::input) {
+      diagnostics_.error(at(target), "cannot define input '" + head +
+                                         "': inputs are driven by the instance that uses " +
+                                         module_.name);
+      return;
+    }
+    const auto [it, inserted] = scope_.definitions.emplace(index, PendingDefinition{&value, loc});
+    if (!inserted) {
+      diagnostics_.error(loc, "signal '" + head + "' is driven twice");
+      diagnostics_.note(it->second.location, "it is first driven here");
+    }
+    return;
+  }
+  if (module_.plant && head == module_.plant->name && parts.size() == 3) {
+    const std::string& joint = parts[1].name;
+    const std::string& quantity = parts[2].name;
+    const int j = scope_.find_joint(parts[1]);
+    if (j < 0) return;
+    if (quantity != "torque" && quantity != "force") {
+      diagnostics_.error(at(parts[2]), "'" + head + "." + joint + "." + quantity +
+                                           "' cannot be driven: a joint's actuator is '" + head +
+                                           "." + joint + ".torque' (or '.force')");
+      return;
+    }
+    if (actuator_drivers_[static_cast<std::size_t>(j)].valid()) {
+      diagnostics_.error(loc, "actuator '" + head + "." + joint + "' is driven twice");
+      diagnostics_.note(actuator_drivers_[static_cast<std::size_t>(j)], "it is first driven here");
+      return;
+    }
+    actuator_drivers_[static_cast<std::size_t>(j)] = loc;
+    auto e = scope_.lower_signal_expression(value, -1);
+    if (e) module_.actuators.push_back({j, e, loc});
+    return;
+  }
+  const int inst = scope_.find_instance(head);
+  if (inst >= 0 && parts.size() == 2) {
+    diagnostics_.error(at(target), "cannot assign '" + head + "." + parts[1].name +
+                                       "': connect an instance's inputs in its instance "
+                                       "statement, e.g. 'instance " +
+                                       head + " = Module(" + parts[1].name + " = ...);'");
+    return;
+  }
+  diagnostics_.error(at(target), "cannot assign '" + head + "...': only signals of " +
+                                     module_.name + " and plant actuators can be driven");
+}
+
+void ModuleLowering::check_completeness() {
+  for (std::size_t i = 0; i < module_.signals.size(); ++i) {
+    const auto& s = module_.signals[i];
+    if (s.kind != SignalKind::input && !s.definition &&
+        scope_.definitions.count(static_cast<int>(i)) == 0) {
+      diagnostics_.error(s.location, std::string(s.kind == SignalKind::output ? "output" : "signal") +
+                                         " '" + s.name + "' is never defined");
+    }
+  }
+}
+
+void ModuleLowering::declare_instance(const ast::Instance& syntax) {
+  if (!claim_name(syntax.name, "instance")) return;
+  const ir::Module* target = program_.find(syntax.module.name);
+  if (!target) {
+    std::vector<std::string_view> names;
+    for (const auto& m : program_.modules) {
+      if (!m->is_system) names.push_back(m->name);
+    }
+    diagnostics_.error(at(syntax.module), "unknown module '" + syntax.module.name + "'" +
+                                              runtime::did_you_mean(syntax.module.name, names));
+    return;
+  }
+  if (target == &module_) {
+    diagnostics_.error(at(syntax.module), "module " + module_.name + " cannot contain itself");
+    return;
+  }
+  if (target->is_system) {
+    diagnostics_.error(at(syntax.module), "'" + target->name +
+                                              "' is a system, not a module: systems cannot be "
+                                              "instantiated");
+    return;
+  }
+  ir::Instance inst;
+  inst.name = syntax.name.name;
+  inst.module = target;
+  inst.location = at(syntax.name);
+  module_.instances.push_back(std::move(inst));
+}
+
+void ModuleLowering::connect_instance(ir::Instance& inst, const ast::Instance& syntax) {
+  const ir::Module* target = inst.module;
+  inst.parameters.resize(target->parameters.size());
+  inst.inputs.resize(target->signals.size());
+  const std::vector<ast::Argument>& parameters =
+      syntax.second ? syntax.first : std::vector<ast::Argument>{};
+  const std::vector<ast::Argument>& inputs = syntax.second ? *syntax.second : syntax.first;
+  const std::string what = inst.name + " (" + target->name + ")";
+
+  // Parameters: by name or by position; missing ones take the module's default.
+  for (std::size_t i = 0; i < parameters.size(); ++i) {
+    const auto& a = parameters[i];
+    int index = static_cast<int>(i);
+    if (a.name) {
+      index = target->find_parameter(a.name->name);
+      if (index < 0) {
+        std::vector<std::string_view> names;
+        for (const auto& p : target->parameters) names.push_back(p.name);
+        diagnostics_.error(at(*a.name), target->name + " has no parameter '" + a.name->name +
+                                            "'" + runtime::did_you_mean(a.name->name, names));
+        continue;
+      }
+    } else if (index >= static_cast<int>(target->parameters.size())) {
+      diagnostics_.error(at(a), target->name + " takes " +
+                                    std::to_string(target->parameters.size()) +
+                                    " parameters, but " + std::to_string(parameters.size()) +
+                                    " are given");
+      break;
+    }
+    auto& slot = inst.parameters[static_cast<std::size_t>(index)];
+    if (slot) {
+      diagnostics_.error(at(a), "parameter '" + target->parameters[static_cast<std::size_t>(index)].name +
+                                    "' of " + what + " is given twice");
+      continue;
+    }
+    slot = scope_.lower_constant(a.value, static_cast<int>(module_.parameters.size()));
+  }
+  for (std::size_t i = 0; i < target->parameters.size(); ++i) {
+    if (!inst.parameters[i] && !target->parameters[i].default_value) {
+      diagnostics_.error(inst.location, "instance " + what + " needs parameter '" +
+                                            target->parameters[i].name + "' (it has no default)");
+    }
+  }
+
+  // Inputs: by name or by position; every input must be connected.
+  const std::vector<int> input_signals = target->inputs();
+  for (std::size_t i = 0; i < inputs.size(); ++i) {
+    const auto& a = inputs[i];
+    int signal = -1;
+    if (a.name) {
+      signal = target->find_signal(a.name->name);
+      if (signal < 0 || target->signals[static_cast<std::size_t>(signal)].kind != SignalKind::input) {
+        std::vector<std::string_view> names;
+        for (int s : input_signals) names.push_back(target->signals[static_cast<std::size_t>(s)].name);
+        diagnostics_.error(at(*a.name), target->name + " has no input '" + a.name->name + "'" +
+                                            runtime::did_you_mean(a.name->name, names));
+        continue;
+      }
+    } else if (i < input_signals.size()) {
+      signal = input_signals[i];
+    } else {
+      diagnostics_.error(at(a), target->name + " has " + std::to_string(input_signals.size()) +
+                                    " inputs, but " + std::to_string(inputs.size()) +
+                                    " are connected");
+      break;
+    }
+    auto& slot = inst.inputs[static_cast<std::size_t>(signal)];
+    if (slot) {
+      diagnostics_.error(at(a), "input '" + target->signals[static_cast<std::size_t>(signal)].name +
+                                    "' of " + what + " is connected twice");
+      continue;
+    }
+    auto value = scope_.lower_signal_expression(a.value, -1);
+    if (value) {
+      const Type expected = target->signals[static_cast<std::size_t>(signal)].type;
+      if (expected == Type::boolean && value->type != Type::boolean) {
+        diagnostics_.error(located(file_, a.value), "input '" +
+                                                        target->signals[static_cast<std::size_t>(signal)].name +
+                                                        "' of " + what + " is bool, but a real is connected");
+        continue;
+      }
+      slot = value;
+    }
+  }
+  for (int s : input_signals) {
+    if (!inst.inputs[static_cast<std::size_t>(s)]) {
+      diagnostics_.error(inst.location, "input '" + target->signals[static_cast<std::size_t>(s)].name +
+                                            "' of " + what + " is not connected");
+    }
+  }
+}
+
+void ModuleLowering::lower_plant(const ast::Plant& syntax) {
+  if (!module_.is_system) {
+    diagnostics_.error(at(syntax), "a plant can only be bound in a system, and " + module_.name +
+                                       " is a module");
+    return;
+  }
+  if (module_.plant) {
+    diagnostics_.error(at(syntax), "system " + module_.name +
+                                       " already has a plant; one plant per system is supported");
+    return;
+  }
+  if (!claim_name(syntax.name, "plant")) return;
+  if (syntax.loader.name != "urdf") {
+    diagnostics_.error(at(syntax.loader), "unknown model format '" + syntax.loader.name +
+                                              "'; write urdf(\"file.urdf\")");
+    return;
+  }
+  const std::filesystem::path path = file_.path().parent_path() / syntax.path.text;
+  std::string error;
+  auto info = load_model_(path, error);
+  if (!info) {
+    diagnostics_.error(at(syntax.path), "cannot load the plant model: " + error);
+    return;
+  }
+  auto plant = std::make_unique<ir::Plant>();
+  plant->name = syntax.name.name;
+  const auto display = std::filesystem::path(file_.display_name()).parent_path() / syntax.path.text;
+  plant->model_display_path = display.lexically_normal().string();
+  plant->model_text = std::move(info->text);
+  plant->num_positions = info->num_positions;
+  plant->num_velocities = info->num_velocities;
+  plant->location = at(syntax.name);
+  for (const auto& j : info->joints) {
+    plant->joints.push_back({j.name, j.q_index, j.v_index, nullptr, nullptr});
+  }
+  model_joints_ = info->joints;
+  actuator_drivers_.assign(plant->joints.size(), SourceLocation{});
+  module_.plant = std::move(plant);
+  scope_.plant_joints = &model_joints_;
+
+  for (const auto& setting : syntax.settings) {
+    const auto& parts = setting.target.parts;
+    if (parts.size() != 2 || (parts[1].name != "q0" && parts[1].name != "v0")) {
+      diagnostics_.error(at(setting.target),
+                         "a plant setting is 'joint.q0 = value;' (initial position) or "
+                         "'joint.v0 = value;' (initial velocity)");
+      continue;
+    }
+    const int j = scope_.find_joint(parts[0]);
+    if (j < 0) continue;
+    auto value = scope_.lower_constant(setting.value, static_cast<int>(module_.parameters.size()));
+    if (!value) continue;
+    auto& joint = module_.plant->joints[static_cast<std::size_t>(j)];
+    auto& slot = parts[1].name == "q0" ? joint.initial_position : joint.initial_velocity;
+    if (slot) {
+      diagnostics_.error(at(setting), "'" + joint.name + "." + parts[1].name + "' is set twice");
+      continue;
+    }
+    slot = value;
+  }
+}
+
+}  // namespace
+
+ir::Program lower(const std::vector<ParsedFile>& files, const PlantModelLoader& load_model,
+                  Diagnostics& diagnostics) {
+  ir::Program program;
+  struct Pending {
+    const SourceFile* file;
+    const ast::Module* syntax;
+    ir::Module* module;
+  };
+  std::vector<Pending> pending;
+  for (const auto& f : files) {
+    for (const auto& item : f.syntax.items) {
+      const auto* m = boost::get<ast::Module>(&item);
+      if (!m) continue;
+      if (const ir::Module* existing = program.find(m->name.name)) {
+        diagnostics.error(located(*f.source, m->name),
+                          "module '" + m->name.name + "' is defined twice");
+        diagnostics.note(existing->location, "it is first defined here");
+        continue;
+      }
+      auto module = std::make_unique<ir::Module>();
+      module->name = m->name.name;
+      module->location = located(*f.source, m->name);
+      pending.push_back({f.source, m, module.get()});
+      program.modules.push_back(std::move(module));
+    }
+  }
+  std::vector<std::unique_ptr<ModuleLowering>> lowerings;
+  for (const auto& p : pending) {
+    lowerings.push_back(std::make_unique<ModuleLowering>(*p.file, *p.syntax, *p.module, program,
+                                                         load_model, diagnostics));
+    lowerings.back()->declare();
+  }
+  for (auto& l : lowerings) l->define();
+  return program;
+}
+
+}  // namespace dyson::compiler::passes

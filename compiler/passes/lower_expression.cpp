@@ -1,0 +1,431 @@
+#include "compiler/passes/lower_expression.hpp"
+
+#include "runtime/name_suggestions.hpp"
+
+#include <array>
+#include <numbers>
+
+namespace dyson::compiler::passes {
+
+using ir::ExprPtr;
+using ir::Op;
+using ir::RefKind;
+using ir::SignalKind;
+using ir::Type;
+
+SourceLocation located(const SourceFile& file, const x3::position_tagged& node) {
+  return file.location(static_cast<std::size_t>(std::max(node.id_first, 0)));
+}
+
+std::optional<Type> parse_type(const SourceFile& file, const ast::TypeName& name,
+                               Diagnostics& diagnostics) {
+  if (name.name == "real") return Type::real;
+  if (name.name == "bool") return Type::boolean;
+  if (name.name == "int") {
+    diagnostics.error(located(file, name), "type 'int' is not implemented yet; use 'real'");
+    return std::nullopt;
+  }
+  diagnostics.error(located(file, name), "unknown type '" + name.name + "'; expected real or bool");
+  return std::nullopt;
+}
+
+namespace {
+
+struct BuiltinFunction {
+  std::string_view name;
+  ir::Function function;
+  int arity;
+};
+
+constexpr BuiltinFunction kFunctions[] = {
+    {"sin", ir::Function::sin, 1},     {"cos", ir::Function::cos, 1},
+    {"tan", ir::Function::tan, 1},     {"asin", ir::Function::asin, 1},
+    {"acos", ir::Function::acos, 1},   {"atan", ir::Function::atan, 1},
+    {"atan2", ir::Function::atan2, 2}, {"sinh", ir::Function::sinh, 1},
+    {"cosh", ir::Function::cosh, 1},   {"tanh", ir::Function::tanh, 1},
+    {"exp", ir::Function::exp, 1},     {"log", ir::Function::log, 1},
+    {"log10", ir::Function::log10, 1}, {"sqrt", ir::Function::sqrt, 1},
+    {"abs", ir::Function::abs, 1},     {"floor", ir::Function::floor, 1},
+    {"ceil", ir::Function::ceil, 1},   {"min", ir::Function::min, 2},
+    {"max", ir::Function::max, 2},     {"pow", ir::Function::pow, 2},
+    {"hypot", ir::Function::hypot, 2}, {"sgn", ir::Function::sgn, 1},
+    {"sign", ir::Function::sign, 1},   {"clamp", ir::Function::clamp, 3},
+};
+
+Op binary_op(const std::string& s) {
+  static const std::map<std::string, Op, std::less<>> ops{
+      {"+", Op::add},         {"-", Op::subtract},      {"*", Op::multiply},
+      {"/", Op::divide},      {"%", Op::modulo},        {"^", Op::power},
+      {"==", Op::equal},      {"!=", Op::not_equal},    {"<", Op::less},
+      {"<=", Op::less_equal}, {">", Op::greater},       {">=", Op::greater_equal},
+      {"and", Op::logical_and}, {"or", Op::logical_or}};
+  return ops.at(s);
+}
+
+// Peels the one-operand wrappers that each precedence level of the grammar adds.
+const ast::Operand* innermost(const ast::Expression& e) {
+  const ast::Operand* o = &e.first;
+  if (!e.rest.empty()) return nullptr;
+  while (const auto* inner = boost::get<x3::forward_ast<ast::Expression>>(o)) {
+    if (!inner->get().rest.empty()) return nullptr;
+    o = &inner->get().first;
+  }
+  return o;
+}
+
+const x3::position_tagged& tagged(const ast::Operand& o) {
+  return boost::apply_visitor(
+      [](const auto& node) -> const x3::position_tagged& {
+        using T = std::decay_t<decltype(node)>;
+        if constexpr (std::is_base_of_v<x3::position_tagged, T>) {
+          return node;
+        } else {
+          return node.get();
+        }
+      },
+      o);
+}
+
+}  // namespace
+
+// Lowers one expression. Returns nullptr after reporting an error; callers then skip the
+// construct, so one mistake gives one message.
+class ExpressionLowering {
+ public:
+  ExpressionLowering(Scope& scope, int target, int parameter_limit)
+      : scope_(scope), target_(target), parameter_limit_(parameter_limit) {}
+
+  ExprPtr expression(const ast::Expression& e) {
+    ExprPtr lhs = operand(e.first);
+    for (const auto& operation : e.rest) {
+      ExprPtr rhs = operand(operation.operand);
+      if (!lhs || !rhs) {
+        lhs = nullptr;
+        continue;
+      }
+      const Op op = binary_op(operation.op);
+      if (ir::is_logical(op)) {
+        if (!require_bool(*lhs, operation.op, tagged(e.first)) ||
+            !require_bool(*rhs, operation.op, tagged(operation.operand))) {
+          lhs = nullptr;
+          continue;
+        }
+      }
+      lhs = ir::binary(op, lhs, rhs, at(operation));
+    }
+    return lhs;
+  }
+
+  // The definition of the target signal: `x = integrate(...)` makes x the state itself.
+  ExprPtr definition(const ast::Expression& e) {
+    if (const ast::Operand* o = innermost(e)) {
+      if (const auto* c = boost::get<x3::forward_ast<ast::Call>>(o)) {
+        if (c->get().function.name == "integrate") return integrate(c->get(), target_);
+      }
+    }
+    return expression(e);
+  }
+
+ private:
+  SourceLocation at(const x3::position_tagged& node) const { return located(scope_.file_, node); }
+  Diagnostics& diagnostics() { return scope_.diagnostics_; }
+  bool constant_mode() const { return parameter_limit_ >= 0; }
+
+  bool require_bool(const ir::Expr& e, const std::string& op, const x3::position_tagged& where) {
+    if (e.type == Type::boolean) return true;
+    diagnostics().error(at(where), "'" + op + "' needs bool operands, but this is " +
+                                       std::string(ir::type_name(e.type)));
+    return false;
+  }
+
+  ExprPtr operand(const ast::Operand& o) {
+    return boost::apply_visitor([this](const auto& node) { return this->node(node); }, o);
+  }
+
+  ExprPtr node(const ast::Number& n) { return ir::constant(n.value, Type::real, at(n)); }
+  ExprPtr node(const ast::Boolean& b) {
+    return ir::constant(b.value ? 1.0 : 0.0, Type::boolean, at(b));
+  }
+  ExprPtr node(const x3::forward_ast<ast::Expression>& e) { return expression(e.get()); }
+
+  ExprPtr node(const x3::forward_ast<ast::Unary>& u_ast) {
+    const ast::Unary& u = u_ast.get();
+    ExprPtr operand_value = operand(u.operand);
+    if (!operand_value) return nullptr;
+    if (u.op == "+") return operand_value;
+    if (u.op == "not") {
+      if (!require_bool(*operand_value, "not", tagged(u.operand))) return nullptr;
+      return ir::unary(Op::logical_not, operand_value, at(u));
+    }
+    return ir::unary(Op::negate, operand_value, at(u));
+  }
+
+  ExprPtr node(const x3::forward_ast<ast::Conditional>& c_ast) {
+    const ast::Conditional& c = c_ast.get();
+    ExprPtr condition = expression(c.condition);
+    ExprPtr if_true = expression(c.if_true);
+    ExprPtr if_false = expression(c.if_false);
+    if (!condition || !if_true || !if_false) return nullptr;
+    if (condition->type != Type::boolean) {
+      diagnostics().error(at(c.condition), "the condition of 'if' must be bool, but this is real");
+      return nullptr;
+    }
+    return ir::select(condition, if_true, if_false, at(c));
+  }
+
+  ExprPtr node(const x3::forward_ast<ast::Call>& c_ast) {
+    const ast::Call& c = c_ast.get();
+    const std::string& name = c.function.name;
+    if (name == "integrate") return integrate(c, -1);
+    const auto* builtin = find_function(name);
+    if (!builtin) {
+      std::vector<std::string_view> names{"integrate"};
+      for (const auto& f : kFunctions) names.push_back(f.name);
+      diagnostics().error(at(c.function), "unknown function '" + name + "'" +
+                                              runtime::did_you_mean(name, names));
+      return nullptr;
+    }
+    if (static_cast<int>(c.arguments.size()) != builtin->arity) {
+      diagnostics().error(at(c.function), name + "() takes " + std::to_string(builtin->arity) +
+                                              " argument" + (builtin->arity == 1 ? "" : "s") +
+                                              ", but " + std::to_string(c.arguments.size()) +
+                                              " are given");
+      return nullptr;
+    }
+    std::vector<ExprPtr> args;
+    for (const auto& a : c.arguments) {
+      if (a.name) {
+        diagnostics().error(at(*a.name), name + "() takes no named arguments");
+        return nullptr;
+      }
+      args.push_back(expression(a.value));
+      if (!args.back()) return nullptr;
+    }
+    return ir::call(builtin->function, std::move(args), at(c.function));
+  }
+
+  static const BuiltinFunction* find_function(std::string_view name) {
+    for (const auto& f : kFunctions) {
+      if (f.name == name) return &f;
+    }
+    return nullptr;
+  }
+
+  // integrate(u, init = x0): a continuous state with derivative u. As the whole definition of
+  // a signal it is that signal; elsewhere it gets a hidden signal of its own.
+  ExprPtr integrate(const ast::Call& c, int signal) {
+    if (constant_mode()) {
+      diagnostics().error(at(c.function), "integrate() is a block, not a constant: it cannot "
+                                          "appear in a parameter value");
+      return nullptr;
+    }
+    const ast::Expression* input = nullptr;
+    const ast::Expression* init = nullptr;
+    for (std::size_t i = 0; i < c.arguments.size(); ++i) {
+      const auto& a = c.arguments[i];
+      const std::string key = a.name ? a.name->name : (i == 0 ? "input" : i == 1 ? "init" : "");
+      const ast::Expression** slot = key == "input" ? &input : key == "init" ? &init : nullptr;
+      if (!slot) {
+        diagnostics().error(at(a), a.name ? "integrate() has no argument '" + key +
+                                                "'; it takes (input, init = value)"
+                                          : std::string("integrate() takes (input, init = value)"));
+        return nullptr;
+      }
+      if (*slot) {
+        diagnostics().error(at(a), "integrate() argument '" + key + "' is given twice");
+        return nullptr;
+      }
+      *slot = &a.value;
+    }
+    if (!input) {
+      diagnostics().error(at(c.function), "integrate() needs an input: integrate(u, init = 0)");
+      return nullptr;
+    }
+    ExprPtr derivative = expression(*input);
+    ExprPtr initial =
+        init ? scope_.lower_constant(*init, static_cast<int>(scope_.module_.parameters.size()))
+             : ir::constant(0.0, Type::real, at(c));
+    if (!derivative || !initial) return nullptr;
+    ir::Module& m = scope_.module_;
+    std::string name;
+    if (signal >= 0) {
+      name = m.signals[static_cast<std::size_t>(signal)].name;
+    } else {
+      const std::string owner =
+          target_ >= 0 ? m.signals[static_cast<std::size_t>(target_)].name + "." : "";
+      name = owner + "integral" + std::to_string(++scope_.hidden_integrals_);
+    }
+    const int state = static_cast<int>(m.states.size());
+    m.states.push_back({name, derivative, initial, at(c)});
+    ExprPtr value = ir::reference({RefKind::state, state, 0}, Type::real, at(c));
+    if (signal >= 0) return value;
+    ir::Signal hidden;
+    hidden.name = name;
+    hidden.kind = SignalKind::local;
+    hidden.definition = value;
+    hidden.location = hidden.definition_location = at(c);
+    const int index = static_cast<int>(m.signals.size());
+    m.signals.push_back(std::move(hidden));
+    scope_.done_.insert(index);
+    return ir::reference({RefKind::signal, index, 0}, Type::real, at(c));
+  }
+
+  ExprPtr node(const ast::Path& p) {
+    const SourceLocation where = at(p);
+    const std::string& head = p.parts[0].name;
+    ir::Module& m = scope_.module_;
+    if (p.parts.size() == 1) {
+      if (head == "pi") return ir::constant(std::numbers::pi, Type::real, where);
+      if (head == "time") {
+        if (constant_mode()) return not_constant(where, "time");
+        return ir::reference({RefKind::time, 0, 0}, Type::real, where);
+      }
+      if (const int i = m.find_parameter(head); i >= 0) {
+        if (constant_mode() && i >= parameter_limit_) {
+          diagnostics().error(where, "a parameter's default may use only the parameters before "
+                                     "it, and '" + head + "' comes later");
+          return nullptr;
+        }
+        return ir::reference({RefKind::parameter, i, 0},
+                             m.parameters[static_cast<std::size_t>(i)].type, where);
+      }
+      if (const int i = m.find_signal(head); i >= 0) {
+        if (constant_mode()) return not_constant(where, head);
+        return ir::reference({RefKind::signal, i, 0}, scope_.signal_type(i), where);
+      }
+      if (scope_.find_instance(head) >= 0) {
+        diagnostics().error(where, "'" + head + "' is an instance; read one of its outputs, e.g. '" +
+                                       head + ".<output>'");
+        return nullptr;
+      }
+      if (m.plant && head == m.plant->name) {
+        diagnostics().error(where, "'" + head + "' is the plant; read a joint's sensor, e.g. '" +
+                                       head + ".<joint>.pos'");
+        return nullptr;
+      }
+      diagnostics().error(where, "unknown name '" + head + "'" + scope_.suggest_signal(head));
+      return nullptr;
+    }
+    if (const int inst = scope_.find_instance(head); inst >= 0) {
+      if (constant_mode()) return not_constant(where, head + "." + p.parts[1].name);
+      const ir::Instance& instance = m.instances[static_cast<std::size_t>(inst)];
+      const ir::Module& target = *instance.module;
+      const std::string& port = p.parts[1].name;
+      const int s = target.find_signal(port);
+      if (p.parts.size() != 2 || s < 0 ||
+          target.signals[static_cast<std::size_t>(s)].kind != SignalKind::output) {
+        std::vector<std::string_view> outputs;
+        for (const auto& sig : target.signals) {
+          if (sig.kind == SignalKind::output) outputs.push_back(sig.name);
+        }
+        const bool is_input = s >= 0 && target.signals[static_cast<std::size_t>(s)].kind ==
+                                            SignalKind::input;
+        diagnostics().error(at(p.parts[1]),
+                            is_input ? "'" + port + "' is an input of " + head + " (" +
+                                           target.name + "); only outputs can be read"
+                                     : target.name + " has no output '" + port + "'" +
+                                           runtime::did_you_mean(port, outputs));
+        return nullptr;
+      }
+      return ir::reference({RefKind::instance_output, inst, s},
+                           target.signals[static_cast<std::size_t>(s)].type, where);
+    }
+    if (m.plant && head == m.plant->name) {
+      if (constant_mode()) return not_constant(where, head + "." + p.parts[1].name);
+      const int j = scope_.find_joint(p.parts[1]);
+      if (j < 0) return nullptr;
+      const std::string quantity = p.parts.size() == 3 ? p.parts[2].name : "";
+      if (quantity != "pos" && quantity != "vel") {
+        diagnostics().error(where, "a joint's sensors are '" + head + "." + p.parts[1].name +
+                                       ".pos' and '.vel'");
+        return nullptr;
+      }
+      const auto q = quantity == "pos" ? ir::SensorQuantity::position : ir::SensorQuantity::velocity;
+      return ir::reference({RefKind::sensor, j, static_cast<int>(q)}, Type::real, where);
+    }
+    diagnostics().error(where, "unknown name '" + head + "'" + scope_.suggest_signal(head));
+    return nullptr;
+  }
+
+  ExprPtr not_constant(SourceLocation where, const std::string& name) {
+    diagnostics().error(where, "a parameter value must be constant, but '" + name +
+                                   "' changes during a run");
+    return nullptr;
+  }
+
+  Scope& scope_;
+  int target_;
+  int parameter_limit_;  // >= 0: constant mode
+};
+
+void Scope::define(int signal) {
+  if (done_.count(signal) || in_progress_.count(signal)) return;
+  const auto it = definitions.find(signal);
+  if (it == definitions.end()) return;
+  in_progress_.insert(signal);
+  ExpressionLowering lowering(*this, signal, -1);
+  ExprPtr value = lowering.definition(*it->second.value);
+  in_progress_.erase(signal);
+  done_.insert(signal);
+  if (!value) return;
+  ir::Signal& s = module_.signals[static_cast<std::size_t>(signal)];
+  if (untyped.count(signal)) {
+    s.type = value->type;
+  } else if (s.type == Type::boolean && value->type != Type::boolean) {
+    diagnostics_.error(it->second.location, "'" + s.name +
+                                                "' is bool, but its definition is real; compare "
+                                                "it with a threshold, e.g. 'x > 0'");
+    return;
+  }
+  s.definition = value;
+  s.definition_location = it->second.location;
+}
+
+Type Scope::signal_type(int signal) {
+  // An untyped signal's type comes from its definition; inside a cycle of untyped signals the
+  // provisional real stands (the cycle itself is reported by passes/schedule).
+  if (untyped.count(signal)) define(signal);
+  return module_.signals[static_cast<std::size_t>(signal)].type;
+}
+
+ExprPtr Scope::lower_signal_expression(const ast::Expression& e, int target) {
+  ExpressionLowering lowering(*this, target, -1);
+  return lowering.expression(e);
+}
+
+ExprPtr Scope::lower_constant(const ast::Expression& e, int parameter_limit) {
+  ExpressionLowering lowering(*this, -1, parameter_limit);
+  return lowering.expression(e);
+}
+
+int Scope::find_instance(std::string_view name) const {
+  for (std::size_t i = 0; i < module_.instances.size(); ++i) {
+    if (module_.instances[i].name == name) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+int Scope::find_joint(const ast::Identifier& joint) {
+  std::vector<std::string_view> names;
+  if (plant_joints) {
+    for (std::size_t i = 0; i < plant_joints->size(); ++i) {
+      if ((*plant_joints)[i].name == joint.name) return static_cast<int>(i);
+      names.push_back((*plant_joints)[i].name);
+    }
+  }
+  diagnostics_.error(located(file_, joint),
+                     "the plant model '" + module_.plant->model_display_path +
+                         "' has no movable joint '" + joint.name + "'" +
+                         runtime::did_you_mean(joint.name, names));
+  return -1;
+}
+
+std::string Scope::suggest_signal(std::string_view name) const {
+  std::vector<std::string_view> names;
+  for (const auto& s : module_.signals) names.push_back(s.name);
+  for (const auto& p : module_.parameters) names.push_back(p.name);
+  for (const auto& i : module_.instances) names.push_back(i.name);
+  return runtime::did_you_mean(name, names);
+}
+
+}  // namespace dyson::compiler::passes

@@ -1,0 +1,62 @@
+// Internal to passes/lower: a module's names (its scope) and the lowering of expressions.
+#pragma once
+
+#include "compiler/diagnostics.hpp"
+#include "compiler/ir/module.hpp"
+#include "compiler/parser/ast.hpp"
+#include "compiler/passes/lower.hpp"
+
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+
+namespace dyson::compiler::passes {
+
+namespace x3 = boost::spirit::x3;
+
+SourceLocation located(const SourceFile& file, const x3::position_tagged& node);
+std::optional<ir::Type> parse_type(const SourceFile& file, const ast::TypeName& name,
+                                   Diagnostics& diagnostics);
+
+struct PendingDefinition {
+  const ast::Expression* value;
+  SourceLocation location;  // the equation
+};
+
+class Scope {
+ public:
+  Scope(const SourceFile& file, ir::Module& module, Diagnostics& diagnostics)
+      : file_(file), module_(module), diagnostics_(diagnostics) {}
+
+  // Signals declared without a type: they take their definition's type.
+  std::set<int> untyped;
+  // The equation of each defined signal, lowered on demand by define().
+  std::map<int, PendingDefinition> definitions;
+  const std::vector<PlantModelInfo::Joint>* plant_joints = nullptr;
+
+  // Lowers the pending definition of a signal (once).
+  void define(int signal);
+  // An expression over signals; `target` is the signal it defines, or -1.
+  ir::ExprPtr lower_signal_expression(const ast::Expression& e, int target);
+  // An expression over constants and the module's first `parameter_limit` parameters.
+  ir::ExprPtr lower_constant(const ast::Expression& e, int parameter_limit);
+
+  int find_instance(std::string_view name) const;
+  // The plant joint's index; reports an unknown joint (with suggestions) and returns -1.
+  int find_joint(const ast::Identifier& joint);
+  std::string suggest_signal(std::string_view name) const;
+
+ private:
+  friend class ExpressionLowering;
+  ir::Type signal_type(int signal);
+
+  const SourceFile& file_;
+  ir::Module& module_;
+  Diagnostics& diagnostics_;
+  std::set<int> in_progress_;
+  std::set<int> done_;
+  int hidden_integrals_ = 0;
+};
+
+}  // namespace dyson::compiler::passes

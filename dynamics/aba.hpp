@@ -1,0 +1,19 @@
+// Forward dynamics by Featherstone's articulated-body algorithm (RBDA section 7.3, table 7.1),
+// O(n) in the number of bodies.
+#pragma once
+
+#include <Eigen/Core>
+
+#include "dynamics/data.hpp"
+#include "dynamics/model.hpp"
+
+namespace dyson::dynamics {
+
+// qdd = FD(q, v, tau) for the model under model.gravity, written to data.qdd (size nv).
+// tau is the generalised joint force; joint damping and friction are NOT applied here (the caller
+// adds them to tau). Preconditions: q.size() == nq, v.size() == nv, tau.size() == nv, else
+// std::invalid_argument. Allocates nothing. Also leaves data.Xup, S, v, c, IA, pA, U, D, u, a set.
+void aba(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q,
+         const Eigen::Ref<const Eigen::VectorXd>& v, const Eigen::Ref<const Eigen::VectorXd>& tau);
+
+}  // namespace dyson::dynamics

@@ -1,0 +1,35 @@
+#include "dynamics/data.hpp"
+
+namespace dyson::dynamics {
+
+Data::Data(const Model& model)
+    : Xup(model.bodies.size()),
+      S(model.bodies.size()),
+      oMi(model.bodies.size()),
+      v(model.bodies.size(), Motion::Zero()),
+      c(model.bodies.size(), Motion::Zero()),
+      a(model.bodies.size(), Motion::Zero()),
+      IA(model.bodies.size(), Matrix6d::Zero()),
+      pA(model.bodies.size(), Force::Zero()),
+      U(model.bodies.size()),
+      D(model.bodies.size()),
+      Dinv(model.bodies.size()),
+      u(model.bodies.size()),
+      f(model.bodies.size(), Force::Zero()),
+      Ic(model.bodies.size(), Matrix6d::Zero()),
+      F(model.bodies.size()),
+      qdd(Eigen::VectorXd::Zero(model.nv)),
+      tau(Eigen::VectorXd::Zero(model.nv)),
+      M(Eigen::MatrixXd::Zero(model.nv, model.nv)) {
+  for (std::size_t i = 0; i < model.bodies.size(); ++i) {
+    const int nv = model.bodies[i].joint.nv;
+    S[i].setZero(6, nv);
+    U[i].setZero(6, nv);
+    F[i].setZero(6, nv);
+    D[i].setZero(nv, nv);
+    Dinv[i].setZero(nv, nv);
+    u[i].setZero(nv);
+  }
+}
+
+}  // namespace dyson::dynamics

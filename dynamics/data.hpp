@@ -1,0 +1,50 @@
+// Data: every per-call quantity of the dynamics algorithms for one Model (Pinocchio's Data,
+// MuJoCo's mjData). Sized once at construction so that the algorithms allocate nothing.
+// Per-body vectors are indexed by body; body quantities are in body coordinates unless the name
+// says otherwise (oMi: world-from-body pose).
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/StdVector>
+
+#include "dynamics/joint.hpp"
+#include "dynamics/model.hpp"
+#include "dynamics/spatial.hpp"
+
+namespace dyson::dynamics {
+
+template <class T>
+using AlignedVector = std::vector<T, Eigen::aligned_allocator<T>>;
+
+struct Data {
+  explicit Data(const Model& model);
+
+  // Kinematics (forward_kinematics, and the first pass of every algorithm).
+  AlignedVector<SpatialTransform> Xup;  // body_X_parent = XJ * X_tree (RBDA sec. 4.2)
+  AlignedVector<JointSubspace> S;       // motion subspace, body coordinates
+  AlignedVector<Pose> oMi;              // world-from-body pose
+  AlignedVector<Motion> v;              // body spatial velocity, body coordinates
+  AlignedVector<Motion> c;              // velocity-product acceleration c = cJ + v x vJ (table 7.1)
+  AlignedVector<Motion> a;              // body spatial acceleration (includes -gravity)
+
+  // ABA (RBDA table 7.1).
+  AlignedVector<Matrix6d> IA;       // articulated-body inertia
+  AlignedVector<Force> pA;          // articulated-body bias force
+  AlignedVector<JointSubspace> U;   // IA S
+  AlignedVector<JointMatrix> D;     // S^T U
+  AlignedVector<JointMatrix> Dinv;  // D^{-1}
+  AlignedVector<JointVector> u;     // tau - S^T pA
+
+  // RNEA (table 5.1) and CRBA (table 6.2).
+  AlignedVector<Force> f;          // body force transmitted across the joint
+  AlignedVector<Matrix6d> Ic;      // composite-rigid-body inertia
+  AlignedVector<JointSubspace> F;  // CRBA's force block, walked up the tree
+
+  Eigen::VectorXd qdd;  // nv: aba output
+  Eigen::VectorXd tau;  // nv: rnea output
+  Eigen::MatrixXd M;    // nv x nv: crba output
+};
+
+}  // namespace dyson::dynamics

@@ -1,0 +1,58 @@
+#include "dynamics/model.hpp"
+
+#include <stdexcept>
+
+namespace dyson::dynamics {
+
+int Model::find_joint(std::string_view joint_name) const {
+  for (std::size_t i = 0; i < joint_names.size(); ++i)
+    if (joint_names[i] == joint_name) return static_cast<int>(i);
+  return -1;
+}
+
+int Model::find_body(std::string_view body_name) const {
+  for (std::size_t i = 0; i < body_names.size(); ++i)
+    if (body_names[i] == body_name) return static_cast<int>(i);
+  return -1;
+}
+
+int add_body(Model& model, const BodySpec& spec) {
+  const int index = model.num_bodies();
+  if (spec.parent < -1 || spec.parent >= index)
+    throw std::invalid_argument("add_body: body '" + spec.body_name +
+                                "': parent must be -1 or an earlier body");
+  const double axis_norm = spec.axis.norm();
+  if (!(axis_norm > 1e-12))
+    throw std::invalid_argument("add_body: joint '" + spec.joint_name + "': zero axis");
+
+  Body body;
+  body.name = spec.body_name;
+  body.parent = spec.parent;
+  body.joint.type = spec.type;
+  body.joint.axis = spec.axis / axis_norm;
+  body.joint.q_index = model.nq;
+  body.joint.v_index = model.nv;
+  body.joint.nq = joint_nq(spec.type);
+  body.joint.nv = joint_nv(spec.type);
+  body.X_tree = spec.X_tree;
+  body.inertia = spec.inertia;
+  body.I = spec.inertia.matrix();
+
+  model.joint_names.push_back(spec.joint_name);
+  model.joint_q_index.push_back(body.joint.q_index);
+  model.joint_v_index.push_back(body.joint.v_index);
+  model.body_names.push_back(spec.body_name);
+
+  const int nv_old = model.nv;
+  model.nq += body.joint.nq;
+  model.nv += body.joint.nv;
+  model.joint_damping.conservativeResize(model.nv);
+  model.joint_friction.conservativeResize(model.nv);
+  model.joint_damping.segment(nv_old, body.joint.nv).setConstant(spec.damping);
+  model.joint_friction.segment(nv_old, body.joint.nv).setConstant(spec.friction);
+
+  model.bodies.push_back(std::move(body));
+  return index;
+}
+
+}  // namespace dyson::dynamics

@@ -1,0 +1,56 @@
+// The CSV trace of a run: a header `time,<signal>,...`, then one row per logged step. Numbers are
+// written in their shortest round-trip form, so parsing the trace gives back the very doubles the
+// simulation computed; booleans are 0/1.
+//
+// The file is written as PATH.partial and renamed over PATH only by `commit()`, after everything
+// is flushed and synced: a crash, a full disk or a run stopped by an error never leaves a
+// half-written trace under the final name (the partial file is removed).
+#pragma once
+
+#include <cstddef>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "runtime/network.hpp"
+
+namespace dyson::runtime {
+
+class TraceWriter {
+ public:
+  // Creates PATH.partial and writes the header. The columns are read through their `value`
+  // pointers at every `write_row`. Throws RunError (with the path and strerror) if it cannot.
+  TraceWriter(std::string path, std::span<const SignalInfo> columns);
+  // Removes PATH.partial unless `commit()` succeeded.
+  ~TraceWriter();
+  TraceWriter(const TraceWriter&) = delete;
+  TraceWriter& operator=(const TraceWriter&) = delete;
+
+  // Appends the columns' current values as one row. Allocates nothing.
+  void write_row(double time);
+
+  // Flushes, syncs and closes PATH.partial, then renames it to PATH.
+  void commit();
+
+  const std::string& path() const { return path_; }
+  std::size_t rows() const { return rows_; }
+  // Including the time column.
+  std::size_t columns() const { return columns_.size() + 1; }
+
+ private:
+  void flush();
+  [[noreturn]] void fail(const char* what, int error);
+  void discard();
+
+  std::string path_;
+  std::string partial_path_;
+  std::vector<SignalInfo> columns_;
+  std::vector<char> buffer_;
+  std::size_t used_ = 0;
+  std::size_t row_capacity_ = 0;  // the most characters one row can take
+  std::size_t rows_ = 0;
+  int fd_ = -1;
+  bool committed_ = false;
+};
+
+}  // namespace dyson::runtime

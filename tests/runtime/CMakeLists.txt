@@ -1,0 +1,28 @@
+# Tests of runtime/, one *_test.cpp per source file pair, with hand-written test-double networks.
+
+# A simulator linked as `dyson build` links one, around a hand-written network.
+add_executable(runtime_test_simulator oscillator_simulator.cpp)
+target_link_libraries(runtime_test_simulator PRIVATE dyson_simulator_main dyson_runtime)
+
+add_executable(runtime_tests
+  allocation_counter.cpp
+  integrator_test.cpp
+  name_suggestions_test.cpp
+  number_text_test.cpp
+  parameter_overrides_test.cpp
+  run_options_test.cpp
+  simulator_main_test.cpp
+  simulator_test.cpp
+  trace_writer_test.cpp)
+target_link_libraries(runtime_tests PRIVATE dyson_runtime dyson_warnings GTest::gtest_main
+                                            CLI11::CLI11)
+if(TARGET dyson_dynamics)
+  target_compile_definitions(runtime_tests PRIVATE DYSON_RUNTIME_HAS_DYNAMICS=1)
+else()
+  target_compile_definitions(runtime_tests PRIVATE DYSON_RUNTIME_HAS_DYNAMICS=0)
+endif()
+target_compile_definitions(runtime_tests PRIVATE
+  DYSON_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  DYSON_TEST_SIMULATOR="$<TARGET_FILE:runtime_test_simulator>")
+add_dependencies(runtime_tests runtime_test_simulator)
+gtest_discover_tests(runtime_tests)

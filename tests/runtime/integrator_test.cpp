@@ -1,0 +1,74 @@
+#include "runtime/integrator.hpp"
+
+#include <gtest/gtest.h>
+#include <cmath>
+#include <cstring>
+#include <vector>
+
+#include "tests/runtime/allocation_counter.hpp"
+
+namespace dyson::runtime {
+namespace {
+
+// x'' = -x as the system [x, v]' = [v, -x]; counts its evaluations.
+class Oscillator final : public OdeSystem {
+ public:
+  std::size_t size() const override { return 2; }
+  void rhs(double /*t*/, const double* x, double* dxdt) override {
+    ++evaluations;
+    dxdt[0] = x[1];
+    dxdt[1] = -x[0];
+  }
+  int evaluations = 0;
+};
+
+// The Euclidean norm of the state error, |(x, v)(T) - (cos T, -sin T)|, after integrating from x =
+// 1, v = 0 with `steps` steps of T / steps.
+double global_error(double T, int steps) {
+  Oscillator system;
+  Rk4Integrator rk4(system);
+  std::vector<double> x = {1.0, 0.0};
+  rk4.reset(0.0, x.data());
+  const double h = T / steps;
+  for (int k = 0; k < steps; ++k) rk4.advance(k * h, (k + 1) * h, x.data(), nullptr);
+  // The whole state's error, not x's alone: x's error alone passes through zero as the phase and
+  // amplitude errors trade off, which would make the ratio meaningless.
+  return std::hypot(x[0] - std::cos(T), x[1] + std::sin(T));
+}
+
+// Halving the step divides the global error by 2^4 = 16: RK4 is of order four.
+TEST(Rk4Integrator, GlobalErrorHasOrderFour) {
+  for (int steps : {100, 200, 400}) {
+    const double ratio = global_error(10.0, steps) / global_error(10.0, 2 * steps);
+    EXPECT_NEAR(ratio, 16.0, 1.0) << "steps = " << steps;
+  }
+}
+
+// A caller-supplied first stage saves exactly one evaluation and gives bit-identical results.
+TEST(Rk4Integrator, SuppliedFirstStageSavesOneEvaluation) {
+  Oscillator plain_system, supplied_system;
+  Rk4Integrator plain(plain_system), supplied(supplied_system);
+  std::vector<double> x_plain = {1.0, 0.5}, x_supplied = {1.0, 0.5}, k1(2);
+  for (int k = 0; k < 100; ++k) {
+    const double t0 = k * 0.01, t1 = (k + 1) * 0.01;
+    plain.advance(t0, t1, x_plain.data(), nullptr);
+    supplied_system.rhs(t0, x_supplied.data(), k1.data());
+    supplied.advance(t0, t1, x_supplied.data(), k1.data());
+  }
+  EXPECT_EQ(plain_system.evaluations, 400);
+  EXPECT_EQ(supplied_system.evaluations, 400);  // 100 by the caller, 300 by the integrator
+  EXPECT_EQ(std::memcmp(x_plain.data(), x_supplied.data(), 2 * sizeof(double)), 0);
+}
+
+// advance() allocates nothing: all scratch is sized at construction.
+TEST(Rk4Integrator, AdvanceAllocatesNothing) {
+  Oscillator system;
+  Rk4Integrator rk4(system);
+  std::vector<double> x = {1.0, 0.0};
+  const std::size_t before = testing::allocation_count();
+  for (int k = 0; k < 1000; ++k) rk4.advance(k * 1e-3, (k + 1) * 1e-3, x.data(), nullptr);
+  EXPECT_EQ(testing::allocation_count(), before);
+}
+
+}  // namespace
+}  // namespace dyson::runtime

@@ -1,0 +1,87 @@
+#include "runtime/run_options.hpp"
+
+#include <gtest/gtest.h>
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "runtime/run_error.hpp"
+
+namespace dyson::runtime {
+namespace {
+
+RunOptions parse(std::vector<std::string> words) {
+  CLI::App app("test", "simulator");
+  RunOptions options;
+  add_run_options(app, options);
+  // CLI11 takes the arguments in reverse order from a vector.
+  std::reverse(words.begin(), words.end());
+  app.parse(words);
+  return options;
+}
+
+// With no arguments the options are the struct's defaults.
+TEST(RunOptions, DefaultsWithoutArguments) {
+  EXPECT_EQ(parse({}), RunOptions{});
+}
+
+// Every option is parsed; --set repeats; --signals splits at commas and repeats.
+TEST(RunOptions, ParsesEveryOption) {
+  const RunOptions options =
+      parse({"--until", "2.5", "--dt", "1e-4", "--set", "gain=2", "--set", "pid.kp=-1", "--trace",
+             "out.csv", "--signals", "a,b", "--signals", "c", "--list-signals", "--list-parameters",
+             "--quiet"});
+  EXPECT_EQ(options.until, 2.5);
+  EXPECT_EQ(options.dt, 1e-4);
+  EXPECT_EQ(options.set, (std::vector<std::string>{"gain=2", "pid.kp=-1"}));
+  EXPECT_EQ(options.trace, "out.csv");
+  EXPECT_EQ(options.signals, (std::vector<std::string>{"a", "b", "c"}));
+  EXPECT_TRUE(options.list_signals && options.list_parameters && options.quiet);
+}
+
+// to_arguments gives words that parse back to equal options, doubles bit-exactly.
+TEST(RunOptions, ToArgumentsRoundTrips) {
+  RunOptions options;
+  options.until = 1.0 / 3.0;
+  options.dt = 0.1 + 0.2;
+  options.set = {"gain=-1", "pid.kp=1e-300"};
+  options.trace = "-odd name.csv";
+  options.signals = {"a", "hold.force"};
+  options.quiet = true;
+  EXPECT_EQ(parse(to_arguments(options)), options);
+  EXPECT_EQ(parse(to_arguments(RunOptions{})), RunOptions{});
+  RunOptions lists;
+  lists.list_signals = lists.list_parameters = true;
+  EXPECT_EQ(parse(to_arguments(lists)), lists);
+}
+
+// dt must be positive, until non-negative, both finite.
+TEST(RunOptions, ValidateRejectsBadTimes) {
+  EXPECT_NO_THROW(validate(RunOptions{}));
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  for (double dt : {0.0, -1e-3, nan, inf}) {
+    RunOptions options;
+    options.dt = dt;
+    EXPECT_THROW(validate(options), RunError) << dt;
+  }
+  for (double until : {-1.0, nan, inf}) {
+    RunOptions options;
+    options.until = until;
+    EXPECT_THROW(validate(options), RunError) << until;
+  }
+  RunOptions zero;
+  zero.until = 0.0;
+  EXPECT_NO_THROW(validate(zero));
+}
+
+// A value that is not a number is CLI11's parse error, not a silent default.
+TEST(RunOptions, NonNumericTimeIsParseError) {
+  EXPECT_THROW(parse({"--dt", "fast"}), CLI::ParseError);
+  EXPECT_THROW(parse({"--until"}), CLI::ParseError);
+}
+
+}  // namespace
+}  // namespace dyson::runtime
