@@ -114,10 +114,13 @@ std::string CppExpression::emit(const ir::Expr& e, int context, bool right_side)
                emit(b) + ")";
       }
       const int own = precedence(e.op);
-      // Comparisons do not chain in DND; parenthesise their comparison operands in C++ too.
-      const bool comparison = ir::is_comparison(e.op);
-      return wrap(own, emit(a, comparison ? own + 1 : own, false) + " " + cpp_operator(e.op) +
-                           " " + emit(b, comparison ? own + 1 : own, true));
+      // Comparisons do not chain in DND, and `and` inside `or` reads better bracketed: both get
+      // parentheses around such operands, as -Wparentheses would ask of hand-written code.
+      int operand_context = own;
+      if (ir::is_comparison(e.op)) operand_context = kAdditive;
+      if (e.op == Op::logical_or) operand_context = kAnd + 1;
+      return wrap(own, emit(a, operand_context, false) + " " + cpp_operator(e.op) + " " +
+                           emit(b, operand_context, true));
     }
     case ir::ExprKind::select:
       return wrap(kTernary, emit(*e.operands[0], kTernary + 1, false) + " ? " +

@@ -15,6 +15,17 @@ namespace dyson::compiler {
 
 namespace fs = std::filesystem;
 
+namespace {
+// A path as a user would type it here: relative to the working directory when inside it.
+std::string display_path(const fs::path& p) {
+  std::error_code ec;
+  const fs::path absolute = fs::weakly_canonical(p, ec);
+  const fs::path relative = (ec ? p : absolute).lexically_relative(fs::current_path(ec));
+  const bool inside = !relative.empty() && *relative.begin() != "..";
+  return inside ? relative.string() : (ec ? p : absolute).string();
+}
+}  // namespace
+
 std::vector<fs::path> default_library_path() {
   std::vector<fs::path> path;
   if (const char* env = std::getenv("DYSON_PATH")) {
@@ -56,15 +67,13 @@ const SourceFile* Compilation::load_file(const fs::path& path, std::string displ
   for (const auto& [name, where] : imports) {
     auto resolved = resolve_import(*file, name);
     if (!resolved) {
-      std::string places = file->path().parent_path().string();
-      for (const auto& dir : options_.library_path) places += ", " + dir.string();
+      std::string places = display_path(file->path().parent_path());
+      for (const auto& dir : options_.library_path) places += ", " + display_path(dir);
       diagnostics_.error(where, "cannot find '" + name + "' (looked in " + places + ")");
       continue;
     }
     // Shown relative to the working directory where possible, as compilers do.
-    const fs::path relative = resolved->lexically_relative(fs::current_path());
-    const bool inside = !relative.empty() && *relative.begin() != "..";
-    load_file(*resolved, inside ? relative.string() : resolved->string(), where);
+    load_file(*resolved, display_path(*resolved), where);
   }
   return file;
 }

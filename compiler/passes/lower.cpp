@@ -29,7 +29,8 @@ class ModuleLowering {
 
   // Phase 1: what other modules need to know (parameters and ports with their types).
   void declare();
-  // Phase 2: everything else.
+  // Phase 2: parameter defaults (instances in any module rely on them), then everything else.
+  void define_parameters();
   void define();
 
  private:
@@ -132,7 +133,7 @@ void ModuleLowering::declare() {
   }
 }
 
-void ModuleLowering::define() {
+void ModuleLowering::define_parameters() {
   // Parameter defaults may use earlier parameters only, so they can be bound in order.
   for (std::size_t i = 0; i < syntax_.parameters.size(); ++i) {
     const auto& p = syntax_.parameters[i];
@@ -151,6 +152,9 @@ void ModuleLowering::define() {
       }
     }
   }
+}
+
+void ModuleLowering::define() {
   // Instances and the plant first: equations read their outputs and sensors.
   for (const auto& statement : syntax_.body) {
     if (const auto* p = boost::get<ast::Plant>(&statement)) lower_plant(*p);
@@ -476,6 +480,7 @@ ir::Program lower(const std::vector<ParsedFile>& files, const PlantModelLoader& 
                                                          load_model, diagnostics));
     lowerings.back()->declare();
   }
+  for (auto& l : lowerings) l->define_parameters();
   for (auto& l : lowerings) l->define();
   return program;
 }

@@ -1,0 +1,1 @@
+au BufRead,BufNewFile *.dnd set filetype=dnd

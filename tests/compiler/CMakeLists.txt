@@ -1,0 +1,16 @@
+# Compiler tests: unit tests per pass, the golden-file harness, and the CLI's view of bad input.
+file(GLOB compiler_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp
+                                                  ${CMAKE_CURRENT_SOURCE_DIR}/*/*_test.cpp)
+add_executable(compiler_tests ${compiler_test_sources})
+target_link_libraries(compiler_tests PRIVATE dyson_compiler GTest::gtest_main dyson_warnings)
+target_compile_definitions(compiler_tests PRIVATE DYSON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(compiler_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+file(GLOB golden_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/golden/*.dnd)
+foreach(file ${golden_files})
+  get_filename_component(name ${file} NAME_WE)
+  file(RELATIVE_PATH relative ${PROJECT_SOURCE_DIR} ${file})
+  add_test(NAME cli.check.${name}
+           COMMAND ${CMAKE_COMMAND} -DDYSON=$<TARGET_FILE:dyson> -DFILE=${relative}
+                   -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_cli.cmake)
+endforeach()

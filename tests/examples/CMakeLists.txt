@@ -1,0 +1,15 @@
+# examples_tests: the shipped examples run end to end through `dyson run` (parse, generate, compile,
+# simulate, trace) and are checked against analytic physics, never against recorded outputs.
+add_executable(examples_tests pendulum_test.cpp)
+target_link_libraries(examples_tests PRIVATE GTest::gtest_main dyson_warnings)
+target_compile_definitions(examples_tests PRIVATE
+  DYSON_EXECUTABLE="$<TARGET_FILE:dyson>"
+  DYSON_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  # Each test's traces and private caches, under the build tree.
+  DYSON_TEST_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/work"
+  # The simulator cache the tests share. Every `dyson run` the tests start gets DYSON_CACHE_DIR
+  # set explicitly, so the tests never write to $HOME, under ctest or run by hand.
+  DYSON_TEST_CACHE_DIR="${CMAKE_BINARY_DIR}/dyson-cache")
+add_dependencies(examples_tests dyson)
+# A test's first run compiles a simulator (about a second of g++ each).
+gtest_discover_tests(examples_tests PROPERTIES TIMEOUT 300)
