@@ -20,12 +20,9 @@ void Diagnostics::note(SourceLocation where, std::string message) {
 namespace {
 const char* severity_name(Severity s) {
   switch (s) {
-    case Severity::error:
-      return "error";
-    case Severity::warning:
-      return "warning";
-    case Severity::note:
-      return "note";
+    case Severity::error: return "error";
+    case Severity::warning: return "warning";
+    case Severity::note: return "note";
   }
   return "error";
 }

@@ -8,10 +8,8 @@ namespace dyson::dynamics {
 
 const char* to_string(JointType type) {
   switch (type) {
-    case JointType::revolute:
-      return "revolute";
-    case JointType::prismatic:
-      return "prismatic";
+    case JointType::revolute: return "revolute";
+    case JointType::prismatic: return "prismatic";
   }
   return "unknown";
 }
@@ -36,8 +34,7 @@ SpatialTransform joint_transform(const Joint& joint, const Eigen::Ref<const Eige
       // The child frame is the joint frame rotated by +q about the axis; E maps parent
       // coordinates into child coordinates, hence the transpose.
       return SpatialTransform::rotation(axis_angle_rotation(joint.axis, qi).transpose());
-    case JointType::prismatic:
-      return SpatialTransform::translation(joint.axis * qi);
+    case JointType::prismatic: return SpatialTransform::translation(joint.axis * qi);
   }
   return SpatialTransform::identity();
 }
@@ -46,12 +43,8 @@ void motion_subspace(const Joint& joint, const Eigen::Ref<const Eigen::VectorXd>
                      JointSubspace& S) {
   S.setZero(6, joint.nv);
   switch (joint.type) {
-    case JointType::revolute:
-      S.block<3, 1>(0, 0) = joint.axis;
-      break;
-    case JointType::prismatic:
-      S.block<3, 1>(3, 0) = joint.axis;
-      break;
+    case JointType::revolute: S.block<3, 1>(0, 0) = joint.axis; break;
+    case JointType::prismatic: S.block<3, 1>(3, 0) = joint.axis; break;
   }
 }
 

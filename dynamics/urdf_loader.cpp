@@ -117,10 +117,8 @@ class UrdfConverter {
           break;
         case urdf::Joint::FLOATING:
           fail_at("joint", joint->name, "floating joints are not supported (yet)");
-        case urdf::Joint::PLANAR:
-          fail_at("joint", joint->name, "planar joints are not supported");
-        default:
-          fail_at("joint", joint->name, "unknown joint type");
+        case urdf::Joint::PLANAR: fail_at("joint", joint->name, "planar joints are not supported");
+        default: fail_at("joint", joint->name, "unknown joint type");
       }
     }
   }

@@ -18,10 +18,10 @@ enum class SignalType : std::uint8_t { real, boolean };
 
 // A named signal of the network, readable after `evaluate()`: what the trace can log.
 struct SignalInfo {
-  const char* name;       // qualified DND name: "theta", "hold.force" (instance.signal)
-  SignalType type;        // real -> `const double*`, boolean -> `const bool*`
-  const void* value;      // address of the field that holds the value
-  const char* location;   // "file.dnd:LINE" where the signal is defined
+  const char* name;      // qualified DND name: "theta", "hold.force" (instance.signal)
+  SignalType type;       // real -> `const double*`, boolean -> `const bool*`
+  const void* value;     // address of the field that holds the value
+  const char* location;  // "file.dnd:LINE" where the signal is defined
 };
 
 // Supplies parameter values: a command-line override, or the DND default given here.
@@ -35,9 +35,9 @@ class ParameterSource {
 // What the network's `plant` declaration asks the runtime to simulate. The URDF text is embedded
 // in the generated code, so a simulator does not depend on files that may move.
 struct PlantDescription {
-  const char* name;         // the DND name of the plant
-  const char* urdf_path;    // where the compiler read the model, for messages
-  const char* urdf_text;    // the model itself
+  const char* name;            // the DND name of the plant
+  const char* urdf_path;       // where the compiler read the model, for messages
+  const char* urdf_text;       // the model itself
   std::size_t num_positions;   // nq the compiler saw; checked again when the runtime loads it
   std::size_t num_velocities;  // nv
 };

@@ -5,8 +5,8 @@
 #include "runtime/run_error.hpp"
 #include "runtime/run_options.hpp"
 
-#include <CLI/CLI.hpp>
 #include <unistd.h>
+#include <CLI/CLI.hpp>
 
 #include <chrono>
 #include <cstring>

@@ -12,8 +12,12 @@ namespace {
 
 using ir::Type;
 
-std::string cpp_type(Type t) { return t == Type::boolean ? "bool" : "double"; }
-std::string zero(Type t) { return t == Type::boolean ? "false" : "0.0"; }
+std::string cpp_type(Type t) {
+  return t == Type::boolean ? "bool" : "double";
+}
+std::string zero(Type t) {
+  return t == Type::boolean ? "false" : "0.0";
+}
 
 // A C++ string literal for arbitrary text: a raw string whose delimiter the text never contains.
 std::string raw_string(const std::string& text) {
@@ -65,12 +69,10 @@ class Emitter {
     if (network_.plant) {
       out_ << "// The plant's model, " << network_.plant->model_display_path
            << ", embedded so that the simulator stands alone.\n"
-           << "constexpr char kPlantModel[] = " << raw_string(network_.plant->model_text)
-           << ";\n\n"
+           << "constexpr char kPlantModel[] = " << raw_string(network_.plant->model_text) << ";\n\n"
            << "constexpr dyson::runtime::PlantDescription kPlant{" << quoted(network_.plant->name)
            << ", " << quoted(network_.plant->model_display_path) << ", kPlantModel, "
-           << network_.plant->num_positions << ", " << network_.plant->num_velocities
-           << "};\n\n";
+           << network_.plant->num_positions << ", " << network_.plant->num_velocities << "};\n\n";
     }
   }
 
@@ -118,8 +120,8 @@ class Emitter {
       out_ << "\n    : signals_{\n";
       for (std::size_t i = 0; i < network_.signals.size(); ++i) {
         const auto& s = network_.signals[i];
-        out_ << "          {" << quoted(s.name) << ", SignalType::"
-             << (s.type == Type::boolean ? "boolean" : "real") << ", &"
+        out_ << "          {" << quoted(s.name)
+             << ", SignalType::" << (s.type == Type::boolean ? "boolean" : "real") << ", &"
              << names_.signal(static_cast<int>(i)) << ", " << quoted(s.location.line_string())
              << "},\n";
       }
@@ -149,8 +151,8 @@ class Emitter {
     out_ << "void " << cls << "::initial_state(double* x_) const {\n";
     for (std::size_t i = 0; i < network_.states.size(); ++i) {
       const auto& s = network_.states[i];
-      out_ << "  x_[" << i << "] = " << expressions_.emit(*s.initial) << ";  // "
-           << s.name << ", " << s.location.line_string() << "\n";
+      out_ << "  x_[" << i << "] = " << expressions_.emit(*s.initial) << ";  // " << s.name << ", "
+           << s.location.line_string() << "\n";
     }
     if (network_.states.empty()) out_ << "  static_cast<void>(x_);\n";
     out_ << "}\n\n";
@@ -173,10 +175,10 @@ class Emitter {
     if (network_.plant) {
       for (std::size_t j = 0; j < network_.plant->joints.size(); ++j) {
         const auto& joint = network_.plant->joints[j];
-        out_ << "  q_[" << joint.q_index << "] = "
-             << names_.parameter(network_.plant_initial_position[j]) << ";\n"
-             << "  v_[" << joint.v_index << "] = "
-             << names_.parameter(network_.plant_initial_velocity[j]) << ";\n";
+        out_ << "  q_[" << joint.q_index
+             << "] = " << names_.parameter(network_.plant_initial_position[j]) << ";\n"
+             << "  v_[" << joint.v_index
+             << "] = " << names_.parameter(network_.plant_initial_velocity[j]) << ";\n";
       }
     } else {
       out_ << "  static_cast<void>(q_);\n  static_cast<void>(v_);\n";

@@ -89,7 +89,9 @@ std::string cpp_real_literal(double value) {
   return text;
 }
 
-std::string CppExpression::emit(const ir::Expr& e) const { return emit(e, 0, false); }
+std::string CppExpression::emit(const ir::Expr& e) const {
+  return emit(e, 0, false);
+}
 
 std::string CppExpression::emit(const ir::Expr& e, int context, bool right_side) const {
   auto wrap = [&](int own, std::string text) {
@@ -100,12 +102,10 @@ std::string CppExpression::emit(const ir::Expr& e, int context, bool right_side)
     case ir::ExprKind::constant:
       if (e.type == ir::Type::boolean) return e.value != 0 ? "true" : "false";
       return e.value < 0 ? wrap(kUnary, cpp_real_literal(e.value)) : cpp_real_literal(e.value);
-    case ir::ExprKind::ref:
-      return emit_ref(e);
+    case ir::ExprKind::ref: return emit_ref(e);
     case ir::ExprKind::unary:
       // Unary operands print at the next level up, so "- -x" comes out as "-(-x)".
-      return wrap(kUnary, std::string(cpp_operator(e.op)) +
-                              emit(*e.operands[0], kUnary, true));
+      return wrap(kUnary, std::string(cpp_operator(e.op)) + emit(*e.operands[0], kUnary, true));
     case ir::ExprKind::binary: {
       const auto& a = *e.operands[0];
       const auto& b = *e.operands[1];
@@ -124,8 +124,8 @@ std::string CppExpression::emit(const ir::Expr& e, int context, bool right_side)
     }
     case ir::ExprKind::select:
       return wrap(kTernary, emit(*e.operands[0], kTernary + 1, false) + " ? " +
-                                    emit(*e.operands[1], kTernary + 1, false) + " : " +
-                                    emit(*e.operands[2], kTernary + 1, false));
+                                emit(*e.operands[1], kTernary + 1, false) + " : " +
+                                emit(*e.operands[2], kTernary + 1, false));
     case ir::ExprKind::call: {
       std::string text = std::string(cpp_function(e.function)) + "(";
       for (std::size_t i = 0; i < e.operands.size(); ++i) {
@@ -140,14 +140,10 @@ std::string CppExpression::emit(const ir::Expr& e, int context, bool right_side)
 std::string CppExpression::emit_ref(const ir::Expr& e) const {
   const ir::Ref& r = e.ref;
   switch (r.kind) {
-    case ir::RefKind::parameter:
-      return names_.parameter(r.index);
-    case ir::RefKind::signal:
-      return names_.signal(r.index);
-    case ir::RefKind::state:
-      return "x_[" + std::to_string(r.index) + "]";
-    case ir::RefKind::time:
-      return "t_";
+    case ir::RefKind::parameter: return names_.parameter(r.index);
+    case ir::RefKind::signal: return names_.signal(r.index);
+    case ir::RefKind::state: return "x_[" + std::to_string(r.index) + "]";
+    case ir::RefKind::time: return "t_";
     case ir::RefKind::sensor: {
       if (!plant_) throw InternalError("sensor read without a plant");
       const auto& joint = plant_->joints[static_cast<std::size_t>(r.index)];
@@ -155,8 +151,7 @@ std::string CppExpression::emit_ref(const ir::Expr& e) const {
                  ? "io_.q[" + std::to_string(joint.q_index) + "]"
                  : "io_.v[" + std::to_string(joint.v_index) + "]";
     }
-    case ir::RefKind::instance_output:
-      break;
+    case ir::RefKind::instance_output: break;
   }
   throw InternalError("unelaborated reference in generated code");
 }

@@ -61,7 +61,8 @@ const SourceFile* Compilation::load_file(const fs::path& path, std::string displ
   std::vector<std::pair<std::string, SourceLocation>> imports;
   for (const auto& item : files_.back().syntax.items) {
     if (const auto* imp = boost::get<ast::Import>(&item)) {
-      imports.emplace_back(imp->path.text, file->location(static_cast<std::size_t>(imp->path.id_first)));
+      imports.emplace_back(imp->path.text,
+                           file->location(static_cast<std::size_t>(imp->path.id_first)));
     }
   }
   for (const auto& [name, where] : imports) {
@@ -113,8 +114,8 @@ std::optional<ir::Network> Compilation::network() {
       if (s->name == options_.system) chosen = s;
     }
     if (!chosen) {
-      diagnostics_.error(main_->location(0), "no system named '" + options_.system + "' in " +
-                                                 main_->display_name());
+      diagnostics_.error(main_->location(0),
+                         "no system named '" + options_.system + "' in " + main_->display_name());
       return std::nullopt;
     }
   } else if (systems.size() == 1) {

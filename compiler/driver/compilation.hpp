@@ -20,7 +20,7 @@ struct CompileOptions {
   // Where `import "x.dnd"` looks after the importing file's folder: then $DYSON_PATH, then the
   // block library (lib/).
   std::vector<std::filesystem::path> library_path;
-  std::string system;  // which system to build when a file has several; "" = the only one
+  std::string system;        // which system to build when a file has several; "" = the only one
   bool dump_passes = false;  // print the IR after each pass (for Dyson's developers)
 };
 

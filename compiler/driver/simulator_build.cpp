@@ -111,7 +111,8 @@ SimulatorBuild build_simulator(const std::string& cpp, const std::string& system
   std::error_code ec;
   if (fs::is_regular_file(executable, ec)) return {executable, true};
   fs::create_directories(entry, ec);
-  if (ec) throw BuildError("cannot create the build cache '" + entry.string() + "': " + ec.message());
+  if (ec)
+    throw BuildError("cannot create the build cache '" + entry.string() + "': " + ec.message());
 
   const fs::path source = entry / "network.cpp";
   {

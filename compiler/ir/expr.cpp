@@ -4,10 +4,16 @@
 
 namespace dyson::compiler::ir {
 
-std::string_view type_name(Type t) { return t == Type::real ? "real" : "bool"; }
+std::string_view type_name(Type t) {
+  return t == Type::real ? "real" : "bool";
+}
 
-bool is_unary(Op op) { return op == Op::negate || op == Op::logical_not; }
-bool is_comparison(Op op) { return op >= Op::equal && op <= Op::greater_equal; }
+bool is_unary(Op op) {
+  return op == Op::negate || op == Op::logical_not;
+}
+bool is_comparison(Op op) {
+  return op >= Op::equal && op <= Op::greater_equal;
+}
 bool is_logical(Op op) {
   return op == Op::logical_and || op == Op::logical_or || op == Op::logical_not;
 }
@@ -85,9 +91,8 @@ ExprPtr binary(Op op, ExprPtr lhs, ExprPtr rhs, SourceLocation where) {
 ExprPtr select(ExprPtr condition, ExprPtr if_true, ExprPtr if_false, SourceLocation where) {
   require(condition && if_true && if_false, "select() needs three operands");
   require(condition->type == Type::boolean, "select() condition is not boolean");
-  const Type t = (if_true->type == Type::boolean && if_false->type == Type::boolean)
-                     ? Type::boolean
-                     : Type::real;
+  const Type t = (if_true->type == Type::boolean && if_false->type == Type::boolean) ? Type::boolean
+                                                                                     : Type::real;
   auto e = make(ExprKind::select, t, where);
   e->operands = {std::move(condition), std::move(if_true), std::move(if_false)};
   return e;

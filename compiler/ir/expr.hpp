@@ -28,16 +28,49 @@ struct Ref {
 };
 
 enum class Op {
-  negate, logical_not,                      // unary
-  add, subtract, multiply, divide, modulo,  // arithmetic
+  negate,
+  logical_not,  // unary
+  add,
+  subtract,
+  multiply,
+  divide,
+  modulo,  // arithmetic
   power,
-  equal, not_equal, less, less_equal, greater, greater_equal,  // comparison
-  logical_and, logical_or
+  equal,
+  not_equal,
+  less,
+  less_equal,
+  greater,
+  greater_equal,  // comparison
+  logical_and,
+  logical_or
 };
 
 enum class Function {
-  sin, cos, tan, asin, acos, atan, atan2, sinh, cosh, tanh, exp, log, log10, sqrt, abs, floor,
-  ceil, min, max, pow, hypot, sgn, sign, clamp
+  sin,
+  cos,
+  tan,
+  asin,
+  acos,
+  atan,
+  atan2,
+  sinh,
+  cosh,
+  tanh,
+  exp,
+  log,
+  log10,
+  sqrt,
+  abs,
+  floor,
+  ceil,
+  min,
+  max,
+  pow,
+  hypot,
+  sgn,
+  sign,
+  clamp
 };
 
 struct Expr;
@@ -49,9 +82,9 @@ struct Expr {
   ExprKind kind;
   Type type;
   SourceLocation location;
-  double value = 0;  // constant (booleans: 0 or 1)
-  Ref ref;           // ref
-  Op op = Op::add;   // unary, binary
+  double value = 0;                   // constant (booleans: 0 or 1)
+  Ref ref;                            // ref
+  Op op = Op::add;                    // unary, binary
   Function function = Function::sin;  // call
   std::vector<ExprPtr> operands;      // unary: 1, binary: 2, select: condition, then, else
 };

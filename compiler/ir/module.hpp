@@ -23,7 +23,7 @@ struct Signal {
   std::string name;
   SignalKind kind = SignalKind::local;
   Type type = Type::real;
-  ExprPtr definition;  // null for inputs
+  ExprPtr definition;                  // null for inputs
   SourceLocation location;             // the declaration
   SourceLocation definition_location;  // the equation that defines it
 };

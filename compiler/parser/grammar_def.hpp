@@ -65,11 +65,13 @@ struct report_syntax_error {
 // ---------------------------------------------------------------------------------------------
 struct comment_class;
 const x3::rule<comment_class> comment = "comment";
-const auto comment_def = lexeme["//" >> *(char_ - eol) >> (eol | eoi)] |
-                         lexeme["/*" >> *(char_ - "*/") > lit("*/")];
+const auto comment_def =
+    lexeme["//" >> *(char_ - eol) >> (eol | eoi)] | lexeme["/*" >> *(char_ - "*/") > lit("*/")];
 const auto skipper = x3::space | comment;
 
-inline auto keyword(const char* word) { return lexeme[lit(word) >> !(alnum | '_')]; }
+inline auto keyword(const char* word) {
+  return lexeme[lit(word) >> !(alnum | '_')];
+}
 inline auto keyword_string(const char* word) {
   return lexeme[x3::string(word) >> !(alnum | '_')];
 }
@@ -139,8 +141,7 @@ const auto set_string = [](auto& ctx) {
   x3::_val(ctx).text.assign(x3::_attr(ctx).begin(), x3::_attr(ctx).end());
   x3::_val(ctx).id_first = offset_of(ctx) - 1;  // the opening quote
 };
-const auto string_literal_def =
-    lexeme['"' > raw[*(char_ - '"' - eol)][set_string] > lit('"')];
+const auto string_literal_def = lexeme['"' > raw[*(char_ - '"' - eol)][set_string] > lit('"')];
 
 struct path_class : annotate_position {};
 const x3::rule<path_class, ast::Path> path = "a name";
@@ -214,8 +215,8 @@ const auto not_expression_def = not_operation | comparison;
 const auto not_operation_def = keyword_string("not") > not_expression;
 const auto comparison_def = additive >> -comparison_operation;
 const auto comparison_operation_def =
-    (x3::string("==") | x3::string("!=") | x3::string("<=") | x3::string(">=") |
-     x3::string("<") | x3::string(">")) > additive;
+    (x3::string("==") | x3::string("!=") | x3::string("<=") | x3::string(">=") | x3::string("<") |
+     x3::string(">")) > additive;
 const auto additive_def = multiplicative >> *additive_operation;
 const auto additive_operation_def = (x3::string("+") | x3::string("-")) > multiplicative;
 const auto multiplicative_def = unary >> *multiplicative_operation;
@@ -225,10 +226,9 @@ const auto unary_def = negation | power;
 const auto negation_def = (x3::string("-") | x3::string("+")) > unary;
 const auto power_def = primary >> -power_operation;
 const auto power_operation_def = x3::string("^") > unary;
-const auto primary_def =
-    number | boolean | conditional | call | path | ('(' > expression > ')');
-const auto conditional_def =
-    keyword("if") > expression > keyword("then") > expression > keyword("else") > expression;
+const auto primary_def = number | boolean | conditional | call | path | ('(' > expression > ')');
+const auto conditional_def = keyword("if") > expression > keyword("then") > expression >
+                             keyword("else") > expression;
 const auto call_def = identifier >> '(' > arguments > ')';
 const auto arguments_def = -(argument % ',');
 // X3 neither undoes a failed alternative's partial attribute nor maps (name, value) onto the
@@ -274,8 +274,7 @@ const x3::rule<equation_class, ast::Equation> equation = "an equation";
 const x3::rule<instance_class, ast::Instance> instance = "an instance";
 const x3::rule<connections_class, std::vector<ast::Argument>> connections = "a connection list";
 const x3::rule<plant_setting_class, ast::PlantSetting> plant_setting = "a plant setting";
-const x3::rule<plant_settings_class, std::vector<ast::PlantSetting>> plant_settings =
-    "'{' or ';'";
+const x3::rule<plant_settings_class, std::vector<ast::PlantSetting>> plant_settings = "'{' or ';'";
 const x3::rule<plant_class, ast::Plant> plant = "a plant";
 const x3::rule<statement_class, ast::Statement> statement = "a statement";
 const x3::rule<module_class, ast::Module> module = "a module";
@@ -291,7 +290,8 @@ const auto module_end_def = lit('}');
 const auto file_end_def = eoi;
 
 const auto parameter_def = identifier > -(':' > type_name) > -('=' > expression);
-const auto parameters_def = ('(' > -(parameter % ',') > ')') | x3::attr(std::vector<ast::Parameter>());
+const auto parameters_def =
+    ('(' > -(parameter % ',') > ')') | x3::attr(std::vector<ast::Parameter>());
 const auto declaration_def = (keyword_string("input") | keyword_string("output") |
                               keyword_string("signal")) > identifier > -(':' > type_name) >
                              -('=' > expression) > statement_end;
@@ -300,10 +300,10 @@ const auto connections_def = '(' > arguments > ')';
 const auto instance_def = keyword("instance") > identifier > '=' > identifier > connections >
                           -connections > statement_end;
 const auto plant_setting_def = path > '=' > expression > statement_end;
-const auto plant_settings_def = ('{' > *plant_setting > '}') |
-                                (lit(';') >> x3::attr(std::vector<ast::PlantSetting>()));
-const auto plant_def = keyword("plant") > identifier > '=' > identifier > '(' > string_literal >
-                       ')' > plant_settings;
+const auto plant_settings_def =
+    ('{' > *plant_setting > '}') | (lit(';') >> x3::attr(std::vector<ast::PlantSetting>()));
+const auto plant_def =
+    keyword("plant") > identifier > '=' > identifier > '(' > string_literal > ')' > plant_settings;
 const auto statement_def = declaration | instance | plant | equation;
 const auto module_def = (keyword_string("module") | keyword_string("system")) > identifier >
                         parameters > '{' > *statement > module_end;

@@ -73,8 +73,9 @@ class Elaboration {
       const auto& s = m.signals[i];
       if (s.kind == ir::SignalKind::input) {
         if (!frame.instance) {
-          diagnostics_.error(s.location, "system " + m.name + " cannot have inputs: its signals "
-                                         "come from its plant and parameters");
+          diagnostics_.error(s.location, "system " + m.name +
+                                             " cannot have inputs: its signals "
+                                             "come from its plant and parameters");
           continue;
         }
         const auto& connection = frame.instance->inputs[i];
@@ -101,12 +102,8 @@ class Elaboration {
         case RefKind::parameter:
           flat.index = frame.parameters[static_cast<std::size_t>(r.index)];
           break;
-        case RefKind::signal:
-          flat.index = frame.signals[static_cast<std::size_t>(r.index)];
-          break;
-        case RefKind::state:
-          flat.index = frame.states[static_cast<std::size_t>(r.index)];
-          break;
+        case RefKind::signal: flat.index = frame.signals[static_cast<std::size_t>(r.index)]; break;
+        case RefKind::state: flat.index = frame.states[static_cast<std::size_t>(r.index)]; break;
         case RefKind::instance_output:
           flat.kind = RefKind::signal;
           flat.index = frame.children[static_cast<std::size_t>(r.index)]
@@ -114,8 +111,7 @@ class Elaboration {
           flat.port = 0;
           break;
         case RefKind::sensor:
-        case RefKind::time:
-          return std::make_shared<ir::Expr>(node);
+        case RefKind::time: return std::make_shared<ir::Expr>(node);
       }
       return ir::reference(flat, node.type, node.location);
     });
@@ -150,8 +146,8 @@ ir::Network elaborate(const ir::Module& system, Diagnostics& diagnostics) {
     const int index = static_cast<int>(network.signals.size());
     network.signals.push_back({state.name + ".rate", ir::Type::real, state.derivative,
                                state.derivative->location, system.name});
-    state.derivative = ir::reference({ir::RefKind::signal, index, 0}, ir::Type::real,
-                                     state.derivative->location);
+    state.derivative =
+        ir::reference({ir::RefKind::signal, index, 0}, ir::Type::real, state.derivative->location);
   }
   if (system.plant) {
     // Initial joint states are parameters too, so `--set arm.hinge.q0=0.3` works.
@@ -160,11 +156,10 @@ ir::Network elaborate(const ir::Module& system, Diagnostics& diagnostics) {
     for (const auto& joint : plant.joints) {
       const std::string base = plant.name + "." + joint.name + ".";
       auto add = [&](const char* suffix, const ir::ExprPtr& value) {
-        network.parameters.push_back(
-            {base + suffix, ir::Type::real,
-             value ? elaboration.rewrite(value, top)
-                   : ir::constant(0.0, ir::Type::real, plant.location),
-             value ? value->location : plant.location});
+        network.parameters.push_back({base + suffix, ir::Type::real,
+                                      value ? elaboration.rewrite(value, top)
+                                            : ir::constant(0.0, ir::Type::real, plant.location),
+                                      value ? value->location : plant.location});
         return static_cast<int>(network.parameters.size()) - 1;
       };
       network.plant_initial_position.push_back(add("q0", joint.initial_position));

@@ -94,7 +94,7 @@ void ModuleLowering::declare_signal(const ast::Declaration& d) {
   ir::Signal s;
   s.name = d.name.name;
   s.location = at(d.name);
-  s.kind = d.kind == "input" ? SignalKind::input
+  s.kind = d.kind == "input"    ? SignalKind::input
            : d.kind == "output" ? SignalKind::output
                                 : SignalKind::local;
   if (d.type) {
@@ -257,8 +257,9 @@ void ModuleLowering::check_completeness() {
     const auto& s = module_.signals[i];
     if (s.kind != SignalKind::input && !s.definition &&
         scope_.definitions.count(static_cast<int>(i)) == 0) {
-      diagnostics_.error(s.location, std::string(s.kind == SignalKind::output ? "output" : "signal") +
-                                         " '" + s.name + "' is never defined");
+      diagnostics_.error(s.location,
+                         std::string(s.kind == SignalKind::output ? "output" : "signal") + " '" +
+                             s.name + "' is never defined");
     }
   }
 }
@@ -310,20 +311,20 @@ void ModuleLowering::connect_instance(ir::Instance& inst, const ast::Instance& s
       if (index < 0) {
         std::vector<std::string_view> names;
         for (const auto& p : target->parameters) names.push_back(p.name);
-        diagnostics_.error(at(*a.name), target->name + " has no parameter '" + a.name->name +
-                                            "'" + runtime::did_you_mean(a.name->name, names));
+        diagnostics_.error(at(*a.name), target->name + " has no parameter '" + a.name->name + "'" +
+                                            runtime::did_you_mean(a.name->name, names));
         continue;
       }
     } else if (index >= static_cast<int>(target->parameters.size())) {
-      diagnostics_.error(at(a), target->name + " takes " +
-                                    std::to_string(target->parameters.size()) +
-                                    " parameters, but " + std::to_string(parameters.size()) +
-                                    " are given");
+      diagnostics_.error(
+          at(a), target->name + " takes " + std::to_string(target->parameters.size()) +
+                     " parameters, but " + std::to_string(parameters.size()) + " are given");
       break;
     }
     auto& slot = inst.parameters[static_cast<std::size_t>(index)];
     if (slot) {
-      diagnostics_.error(at(a), "parameter '" + target->parameters[static_cast<std::size_t>(index)].name +
+      diagnostics_.error(at(a), "parameter '" +
+                                    target->parameters[static_cast<std::size_t>(index)].name +
                                     "' of " + what + " is given twice");
       continue;
     }
@@ -343,9 +344,11 @@ void ModuleLowering::connect_instance(ir::Instance& inst, const ast::Instance& s
     int signal = -1;
     if (a.name) {
       signal = target->find_signal(a.name->name);
-      if (signal < 0 || target->signals[static_cast<std::size_t>(signal)].kind != SignalKind::input) {
+      if (signal < 0 ||
+          target->signals[static_cast<std::size_t>(signal)].kind != SignalKind::input) {
         std::vector<std::string_view> names;
-        for (int s : input_signals) names.push_back(target->signals[static_cast<std::size_t>(s)].name);
+        for (int s : input_signals)
+          names.push_back(target->signals[static_cast<std::size_t>(s)].name);
         diagnostics_.error(at(*a.name), target->name + " has no input '" + a.name->name + "'" +
                                             runtime::did_you_mean(a.name->name, names));
         continue;
@@ -368,9 +371,9 @@ void ModuleLowering::connect_instance(ir::Instance& inst, const ast::Instance& s
     if (value) {
       const Type expected = target->signals[static_cast<std::size_t>(signal)].type;
       if (expected == Type::boolean && value->type != Type::boolean) {
-        diagnostics_.error(located(file_, a.value), "input '" +
-                                                        target->signals[static_cast<std::size_t>(signal)].name +
-                                                        "' of " + what + " is bool, but a real is connected");
+        diagnostics_.error(located(file_, a.value),
+                           "input '" + target->signals[static_cast<std::size_t>(signal)].name +
+                               "' of " + what + " is bool, but a real is connected");
         continue;
       }
       slot = value;
@@ -378,7 +381,8 @@ void ModuleLowering::connect_instance(ir::Instance& inst, const ast::Instance& s
   }
   for (int s : input_signals) {
     if (!inst.inputs[static_cast<std::size_t>(s)]) {
-      diagnostics_.error(inst.location, "input '" + target->signals[static_cast<std::size_t>(s)].name +
+      diagnostics_.error(inst.location, "input '" +
+                                            target->signals[static_cast<std::size_t>(s)].name +
                                             "' of " + what + " is not connected");
     }
   }
@@ -386,8 +390,8 @@ void ModuleLowering::connect_instance(ir::Instance& inst, const ast::Instance& s
 
 void ModuleLowering::lower_plant(const ast::Plant& syntax) {
   if (!module_.is_system) {
-    diagnostics_.error(at(syntax), "a plant can only be bound in a system, and " + module_.name +
-                                       " is a module");
+    diagnostics_.error(
+        at(syntax), "a plant can only be bound in a system, and " + module_.name + " is a module");
     return;
   }
   if (module_.plant) {

@@ -54,10 +54,10 @@ constexpr BuiltinFunction kFunctions[] = {
 
 Op binary_op(const std::string& s) {
   static const std::map<std::string, Op, std::less<>> ops{
-      {"+", Op::add},         {"-", Op::subtract},      {"*", Op::multiply},
-      {"/", Op::divide},      {"%", Op::modulo},        {"^", Op::power},
-      {"==", Op::equal},      {"!=", Op::not_equal},    {"<", Op::less},
-      {"<=", Op::less_equal}, {">", Op::greater},       {">=", Op::greater_equal},
+      {"+", Op::add},           {"-", Op::subtract},   {"*", Op::multiply},
+      {"/", Op::divide},        {"%", Op::modulo},     {"^", Op::power},
+      {"==", Op::equal},        {"!=", Op::not_equal}, {"<", Op::less},
+      {"<=", Op::less_equal},   {">", Op::greater},    {">=", Op::greater_equal},
       {"and", Op::logical_and}, {"or", Op::logical_or}};
   return ops.at(s);
 }
@@ -181,8 +181,8 @@ class ExpressionLowering {
     if (!builtin) {
       std::vector<std::string_view> names{"integrate"};
       for (const auto& f : kFunctions) names.push_back(f.name);
-      diagnostics().error(at(c.function), "unknown function '" + name + "'" +
-                                              runtime::did_you_mean(name, names));
+      diagnostics().error(at(c.function),
+                          "unknown function '" + name + "'" + runtime::did_you_mean(name, names));
       return nullptr;
     }
     if (static_cast<int>(c.arguments.size()) != builtin->arity) {
@@ -215,8 +215,9 @@ class ExpressionLowering {
   // a signal it is that signal; elsewhere it gets a hidden signal of its own.
   ExprPtr integrate(const ast::Call& c, int signal) {
     if (constant_mode()) {
-      diagnostics().error(at(c.function), "integrate() is a block, not a constant: it cannot "
-                                          "appear in a parameter value");
+      diagnostics().error(at(c.function),
+                          "integrate() is a block, not a constant: it cannot "
+                          "appear in a parameter value");
       return nullptr;
     }
     const ast::Expression* input = nullptr;
@@ -282,8 +283,10 @@ class ExpressionLowering {
       }
       if (const int i = m.find_parameter(head); i >= 0) {
         if (constant_mode() && i >= parameter_limit_) {
-          diagnostics().error(where, "a parameter's default may use only the parameters before "
-                                     "it, and '" + head + "' comes later");
+          diagnostics().error(where,
+                              "a parameter's default may use only the parameters before "
+                              "it, and '" +
+                                  head + "' comes later");
           return nullptr;
         }
         return ir::reference({RefKind::parameter, i, 0},
@@ -294,8 +297,9 @@ class ExpressionLowering {
         return ir::reference({RefKind::signal, i, 0}, scope_.signal_type(i), where);
       }
       if (scope_.find_instance(head) >= 0) {
-        diagnostics().error(where, "'" + head + "' is an instance; read one of its outputs, e.g. '" +
-                                       head + ".<output>'");
+        diagnostics().error(
+            where,
+            "'" + head + "' is an instance; read one of its outputs, e.g. '" + head + ".<output>'");
         return nullptr;
       }
       if (m.plant && head == m.plant->name) {
@@ -318,13 +322,13 @@ class ExpressionLowering {
         for (const auto& sig : target.signals) {
           if (sig.kind == SignalKind::output) outputs.push_back(sig.name);
         }
-        const bool is_input = s >= 0 && target.signals[static_cast<std::size_t>(s)].kind ==
-                                            SignalKind::input;
-        diagnostics().error(at(p.parts[1]),
-                            is_input ? "'" + port + "' is an input of " + head + " (" +
-                                           target.name + "); only outputs can be read"
-                                     : target.name + " has no output '" + port + "'" +
-                                           runtime::did_you_mean(port, outputs));
+        const bool is_input =
+            s >= 0 && target.signals[static_cast<std::size_t>(s)].kind == SignalKind::input;
+        diagnostics().error(at(p.parts[1]), is_input
+                                                ? "'" + port + "' is an input of " + head + " (" +
+                                                      target.name + "); only outputs can be read"
+                                                : target.name + " has no output '" + port + "'" +
+                                                      runtime::did_you_mean(port, outputs));
         return nullptr;
       }
       return ir::reference({RefKind::instance_output, inst, s},
@@ -336,11 +340,12 @@ class ExpressionLowering {
       if (j < 0) return nullptr;
       const std::string quantity = p.parts.size() == 3 ? p.parts[2].name : "";
       if (quantity != "pos" && quantity != "vel") {
-        diagnostics().error(where, "a joint's sensors are '" + head + "." + p.parts[1].name +
-                                       ".pos' and '.vel'");
+        diagnostics().error(
+            where, "a joint's sensors are '" + head + "." + p.parts[1].name + ".pos' and '.vel'");
         return nullptr;
       }
-      const auto q = quantity == "pos" ? ir::SensorQuantity::position : ir::SensorQuantity::velocity;
+      const auto q =
+          quantity == "pos" ? ir::SensorQuantity::position : ir::SensorQuantity::velocity;
       return ir::reference({RefKind::sensor, j, static_cast<int>(q)}, Type::real, where);
     }
     diagnostics().error(where, "unknown name '" + head + "'" + scope_.suggest_signal(head));
@@ -348,8 +353,8 @@ class ExpressionLowering {
   }
 
   ExprPtr not_constant(SourceLocation where, const std::string& name) {
-    diagnostics().error(where, "a parameter value must be constant, but '" + name +
-                                   "' changes during a run");
+    diagnostics().error(
+        where, "a parameter value must be constant, but '" + name + "' changes during a run");
     return nullptr;
   }
 
@@ -413,10 +418,10 @@ int Scope::find_joint(const ast::Identifier& joint) {
       names.push_back((*plant_joints)[i].name);
     }
   }
-  diagnostics_.error(located(file_, joint),
-                     "the plant model '" + module_.plant->model_display_path +
-                         "' has no movable joint '" + joint.name + "'" +
-                         runtime::did_you_mean(joint.name, names));
+  diagnostics_.error(located(file_, joint), "the plant model '" +
+                                                module_.plant->model_display_path +
+                                                "' has no movable joint '" + joint.name + "'" +
+                                                runtime::did_you_mean(joint.name, names));
   return -1;
 }
 

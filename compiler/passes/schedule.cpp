@@ -28,13 +28,13 @@ void report_loop(const ir::Network& network, const std::vector<int>& cycle,
   for (int s : flow) path += "'" + network.signals[static_cast<std::size_t>(s)].name + "' -> ";
   path += "'" + network.signals[static_cast<std::size_t>(flow.front())].name + "'";
   const auto& first = network.signals[static_cast<std::size_t>(flow.front())];
-  diagnostics.error(first.location, "instantaneous loop: " + path +
-                                        "; break it with a state, e.g. integrate()");
+  diagnostics.error(first.location,
+                    "instantaneous loop: " + path + "; break it with a state, e.g. integrate()");
   for (std::size_t k = 0; k < flow.size(); ++k) {
     const auto& s = network.signals[static_cast<std::size_t>(flow[k])];
     const auto& next = network.signals[static_cast<std::size_t>(flow[(k + 1) % flow.size()])];
-    diagnostics.note(next.location, "'" + next.name + "' (in " + next.module + ") reads '" +
-                                        s.name + "' here");
+    diagnostics.note(next.location,
+                     "'" + next.name + "' (in " + next.module + ") reads '" + s.name + "' here");
   }
 }
 

@@ -83,11 +83,10 @@ std::vector<std::string> checkable_lines(const std::string& cpp) {
   std::vector<std::string> out;
   bool inside = false;
   for (const auto& line : lines_of(cpp)) {
-    if (line.rfind("void ", 0) == 0 &&
-        (line.find("::evaluate(") != std::string::npos ||
-         line.find("::derivatives(") != std::string::npos ||
-         line.find("::initial_state(") != std::string::npos ||
-         line.find("::bind_parameters(") != std::string::npos)) {
+    if (line.rfind("void ", 0) == 0 && (line.find("::evaluate(") != std::string::npos ||
+                                        line.find("::derivatives(") != std::string::npos ||
+                                        line.find("::initial_state(") != std::string::npos ||
+                                        line.find("::bind_parameters(") != std::string::npos)) {
       inside = true;
       out.push_back(trim(line.substr(0, line.find('('))));
       continue;
@@ -133,8 +132,9 @@ TEST_P(GoldenTest, MatchesItsExpectations) {
   }
   const bool must_fail = name.rfind("fail_", 0) == 0;
   EXPECT_EQ(outcome.failed, must_fail)
-      << path << (must_fail ? " compiled, but its name says it must fail"
-                            : " failed, but its name does not start with fail_");
+      << path
+      << (must_fail ? " compiled, but its name says it must fail"
+                    : " failed, but its name does not start with fail_");
   if (must_fail) {
     EXPECT_FALSE(expected.empty()) << path << " must say which error it expects";
   }
