@@ -4,9 +4,6 @@
 
 #include "runtime/run_error.hpp"
 
-// Until `dyson_dynamics` exists the runtime builds without it and a network with a plant cannot
-// run; runtime/CMakeLists.txt defines this when the target is there. (Remove once it always is.)
-#if DYSON_RUNTIME_HAS_DYNAMICS
 #include <Eigen/Core>
 #include <algorithm>
 #include <vector>
@@ -15,11 +12,9 @@
 #include "dynamics/data.hpp"
 #include "dynamics/model.hpp"
 #include "dynamics/urdf_loader.hpp"
-#endif
 
 namespace dyson::runtime {
 
-#if DYSON_RUNTIME_HAS_DYNAMICS
 namespace {
 
 // A dynamics Model (const after loading) and its Data (all scratch of the algorithms).
@@ -70,16 +65,5 @@ std::unique_ptr<PlantModel> load_plant_model(const PlantDescription& plant) {
   }
   return std::make_unique<RigidBodyPlant>(std::move(model));
 }
-
-#else
-
-std::unique_ptr<PlantModel> load_plant_model(const PlantDescription& plant) {
-  throw RunError(fmt::format(
-      "plant '{}': this runtime was built without the dynamics library, so it cannot simulate "
-      "a plant",
-      plant.name));
-}
-
-#endif
 
 }  // namespace dyson::runtime

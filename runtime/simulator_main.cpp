@@ -11,9 +11,7 @@
 #include "runtime/run_error.hpp"
 #include "runtime/run_options.hpp"
 
-#if DYSON_RUNTIME_HAS_DYNAMICS
 #include "dynamics/model_error.hpp"
-#endif
 
 namespace {
 
@@ -46,12 +44,10 @@ int main(int argc, char** argv) {
   } catch (const dyson::runtime::RunError& e) {
     print_error(e.what());
     return 1;
-#if DYSON_RUNTIME_HAS_DYNAMICS
   } catch (const dyson::dynamics::ModelError& e) {
     // Its message already reads "<source>: error: ...".
     fmt::print(stderr, "{}\n", e.what());
     return 1;
-#endif
   } catch (const std::exception& e) {
     fmt::print(stderr, "internal error: {}\n", e.what());
     return 2;

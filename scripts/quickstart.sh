@@ -15,12 +15,13 @@ if command -v gnuplot >/dev/null; then
 set terminal pngcairo size 900,500 noenhanced
 set output "$out/pendulum.png"
 set datafile separator ","
-set key autotitle columnhead
+set key bottom right
 set xlabel "time (s)"
 set ylabel "rad"
 set grid
 set title "examples/pendulum: LLJC holding the pendulum at ref = 0.5 rad"
-plot "$out/pendulum.csv" using 1:"theta" with lines lw 2, "" using 1:"hold.ref" with lines dt 2
+plot "$out/pendulum.csv" using 1:"theta" with lines lw 2 title "theta (joint angle)", \
+     "" using 1:"hold.ref" with lines dt 2 title "ref (LLJC reference)"
 GNUPLOT
   echo "plot: $out/pendulum.png"
 fi

@@ -23,7 +23,6 @@ struct CommonOptions {
   std::string file;
   std::string system;
   std::vector<std::string> library_path;
-  bool dump = false;
 };
 
 void add_common(CLI::App& cmd, CommonOptions& o) {

@@ -161,6 +161,12 @@ std::optional<passes::PlantModelInfo> load_plant_model(const fs::path& path, std
                              type == dynamics::JointType::prismatic ? ir::JointKind::prismatic
                                                                     : ir::JointKind::revolute,
                              model.joint_q_index[j], model.joint_v_index[j]});
+      const int v = model.joint_v_index[j];
+      if (model.joint_friction.size() > v && model.joint_friction[v] != 0.0) {
+        info.warnings.push_back("joint '" + model.joint_names[j] +
+                                "' has Coulomb friction in its URDF <dynamics>; joint friction "
+                                "is not simulated yet, only viscous damping");
+      }
     }
     return info;
   } catch (const dynamics::ModelError& e) {

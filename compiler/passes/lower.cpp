@@ -412,6 +412,7 @@ void ModuleLowering::lower_plant(const ast::Plant& syntax) {
     diagnostics_.error(at(syntax.path), "cannot load the plant model: " + error);
     return;
   }
+  for (const auto& w : info->warnings) diagnostics_.warning(at(syntax.path), w);
   auto plant = std::make_unique<ir::Plant>();
   plant->name = syntax.name.name;
   const auto display = std::filesystem::path(file_.display_name()).parent_path() / syntax.path.text;

@@ -31,6 +31,7 @@ struct PlantModelInfo {
     int v_index;
   };
   std::vector<Joint> joints;
+  std::vector<std::string> warnings;  // what the model asks for that Dyson does not simulate
 };
 // Loads a model file; on failure returns nullopt and sets `error`.
 using PlantModelLoader =

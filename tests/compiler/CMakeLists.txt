@@ -3,7 +3,12 @@ file(GLOB compiler_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_
                                                   ${CMAKE_CURRENT_SOURCE_DIR}/*/*_test.cpp)
 add_executable(compiler_tests ${compiler_test_sources})
 target_link_libraries(compiler_tests PRIVATE dyson_compiler GTest::gtest_main dyson_warnings)
-target_compile_definitions(compiler_tests PRIVATE DYSON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(compiler_tests PRIVATE
+  DYSON_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  DYSON_EXECUTABLE="$<TARGET_FILE:dyson>"
+  DYSON_TEST_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/work"
+  DYSON_TEST_CACHE_DIR="${CMAKE_BINARY_DIR}/dyson-cache")
+add_dependencies(compiler_tests dyson)
 gtest_discover_tests(compiler_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
 file(GLOB golden_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/golden/*.dnd)

@@ -47,7 +47,7 @@ struct Outcome {
 };
 
 Outcome compile(const std::string& display_path) {
-  Compilation c({dyson::compiler::default_library_path(), "", false});
+  Compilation c({dyson::compiler::default_library_path(), ""});
   Outcome out;
   if (c.load(display_path) && c.check()) {
     bool has_system = false;

@@ -16,11 +16,6 @@ add_executable(runtime_tests
   trace_writer_test.cpp)
 target_link_libraries(runtime_tests PRIVATE dyson_runtime dyson_warnings GTest::gtest_main
                                             CLI11::CLI11)
-if(TARGET dyson_dynamics)
-  target_compile_definitions(runtime_tests PRIVATE DYSON_RUNTIME_HAS_DYNAMICS=1)
-else()
-  target_compile_definitions(runtime_tests PRIVATE DYSON_RUNTIME_HAS_DYNAMICS=0)
-endif()
 target_compile_definitions(runtime_tests PRIVATE
   DYSON_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   DYSON_TEST_SIMULATOR="$<TARGET_FILE:runtime_test_simulator>")

@@ -286,7 +286,6 @@ TEST(Simulator, RunAllocatesNothing) {
   EXPECT_EQ(trace.rows(), 10001u);
 }
 
-#if DYSON_RUNTIME_HAS_DYNAMICS
 // The pendulum URDF (1 kg rod of 1 m, I_hinge = 1/3, COM 0.5 m from the hinge) under no torque
 // keeps its energy 0.5 I v^2 - m g l cos q to 1e-6 relative over 10 s at dt = 1e-3.
 TEST(Simulator, PendulumConservesEnergy) {
@@ -337,12 +336,6 @@ TEST(Simulator, LoadedPlantSizeMismatchIsRunError) {
   PassivePlantNetwork network(description, 1.0, 0.0);
   EXPECT_THROW(Simulator{network}, RunError);
 }
-#else
-// Placeholder until dyson_dynamics exists: the pendulum energy test needs it.
-TEST(Simulator, PendulumConservesEnergy) {
-  GTEST_SKIP() << "built without dyson_dynamics";
-}
-#endif
 
 }  // namespace
 }  // namespace dyson::runtime
