@@ -10,6 +10,7 @@ target_compile_definitions(examples_tests PRIVATE
   # The simulator cache the tests share. Every `dyson run` the tests start gets DYSON_CACHE_DIR
   # set explicitly, so the tests never write to $HOME, under ctest or run by hand.
   DYSON_TEST_CACHE_DIR="${CMAKE_BINARY_DIR}/dyson-cache")
+target_include_directories(examples_tests PRIVATE ${PROJECT_SOURCE_DIR})
 add_dependencies(examples_tests dyson)
 # A test's first run compiles a simulator (about a second of g++ each).
 gtest_discover_tests(examples_tests PROPERTIES TIMEOUT 300)
