@@ -78,6 +78,19 @@ class Network {
   // dx/dt of the continuous states, from the signals of the last `evaluate()`.
   virtual void derivatives(double* dxdt) const = 0;
 
+  // Discrete time. Discrete blocks (pre, edges, hold, timers, state machines) keep their state in
+  // the network; their outputs hold still during a step (zero-order hold). `reset()` sets that
+  // state to its initial values (after `bind_parameters()`). At every step boundary, after
+  // `evaluate()` there, `update(t, x)` advances the discrete state from the signals just computed,
+  // and may clamp continuous states (integrator limits). It returns true when anything changed,
+  // so the caller must evaluate again before using the signals.
+  virtual void reset() {}
+  virtual bool update(double t, double* x) {
+    static_cast<void>(t);
+    static_cast<void>(x);
+    return false;
+  }
+
   virtual std::span<const SignalInfo> signals() const = 0;
 };
 

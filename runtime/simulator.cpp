@@ -129,12 +129,16 @@ void Simulator::reset() {
     double* q = x_.data() + num_network_states_;
     network_.initial_plant_state(q, q + nq_);
   }
+  network_.reset();
   check_state();
   integrator_->reset(t_, x_.data());
   rhs(t_, x_.data(), dxdt_.data());
 }
 
 void Simulator::step_to(double t1) {
+  // The signals at t_ have been seen (logged); now the discrete blocks step on them. If any
+  // changed, the signals, and so k1, must be computed again with their new outputs.
+  if (network_.update(t_, x_.data())) rhs(t_, x_.data(), dxdt_.data());
   // dxdt_ is f(t_, x_) from the evaluation whose signals were just logged: RK4's k1.
   integrator_->advance(t_, t1, x_.data(), dxdt_.data());
   t_ = t1;

@@ -51,6 +51,7 @@ class Emitter {
     plant();
     evaluate();
     derivatives();
+    discrete_update();
     factory();
     return out_.str();
   }
@@ -92,8 +93,12 @@ class Emitter {
          << "  void initial_plant_state(double* q_, double* v_) const override;\n"
          << "  void evaluate(double t_, const double* x_, dyson::runtime::PlantIO& io_) "
             "override;\n"
-         << "  void derivatives(double* dxdt_) const override;\n"
-         << "  std::span<const SignalInfo> signals() const override;\n\n"
+         << "  void derivatives(double* dxdt_) const override;\n";
+    if (has_discrete_time()) {
+      out_ << "  void reset() override;\n"
+           << "  bool update(double t_, double* x_) override;\n";
+    }
+    out_ << "  std::span<const SignalInfo> signals() const override;\n\n"
          << " private:\n";
     if (!network_.parameters.empty()) out_ << "  // Parameters\n";
     for (std::size_t i = 0; i < network_.parameters.size(); ++i) {
@@ -107,6 +112,13 @@ class Emitter {
       out_ << "  " << cpp_type(s.type) << " " << names_.signal(static_cast<int>(i)) << " = "
            << zero(s.type) << ";  // " << s.location.line_string() << "\n";
     }
+    if (!network_.discrete_states.empty()) out_ << "  // Discrete states\n";
+    for (std::size_t i = 0; i < network_.discrete_states.size(); ++i) {
+      const auto& d = network_.discrete_states[i];
+      out_ << "  " << cpp_type(d.type) << " " << names_.discrete(static_cast<int>(i)) << " = "
+           << zero(d.type) << ";  // " << d.location.line_string() << "\n";
+    }
+    if (has_discrete_time()) out_ << "  bool started_ = false;  // edges need two instants\n";
     if (!network_.signals.empty()) {
       out_ << "  SignalInfo signals_[" << network_.signals.size() << "];\n";
     }
@@ -214,6 +226,57 @@ class Emitter {
     }
     if (network_.states.empty()) out_ << "  static_cast<void>(dxdt_);\n";
     out_ << "}\n\n";
+  }
+
+  bool has_discrete_time() const {
+    if (!network_.discrete_states.empty()) return true;
+    for (const auto& s : network_.states) {
+      if (s.lower || s.upper) return true;
+    }
+    return false;
+  }
+
+  // reset() and update(): discrete blocks step together at each step boundary (every next value
+  // is computed from the signals before any is stored), and integrator limits are enforced.
+  void discrete_update() {
+    if (!has_discrete_time()) return;
+    const std::string& cls = names_.class_name();
+    out_ << "void " << cls << "::reset() {\n  started_ = false;\n";
+    for (std::size_t i = 0; i < network_.discrete_states.size(); ++i) {
+      const auto& d = network_.discrete_states[i];
+      out_ << "  " << names_.discrete(static_cast<int>(i)) << " = "
+           << expressions_.emit(*d.initial) << ";  // " << d.location.line_string() << "\n";
+    }
+    out_ << "}\n\n";
+    out_ << "bool " << cls << "::update(double t_, double* x_) {\n"
+         << "  bool changed_ = !started_;\n";
+    for (std::size_t i = 0; i < network_.discrete_states.size(); ++i) {
+      const auto& d = network_.discrete_states[i];
+      const std::string& name = names_.discrete(static_cast<int>(i));
+      const std::string next = expressions_.emit(*d.next);
+      out_ << "  const " << cpp_type(d.type) << " next" << i << "_ = "
+           << (d.when ? expressions_.emit(*d.when) + " ? " + next + " : " + name : next)
+           << ";  // " << d.location.line_string() << "\n";
+    }
+    for (std::size_t i = 0; i < network_.discrete_states.size(); ++i) {
+      const std::string& name = names_.discrete(static_cast<int>(i));
+      out_ << "  changed_ = changed_ || next" << i << "_ != " << name << ";\n"
+           << "  " << name << " = next" << i << "_;\n";
+    }
+    for (std::size_t i = 0; i < network_.states.size(); ++i) {
+      const auto& s = network_.states[i];
+      auto limit = [&](const ir::ExprPtr& bound, const char* beyond) {
+        if (!bound) return;
+        const std::string value = expressions_.emit(*bound);
+        out_ << "  if (x_[" << i << "] " << beyond << " " << value << ") {  // " << s.name
+             << " limit, " << s.location.line_string() << "\n"
+             << "    x_[" << i << "] = " << value << ";\n    changed_ = true;\n  }\n";
+      };
+      limit(s.lower, "<");
+      limit(s.upper, ">");
+    }
+    out_ << "  started_ = true;\n  static_cast<void>(t_);\n  static_cast<void>(x_);\n"
+         << "  return changed_;\n}\n\n";
   }
 
   void factory() {

@@ -144,6 +144,8 @@ std::string CppExpression::emit_ref(const ir::Expr& e) const {
     case ir::RefKind::signal: return names_.signal(r.index);
     case ir::RefKind::state: return "x_[" + std::to_string(r.index) + "]";
     case ir::RefKind::time: return "t_";
+    case ir::RefKind::discrete: return names_.discrete(r.index);
+    case ir::RefKind::started: return "started_";
     case ir::RefKind::sensor: {
       if (!plant_) throw InternalError("sensor read without a plant");
       const auto& joint = plant_->joints[static_cast<std::size_t>(r.index)];

@@ -22,7 +22,8 @@ const std::set<std::string, std::less<>>& reserved() {
       // names the generated class and its file already use
       "name", "bind_parameters", "num_states", "initial_state", "state_names", "plant",
       "initial_plant_state", "evaluate", "derivatives", "signals", "std", "dyson", "SignalInfo",
-      "SignalType", "kPlant", "kPlantModel", "kNames", "dyson_make_network", "Network"};
+      "SignalType", "kPlant", "kPlantModel", "kNames", "dyson_make_network", "Network", "reset",
+      "update"};
   return words;
 }
 }  // namespace
@@ -49,6 +50,7 @@ CppNames::CppNames(const ir::Network& network) {
   };
   for (const auto& p : network.parameters) parameters_.push_back(unique(mangle(p.name)));
   for (const auto& s : network.signals) signals_.push_back(unique(mangle(s.name)));
+  for (const auto& d : network.discrete_states) discrete_.push_back(unique(mangle(d.name)));
 }
 
 }  // namespace dyson::compiler::codegen

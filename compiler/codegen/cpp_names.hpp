@@ -17,6 +17,7 @@ class CppNames {
   const std::string& class_name() const { return class_name_; }
   const std::string& parameter(int i) const { return parameters_[static_cast<std::size_t>(i)]; }
   const std::string& signal(int i) const { return signals_[static_cast<std::size_t>(i)]; }
+  const std::string& discrete(int i) const { return discrete_[static_cast<std::size_t>(i)]; }
 
   static std::string mangle(const std::string& dnd_name);
 
@@ -24,6 +25,7 @@ class CppNames {
   std::string class_name_;
   std::vector<std::string> parameters_;
   std::vector<std::string> signals_;
+  std::vector<std::string> discrete_;
 };
 
 }  // namespace dyson::compiler::codegen

@@ -17,7 +17,9 @@ std::string_view type_name(Type t);
 // What a reference names. Inside a module: its parameters, signals (inputs, outputs, locals),
 // continuous states, the outputs of its instances, the plant's sensors, and time. After
 // elaboration (passes/elaborate) only flat parameters, signals, states, sensors and time remain.
-enum class RefKind { parameter, signal, state, instance_output, sensor, time };
+// `discrete` reads a discrete block's state (its value held since the last step boundary);
+// `started` is false until the first step boundary, so that edges cannot fire at t = 0.
+enum class RefKind { parameter, signal, state, discrete, instance_output, sensor, time, started };
 
 enum class SensorQuantity { position, velocity };
 

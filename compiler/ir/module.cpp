@@ -31,4 +31,11 @@ const Module* Program::find(std::string_view name) const {
   return nullptr;
 }
 
+const Constant* Program::find_constant(std::string_view name) const {
+  for (const auto& c : constants) {
+    if (c.name == name) return &c;
+  }
+  return nullptr;
+}
+
 }  // namespace dyson::compiler::ir

@@ -32,7 +32,19 @@ struct Signal {
 struct State {
   std::string name;
   ExprPtr derivative;
-  ExprPtr initial;  // parameters and constants only
+  ExprPtr initial;       // parameters and constants only
+  ExprPtr lower, upper;  // optional limits (constants): the state is held inside them
+  SourceLocation location;
+};
+
+// The state of a discrete block (pre, an edge's memory, hold, a timer's last event, a state
+// machine's state): at every step boundary, `if (when) value = next;`, all blocks at once.
+struct DiscreteState {
+  std::string name;
+  Type type = Type::real;
+  ExprPtr initial;  // constant
+  ExprPtr next;     // over signals, time and discrete states
+  ExprPtr when;     // bool; null: at every step boundary
   SourceLocation location;
 };
 
@@ -79,6 +91,7 @@ struct Module {
   std::vector<Parameter> parameters;
   std::vector<Signal> signals;
   std::vector<State> states;
+  std::vector<DiscreteState> discrete_states;
   std::vector<Instance> instances;
   std::unique_ptr<Plant> plant;  // systems only
   std::vector<Actuator> actuators;
@@ -88,9 +101,18 @@ struct Module {
   std::vector<int> inputs() const;  // signal indices, in declaration order
 };
 
+// A file-level `const`: a named constant expression (of constants), visible in every module.
+struct Constant {
+  std::string name;
+  ExprPtr value;
+  SourceLocation location;
+};
+
 struct Program {
   std::vector<std::unique_ptr<Module>> modules;  // in source order
+  std::vector<Constant> constants;
   const Module* find(std::string_view name) const;
+  const Constant* find_constant(std::string_view name) const;
 };
 
 }  // namespace dyson::compiler::ir

@@ -30,6 +30,14 @@ struct FlatState {
   std::string name;
   ExprPtr initial;
   ExprPtr derivative;
+  ExprPtr lower, upper;  // optional limits
+  SourceLocation location;
+};
+
+struct FlatDiscreteState {
+  std::string name;
+  Type type = Type::real;
+  ExprPtr initial, next, when;
   SourceLocation location;
 };
 
@@ -45,6 +53,7 @@ struct Network {
   std::vector<FlatParameter> parameters;
   std::vector<FlatSignal> signals;
   std::vector<FlatState> states;
+  std::vector<FlatDiscreteState> discrete_states;
   const Plant* plant = nullptr;
   std::vector<int> plant_initial_position;  // per joint: flat parameter index of `.q0`
   std::vector<int> plant_initial_velocity;  // per joint: flat parameter index of `.v0`

@@ -25,6 +25,7 @@ struct Path : x3::position_tagged {
 
 struct Number : x3::position_tagged {
   double value = 0;
+  std::string unit;  // "", "s" or "ms"
 };
 
 struct Boolean : x3::position_tagged {
@@ -131,7 +132,14 @@ struct Import : x3::position_tagged {
   StringLiteral path;
 };
 
-using Item = x3::variant<Import, Module>;
+// const NAME [: type] = value;  at file level, visible in every module.
+struct Constant : x3::position_tagged {
+  Identifier name;
+  boost::optional<TypeName> type;
+  Expression value;
+};
+
+using Item = x3::variant<Import, Constant, Module>;
 
 struct File {
   std::vector<Item> items;

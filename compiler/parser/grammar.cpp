@@ -21,7 +21,7 @@ ParseResult parse(const std::string& text) {
     result.error_message = "expected " + state.error->expected;
   } else {
     result.error_offset = static_cast<std::size_t>(first - text.begin());
-    result.error_message = "expected 'module', 'system' or 'import'";
+    result.error_message = "expected 'module', 'system', 'const' or 'import'";
   }
   return result;
 }

@@ -78,10 +78,11 @@ inline auto keyword_string(const char* word) {
 
 // Words that can never name a signal: the language's keywords, including those of the parts of
 // DND not implemented yet (docs/language.md), so that programs stay valid as the language grows.
+// Words that only mean something in one place (state, initial, entry, after, when, rate) stay
+// usable as names.
 const auto reserved = lexeme[(lit("module") | "system" | "input" | "output" | "signal" |
                               "instance" | "plant" | "import" | "if" | "then" | "else" | "and" |
-                              "or" | "not" | "true" | "false" | "machine" | "state" | "initial" |
-                              "fox" | "const" | "after" | "when" | "entry" | "rate") >>
+                              "or" | "not" | "true" | "false" | "machine" | "fox" | "const") >>
                              !(alnum | '_')];
 
 // Rules whose node has a single member get their attribute through a semantic action (X3
@@ -117,11 +118,17 @@ const x3::real_parser<double, strict_real_policies> unsigned_real;
 
 struct number_class : annotate_position {};
 const x3::rule<number_class, ast::Number> number = "a number";
+// A unit of time may follow a number: `0.3 s`, `20 ms`.
 const auto set_number = [](auto& ctx) {
-  x3::_val(ctx).value = x3::_attr(ctx);
+  x3::_val(ctx).value = boost::fusion::at_c<0>(x3::_attr(ctx));
+  const auto& unit = boost::fusion::at_c<1>(x3::_attr(ctx));
+  x3::_val(ctx).unit = unit ? *unit : std::string();
   x3::_val(ctx).id_first = offset_of(ctx);
 };
-const auto number_def = lexeme[unsigned_real >> !(alpha | '_')][set_number];
+struct time_unit_class;
+const x3::rule<time_unit_class, std::string> time_unit = "a unit of time";
+const auto time_unit_def = lexeme[(x3::string("ms") | x3::string("s")) >> !(alnum | '_')];
+const auto number_def = (lexeme[unsigned_real >> !(alpha | '_')] >> -time_unit)[set_number];
 
 struct boolean_class : annotate_position {};
 const x3::rule<boolean_class, ast::Boolean> boolean = "true or false";
@@ -261,6 +268,7 @@ struct plant_settings_class : annotate_position {};
 struct statement_class : annotate_position {};
 struct module_class : annotate_position {};
 struct import_class : annotate_position {};
+struct constant_class : annotate_position {};
 struct item_class : annotate_position {};
 struct file_class : annotate_position, report_syntax_error {};
 struct statement_end_class;
@@ -279,11 +287,12 @@ const x3::rule<plant_class, ast::Plant> plant = "a plant";
 const x3::rule<statement_class, ast::Statement> statement = "a statement";
 const x3::rule<module_class, ast::Module> module = "a module";
 const x3::rule<import_class, ast::Import> import = "an import";
-const x3::rule<item_class, ast::Item> item = "a module, system or import";
+const x3::rule<constant_class, ast::Constant> constant = "a constant";
+const x3::rule<item_class, ast::Item> item = "a module, system, constant or import";
 const x3::rule<file_class, ast::File> file = "a DND file";
 const x3::rule<statement_end_class> statement_end = "';'";
 const x3::rule<module_end_class> module_end = "a statement or '}'";
-const x3::rule<file_end_class> file_end = "'module', 'system' or 'import'";
+const x3::rule<file_end_class> file_end = "'module', 'system', 'const' or 'import'";
 
 const auto statement_end_def = lit(';');
 const auto module_end_def = lit('}');
@@ -308,16 +317,18 @@ const auto statement_def = declaration | instance | plant | equation;
 const auto module_def = (keyword_string("module") | keyword_string("system")) > identifier >
                         parameters > '{' > *statement > module_end;
 const auto import_def = keyword("import") > string_literal > statement_end;
-const auto item_def = import | module;
+const auto constant_def = keyword("const") > identifier > -(':' > type_name) > '=' > expression >
+                          statement_end;
+const auto item_def = import | constant | module;
 const auto file_def = *item > file_end;
 
-BOOST_SPIRIT_DEFINE(comment, identifier, number, boolean, string_literal, path, type_name)
+BOOST_SPIRIT_DEFINE(comment, identifier, time_unit, number, boolean, string_literal, path, type_name)
 BOOST_SPIRIT_DEFINE(expression, or_operation, and_expression, and_operation, not_expression,
                     not_operation, comparison, comparison_operation, additive, additive_operation,
                     multiplicative, multiplicative_operation, unary, negation, power,
                     power_operation, primary, conditional, call, arguments, argument)
 BOOST_SPIRIT_DEFINE(parameter, parameters, declaration, equation, connections, instance,
-                    plant_setting, plant_settings, plant, statement, module, import, item, file,
+                    plant_setting, plant_settings, plant, statement, module, import, constant, item, file,
                     statement_end, module_end, file_end)
 
 }  // namespace dyson::compiler::parser::grammar

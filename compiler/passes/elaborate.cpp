@@ -14,7 +14,7 @@ struct Frame {
   const ir::Instance* instance = nullptr;  // in the parent; null for the system
   const Frame* parent = nullptr;
   std::string prefix;  // "" for the system, "hold." for its instance hold
-  std::vector<int> parameters, signals, states;
+  std::vector<int> parameters, signals, states, discrete_states;
   std::vector<std::unique_ptr<Frame>> children;  // per instance of the module
 };
 
@@ -35,7 +35,13 @@ class Elaboration {
     }
     for (const auto& s : m.states) {
       frame.states.push_back(static_cast<int>(network_.states.size()));
-      network_.states.push_back({frame.prefix + s.name, nullptr, nullptr, s.location});
+      network_.states.push_back({frame.prefix + s.name, nullptr, nullptr, nullptr, nullptr,
+                                 s.location});
+    }
+    for (const auto& d : m.discrete_states) {
+      frame.discrete_states.push_back(static_cast<int>(network_.discrete_states.size()));
+      network_.discrete_states.push_back(
+          {frame.prefix + d.name, d.type, nullptr, nullptr, nullptr, d.location});
     }
     for (const auto& inst : m.instances) {
       for (const Frame* f = &frame; f; f = f->parent) {
@@ -90,6 +96,15 @@ class Elaboration {
       auto& flat = network_.states[static_cast<std::size_t>(frame.states[i])];
       flat.initial = rewrite(m.states[i].initial, frame);
       flat.derivative = rewrite(m.states[i].derivative, frame);
+      if (m.states[i].lower) flat.lower = rewrite(m.states[i].lower, frame);
+      if (m.states[i].upper) flat.upper = rewrite(m.states[i].upper, frame);
+    }
+    for (std::size_t i = 0; i < m.discrete_states.size(); ++i) {
+      auto& flat = network_.discrete_states[static_cast<std::size_t>(frame.discrete_states[i])];
+      const auto& d = m.discrete_states[i];
+      flat.initial = rewrite(d.initial, frame);
+      flat.next = rewrite(d.next, frame);
+      if (d.when) flat.when = rewrite(d.when, frame);
     }
     for (const auto& child : frame.children) fill(*child);
   }
@@ -104,6 +119,9 @@ class Elaboration {
           break;
         case RefKind::signal: flat.index = frame.signals[static_cast<std::size_t>(r.index)]; break;
         case RefKind::state: flat.index = frame.states[static_cast<std::size_t>(r.index)]; break;
+        case RefKind::discrete:
+          flat.index = frame.discrete_states[static_cast<std::size_t>(r.index)];
+          break;
         case RefKind::instance_output:
           flat.kind = RefKind::signal;
           flat.index = frame.children[static_cast<std::size_t>(r.index)]
@@ -111,7 +129,8 @@ class Elaboration {
           flat.port = 0;
           break;
         case RefKind::sensor:
-        case RefKind::time: return std::make_shared<ir::Expr>(node);
+        case RefKind::time:
+        case RefKind::started: return std::make_shared<ir::Expr>(node);
       }
       return ir::reference(flat, node.type, node.location);
     });
@@ -133,21 +152,25 @@ ir::Network elaborate(const ir::Module& system, Diagnostics& diagnostics) {
   top.module = &system;
   if (!elaboration.allocate(top)) return network;
   elaboration.fill(top);
-  // derivatives() sees only fields, so a derivative that reads a sensor or time directly gets a
-  // signal of its own, computed in evaluate().
-  for (auto& state : network.states) {
-    if (!state.derivative) continue;
+  // derivatives() sees only fields and update() fields and time, not the plant's sensors or
+  // the state vector: an expression there that reads more gets a signal of its own, computed in
+  // evaluate().
+  auto hoist = [&](ir::ExprPtr& e, const std::string& name, bool time_is_input) {
+    if (!e) return;
     bool reads_inputs = false;
-    ir::for_each_ref(*state.derivative, [&](const ir::Ref& r) {
-      reads_inputs |= r.kind == ir::RefKind::sensor || r.kind == ir::RefKind::time ||
-                      r.kind == ir::RefKind::state;
+    ir::for_each_ref(*e, [&](const ir::Ref& r) {
+      reads_inputs |= r.kind == ir::RefKind::sensor || r.kind == ir::RefKind::state ||
+                      (time_is_input && r.kind == ir::RefKind::time);
     });
-    if (!reads_inputs) continue;
+    if (!reads_inputs) return;
     const int index = static_cast<int>(network.signals.size());
-    network.signals.push_back({state.name + ".rate", ir::Type::real, state.derivative,
-                               state.derivative->location, system.name});
-    state.derivative =
-        ir::reference({ir::RefKind::signal, index, 0}, ir::Type::real, state.derivative->location);
+    network.signals.push_back({name, e->type, e, e->location, system.name});
+    e = ir::reference({ir::RefKind::signal, index, 0}, e->type, e->location);
+  };
+  for (auto& state : network.states) hoist(state.derivative, state.name + ".rate", true);
+  for (auto& d : network.discrete_states) {
+    hoist(d.next, d.name + ".next", false);
+    hoist(d.when, d.name + ".when", false);
   }
   if (system.plant) {
     // Initial joint states are parameters too, so `--set arm.hinge.q0=0.3` works.

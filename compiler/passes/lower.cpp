@@ -25,7 +25,9 @@ class ModuleLowering {
         program_(program),
         load_model_(load_model),
         diagnostics_(diagnostics),
-        scope_{file, module, diagnostics} {}
+        scope_{file, module, diagnostics} {
+    scope_.program = &program;
+  }
 
   // Phase 1: what other modules need to know (parameters and ports with their types).
   void declare();
@@ -477,6 +479,32 @@ ir::Program lower(const std::vector<ParsedFile>& files, const PlantModelLoader& 
       module->location = located(*f.source, m->name);
       pending.push_back({f.source, m, module.get()});
       program.modules.push_back(std::move(module));
+    }
+  }
+  // File-level constants first, in order: each may use the ones before it.
+  for (const auto& f : files) {
+    for (const auto& item : f.syntax.items) {
+      const auto* c = boost::get<ast::Constant>(&item);
+      if (!c) continue;
+      const SourceLocation where = located(*f.source, c->name);
+      if (const ir::Constant* existing = program.find_constant(c->name.name)) {
+        diagnostics.error(where, "constant '" + c->name.name + "' is defined twice");
+        diagnostics.note(existing->location, "it is first defined here");
+        continue;
+      }
+      ir::Module scratch;
+      Scope scope(*f.source, scratch, diagnostics);
+      scope.program = &program;
+      ir::ExprPtr value = scope.lower_constant(c->value, 0);
+      if (!value) continue;
+      if (c->type) {
+        const auto t = parse_type(*f.source, *c->type, diagnostics);
+        if (t && *t == ir::Type::boolean && value->type != ir::Type::boolean) {
+          diagnostics.error(where, "constant '" + c->name.name + "' is bool, but its value is real");
+          continue;
+        }
+      }
+      program.constants.push_back({c->name.name, value, where});
     }
   }
   std::vector<std::unique_ptr<ModuleLowering>> lowerings;

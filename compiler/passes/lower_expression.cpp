@@ -2,7 +2,8 @@
 
 #include "runtime/name_suggestions.hpp"
 
-#include <array>
+#include <algorithm>
+#include <optional>
 #include <numbers>
 
 namespace dyson::compiler::passes {
@@ -120,7 +121,7 @@ class ExpressionLowering {
   ExprPtr definition(const ast::Expression& e) {
     if (const ast::Operand* o = innermost(e)) {
       if (const auto* c = boost::get<x3::forward_ast<ast::Call>>(o)) {
-        if (c->get().function.name == "integrate") return integrate(c->get(), target_);
+        if (const auto* b = find_block(c->get().function.name)) return block(c->get(), *b, target_);
       }
     }
     return expression(e);
@@ -142,7 +143,9 @@ class ExpressionLowering {
     return boost::apply_visitor([this](const auto& node) { return this->node(node); }, o);
   }
 
-  ExprPtr node(const ast::Number& n) { return ir::constant(n.value, Type::real, at(n)); }
+  ExprPtr node(const ast::Number& n) {
+    return ir::constant(n.unit == "ms" ? n.value * 1e-3 : n.value, Type::real, at(n));
+  }
   ExprPtr node(const ast::Boolean& b) {
     return ir::constant(b.value ? 1.0 : 0.0, Type::boolean, at(b));
   }
@@ -176,10 +179,11 @@ class ExpressionLowering {
   ExprPtr node(const x3::forward_ast<ast::Call>& c_ast) {
     const ast::Call& c = c_ast.get();
     const std::string& name = c.function.name;
-    if (name == "integrate") return integrate(c, -1);
+    if (const auto* b = find_block(name)) return block(c, *b, -1);
     const auto* builtin = find_function(name);
     if (!builtin) {
-      std::vector<std::string_view> names{"integrate"};
+      std::vector<std::string_view> names{"integrate", "pre",   "rising", "falling", "edge",
+                                          "hold",      "since", "pulse",  "gate"};
       for (const auto& f : kFunctions) names.push_back(f.name);
       diagnostics().error(at(c.function),
                           "unknown function '" + name + "'" + runtime::did_you_mean(name, names));
@@ -211,64 +215,218 @@ class ExpressionLowering {
     return nullptr;
   }
 
-  // integrate(u, init = x0): a continuous state with derivative u. As the whole definition of
-  // a signal it is that signal; elsewhere it gets a hidden signal of its own.
-  ExprPtr integrate(const ast::Call& c, int signal) {
-    if (constant_mode()) {
-      diagnostics().error(at(c.function),
-                          "integrate() is a block, not a constant: it cannot "
-                          "appear in a parameter value");
-      return nullptr;
+  // --- Blocks: calls that own state -------------------------------------------------------
+
+  struct BlockSignature {
+    std::string_view name;
+    std::vector<std::string_view> arguments;  // in positional order
+    std::size_t required;                     // the first `required` must be given
+    std::string_view usage;
+  };
+
+  static const BlockSignature* find_block(std::string_view name) {
+    static const std::vector<BlockSignature> blocks{
+        {"integrate", {"input", "init", "min", "max"}, 1, "integrate(u, init = 0, min = .., max = ..)"},
+        {"pre", {"input", "init"}, 1, "pre(x, init = 0)"},
+        {"rising", {"input"}, 1, "rising(condition)"},
+        {"falling", {"input"}, 1, "falling(condition)"},
+        {"edge", {"input"}, 1, "edge(condition)"},
+        {"hold", {"input", "when", "init"}, 2, "hold(x, when = event, init = 0)"},
+        {"since", {"input"}, 1, "since(event)"},
+        {"pulse", {"input", "duration"}, 2, "pulse(event, duration)"},
+        {"gate", {"input", "when"}, 2, "gate(x, when = condition)"},
+    };
+    for (const auto& b : blocks) {
+      if (b.name == name) return &b;
     }
-    const ast::Expression* input = nullptr;
-    const ast::Expression* init = nullptr;
+    return nullptr;
+  }
+
+  // Matches a call's arguments (positional, then named) to a block's signature.
+  std::optional<std::vector<const ast::Expression*>> bind(const ast::Call& c,
+                                                          const BlockSignature& block) {
+    std::vector<const ast::Expression*> bound(block.arguments.size(), nullptr);
+    const std::string name(block.name);
     for (std::size_t i = 0; i < c.arguments.size(); ++i) {
       const auto& a = c.arguments[i];
-      const std::string key = a.name ? a.name->name : (i == 0 ? "input" : i == 1 ? "init" : "");
-      const ast::Expression** slot = key == "input" ? &input : key == "init" ? &init : nullptr;
-      if (!slot) {
-        diagnostics().error(at(a), a.name ? "integrate() has no argument '" + key +
-                                                "'; it takes (input, init = value)"
-                                          : std::string("integrate() takes (input, init = value)"));
-        return nullptr;
+      std::size_t slot = i;
+      if (a.name) {
+        const auto it = std::find(block.arguments.begin(), block.arguments.end(), a.name->name);
+        if (it == block.arguments.end()) {
+          diagnostics().error(at(*a.name), name + "() has no argument '" + a.name->name +
+                                               "'; it is " + std::string(block.usage));
+          return std::nullopt;
+        }
+        slot = static_cast<std::size_t>(it - block.arguments.begin());
+      } else if (i >= block.arguments.size()) {
+        diagnostics().error(at(a), "too many arguments: " + std::string(block.usage));
+        return std::nullopt;
       }
-      if (*slot) {
-        diagnostics().error(at(a), "integrate() argument '" + key + "' is given twice");
-        return nullptr;
+      if (bound[slot]) {
+        diagnostics().error(at(a), name + "() argument '" + std::string(block.arguments[slot]) +
+                                       "' is given twice");
+        return std::nullopt;
       }
-      *slot = &a.value;
+      bound[slot] = &a.value;
     }
-    if (!input) {
-      diagnostics().error(at(c.function), "integrate() needs an input: integrate(u, init = 0)");
+    for (std::size_t i = 0; i < block.required; ++i) {
+      if (!bound[i]) {
+        diagnostics().error(at(c.function), name + "() needs its '" +
+                                                std::string(block.arguments[i]) + "': " +
+                                                std::string(block.usage));
+        return std::nullopt;
+      }
+    }
+    return bound;
+  }
+
+  ExprPtr block(const ast::Call& c, const BlockSignature& signature, int signal) {
+    const std::string name(signature.name);
+    if (constant_mode()) {
+      diagnostics().error(at(c.function), name + "() is a block, not a constant: it cannot "
+                                                 "appear in a parameter value");
       return nullptr;
     }
-    ExprPtr derivative = expression(*input);
-    ExprPtr initial =
-        init ? scope_.lower_constant(*init, static_cast<int>(scope_.module_.parameters.size()))
-             : ir::constant(0.0, Type::real, at(c));
-    if (!derivative || !initial) return nullptr;
-    ir::Module& m = scope_.module_;
-    std::string name;
-    if (signal >= 0) {
-      name = m.signals[static_cast<std::size_t>(signal)].name;
-    } else {
-      const std::string owner =
-          target_ >= 0 ? m.signals[static_cast<std::size_t>(target_)].name + "." : "";
-      name = owner + "integral" + std::to_string(++scope_.hidden_integrals_);
+    auto args = bind(c, signature);
+    if (!args) return nullptr;
+    const SourceLocation where = at(c);
+    const int all_parameters = static_cast<int>(scope_.module_.parameters.size());
+    auto constant_or = [&](std::size_t i, ExprPtr fallback) -> ExprPtr {
+      return (*args)[i] ? scope_.lower_constant(*(*args)[i], all_parameters) : fallback;
+    };
+    auto boolean = [&](std::size_t i) -> ExprPtr {
+      ExprPtr e = expression(*(*args)[i]);
+      if (e && e->type != Type::boolean) {
+        diagnostics().error(located(scope_.file_, *(*args)[i]),
+                            name + "() needs a bool '" + std::string(signature.arguments[i]) +
+                                "', but this is real; compare it, e.g. 'x > 0'");
+        return nullptr;
+      }
+      return e;
+    };
+    const auto zero = ir::constant(0.0, Type::real, where);
+    const auto time = ir::reference({RefKind::time, 0, 0}, Type::real, where);
+
+    if (name == "integrate") {
+      ExprPtr input = expression(*(*args)[0]);
+      ExprPtr initial = constant_or(1, zero);
+      ExprPtr lower = (*args)[2] ? constant_or(2, nullptr) : nullptr;
+      ExprPtr upper = (*args)[3] ? constant_or(3, nullptr) : nullptr;
+      if (!input || !initial || ((*args)[2] && !lower) || ((*args)[3] && !upper)) return nullptr;
+      return integrate(input, initial, lower, upper, signal, where);
     }
-    const int state = static_cast<int>(m.states.size());
-    m.states.push_back({name, derivative, initial, at(c)});
-    ExprPtr value = ir::reference({RefKind::state, state, 0}, Type::real, at(c));
-    if (signal >= 0) return value;
+    if (name == "gate") {
+      ExprPtr input = expression(*(*args)[0]);
+      ExprPtr when = boolean(1);
+      if (!input || !when) return nullptr;
+      const auto off = input->type == Type::boolean ? ir::constant(0, Type::boolean, where) : zero;
+      return ir::select(when, input, off, where);
+    }
+    if (name == "pre") {
+      ExprPtr input = expression(*(*args)[0]);
+      if (!input) return nullptr;
+      ExprPtr initial = constant_or(1, ir::constant(0.0, input->type, where));
+      if (!initial) return nullptr;
+      return discrete(name, input->type, initial, input, nullptr, signal, where);
+    }
+    if (name == "rising" || name == "falling" || name == "edge") {
+      // The previous value of the condition; an edge needs two instants, so none at t = 0.
+      ExprPtr now = boolean(0);
+      if (!now) return nullptr;
+      ExprPtr before = discrete(name, Type::boolean, ir::constant(0, Type::boolean, where), now,
+                                nullptr, -1, where);
+      ExprPtr change =
+          name == "rising"    ? ir::binary(Op::logical_and, now, ir::unary(Op::logical_not, before, where), where)
+          : name == "falling" ? ir::binary(Op::logical_and, ir::unary(Op::logical_not, now, where), before, where)
+                              : ir::binary(Op::not_equal, now, before, where);
+      const auto started = ir::reference({RefKind::started, 0, 0}, Type::boolean, where);
+      return ir::binary(Op::logical_and, started, change, where);
+    }
+    if (name == "hold") {
+      ExprPtr input = expression(*(*args)[0]);
+      ExprPtr when = boolean(1);
+      if (!input || !when) return nullptr;
+      ExprPtr initial = constant_or(2, ir::constant(0.0, input->type, where));
+      if (!initial) return nullptr;
+      return discrete(name, input->type, initial, input, when, signal, where);
+    }
+    if (name == "since") {
+      // The time of the last event (the start until there is one).
+      ExprPtr when = boolean(0);
+      if (!when) return nullptr;
+      ExprPtr last = discrete(name, Type::real, zero, time, when, -1, where);
+      return ir::binary(Op::subtract, time, last, where);
+    }
+    // pulse(event, duration): true for `duration` after each event.
+    ExprPtr when = boolean(0);
+    ExprPtr duration = constant_or(1, nullptr);
+    if (!when || !duration) return nullptr;
+    ExprPtr last = discrete(name, Type::real, ir::unary(Op::negate, duration, where), time, when,
+                            -1, where);
+    return ir::binary(Op::less, ir::binary(Op::subtract, time, last, where), duration, where);
+  }
+
+  // A name for a block's state: the signal it defines, or `signal.blockN`.
+  std::string state_name(std::string_view block, int signal) {
+    ir::Module& m = scope_.module_;
+    if (signal >= 0) return m.signals[static_cast<std::size_t>(signal)].name;
+    const std::string owner =
+        target_ >= 0 ? m.signals[static_cast<std::size_t>(target_)].name + "." : "";
+    return owner + std::string(block) + std::to_string(++scope_.hidden_blocks_);
+  }
+
+  // A hidden signal that holds a block's output, so the block reads like a signal everywhere.
+  ExprPtr hidden_signal(const std::string& name, ExprPtr value) {
+    ir::Module& m = scope_.module_;
     ir::Signal hidden;
     hidden.name = name;
     hidden.kind = SignalKind::local;
+    hidden.type = value->type;
     hidden.definition = value;
-    hidden.location = hidden.definition_location = at(c);
+    hidden.location = hidden.definition_location = value->location;
     const int index = static_cast<int>(m.signals.size());
     m.signals.push_back(std::move(hidden));
     scope_.done_.insert(index);
-    return ir::reference({RefKind::signal, index, 0}, Type::real, at(c));
+    return ir::reference({RefKind::signal, index, 0}, value->type, value->location);
+  }
+
+  // integrate(u, init, min, max): a continuous state with derivative u. As the whole definition
+  // of a signal it is that signal; elsewhere it gets a hidden signal of its own.
+  ExprPtr integrate(ExprPtr derivative, ExprPtr initial, ExprPtr lower, ExprPtr upper,
+                    int signal, SourceLocation where) {
+    ir::Module& m = scope_.module_;
+    const std::string name = state_name("integral", signal);
+    const int state = static_cast<int>(m.states.size());
+    m.states.push_back({name, derivative, initial, lower, upper, where});
+    ExprPtr value = ir::reference({RefKind::state, state, 0}, Type::real, where);
+    ExprPtr output = signal >= 0 ? ir::reference({RefKind::signal, signal, 0}, Type::real, where)
+                                 : hidden_signal(name, value);
+    if (lower || upper) {
+      // At a limit the state stops: no derivative that would push it further out.
+      ExprPtr out_low = lower ? ir::binary(Op::logical_and,
+                                           ir::binary(Op::less_equal, output, lower, where),
+                                           ir::binary(Op::less, derivative, ir::constant(0, Type::real, where), where), where)
+                              : nullptr;
+      ExprPtr out_high = upper ? ir::binary(Op::logical_and,
+                                            ir::binary(Op::greater_equal, output, upper, where),
+                                            ir::binary(Op::greater, derivative, ir::constant(0, Type::real, where), where), where)
+                               : nullptr;
+      ExprPtr stop = out_low && out_high ? ir::binary(Op::logical_or, out_low, out_high, where)
+                                         : (out_low ? out_low : out_high);
+      m.states[static_cast<std::size_t>(state)].derivative =
+          ir::select(stop, ir::constant(0, Type::real, where), derivative, where);
+    }
+    return signal >= 0 ? value : output;
+  }
+
+  ExprPtr discrete(std::string_view block, Type type, ExprPtr initial, ExprPtr next, ExprPtr when,
+                   int signal, SourceLocation where) {
+    ir::Module& m = scope_.module_;
+    // A block that is a signal's whole definition shares its name; its state is `name.state`.
+    const std::string name = state_name(block, signal) + (signal >= 0 ? ".state" : "");
+    const int index = static_cast<int>(m.discrete_states.size());
+    m.discrete_states.push_back({name, type, initial, next, when, where});
+    return ir::reference({RefKind::discrete, index, 0}, type, where);
   }
 
   ExprPtr node(const ast::Path& p) {
@@ -295,6 +453,14 @@ class ExpressionLowering {
       if (const int i = m.find_signal(head); i >= 0) {
         if (constant_mode()) return not_constant(where, head);
         return ir::reference({RefKind::signal, i, 0}, scope_.signal_type(i), where);
+      }
+      if (scope_.program) {
+        if (const ir::Constant* c = scope_.program->find_constant(head)) {
+          // A constant is its (constant) value, inlined where it is used.
+          return ir::substitute(c->value, [](const ir::Ref&, const ir::Expr& e) {
+            return std::make_shared<ir::Expr>(e);
+          });
+        }
       }
       if (scope_.find_instance(head) >= 0) {
         diagnostics().error(

@@ -28,12 +28,14 @@ class Scope {
  public:
   Scope(const SourceFile& file, ir::Module& module, Diagnostics& diagnostics)
       : file_(file), module_(module), diagnostics_(diagnostics) {}
+  // Constants are lowered with a scope of their own (an empty module).
 
   // Signals declared without a type: they take their definition's type.
   std::set<int> untyped;
   // The equation of each defined signal, lowered on demand by define().
   std::map<int, PendingDefinition> definitions;
   const std::vector<PlantModelInfo::Joint>* plant_joints = nullptr;
+  const ir::Program* program = nullptr;  // for file-level constants
 
   // Lowers the pending definition of a signal (once).
   void define(int signal);
@@ -56,7 +58,7 @@ class Scope {
   Diagnostics& diagnostics_;
   std::set<int> in_progress_;
   std::set<int> done_;
-  int hidden_integrals_ = 0;
+  int hidden_blocks_ = 0;
 };
 
 }  // namespace dyson::compiler::passes

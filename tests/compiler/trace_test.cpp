@@ -32,3 +32,69 @@ TEST(Trace, HarmonicOscillatorFollowsCosine) {
 }
 
 }  // namespace
+
+namespace {
+
+using dyson::test_support::read_trace;
+using dyson::test_support::WorkDirectory;
+
+// A first-order lag's step response is 1 - exp(-t / tau) to RK4 accuracy.
+TEST(Trace, FirstOrderLagStepResponse) {
+  WorkDirectory work;
+  const auto file = work.file("lag.csv");
+  const auto run = work.run("tests/compiler/trace/first_order_lag.dnd",
+                            {"--until", "2", "--dt", "0.001", "--trace", file.string()});
+  ASSERT_EQ(run.exit_code, 0) << run.stderr_text;
+  const auto trace = read_trace(file);
+  const auto time = trace.column("time"), y = trace.column("y");
+  for (std::size_t i = 0; i < time.size(); ++i) {
+    ASSERT_NEAR(y[i], 1.0 - std::exp(-time[i] / 0.25), 1e-12) << "t = " << time[i];
+  }
+}
+
+// Edges fire exactly once per crossing, at the first sample past it; hold keeps the time of the
+// last rising edge; since() counts from it; pre() is the previous sample.
+TEST(Trace, EdgesHoldAndTimersAtCrossings) {
+  WorkDirectory work;
+  const auto file = work.file("events.csv");
+  const double dt = 0.001;
+  const auto run = work.run("tests/compiler/trace/discrete_events.dnd",
+                            {"--until", "3.2", "--dt", "0.001", "--trace", file.string()});
+  ASSERT_EQ(run.exit_code, 0) << run.stderr_text;
+  const auto trace = read_trace(file);
+  const auto time = trace.column("time"), wave = trace.column("wave");
+  const auto up = trace.column("up"), down = trace.column("down");
+  const auto sampled = trace.column("sampled"), elapsed = trace.column("elapsed");
+  const auto previous = trace.column("previous");
+  // sin(2 pi t) > 0.5 for t in (1/12, 5/12) + k: rising at k + 1/12, falling at k + 5/12.
+  std::vector<double> rises, falls;
+  for (std::size_t i = 0; i < time.size(); ++i) {
+    if (up[i] != 0) rises.push_back(time[i]);
+    if (down[i] != 0) falls.push_back(time[i]);
+  }
+  ASSERT_EQ(rises.size(), 4u);
+  ASSERT_EQ(falls.size(), 3u);
+  for (std::size_t k = 0; k < rises.size(); ++k) {
+    const double crossing = static_cast<double>(k) + 1.0 / 12.0;
+    EXPECT_GE(rises[k], crossing);
+    EXPECT_LT(rises[k], crossing + dt + 1e-12);
+  }
+  for (std::size_t k = 0; k < falls.size(); ++k) {
+    const double crossing = static_cast<double>(k) + 5.0 / 12.0;
+    EXPECT_GE(falls[k], crossing);
+    EXPECT_LT(falls[k], crossing + dt + 1e-12);
+  }
+  for (std::size_t i = 1; i < time.size(); ++i) {
+    // The held value and the timer change only after an edge (their outputs hold still for the
+    // step after the boundary that sampled them).
+    double last_rise = -1;
+    for (double r : rises) {
+      if (r < time[i] - 1e-12) last_rise = r;
+    }
+    ASSERT_DOUBLE_EQ(sampled[i], last_rise) << "t = " << time[i];
+    ASSERT_NEAR(elapsed[i], time[i] - (last_rise < 0 ? 0.0 : last_rise), 1e-12);
+    ASSERT_DOUBLE_EQ(previous[i], wave[i - 1]) << "t = " << time[i];
+  }
+}
+
+}  // namespace
