@@ -42,6 +42,5 @@ target_link_libraries(dyson_compiler PUBLIC dyson_parser dyson_runtime dyson_dyn
 # `dyson build` needs the libraries it links simulators against to exist.
 add_dependencies(dyson_compiler dyson_simulator_main)
 
-add_executable(dyson cli/main.cpp cli/dynamics_command.cpp)
-target_link_libraries(dyson PRIVATE dyson_compiler CLI11::CLI11 nlohmann_json::nlohmann_json
-                                    dyson_warnings)
+add_executable(dyson cli/main.cpp)
+target_link_libraries(dyson PRIVATE dyson_compiler CLI11::CLI11 dyson_warnings)
