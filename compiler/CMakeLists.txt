@@ -28,6 +28,7 @@ add_library(dyson_compiler STATIC
   ir/module.cpp
   passes/lower.cpp
   passes/lower_expression.cpp
+  passes/lower_machine.cpp
   passes/elaborate.cpp
   passes/schedule.cpp
   codegen/cpp_names.cpp

@@ -119,7 +119,29 @@ struct Plant : x3::position_tagged {
   std::vector<PlantSetting> settings;
 };
 
-using Statement = x3::variant<Declaration, Instance, Plant, Equation>;
+// -> target when condition;   or   -> target after duration;
+struct Transition : x3::position_tagged {
+  Identifier target;
+  std::string kind;  // "when" or "after"
+  Expression condition;
+};
+
+using StateItem = x3::variant<Transition, Equation>;
+
+struct MachineState : x3::position_tagged {
+  Identifier name;
+  std::vector<StateItem> items;
+};
+
+// machine NAME initial STATE { output ...; state S { out = ...; -> T when c; } ... }
+struct Machine : x3::position_tagged {
+  Identifier name;
+  Identifier initial;
+  std::vector<Declaration> outputs;
+  std::vector<MachineState> states;
+};
+
+using Statement = x3::variant<Declaration, Instance, Plant, Machine, Equation>;
 
 struct Module : x3::position_tagged {
   std::string kind;  // "module" or "system"

@@ -266,6 +266,13 @@ struct plant_setting_class : annotate_position {};
 struct plant_class : annotate_position {};
 struct plant_settings_class : annotate_position {};
 struct statement_class : annotate_position {};
+struct transition_class : annotate_position {};
+struct transition_kind_class;
+struct state_item_class : annotate_position {};
+struct machine_state_class : annotate_position {};
+struct machine_class : annotate_position {};
+struct machine_end_class;
+struct state_end_class;
 struct module_class : annotate_position {};
 struct import_class : annotate_position {};
 struct constant_class : annotate_position {};
@@ -285,6 +292,13 @@ const x3::rule<plant_setting_class, ast::PlantSetting> plant_setting = "a plant 
 const x3::rule<plant_settings_class, std::vector<ast::PlantSetting>> plant_settings = "'{' or ';'";
 const x3::rule<plant_class, ast::Plant> plant = "a plant";
 const x3::rule<statement_class, ast::Statement> statement = "a statement";
+const x3::rule<transition_class, ast::Transition> transition = "a transition";
+const x3::rule<transition_kind_class, std::string> transition_kind = "'when' or 'after'";
+const x3::rule<state_item_class, ast::StateItem> state_item = "a transition or an equation";
+const x3::rule<machine_state_class, ast::MachineState> machine_state = "a state";
+const x3::rule<machine_class, ast::Machine> machine = "a state machine";
+const x3::rule<machine_end_class> machine_end = "'state' or '}'";
+const x3::rule<state_end_class> state_end = "an equation, a transition ('-> state when ...') or '}'";
 const x3::rule<module_class, ast::Module> module = "a module";
 const x3::rule<import_class, ast::Import> import = "an import";
 const x3::rule<constant_class, ast::Constant> constant = "a constant";
@@ -313,7 +327,15 @@ const auto plant_settings_def =
     ('{' > *plant_setting > '}') | (lit(';') >> x3::attr(std::vector<ast::PlantSetting>()));
 const auto plant_def =
     keyword("plant") > identifier > '=' > identifier > '(' > string_literal > ')' > plant_settings;
-const auto statement_def = declaration | instance | plant | equation;
+const auto transition_kind_def = keyword_string("when") | keyword_string("after");
+const auto transition_def = lit("->") > identifier > transition_kind > expression > statement_end;
+const auto state_item_def = transition | equation;
+const auto state_end_def = lit('}');
+const auto machine_state_def = keyword("state") > identifier > '{' > *state_item > state_end;
+const auto machine_end_def = lit('}');
+const auto machine_def = keyword("machine") > identifier > keyword("initial") > identifier > '{' >
+                         *declaration > +machine_state > machine_end;
+const auto statement_def = declaration | instance | plant | machine | equation;
 const auto module_def = (keyword_string("module") | keyword_string("system")) > identifier >
                         parameters > '{' > *statement > module_end;
 const auto import_def = keyword("import") > string_literal > statement_end;
@@ -328,7 +350,9 @@ BOOST_SPIRIT_DEFINE(expression, or_operation, and_expression, and_operation, not
                     multiplicative, multiplicative_operation, unary, negation, power,
                     power_operation, primary, conditional, call, arguments, argument)
 BOOST_SPIRIT_DEFINE(parameter, parameters, declaration, equation, connections, instance,
-                    plant_setting, plant_settings, plant, statement, module, import, constant, item, file,
+                    plant_setting, plant_settings, plant, transition_kind, transition, state_item,
+                    state_end, machine_state, machine_end, machine, statement, module, import,
+                    constant, item, file,
                     statement_end, module_end, file_end)
 
 }  // namespace dyson::compiler::parser::grammar

@@ -1,6 +1,7 @@
 #include "compiler/passes/lower.hpp"
 
 #include "compiler/passes/lower_expression.hpp"
+#include "compiler/passes/lower_machine.hpp"
 #include "runtime/name_suggestions.hpp"
 
 #include <map>
@@ -56,6 +57,13 @@ class ModuleLowering {
   std::map<std::string, SourceLocation, std::less<>> declared_;
   std::vector<SourceLocation> actuator_drivers_;  // per plant joint: where it is driven
   std::vector<PlantModelInfo::Joint> model_joints_;
+  // Actuator equations, lowered once every equation is registered.
+  struct PendingActuator {
+    const ast::Expression* value;
+    SourceLocation location;
+    int joint;
+  };
+  std::vector<PendingActuator> pending_actuators_;
 };
 
 bool ModuleLowering::claim_name(const ast::Identifier& name, const char* what) {
@@ -132,6 +140,9 @@ void ModuleLowering::declare() {
   for (const auto& p : syntax_.parameters) declare_parameter(p);
   for (const auto& statement : syntax_.body) {
     if (const auto* d = boost::get<ast::Declaration>(&statement)) declare_signal(*d);
+    if (const auto* m = boost::get<ast::Machine>(&statement)) {
+      if (claim_name(m->name, "machine")) declare_machine(file_, *m, module_, scope_, diagnostics_);
+    }
   }
 }
 
@@ -170,9 +181,8 @@ void ModuleLowering::define() {
       if (module_.instances.size() > before) instance_syntax.push_back(inst);
     }
   }
-  for (std::size_t i = 0; i < instance_syntax.size(); ++i) {
-    connect_instance(module_.instances[i], *instance_syntax[i]);
-  }
+  // Every equation is registered before any expression is lowered, so that a signal declared
+  // without a type has its definition ready when something reads it.
   for (const auto& statement : syntax_.body) {
     if (const auto* d = boost::get<ast::Declaration>(&statement)) {
       const int index = module_.find_signal(d->name.name);
@@ -181,6 +191,21 @@ void ModuleLowering::define() {
       }
     } else if (const auto* e = boost::get<ast::Equation>(&statement)) {
       lower_equation(e->target, e->value, at(*e));
+    }
+  }
+  for (std::size_t i = 0; i < instance_syntax.size(); ++i) {
+    connect_instance(module_.instances[i], *instance_syntax[i]);
+  }
+  for (const auto& statement : syntax_.body) {
+    if (const auto* m = boost::get<ast::Machine>(&statement)) {
+      if (scope_.machines.count(m->name.name)) {
+        define_machine(file_, *m, module_, scope_, diagnostics_);
+      }
+    }
+  }
+  for (const auto& a : pending_actuators_) {
+    if (auto e = scope_.lower_signal_expression(*a.value, -1)) {
+      module_.actuators.push_back({a.joint, e, a.location});
     }
   }
   // Definitions are lowered on demand (an untyped signal takes its definition's type), so the
@@ -238,8 +263,7 @@ void ModuleLowering::lower_equation(const ast::Path& target, const ast::Expressi
       return;
     }
     actuator_drivers_[static_cast<std::size_t>(j)] = loc;
-    auto e = scope_.lower_signal_expression(value, -1);
-    if (e) module_.actuators.push_back({j, e, loc});
+    pending_actuators_.push_back({&value, loc, j});
     return;
   }
   const int inst = scope_.find_instance(head);

@@ -476,6 +476,24 @@ class ExpressionLowering {
       diagnostics().error(where, "unknown name '" + head + "'" + scope_.suggest_signal(head));
       return nullptr;
     }
+    if (scope_.machines.count(head)) {
+      if (constant_mode()) return not_constant(where, head + "." + p.parts[1].name);
+      const std::string member = head + "." + p.parts[1].name;
+      const int s = p.parts.size() == 2 ? m.find_signal(member) : -1;
+      if (s < 0) {
+        std::vector<std::string_view> members;
+        for (const auto& sig : m.signals) {
+          if (sig.name.rfind(head + ".", 0) == 0 && sig.name.find(".next") == std::string::npos) {
+            members.push_back(std::string_view(sig.name).substr(head.size() + 1));
+          }
+        }
+        diagnostics().error(at(p.parts[1]), "machine " + head + " has no output or state '" +
+                                                p.parts[1].name + "'" +
+                                                runtime::did_you_mean(p.parts[1].name, members));
+        return nullptr;
+      }
+      return ir::reference({RefKind::signal, s, 0}, scope_.signal_type(s), where);
+    }
     if (const int inst = scope_.find_instance(head); inst >= 0) {
       if (constant_mode()) return not_constant(where, head + "." + p.parts[1].name);
       const ir::Instance& instance = m.instances[static_cast<std::size_t>(inst)];
@@ -528,6 +546,13 @@ class ExpressionLowering {
   int target_;
   int parameter_limit_;  // >= 0: constant mode
 };
+
+void Scope::set_definition(int signal, ExprPtr value, SourceLocation where) {
+  ir::Signal& s = module_.signals[static_cast<std::size_t>(signal)];
+  s.definition = std::move(value);
+  s.definition_location = where;
+  done_.insert(signal);
+}
 
 void Scope::define(int signal) {
   if (done_.count(signal) || in_progress_.count(signal)) return;

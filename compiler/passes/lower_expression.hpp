@@ -36,6 +36,11 @@ class Scope {
   std::map<int, PendingDefinition> definitions;
   const std::vector<PlantModelInfo::Joint>* plant_joints = nullptr;
   const ir::Program* program = nullptr;  // for file-level constants
+  // State machines of the module: `hop.x` reads the signal named "hop.x".
+  std::set<std::string, std::less<>> machines;
+
+  // Sets a signal's definition directly (blocks built from several pieces, like machines).
+  void set_definition(int signal, ir::ExprPtr value, SourceLocation where);
 
   // Lowers the pending definition of a signal (once).
   void define(int signal);

@@ -98,3 +98,39 @@ TEST(Trace, EdgesHoldAndTimersAtCrossings) {
 }
 
 }  // namespace
+
+namespace {
+
+// A state machine's transitions happen at the first step boundary where their guard holds, and
+// each state's outputs apply from that boundary on: transition times checked to one step.
+TEST(Trace, StateMachineTransitionTimes) {
+  dyson::test_support::WorkDirectory work;
+  const auto file = work.file("machine.csv");
+  const auto run = work.run("tests/compiler/trace/state_machine.dnd",
+                            {"--until", "1.5", "--dt", "0.001", "--trace", file.string()});
+  ASSERT_EQ(run.exit_code, 0) << run.stderr_text;
+  const auto trace = dyson::test_support::read_trace(file);
+  const auto time = trace.column("time"), state = trace.column("state");
+  const auto level = trace.column("level");
+  // Each logged row shows the state before that boundary's update: entries appear one row later.
+  std::vector<std::pair<double, double>> changes;  // (time first seen, new state)
+  for (std::size_t i = 1; i < time.size(); ++i) {
+    if (state[i] != state[i - 1]) changes.emplace_back(time[i], state[i]);
+    ASSERT_EQ(level[i], state[i] == 0 ? 0.0 : state[i]) << "t = " << time[i];
+  }
+  // idle(0) -> run(1) at 0.3; run -> rest(2) after 0.25 s; rest -> idle after 0.1 s; idle -> run.
+  const std::vector<double> expected_states{1, 2, 0, 1, 2, 0, 1, 2};
+  ASSERT_GE(changes.size(), 6u);
+  double entry = 0.3;
+  const double dt = 0.001;
+  for (std::size_t k = 0; k < 6; ++k) {
+    EXPECT_EQ(changes[k].second, expected_states[k]) << "change " << k;
+    // The transition is taken at the boundary `entry` (to a step), and shows one row later.
+    EXPECT_NEAR(changes[k].first, entry + dt, 0.5 * dt + 1e-9) << "change " << k;
+    // One transition per boundary: leaving idle at once still takes one step.
+    const double dwell = expected_states[k] == 1 ? 0.25 : expected_states[k] == 2 ? 0.1 : dt;
+    entry = changes[k].first - dt + dwell;
+  }
+}
+
+}  // namespace
