@@ -23,6 +23,8 @@ find_package(nlohmann_json 3 REQUIRED)
 add_library(dyson_warnings INTERFACE)
 target_compile_options(dyson_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
                                                 -Wno-sign-conversion -Werror)
+# GCC 12 reports -Wrestrict wrongly on std::string concatenation at -O2/-O3 (GCC bug 105329).
+target_compile_options(dyson_warnings INTERFACE $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 
 # The parts, in dependency order: the compiler checks plant bindings against dynamics models.
 foreach(part dynamics runtime compiler)

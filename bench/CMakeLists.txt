@@ -1,7 +1,18 @@
 # Google Benchmarks: each reports ratios against a baseline measured in the same run.
+# dynamics_bench times dyson against MuJoCo and is built only when MuJoCo is installed.
+include(${PROJECT_SOURCE_DIR}/tests/dynamics/mujoco_dependency.cmake)
 file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
 foreach(src ${bench_sources})
   get_filename_component(name ${src} NAME_WE)
+  if(name STREQUAL "dynamics_bench" AND NOT TARGET dyson_mujoco)
+    message(STATUS "MuJoCo not found: not building dynamics_bench")
+    continue()
+  endif()
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE dyson_dynamics dyson_runtime benchmark::benchmark dyson_warnings)
 endforeach()
+if(TARGET dynamics_bench)
+  target_sources(dynamics_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/dynamics/mujoco_model.cpp)
+  target_link_libraries(dynamics_bench PRIVATE dyson_mujoco)
+  target_compile_definitions(dynamics_bench PRIVATE DYSON_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+endif()

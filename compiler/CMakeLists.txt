@@ -26,6 +26,7 @@ add_library(dyson_compiler STATIC
   diagnostics.cpp
   ir/expr.cpp
   ir/module.cpp
+  ir/print.cpp
   passes/lower.cpp
   passes/lower_expression.cpp
   passes/lower_machine.cpp
@@ -34,7 +35,9 @@ add_library(dyson_compiler STATIC
   codegen/cpp_names.cpp
   codegen/cpp_expression.cpp
   codegen/cpp_emitter.cpp
+  codegen/dot_emitter.cpp
   driver/compilation.cpp
+  driver/process.cpp
   driver/simulator_build.cpp)
 target_include_directories(dyson_compiler PUBLIC ${PROJECT_SOURCE_DIR}
                                                  ${CMAKE_CURRENT_BINARY_DIR}/generated)
@@ -43,5 +46,6 @@ target_link_libraries(dyson_compiler PUBLIC dyson_parser dyson_runtime dyson_dyn
 # `dyson build` needs the libraries it links simulators against to exist.
 add_dependencies(dyson_compiler dyson_simulator_main)
 
-add_executable(dyson cli/main.cpp)
-target_link_libraries(dyson PRIVATE dyson_compiler CLI11::CLI11 dyson_warnings)
+add_executable(dyson cli/main.cpp cli/dynamics_command.cpp)
+target_link_libraries(dyson PRIVATE dyson_compiler CLI11::CLI11 nlohmann_json::nlohmann_json
+                                    dyson_warnings)

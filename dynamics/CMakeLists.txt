@@ -1,21 +1,29 @@
 # dyson_dynamics: spatial algebra, the articulated-body model (loaded from URDF), and the
 # dynamics algorithms (ABA, RNEA, CRBA) on a const Model and a preallocated Data.
+# Dyson's URDF extension (dyson: elements) is read with tinyxml2 (Debian: libtinyxml2-dev).
+find_package(tinyxml2 REQUIRED)
 add_library(dyson_dynamics SHARED
   aba.cpp
   argument_check.cpp
+  configuration.cpp
+  contact.cpp
   crba.cpp
   data.cpp
   energy.cpp
   joint.cpp
+  joint_forces.cpp
   kinematics.cpp
   model.cpp
   rnea.cpp
   spatial.cpp
+  step.cpp
+  terrain.cpp
+  urdf_extension.cpp
   urdf_loader.cpp
 )
 target_include_directories(dyson_dynamics PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dyson_dynamics
   PUBLIC Eigen3::Eigen
-  PRIVATE urdfdom::urdfdom_model dyson_warnings)
+  PRIVATE urdfdom::urdfdom_model tinyxml2::tinyxml2 nlohmann_json::nlohmann_json dyson_warnings)
 # Catch missing template instantiations (e.g. a forgotten Eigen module header) at library link time.
 target_link_options(dyson_dynamics PRIVATE -Wl,--no-undefined)

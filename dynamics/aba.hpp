@@ -11,8 +11,10 @@ namespace dyson::dynamics {
 
 // qdd = FD(q, v, tau) for the model under model.gravity, written to data.qdd (size nv).
 // tau is the generalised joint force; joint damping and friction are NOT applied here (the caller
-// adds them to tau). Preconditions: q.size() == nq, v.size() == nv, tau.size() == nv, else
-// std::invalid_argument. Allocates nothing. Also leaves data.Xup, S, v, c, IA, pA, U, D, u, a set.
+// adds them to tau). data.f_ext (external forces on the bodies, body coordinates) is honoured:
+// pA_i = v_i x* I_i v_i - f_ext_i (table 7.1). Preconditions: q.size() == nq, v.size() == nv,
+// tau.size() == nv, else std::invalid_argument. Allocates nothing. Also leaves data.Xup, S, v, c,
+// IA, pA, U, D, u, a set.
 void aba(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q,
          const Eigen::Ref<const Eigen::VectorXd>& v, const Eigen::Ref<const Eigen::VectorXd>& tau);
 

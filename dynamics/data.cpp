@@ -9,6 +9,7 @@ Data::Data(const Model& model)
       v(model.bodies.size(), Motion::Zero()),
       c(model.bodies.size(), Motion::Zero()),
       a(model.bodies.size(), Motion::Zero()),
+      f_ext(model.bodies.size(), Force::Zero()),
       IA(model.bodies.size(), Matrix6d::Zero()),
       pA(model.bodies.size(), Force::Zero()),
       U(model.bodies.size()),
@@ -23,7 +24,7 @@ Data::Data(const Model& model)
       M(Eigen::MatrixXd::Zero(model.nv, model.nv)) {
   for (std::size_t i = 0; i < model.bodies.size(); ++i) {
     const int nv = model.bodies[i].joint.nv;
-    S[i].setZero(6, nv);
+    motion_subspace(model.bodies[i].joint, S[i]);  // constant in child coordinates (joint.hpp)
     U[i].setZero(6, nv);
     F[i].setZero(6, nv);
     D[i].setZero(nv, nv);

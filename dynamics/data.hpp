@@ -23,11 +23,17 @@ struct Data {
 
   // Kinematics (forward_kinematics, and the first pass of every algorithm).
   AlignedVector<SpatialTransform> Xup;  // body_X_parent = XJ * X_tree (RBDA sec. 4.2)
-  AlignedVector<JointSubspace> S;       // motion subspace, body coordinates
+  AlignedVector<JointSubspace> S;       // motion subspace, body coordinates (constant: set here)
   AlignedVector<Pose> oMi;              // world-from-body pose
   AlignedVector<Motion> v;              // body spatial velocity, body coordinates
   AlignedVector<Motion> c;              // velocity-product acceleration c = cJ + v x vJ (table 7.1)
   AlignedVector<Motion> a;              // body spatial acceleration (includes -gravity)
+
+  // Input: the external spatial force acting ON each body, in that body's coordinates at its
+  // origin ([moment; force]). Zero after construction; aba() and rnea() read it, crba() does not.
+  // Fill it with world_force_at_point() / world_force_at_body_point() (kinematics.hpp); the
+  // caller clears it (setZero per entry) when the forces change.
+  AlignedVector<Force> f_ext;
 
   // ABA (RBDA table 7.1).
   AlignedVector<Matrix6d> IA;       // articulated-body inertia

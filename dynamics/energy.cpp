@@ -24,4 +24,16 @@ double potential_energy(const Model& model, Data& data,
   return V;
 }
 
+Force spatial_momentum(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q,
+                       const Eigen::Ref<const Eigen::VectorXd>& v) {
+  forward_kinematics(model, data, q, v);
+  Force h = Force::Zero();
+  for (int i = 0; i < model.num_bodies(); ++i) {
+    // body_X_world^T moves a body-coordinate force to world coordinates.
+    const Force h_body = model.bodies[i].I * data.v[i];
+    h += data.oMi[i].to_transform_from_world().transpose_apply_force(h_body);
+  }
+  return h;
+}
+
 }  // namespace dyson::dynamics

@@ -1,4 +1,4 @@
-// Mechanical energy of the model, for conservation tests and energy-based diagnostics.
+// Mechanical energy and momentum of the model, for conservation tests and diagnostics.
 #pragma once
 
 #include <Eigen/Core>
@@ -13,5 +13,11 @@ double kinetic_energy(const Model& model, Data& data, const Eigen::Ref<const Eig
                       const Eigen::Ref<const Eigen::VectorXd>& v);
 // V = -sum_i m_i g . c_i (world COM positions), zero at height z = 0 for g along -z.
 double potential_energy(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q);
+
+// The total spatial momentum h = sum_i X_i^* (I_i v_i) in WORLD coordinates about the world origin:
+// [angular momentum; linear momentum] (RBDA sec. 2.13). Conserved by a free-floating model
+// without gravity or external forces.
+Force spatial_momentum(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q,
+                       const Eigen::Ref<const Eigen::VectorXd>& v);
 
 }  // namespace dyson::dynamics

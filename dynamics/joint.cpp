@@ -2,50 +2,187 @@
 
 #include <cmath>
 
+#include <Eigen/Geometry>
 #include <Eigen/LU>
 
 namespace dyson::dynamics {
+namespace {
+
+// The quaternion (w, x, y, z) stored at q[at], normalised.
+Eigen::Quaterniond read_quaternion(const Eigen::Ref<const Eigen::VectorXd>& q, int at) {
+  Eigen::Quaterniond Q(q[at], q[at + 1], q[at + 2], q[at + 3]);
+  Q.normalize();
+  return Q;
+}
+
+void write_quaternion(const Eigen::Quaterniond& Q, Eigen::Ref<Eigen::VectorXd> q, int at) {
+  q[at] = Q.w();
+  q[at + 1] = Q.x();
+  q[at + 2] = Q.y();
+  q[at + 3] = Q.z();
+}
+
+// The unnormalised quaternion rate 0.5 Q (x) (0, omega), omega in the rotated (child) frame,
+// written as (w, x, y, z) at qdot[at].
+void write_quaternion_rate(const Eigen::Ref<const Eigen::VectorXd>& q, int at,
+                           const Eigen::Vector3d& omega, Eigen::Ref<Eigen::VectorXd> qdot) {
+  const Eigen::Quaterniond Q(q[at], q[at + 1], q[at + 2], q[at + 3]);
+  const Eigen::Quaterniond rate = Q * Eigen::Quaterniond(0.0, omega.x(), omega.y(), omega.z());
+  write_quaternion(Eigen::Quaterniond(0.5 * rate.coeffs()), qdot, at);
+}
+
+// exp of the rotation vector phi as a unit quaternion (cos |phi|/2, sin(|phi|/2) phi/|phi|).
+Eigen::Quaterniond quaternion_exp(const Eigen::Vector3d& phi) {
+  const double theta = phi.norm();
+  // sin(theta/2)/theta by its Taylor series near 0 (error < 1e-17 for theta < 1e-4).
+  const double k = theta < 1e-4 ? 0.5 - theta * theta / 48.0 : std::sin(0.5 * theta) / theta;
+  return Eigen::Quaterniond(std::cos(0.5 * theta), k * phi.x(), k * phi.y(), k * phi.z());
+}
+
+// The left Jacobian V of SO(3) at phi: the SE(3) exponential of a body twist (phi, u) translates by
+// V u (Murray, Li and Sastry, eq. 2.36; Barfoot's J).
+Eigen::Matrix3d so3_left_jacobian(const Eigen::Vector3d& phi) {
+  const double theta = phi.norm();
+  double a, b;  // V = 1 + a phi^ + b phi^2
+  if (theta < 1e-4) {
+    a = 0.5 - theta * theta / 24.0;
+    b = 1.0 / 6.0 - theta * theta / 120.0;
+  } else {
+    a = (1.0 - std::cos(theta)) / (theta * theta);
+    b = (theta - std::sin(theta)) / (theta * theta * theta);
+  }
+  const Eigen::Matrix3d px = skew(phi);
+  return Eigen::Matrix3d::Identity() + a * px + b * px * px;
+}
+
+}  // namespace
 
 const char* to_string(JointType type) {
   switch (type) {
     case JointType::revolute: return "revolute";
     case JointType::prismatic: return "prismatic";
+    case JointType::spherical: return "spherical";
+    case JointType::floating: return "floating";
   }
   return "unknown";
 }
 
-int joint_nq(JointType) {
-  return 1;
+int joint_nq(JointType type) {
+  switch (type) {
+    case JointType::revolute:
+    case JointType::prismatic: return 1;
+    case JointType::spherical: return 4;
+    case JointType::floating: return 7;
+  }
+  return 0;
 }
-int joint_nv(JointType) {
-  return 1;
+
+int joint_nv(JointType type) {
+  switch (type) {
+    case JointType::revolute:
+    case JointType::prismatic: return 1;
+    case JointType::spherical: return 3;
+    case JointType::floating: return 6;
+  }
+  return 0;
 }
 
 Eigen::Matrix3d axis_angle_rotation(const Eigen::Vector3d& axis, double angle) {
+  // R = c 1 + s [a]x + (1 - c) a a^T, the same as 1 + s [a]x + (1 - c) [a]x^2 for a unit axis
+  // without the 3x3 product.
   const double s = std::sin(angle), c = std::cos(angle);
-  const Eigen::Matrix3d ax = skew(axis);
-  return Eigen::Matrix3d::Identity() + s * ax + (1.0 - c) * ax * ax;
+  Eigen::Matrix3d R = (1.0 - c) * axis * axis.transpose();
+  R.diagonal().array() += c;
+  const Eigen::Vector3d sa = s * axis;
+  R(0, 1) -= sa.z();
+  R(1, 0) += sa.z();
+  R(0, 2) += sa.y();
+  R(2, 0) -= sa.y();
+  R(1, 2) -= sa.x();
+  R(2, 1) += sa.x();
+  return R;
 }
 
 SpatialTransform joint_transform(const Joint& joint, const Eigen::Ref<const Eigen::VectorXd>& q) {
-  const double qi = q[joint.q_index];
+  const int at = joint.q_index;
   switch (joint.type) {
     case JointType::revolute:
       // The child frame is the joint frame rotated by +q about the axis; E maps parent
       // coordinates into child coordinates, hence the transpose.
-      return SpatialTransform::rotation(axis_angle_rotation(joint.axis, qi).transpose());
-    case JointType::prismatic: return SpatialTransform::translation(joint.axis * qi);
+      return SpatialTransform::rotation(axis_angle_rotation(joint.axis, q[at]).transpose());
+    case JointType::prismatic: return SpatialTransform::translation(joint.axis * q[at]);
+    case JointType::spherical:
+      return SpatialTransform::rotation(read_quaternion(q, at).toRotationMatrix().transpose());
+    case JointType::floating:
+      return {read_quaternion(q, at + 3).toRotationMatrix().transpose(), q.segment<3>(at)};
   }
   return SpatialTransform::identity();
 }
 
-void motion_subspace(const Joint& joint, const Eigen::Ref<const Eigen::VectorXd>&,
-                     JointSubspace& S) {
+void motion_subspace(const Joint& joint, JointSubspace& S) {
   S.setZero(6, joint.nv);
   switch (joint.type) {
     case JointType::revolute: S.block<3, 1>(0, 0) = joint.axis; break;
     case JointType::prismatic: S.block<3, 1>(3, 0) = joint.axis; break;
+    case JointType::spherical: S.topRows<3>().setIdentity(); break;
+    case JointType::floating: S.setIdentity(); break;
   }
+}
+
+void joint_configuration_derivative(const Joint& joint, const Eigen::Ref<const Eigen::VectorXd>& q,
+                                    const Eigen::Ref<const Eigen::VectorXd>& v,
+                                    Eigen::Ref<Eigen::VectorXd> qdot) {
+  const int iq = joint.q_index, iv = joint.v_index;
+  switch (joint.type) {
+    case JointType::revolute:
+    case JointType::prismatic: qdot[iq] = v[iv]; break;
+    case JointType::spherical: write_quaternion_rate(q, iq, v.segment<3>(iv), qdot); break;
+    case JointType::floating:
+      // dp/dt = R v_linear: the body-coordinate origin velocity rotated into the parent frame.
+      qdot.segment<3>(iq) = read_quaternion(q, iq + 3) * Eigen::Vector3d(v.segment<3>(iv + 3));
+      write_quaternion_rate(q, iq + 3, v.segment<3>(iv), qdot);
+      break;
+  }
+}
+
+void joint_integrate(const Joint& joint, const Eigen::Ref<const Eigen::VectorXd>& q,
+                     const Eigen::Ref<const Eigen::VectorXd>& v, double dt,
+                     Eigen::Ref<Eigen::VectorXd> q_out) {
+  const int iq = joint.q_index, iv = joint.v_index;
+  switch (joint.type) {
+    case JointType::revolute:
+    case JointType::prismatic: q_out[iq] = q[iq] + dt * v[iv]; break;
+    case JointType::spherical: {
+      const Eigen::Vector3d phi = dt * v.segment<3>(iv);
+      write_quaternion((read_quaternion(q, iq) * quaternion_exp(phi)).normalized(), q_out, iq);
+      break;
+    }
+    case JointType::floating: {
+      // SE(3) exp of the constant body twist: R' = R exp(phi), p' = p + R V(phi) (v_linear dt).
+      const Eigen::Vector3d phi = dt * v.segment<3>(iv);
+      const Eigen::Quaterniond Q = read_quaternion(q, iq + 3);
+      const Eigen::Vector3d step = so3_left_jacobian(phi) * (dt * v.segment<3>(iv + 3));
+      q_out.segment<3>(iq) = q.segment<3>(iq) + Q * step;
+      write_quaternion((Q * quaternion_exp(phi)).normalized(), q_out, iq + 3);
+      break;
+    }
+  }
+}
+
+void joint_normalize(const Joint& joint, Eigen::Ref<Eigen::VectorXd> q) {
+  switch (joint.type) {
+    case JointType::revolute:
+    case JointType::prismatic: break;
+    case JointType::spherical: q.segment<4>(joint.q_index).normalize(); break;
+    case JointType::floating: q.segment<4>(joint.q_index + 3).normalize(); break;
+  }
+}
+
+void joint_neutral(const Joint& joint, Eigen::Ref<Eigen::VectorXd> q) {
+  auto slice = q.segment(joint.q_index, joint.nq);
+  slice.setZero();
+  if (joint.type == JointType::spherical) slice[0] = 1.0;
+  if (joint.type == JointType::floating) slice[3] = 1.0;
 }
 
 void invert_joint_inertia(const JointMatrix& D, JointMatrix& Dinv) {

@@ -10,7 +10,6 @@ void forward_kinematics(const Model& model, Data& data,
   for (int i = 0; i < model.num_bodies(); ++i) {
     const Body& body = model.bodies[i];
     data.Xup[i] = joint_transform(body.joint, q) * body.X_tree;
-    motion_subspace(body.joint, q, data.S[i]);
     const Pose parent_M_body = Pose::from_transform(data.Xup[i]);
     data.oMi[i] = body.parent < 0 ? parent_M_body : data.oMi[body.parent] * parent_M_body;
   }
@@ -38,6 +37,21 @@ Eigen::Vector3d point_velocity(const Data& data, int body, const Eigen::Vector3d
   const Motion& v = data.v[body];
   const Eigen::Vector3d w = v.head<3>();
   return data.oMi[body].rotation * (v.tail<3>() + w.cross(point_in_body));
+}
+
+Force world_force_at_body_point(const Data& data, int body, const Eigen::Vector3d& point_in_body,
+                                const Eigen::Vector3d& force_world) {
+  const Eigen::Vector3d force_body = data.oMi[body].rotation.transpose() * force_world;
+  Force f;
+  f << point_in_body.cross(force_body), force_body;
+  return f;
+}
+
+Force world_force_at_point(const Data& data, int body, const Eigen::Vector3d& point_world,
+                           const Eigen::Vector3d& force_world) {
+  const Pose& oMi = data.oMi[body];
+  return world_force_at_body_point(
+      data, body, oMi.rotation.transpose() * (point_world - oMi.translation), force_world);
 }
 
 }  // namespace dyson::dynamics

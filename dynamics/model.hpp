@@ -3,7 +3,8 @@
 //
 // A Model is built once (by load_urdf() or add_body()) and is const afterwards; all scratch space
 // lives in Data (see data.hpp). Bodies are in topological order: parent[i] < i, -1 = the fixed
-// world. Body i carries joint i, so a joint index is also a body index.
+// world. Body i carries joint i, so a joint index is also a body index. A floating base is body 0
+// with a JointType::floating joint to the world.
 #pragma once
 
 #include <string>
@@ -26,18 +27,32 @@ struct Body {
   Matrix6d I = Matrix6d::Zero();  // inertia.matrix(), cached for the algorithms
 };
 
+// How the URDF root link is attached to the world.
+enum class BaseType { fixed, floating };
+
+// A point on a body that can touch the terrain (the URDF extension's <dyson:contact>).
+struct ContactPoint {
+  std::string name;
+  int body = 0;                                     // body index
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();  // in that body's coordinates
+};
+
 struct Model {
   std::string name;
   std::vector<Body> bodies;  // topological order
   int nq = 0;
   int nv = 0;
+  BaseType base = BaseType::fixed;
+  std::vector<ContactPoint> contact_points;  // in declaration order
   // One entry per movable joint, in joint-index order (== body order).
   std::vector<std::string> joint_names;
   std::vector<int> joint_q_index;
   std::vector<int> joint_v_index;
   std::vector<std::string> body_names;
-  Eigen::VectorXd joint_damping;   // nv, viscous coefficient (URDF <dynamics damping>)
-  Eigen::VectorXd joint_friction;  // nv, Coulomb friction (URDF <dynamics friction>), stored only
+  // Per velocity coordinate, copies of each joint's Joint::friction (viscous and Coulomb), for
+  // vectorised use: joint_damping[k] = viscous, joint_friction[k] = Coulomb.
+  Eigen::VectorXd joint_damping;             // nv
+  Eigen::VectorXd joint_friction;            // nv
   Eigen::Vector3d gravity{0.0, 0.0, -9.81};  // world frame, m/s^2
 
   int num_bodies() const { return static_cast<int>(bodies.size()); }
@@ -56,13 +71,14 @@ struct BodySpec {
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  // normalised by add_body
   SpatialTransform X_tree;
   SpatialInertia inertia;
-  double damping = 0.0;
-  double friction = 0.0;
+  JointLimit limit;        // revolute and prismatic only
+  JointFriction friction;  // applies to each velocity coordinate of the joint
 };
 
 // Appends a body and its joint; returns its index. Throws std::invalid_argument if the parent is
-// not an earlier body or the axis is zero (programming errors; URDF errors are reported by the
-// loader with source locations before this is called).
+// not an earlier body, a 1-DOF joint's axis is zero, or a limit is set on a joint that is not
+// 1-DOF (programming errors; URDF errors are reported by the loader with source locations before
+// this is called).
 int add_body(Model& model, const BodySpec& spec);
 
 }  // namespace dyson::dynamics

@@ -20,7 +20,6 @@ void rnea(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd
     const Joint& joint = body.joint;
     const int p = body.parent;
     data.Xup[i] = joint_transform(joint, q) * body.X_tree;
-    motion_subspace(joint, q, data.S[i]);
     const Motion vJ = data.S[i] * v.segment(joint.v_index, joint.nv);
     const Motion aJ = data.S[i] * qdd.segment(joint.v_index, joint.nv);
     if (p < 0) {
@@ -30,8 +29,8 @@ void rnea(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd
       data.v[i] = data.Xup[i].apply_motion(data.v[p]) + vJ;
       data.a[i] = data.Xup[i].apply_motion(data.a[p]) + aJ + cross_motion(data.v[i], vJ);
     }
-    // f = I a + v x* I v
-    data.f[i] = body.I * data.a[i] + cross_force(data.v[i], body.I * data.v[i]);
+    // f = I a + v x* I v - f_ext (table 5.1; f_ext is already in body coordinates)
+    data.f[i] = body.I * data.a[i] + cross_force(data.v[i], body.I * data.v[i]) - data.f_ext[i];
   }
 
   // Inward pass: project onto the joint (tau = S^T f) and pass the rest to the parent.

@@ -13,44 +13,6 @@ Matrix6d crf(const Motion& v) {
   return -crm(v).transpose();
 }
 
-Motion cross_motion(const Motion& v, const Motion& m) {
-  // [w x mw; w x mv + vv x mw]
-  const Eigen::Vector3d w = v.head<3>();
-  Motion out;
-  out.head<3>() = w.cross(m.head<3>());
-  out.tail<3>() = w.cross(m.tail<3>()) + v.tail<3>().cross(m.head<3>());
-  return out;
-}
-
-Force cross_force(const Motion& v, const Force& f) {
-  // [w x n + vv x f; w x f]
-  const Eigen::Vector3d w = v.head<3>();
-  Force out;
-  out.head<3>() = w.cross(f.head<3>()) + v.tail<3>().cross(f.tail<3>());
-  out.tail<3>() = w.cross(f.tail<3>());
-  return out;
-}
-
-Motion SpatialTransform::apply_motion(const Motion& m) const {
-  const Eigen::Vector3d w = m.head<3>();
-  return make_motion(E * w, E * (m.tail<3>() - r.cross(w)));
-}
-
-Force SpatialTransform::apply_force(const Force& f) const {
-  const Eigen::Vector3d lin = f.tail<3>();
-  return make_motion(E * (f.head<3>() - r.cross(lin)), E * lin);
-}
-
-Motion SpatialTransform::inverse_apply_motion(const Motion& m) const {
-  const Eigen::Vector3d w = E.transpose() * m.head<3>();
-  return make_motion(w, E.transpose() * m.tail<3>() + r.cross(w));
-}
-
-Force SpatialTransform::transpose_apply_force(const Force& f) const {
-  const Eigen::Vector3d lin = E.transpose() * f.tail<3>();
-  return make_motion(E.transpose() * f.head<3>() + r.cross(lin), lin);
-}
-
 SpatialTransform SpatialTransform::inverse() const {
   return {E.transpose(), -(E * r)};
 }
@@ -77,15 +39,6 @@ Matrix6d SpatialTransform::transpose_transform_inertia(const Matrix6d& I_B) cons
   I_A.bottomLeftCorner<3, 3>() = B_shifted.transpose();
   I_A.bottomRightCorner<3, 3>() = C;
   return I_A;
-}
-
-SpatialTransform operator*(const SpatialTransform& X_CB, const SpatialTransform& X_BA) {
-  // C's origin in A coordinates is B's origin plus C's offset from B rotated back into A.
-  return {X_CB.E * X_BA.E, X_BA.r + X_BA.E.transpose() * X_CB.r};
-}
-
-Pose operator*(const Pose& a, const Pose& b) {
-  return {a.rotation * b.rotation, a.rotation * b.translation + a.translation};
 }
 
 Matrix6d SpatialInertia::matrix() const {

@@ -40,10 +40,24 @@ inline Motion make_motion(const Eigen::Vector3d& angular, const Eigen::Vector3d&
 Matrix6d crm(const Motion& v);
 // Spatial cross product for force vectors, RBDA sec. 2.9: crf(v) = -crm(v)^T.
 Matrix6d crf(const Motion& v);
-// v x m without forming the 6x6 matrix (the algorithms' hot path).
-Motion cross_motion(const Motion& v, const Motion& m);
+// v x m without forming the 6x6 matrix (the algorithms' hot path, so inline).
+inline Motion cross_motion(const Motion& v, const Motion& m) {
+  // [w x mw; w x mv + vv x mw]
+  const Eigen::Vector3d w = v.head<3>();
+  Motion out;
+  out.head<3>() = w.cross(m.head<3>());
+  out.tail<3>() = w.cross(m.tail<3>()) + v.tail<3>().cross(m.head<3>());
+  return out;
+}
 // v x* f without forming the 6x6 matrix.
-Force cross_force(const Motion& v, const Force& f);
+inline Force cross_force(const Motion& v, const Force& f) {
+  // [w x n + vv x f; w x f]
+  const Eigen::Vector3d w = v.head<3>();
+  Force out;
+  out.head<3>() = w.cross(f.head<3>()) + v.tail<3>().cross(f.tail<3>());
+  out.tail<3>() = w.cross(f.tail<3>());
+  return out;
+}
 
 // Plücker transform B_X_A (see the file comment).
 struct SpatialTransform {
@@ -76,8 +90,32 @@ struct SpatialTransform {
   Matrix6d transpose_transform_inertia(const Matrix6d& I_B) const;
 };
 
+// The small transform operations are inline: they sit in every algorithm's inner loop.
+inline Motion SpatialTransform::apply_motion(const Motion& m) const {
+  const Eigen::Vector3d w = m.head<3>();
+  return make_motion(E * w, E * (m.tail<3>() - r.cross(w)));
+}
+
+inline Force SpatialTransform::apply_force(const Force& f) const {
+  const Eigen::Vector3d lin = f.tail<3>();
+  return make_motion(E * (f.head<3>() - r.cross(lin)), E * lin);
+}
+
+inline Motion SpatialTransform::inverse_apply_motion(const Motion& m) const {
+  const Eigen::Vector3d w = E.transpose() * m.head<3>();
+  return make_motion(w, E.transpose() * m.tail<3>() + r.cross(w));
+}
+
+inline Force SpatialTransform::transpose_apply_force(const Force& f) const {
+  const Eigen::Vector3d lin = E.transpose() * f.tail<3>();
+  return make_motion(E.transpose() * f.head<3>() + r.cross(lin), lin);
+}
+
 // Composition: (C_X_B * B_X_A) == C_X_A.
-SpatialTransform operator*(const SpatialTransform& X_CB, const SpatialTransform& X_BA);
+inline SpatialTransform operator*(const SpatialTransform& X_CB, const SpatialTransform& X_BA) {
+  // C's origin in A coordinates is B's origin plus C's offset from B rotated back into A.
+  return {X_CB.E * X_BA.E, X_BA.r + X_BA.E.transpose() * X_CB.r};
+}
 
 // World-from-body rigid pose (oMi style).
 struct Pose {
@@ -96,7 +134,9 @@ struct Pose {
 };
 
 // Composition: (oMp * pMi) == oMi.
-Pose operator*(const Pose& a, const Pose& b);
+inline Pose operator*(const Pose& a, const Pose& b) {
+  return {a.rotation * b.rotation, a.rotation * b.translation + a.translation};
+}
 
 // A rigid body's inertia as (mass, COM c, rotational inertia I_c about the COM), all in the body's
 // coordinates (RBDA eq. 2.63).

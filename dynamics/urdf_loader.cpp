@@ -3,8 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <map>
+#include <optional>
+#include <set>
 #include <sstream>
 #include <string>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 #include <urdf_model/model.h>
@@ -13,7 +18,9 @@
 #include <Eigen/Geometry>
 
 #include "dynamics/aba.hpp"
+#include "dynamics/configuration.hpp"
 #include "dynamics/data.hpp"
+#include "dynamics/urdf_extension.hpp"
 
 namespace dyson::dynamics {
 namespace {
@@ -32,13 +39,40 @@ class UrdfConverter {
     if (!urdf_model || !urdf_model->getRoot())
       fail("cannot parse URDF (malformed XML or not a valid robot tree; urdfdom logged why)");
 
+    extension_ = parse_urdf_extension(text, source_);
+    check_extension_names(*urdf_model);
+
     model_.name = urdf_model->getName();
-    link_inertia(*urdf_model->getRoot(), false);  // welded to the world: only the mass sign matters
-    visit(*urdf_model->getRoot(), -1, SpatialTransform::identity());
+    model_.base = extension_.base;
+    const urdf::Link& root = *urdf_model->getRoot();
+    if (model_.base == BaseType::floating) {
+      // The root link becomes body 0 on a floating joint named after it (there is no URDF joint).
+      if (urdf_model->getJoint(root.name))
+        fail_extension(extension_.base_line, "dyson:base",
+                       "the floating base's joint takes the root link's name '" + root.name +
+                           "', but a URDF joint already has that name");
+      BodySpec spec;
+      spec.body_name = root.name;
+      spec.joint_name = root.name;
+      spec.type = JointType::floating;
+      spec.inertia = link_inertia(root, true);
+      const int body = add_body(model_, spec);
+      visit(root, body, SpatialTransform::identity());
+    } else {
+      link_inertia(root, false);  // welded to the world: only the mass sign matters
+      visit(root, -1, SpatialTransform::identity());
+    }
     for (Body& body : model_.bodies) body.I = body.inertia.matrix();
+    add_contact_points();
     check_articulated_inertia();
     return std::move(model_);
   }
+
+  // Default stiffness and damping of a limit spring (docs/dynamics.md): stiff enough that 100 N m
+  // bends a limit by 0.1 rad, damped near critically for a 0.1 kg m^2 link, and stable with
+  // explicit integrators at 1 ms for links down to about 0.01 kg m^2.
+  static constexpr double kDefaultLimitStiffness = 1000.0;
+  static constexpr double kDefaultLimitDamping = 10.0;
 
  private:
   [[noreturn]] void fail(const std::string& message) const {
@@ -47,6 +81,119 @@ class UrdfConverter {
   [[noreturn]] void fail_at(const char* kind, const std::string& name,
                             const std::string& message) const {
     fail(std::string(kind) + " '" + name + "': " + message);
+  }
+  [[noreturn]] void fail_extension(int line, const char* element,
+                                   const std::string& message) const {
+    throw ModelError(source_ + ":" + std::to_string(line) + ": error: <" + element +
+                     ">: " + message);
+  }
+
+  // Every name in the extension must exist, and every override must fit the joint's URDF type.
+  void check_extension_names(const urdf::ModelInterface& urdf_model) {
+    auto find_joint = [&](const std::string& name, int line, const char* element) {
+      const urdf::JointConstSharedPtr joint = urdf_model.getJoint(name);
+      if (!joint) fail_extension(line, element, "no joint named '" + name + "'");
+      return joint;
+    };
+    for (const auto& ball : extension_.ball_joints) {
+      const auto joint = find_joint(ball.joint, ball.line, "dyson:joint");
+      if (joint->type != urdf::Joint::FIXED)
+        fail_extension(ball.line, "dyson:joint",
+                       "joint '" + ball.joint +
+                           "' must be declared type=\"fixed\" in the URDF to become spherical");
+      ball_joints_.insert(ball.joint);
+    }
+    for (const auto& limit : extension_.limits) {
+      const auto joint = find_joint(limit.joint, limit.line, "dyson:limit");
+      const bool one_dof = joint->type == urdf::Joint::REVOLUTE ||
+                           joint->type == urdf::Joint::CONTINUOUS ||
+                           joint->type == urdf::Joint::PRISMATIC;
+      if (!one_dof || ball_joints_.count(limit.joint))
+        fail_extension(limit.line, "dyson:limit",
+                       "joint '" + limit.joint +
+                           "': limits apply to revolute, continuous and prismatic joints only");
+      if (!limit.lower && !limit.upper && !urdf_bounds(*joint))
+        fail_extension(limit.line, "dyson:limit",
+                       "joint '" + limit.joint +
+                           "' has no bounds: give lower and/or upper (the URDF <limit> has none)");
+      limits_[limit.joint] = &limit;
+    }
+    for (const auto& friction : extension_.frictions) {
+      const auto joint = find_joint(friction.joint, friction.line, "dyson:friction");
+      if (joint->type == urdf::Joint::FIXED && !ball_joints_.count(friction.joint))
+        fail_extension(friction.line, "dyson:friction",
+                       "joint '" + friction.joint + "' is fixed (welded); it cannot have friction");
+      frictions_[friction.joint] = &friction;
+    }
+    for (const auto& contact : extension_.contacts)
+      if (!urdf_model.getLink(contact.link))
+        fail_extension(contact.line, "dyson:contact",
+                       "contact '" + contact.name + "': no link named '" + contact.link + "'");
+  }
+
+  // The URDF <limit lower upper> of a revolute or prismatic joint, when it bounds anything
+  // (urdfdom reads absent bounds as 0, so lower >= upper means "no bounds").
+  static std::optional<std::pair<double, double>> urdf_bounds(const urdf::Joint& joint) {
+    if (joint.type != urdf::Joint::REVOLUTE && joint.type != urdf::Joint::PRISMATIC)
+      return std::nullopt;
+    if (!joint.limits || !(joint.limits->lower < joint.limits->upper)) return std::nullopt;
+    return std::make_pair(joint.limits->lower, joint.limits->upper);
+  }
+
+  // The limit spring of a 1-DOF joint: the extension's values where given, else the URDF bounds
+  // with the default stiffness and damping.
+  JointLimit joint_limit(const urdf::Joint& joint) const {
+    JointLimit limit;
+    const auto bounds = urdf_bounds(joint);
+    const auto found = limits_.find(joint.name);
+    if (!bounds && found == limits_.end()) return limit;
+    if (bounds) std::tie(limit.lower, limit.upper) = *bounds;
+    limit.stiffness = kDefaultLimitStiffness;
+    limit.damping = kDefaultLimitDamping;
+    if (found != limits_.end()) {
+      const UrdfExtension::Limit& given = *found->second;
+      limit.lower = given.lower.value_or(limit.lower);
+      limit.upper = given.upper.value_or(limit.upper);
+      limit.stiffness = given.stiffness.value_or(limit.stiffness);
+      limit.damping = given.damping.value_or(limit.damping);
+      if (!(limit.lower <= limit.upper))
+        fail_extension(given.line, "dyson:limit",
+                       "joint '" + joint.name + "': lower " + std::to_string(limit.lower) +
+                           " > upper " + std::to_string(limit.upper) +
+                           " (one bound is taken from the URDF <limit>)");
+    }
+    return limit;
+  }
+
+  // Friction: URDF <dynamics damping friction>, overridden by <dyson:friction viscous coulomb>.
+  JointFriction joint_friction(const urdf::Joint& joint) const {
+    JointFriction friction;
+    if (joint.dynamics) {
+      friction.viscous = joint.dynamics->damping;
+      friction.coulomb = joint.dynamics->friction;
+      if (!(friction.viscous >= 0.0)) fail_at("joint", joint.name, "damping must be >= 0");
+      if (!(friction.coulomb >= 0.0)) fail_at("joint", joint.name, "friction must be >= 0");
+    }
+    const auto found = frictions_.find(joint.name);
+    if (found != frictions_.end()) {
+      friction.viscous = found->second->viscous.value_or(friction.viscous);
+      friction.coulomb = found->second->coulomb.value_or(friction.coulomb);
+    }
+    return friction;
+  }
+
+  // Contact points, moved from link into body coordinates (a link merged by fixed joints lies in
+  // its body's frame at link_frames_).
+  void add_contact_points() {
+    for (const auto& contact : extension_.contacts) {
+      const auto& [body, X_link_body] = link_frames_.at(contact.link);
+      if (body < 0)
+        fail_extension(contact.line, "dyson:contact",
+                       "contact '" + contact.name + "': link '" + contact.link +
+                           "' is welded to the world, so it cannot touch the terrain");
+      model_.contact_points.push_back(
+          {contact.name, body, X_link_body.E.transpose() * contact.xyz + X_link_body.r});
+    }
   }
 
   static SpatialTransform to_transform(const urdf::Pose& pose) {
@@ -92,6 +239,7 @@ class UrdfConverter {
   // Depth-first pre-order walk (see urdf_loader.hpp). `body` is the body this link is welded to
   // (-1 = the world) and X_link_body places the link frame in that body's frame.
   void visit(const urdf::Link& link, int body, const SpatialTransform& X_link_body) {
+    link_frames_.insert_or_assign(link.name, std::make_pair(body, X_link_body));
     std::vector<urdf::JointSharedPtr> joints = link.child_joints;
     std::sort(joints.begin(), joints.end(),
               [](const auto& a, const auto& b) { return a->name < b->name; });
@@ -101,6 +249,11 @@ class UrdfConverter {
           to_transform(joint->parent_to_joint_origin_transform) * X_link_body;
       switch (joint->type) {
         case urdf::Joint::FIXED: {
+          if (ball_joints_.count(joint->name)) {
+            visit(*child, add_moving_body(*joint, *child, body, X_joint_body),
+                  SpatialTransform::identity());
+            break;
+          }
           const SpatialInertia inertia = link_inertia(*child, body >= 0);
           if (body >= 0) {
             SpatialInertia& target = model_.bodies[body].inertia;
@@ -116,7 +269,9 @@ class UrdfConverter {
                 SpatialTransform::identity());
           break;
         case urdf::Joint::FLOATING:
-          fail_at("joint", joint->name, "floating joints are not supported (yet)");
+          fail_at("joint", joint->name,
+                  "floating joints are not supported inside the tree; for a free root link "
+                  "use <dyson:base type=\"floating\"/>");
         case urdf::Joint::PLANAR: fail_at("joint", joint->name, "planar joints are not supported");
         default: fail_at("joint", joint->name, "unknown joint type");
       }
@@ -131,34 +286,34 @@ class UrdfConverter {
 
   int add_moving_body(const urdf::Joint& joint, const urdf::Link& child, int parent,
                       const SpatialTransform& X_tree) {
-    const Eigen::Vector3d axis(joint.axis.x, joint.axis.y, joint.axis.z);
-    if (!axis.allFinite() || !(axis.norm() > 1e-12))
-      fail_at("joint", joint.name, "axis is zero or not finite");
     BodySpec spec;
     spec.body_name = child.name;
     spec.joint_name = joint.name;
     spec.parent = parent;
-    spec.type = joint.type == urdf::Joint::PRISMATIC ? JointType::prismatic : JointType::revolute;
-    spec.axis = axis;
     spec.X_tree = X_tree;
     spec.inertia = link_inertia(child, true);
-    if (joint.dynamics) {
-      spec.damping = joint.dynamics->damping;
-      spec.friction = joint.dynamics->friction;
-      if (!(spec.damping >= 0.0)) fail_at("joint", joint.name, "damping must be >= 0");
-      if (!(spec.friction >= 0.0)) fail_at("joint", joint.name, "friction must be >= 0");
+    spec.friction = joint_friction(joint);
+    if (joint.type == urdf::Joint::FIXED) {  // made spherical by <dyson:joint>
+      spec.type = JointType::spherical;
+    } else {
+      const Eigen::Vector3d axis(joint.axis.x, joint.axis.y, joint.axis.z);
+      if (!axis.allFinite() || !(axis.norm() > 1e-12))
+        fail_at("joint", joint.name, "axis is zero or not finite");
+      spec.type = joint.type == urdf::Joint::PRISMATIC ? JointType::prismatic : JointType::revolute;
+      spec.axis = axis;
+      spec.limit = joint_limit(joint);
     }
     return add_body(model_, spec);
   }
 
   // ABA divides by D_i = S_i^T IA_i S_i. If what a joint moves has no inertia along its motion
   // (a massless subtree, or a point mass on a revolute axis), D_i = 0 and forward dynamics is
-  // undefined. Checked at q = 0 (configuration-dependent cases are not caught).
+  // undefined. Checked at the neutral configuration (configuration-dependent cases are not caught).
   void check_articulated_inertia() const {
     Data data(model_);
-    const Eigen::VectorXd zero_q = Eigen::VectorXd::Zero(model_.nq);
+    const Eigen::VectorXd neutral_q = neutral_configuration(model_);
     const Eigen::VectorXd zero_v = Eigen::VectorXd::Zero(model_.nv);
-    aba(model_, data, zero_q, zero_v, zero_v);
+    aba(model_, data, neutral_q, zero_v, zero_v);
     double scale = 1.0;
     for (const JointMatrix& D : data.D) scale = std::max(scale, D.cwiseAbs().maxCoeff());
     for (int i = 0; i < model_.num_bodies(); ++i) {
@@ -175,6 +330,12 @@ class UrdfConverter {
 
   std::string source_;
   Model model_;
+  UrdfExtension extension_;
+  std::set<std::string> ball_joints_;                          // URDF fixed joints made spherical
+  std::map<std::string, const UrdfExtension::Limit*> limits_;  // by joint name
+  std::map<std::string, const UrdfExtension::Friction*> frictions_;  // by joint name
+  // Each link's body (-1 = the world) and link_X_body, filled by visit().
+  std::map<std::string, std::pair<int, SpatialTransform>> link_frames_;
 };
 
 }  // namespace

@@ -8,52 +8,94 @@
 #include <algorithm>
 #include <vector>
 
-#include "dynamics/aba.hpp"
-#include "dynamics/data.hpp"
+#include "dynamics/configuration.hpp"
+#include "dynamics/contact.hpp"
+#include "dynamics/kinematics.hpp"
 #include "dynamics/model.hpp"
+#include "dynamics/step.hpp"
+#include "dynamics/terrain.hpp"
 #include "dynamics/urdf_loader.hpp"
 
 namespace dyson::runtime {
 
 namespace {
 
-// A dynamics Model (const after loading) and its Data (all scratch of the algorithms).
+// A dynamics Model on a Terrain (both const after loading), its contact model, and the mutable
+// rest: the committed ContactState and the step workspace (Data and scratch).
 class RigidBodyPlant final : public PlantModel {
  public:
-  explicit RigidBodyPlant(dynamics::Model model)
-      : model_(std::move(model)),
-        data_(model_),
+  RigidBodyPlant(dynamics::Model model, const dynamics::Terrain& terrain)
+      : model_(with_gravity(std::move(model), terrain.gravity)),
+        terrain_(terrain),
+        contacts_(model_, terrain_.ground),
+        system_{model_, terrain_, contacts_, {}},
+        workspace_(system_),
+        contact_state_(contacts_.make_state()),
         joint_names_(model_.joint_names.begin(), model_.joint_names.end()) {}
 
   std::size_t num_positions() const override { return static_cast<std::size_t>(model_.nq); }
   std::size_t num_velocities() const override { return static_cast<std::size_t>(model_.nv); }
   std::span<const std::string> joint_names() const override { return joint_names_; }
 
-  void position_derivative(const double* /*q*/, const double* v, double* dqdt) override {
-    // Every joint is revolute or prismatic for now, so nq == nv and dq/dt = v.
-    std::copy(v, v + model_.nv, dqdt);
+  void position_derivative(const double* q, const double* v, double* dqdt) override {
+    dynamics::configuration_derivative(model_, Eigen::Map<const Eigen::VectorXd>(q, model_.nq),
+                                       Eigen::Map<const Eigen::VectorXd>(v, model_.nv),
+                                       Eigen::Map<Eigen::VectorXd>(dqdt, model_.nq));
   }
 
   void forward_dynamics(const double* q, const double* v, double* tau, double* qdd) override {
-    Eigen::Map<const Eigen::VectorXd> q_map(q, model_.nq);
-    Eigen::Map<const Eigen::VectorXd> v_map(v, model_.nv);
+    const Eigen::Map<const Eigen::VectorXd> q_map(q, model_.nq), v_map(v, model_.nv);
     Eigen::Map<Eigen::VectorXd> tau_map(tau, model_.nv);
-    // URDF <dynamics damping>: viscous joint damping opposes the joint velocity. Coulomb
-    // `friction` is not simulated yet: it is discontinuous at v = 0 and needs events.
-    tau_map.array() -= model_.joint_damping.array() * v_map.array();
-    dynamics::aba(model_, data_, q_map, v_map, tau_map);
-    Eigen::Map<Eigen::VectorXd>(qdd, model_.nv) = data_.qdd;
+    // Kinematics, contact forces (into Data::f_ext), passive joint efforts (limits, viscous and
+    // Coulomb friction: joint_forces.hpp), ABA.
+    dynamics::accelerations(system_, workspace_, contact_state_, q_map, v_map, tau_map);
+    tau_map = workspace_.tau;  // actuators + passive, as the interface promises
+    Eigen::Map<Eigen::VectorXd>(qdd, model_.nv) = workspace_.data.qdd;
+  }
+
+  void neutral_configuration(double* q) const override {
+    Eigen::Map<Eigen::VectorXd>(q, model_.nq) = dynamics::neutral_configuration(model_);
+  }
+
+  void normalize_configuration(double* q) const override {
+    dynamics::normalize_configuration(model_, Eigen::Map<Eigen::VectorXd>(q, model_.nq));
+  }
+
+  void reset_discrete_state(const double* q, const double* v) override {
+    contact_state_.clear();
+    end_step(q, v);
+  }
+
+  void end_step(const double* q, const double* v) override {
+    dynamics::forward_kinematics(model_, workspace_.data,
+                                 Eigen::Map<const Eigen::VectorXd>(q, model_.nq),
+                                 Eigen::Map<const Eigen::VectorXd>(v, model_.nv));
+    contacts_.update(terrain_, workspace_.data, contact_state_);
   }
 
  private:
+  static dynamics::Model with_gravity(dynamics::Model model, double gravity) {
+    model.gravity = {0.0, 0.0, -gravity};
+    return model;
+  }
+
   const dynamics::Model model_;
-  dynamics::Data data_;
+  const dynamics::Terrain terrain_;
+  const dynamics::ContactModel contacts_;
+  const dynamics::MultibodySystem system_;
+  dynamics::StepWorkspace workspace_;
+  dynamics::ContactState contact_state_;
   std::vector<std::string> joint_names_;
 };
 
 }  // namespace
 
 std::unique_ptr<PlantModel> load_plant_model(const PlantDescription& plant) {
+  return load_plant_model(plant, dynamics::Terrain());
+}
+
+std::unique_ptr<PlantModel> load_plant_model(const PlantDescription& plant,
+                                             const dynamics::Terrain& terrain) {
   dynamics::Model model = dynamics::load_urdf(plant.urdf_text, plant.urdf_path);
   const auto nq = static_cast<std::size_t>(model.nq);
   const auto nv = static_cast<std::size_t>(model.nv);
@@ -63,7 +105,7 @@ std::unique_ptr<PlantModel> load_plant_model(const PlantDescription& plant) {
         "for nq = {}, nv = {}; rebuild the simulator",
         plant.name, plant.urdf_path, nq, nv, plant.num_positions, plant.num_velocities));
   }
-  return std::make_unique<RigidBodyPlant>(std::move(model));
+  return std::make_unique<RigidBodyPlant>(std::move(model), terrain);
 }
 
 }  // namespace dyson::runtime

@@ -2,12 +2,17 @@
 // keeps Eigen and the dynamics library out of the simulator, and lets tests supply a plant.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <memory>
 #include <span>
 #include <string>
 
 #include "runtime/network.hpp"
+
+namespace dyson::dynamics {
+class Terrain;  // dynamics/terrain.hpp; declared only, to keep Eigen out of the simulator
+}
 
 namespace dyson::runtime {
 
@@ -25,12 +30,31 @@ class PlantModel {
   virtual void position_derivative(const double* q, const double* v, double* dqdt) = 0;
 
   // qdd (nv values) from q, v and the actuator efforts tau. May modify tau (the model's passive
-  // joint efforts are added to it). Allocates nothing.
+  // joint efforts are added to it). Ground contact forces come from the plant's discrete contact
+  // state as committed by the last end_step(), which this call does not change. Allocates nothing.
   virtual void forward_dynamics(const double* q, const double* v, double* tau, double* qdd) = 0;
+
+  // The plant's discrete state (contact anchors, stick/slip) starts afresh at the initial (q, v):
+  // called by Simulator::reset() before the first forward_dynamics() of a run.
+  // The model's neutral configuration (identity quaternions, zero joint angles), which the
+  // network's initial joint positions are written over.
+  virtual void neutral_configuration(double* q) const { std::fill(q, q + num_positions(), 0.0); }
+  // Puts q back on the configuration manifold after an integration step (unit quaternions).
+  virtual void normalize_configuration(double* /*q*/) const {}
+
+  virtual void reset_discrete_state(const double* /*q*/, const double* /*v*/) {}
+  // A step to (q, v) was accepted: the discrete state moves on (contact anchors set, dragged or
+  // cleared; stick/slip switches). Called once after every step, never inside one. Allocates
+  // nothing.
+  virtual void end_step(const double* /*q*/, const double* /*v*/) {}
 };
 
 // Loads the plant's URDF text with the dynamics library and checks its nq/nv against the counts
 // the compiler saw. Throws RunError on a mismatch, dyson::dynamics::ModelError on a bad model.
+// The plant stands on the flat ground of table 7.1 (dynamics::Terrain's default), or on
+// `terrain`, whose gravity replaces the model's; the model's contact points touch it.
 std::unique_ptr<PlantModel> load_plant_model(const PlantDescription& plant);
+std::unique_ptr<PlantModel> load_plant_model(const PlantDescription& plant,
+                                             const dynamics::Terrain& terrain);
 
 }  // namespace dyson::runtime

@@ -127,10 +127,16 @@ void Simulator::reset() {
   network_.initial_state(x_.data());
   if (plant_) {
     double* q = x_.data() + num_network_states_;
+    plant_->neutral_configuration(q);
+    std::fill(q + nq_, q + nq_ + nv_, 0.0);
     network_.initial_plant_state(q, q + nq_);
   }
   network_.reset();
   check_state();
+  if (plant_) {  // the plant's discrete state (contact anchors) starts afresh
+    const double* q = x_.data() + num_network_states_;
+    plant_->reset_discrete_state(q, q + nq_);
+  }
   integrator_->reset(t_, x_.data());
   rhs(t_, x_.data(), dxdt_.data());
 }
@@ -142,7 +148,12 @@ void Simulator::step_to(double t1) {
   // dxdt_ is f(t_, x_) from the evaluation whose signals were just logged: RK4's k1.
   integrator_->advance(t_, t1, x_.data(), dxdt_.data());
   t_ = t1;
+  if (plant_) plant_->normalize_configuration(x_.data() + num_network_states_);
   check_state();
+  if (plant_) {  // the step is accepted: the plant commits its discrete (contact) state
+    const double* q = x_.data() + num_network_states_;
+    plant_->end_step(q, q + nq_);
+  }
   rhs(t_, x_.data(), dxdt_.data());
 }
 

@@ -1,15 +1,18 @@
 #!/usr/bin/env bash
 # Installs the Debian packages Dyson needs (only those missing), then configures and builds it
-# (CMake, Ninja, Release unless BUILD_TYPE says otherwise) in ./build.
+# (CMake, Ninja, Release unless BUILD_TYPE says otherwise) in ./build. MuJoCo is for the tests
+# and benchmarks only (a second engine to check the dynamics against); Graphviz draws
+# `dyson graph`; gnuplot the quick start's plot.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 
 packages=(
   cmake ninja-build g++ pkg-config
-  libeigen3-dev libboost1.74-dev liburdfdom-dev
+  libeigen3-dev libboost1.74-dev liburdfdom-dev libtinyxml2-dev
   libcli11-dev libfmt-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  gnuplot-nox
+  libmujoco-dev
+  gnuplot-nox graphviz
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -1,5 +1,7 @@
 // `dyson`: the command-line tool. check, emit, build and run a DND file.
+#include "compiler/cli/dynamics_command.hpp"
 #include "compiler/driver/compilation.hpp"
+#include "compiler/driver/process.hpp"
 #include "compiler/driver/simulator_build.hpp"
 #include "compiler/version.hpp"
 #include "runtime/run_error.hpp"
@@ -40,8 +42,12 @@ CompileOptions compile_options(const CommonOptions& o) {
   return options;
 }
 
-// Parses, checks, elaborates; prints diagnostics. Returns the generated C++ when `emit`.
-std::optional<std::string> compile(const CommonOptions& o, bool need_system) {
+enum class Output { cpp, graph };
+
+// Parses, checks, elaborates; prints diagnostics. Returns the generated C++ (or the DOT graph)
+// of the system, or "" for a file without one when `need_system` is false.
+std::optional<std::string> compile(const CommonOptions& o, bool need_system,
+                                   Output kind = Output::cpp) {
   Compilation c(compile_options(o));
   bool ok = c.load(o.file) && c.check();
   std::optional<std::string> cpp;
@@ -52,7 +58,7 @@ std::optional<std::string> compile(const CommonOptions& o, bool need_system) {
     }
     if (need_system || has_system) {
       auto network = c.network();
-      if (network) cpp = c.emit(*network);
+      if (network) cpp = kind == Output::cpp ? c.emit(*network) : c.emit_graph(*network);
     } else {
       cpp = std::string();
     }
@@ -77,6 +83,30 @@ int write_file(const std::string& path, const std::string& text) {
   }
   fs::rename(partial, path);
   return 0;
+}
+
+// Writes DOT as is for OUT.dot, else has Graphviz's dot draw it in OUT's format.
+int draw_graph(const std::string& dot, const std::string& output) {
+  const std::string format =
+      fs::path(output).extension().string().substr(fs::path(output).extension().empty() ? 0 : 1);
+  if (format == "dot" || format == "gv") return write_file(output, dot);
+  const std::string source = output + ".dot.partial";
+  if (write_file(source, dot) != 0) return 1;
+  int status = 0;
+  try {
+    status = dyson::compiler::run_process(
+        {"dot", "-T" + (format.empty() ? std::string("svg") : format), source, "-o", output});
+  } catch (const dyson::compiler::ProcessError&) {
+    std::cerr << "dyson: error: Graphviz's `dot` is not installed (Debian: apt-get install "
+                 "graphviz); `-o "
+              << fs::path(output).replace_extension(".dot").string()
+              << "` writes the graph without it\n";
+    status = 1;
+  }
+  std::error_code ec;
+  fs::remove(source, ec);
+  if (status != 0) std::cerr << "dyson: error: dot could not draw '" << output << "'\n";
+  return status == 0 ? 0 : 1;
 }
 
 dyson::compiler::SimulatorBuild build(const std::string& cpp, const std::string& file) {
@@ -111,14 +141,28 @@ int main(int argc, char** argv) {
   auto* build_cmd = app.add_subcommand("build", "compile a DND system into a simulator executable");
   add_common(*build_cmd, common);
   build_cmd->add_option("-o,--output", output, "the simulator executable to write")->required();
+  auto* graph = app.add_subcommand("graph", "draw a DND system as a block diagram (Graphviz)");
+  add_common(*graph, common);
+  graph->add_option("-o,--output", output, "OUT.svg, .png, .pdf (drawn by dot) or .dot")
+      ->required();
   auto* run = app.add_subcommand("run", "build (or reuse) a DND system's simulator and run it");
   add_common(*run, common);
   dyson::runtime::add_run_options(*run, run_options);
 
+  dyson::cli::DynamicsCommandOptions dynamics_options;
+  auto* dynamics = dyson::cli::add_dynamics_command(app, dynamics_options);
+
   CLI11_PARSE(app, argc, argv);
+  if (dynamics->parsed()) {
+    return dyson::cli::run_dynamics_command(dynamics_options, std::cout, std::cerr);
+  }
 
   try {
     if (check->parsed()) return compile(common, false) ? 0 : 1;
+    if (graph->parsed()) {
+      auto dot = compile(common, true, Output::graph);
+      return dot ? draw_graph(*dot, output) : 1;
+    }
     auto cpp = compile(common, true);
     if (!cpp) return 1;
     if (emit->parsed()) return write_file(output, *cpp);

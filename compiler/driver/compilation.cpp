@@ -1,6 +1,7 @@
 #include "compiler/driver/compilation.hpp"
 
 #include "compiler/codegen/cpp_emitter.hpp"
+#include "compiler/codegen/dot_emitter.hpp"
 #include "compiler/parser/grammar.hpp"
 #include "compiler/passes/elaborate.hpp"
 #include "compiler/passes/schedule.hpp"
@@ -141,6 +142,10 @@ std::string Compilation::emit(const ir::Network& network) const {
   return codegen::emit_cpp(network, {kVersion});
 }
 
+std::string Compilation::emit_graph(const ir::Network& network) const {
+  return codegen::emit_dot(network);
+}
+
 std::optional<passes::PlantModelInfo> load_plant_model(const fs::path& path, std::string& error) {
   std::ifstream in(path, std::ios::binary);
   if (!in) {
@@ -157,16 +162,14 @@ std::optional<passes::PlantModelInfo> load_plant_model(const fs::path& path, std
     info.num_velocities = model.nv;
     for (std::size_t j = 0; j < model.joint_names.size(); ++j) {
       const auto type = model.bodies[j].joint.type;
+      if (type != dynamics::JointType::revolute && type != dynamics::JointType::prismatic) {
+        info.multi_dof_joints.push_back({model.joint_names[j], dynamics::to_string(type)});
+        continue;
+      }
       info.joints.push_back({model.joint_names[j],
                              type == dynamics::JointType::prismatic ? ir::JointKind::prismatic
                                                                     : ir::JointKind::revolute,
                              model.joint_q_index[j], model.joint_v_index[j]});
-      const int v = model.joint_v_index[j];
-      if (model.joint_friction.size() > v && model.joint_friction[v] != 0.0) {
-        info.warnings.push_back("joint '" + model.joint_names[j] +
-                                "' has Coulomb friction in its URDF <dynamics>; joint friction "
-                                "is not simulated yet, only viscous damping");
-      }
     }
     return info;
   } catch (const dynamics::ModelError& e) {

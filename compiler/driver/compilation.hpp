@@ -39,6 +39,8 @@ class Compilation {
   std::optional<ir::Network> network();
   // Generated C++ for a network.
   std::string emit(const ir::Network& network) const;
+  // The network's block diagram in Graphviz DOT.
+  std::string emit_graph(const ir::Network& network) const;
 
   Diagnostics& diagnostics() { return diagnostics_; }
   const ir::Program& program() const { return program_; }

@@ -1,10 +1,9 @@
 #include "compiler/driver/simulator_build.hpp"
 
+#include "compiler/driver/process.hpp"
 #include "compiler/toolchain_paths.hpp"
 #include "compiler/version.hpp"
 
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -12,8 +11,6 @@
 #include <cstring>
 #include <fstream>
 #include <vector>
-
-extern char** environ;
 
 namespace dyson::compiler {
 
@@ -65,22 +62,6 @@ std::vector<std::string> compile_command(const fs::path& source, const fs::path&
   return cmd;
 }
 
-int run(const std::vector<std::string>& cmd) {
-  std::vector<char*> argv;
-  for (const auto& a : cmd) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  pid_t pid = 0;
-  const int rc = posix_spawnp(&pid, argv[0], nullptr, nullptr, argv.data(), environ);
-  if (rc != 0) {
-    throw BuildError("cannot run the C++ compiler '" + cmd[0] + "': " + std::strerror(rc));
-  }
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0) {
-    if (errno != EINTR) throw BuildError(std::string("waitpid: ") + std::strerror(errno));
-  }
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-}
-
 }  // namespace
 
 fs::path cache_directory() {
@@ -124,7 +105,12 @@ SimulatorBuild build_simulator(const std::string& cpp, const std::string& system
   // Compile to a private name and rename: a concurrent or interrupted build never leaves a
   // half-written executable where the cache would find it.
   const fs::path partial = entry / (system_name + ".partial." + std::to_string(getpid()));
-  const int status = run(compile_command(source, partial));
+  int status = 0;
+  try {
+    status = run_process(compile_command(source, partial));
+  } catch (const ProcessError& e) {
+    throw BuildError(std::string("cannot run the C++ compiler: ") + e.what());
+  }
   if (status != 0) {
     fs::remove(partial, ec);
     throw BuildError("internal error: the generated C++ did not compile (status " +

@@ -24,6 +24,7 @@ struct FlatSignal {
   ExprPtr definition;       // refers to flat signals, parameters, states, sensors, time
   SourceLocation location;  // the equation that defines it
   std::string module;       // the module it belongs to, for messages ("LLJC")
+  std::string instance;     // the instance path it belongs to: "" (the system), "hold.", "a.b."
 };
 
 struct FlatState {

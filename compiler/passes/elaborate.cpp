@@ -31,12 +31,13 @@ class Elaboration {
     }
     for (const auto& s : m.signals) {
       frame.signals.push_back(static_cast<int>(network_.signals.size()));
-      network_.signals.push_back({frame.prefix + s.name, s.type, nullptr, s.location, m.name});
+      network_.signals.push_back(
+          {frame.prefix + s.name, s.type, nullptr, s.location, m.name, frame.prefix});
     }
     for (const auto& s : m.states) {
       frame.states.push_back(static_cast<int>(network_.states.size()));
-      network_.states.push_back({frame.prefix + s.name, nullptr, nullptr, nullptr, nullptr,
-                                 s.location});
+      network_.states.push_back(
+          {frame.prefix + s.name, nullptr, nullptr, nullptr, nullptr, s.location});
     }
     for (const auto& d : m.discrete_states) {
       frame.discrete_states.push_back(static_cast<int>(network_.discrete_states.size()));
@@ -164,7 +165,7 @@ ir::Network elaborate(const ir::Module& system, Diagnostics& diagnostics) {
     });
     if (!reads_inputs) return;
     const int index = static_cast<int>(network.signals.size());
-    network.signals.push_back({name, e->type, e, e->location, system.name});
+    network.signals.push_back({name, e->type, e, e->location, system.name, ""});
     e = ir::reference({ir::RefKind::signal, index, 0}, e->type, e->location);
   };
   for (auto& state : network.states) hoist(state.derivative, state.name + ".rate", true);

@@ -438,7 +438,6 @@ void ModuleLowering::lower_plant(const ast::Plant& syntax) {
     diagnostics_.error(at(syntax.path), "cannot load the plant model: " + error);
     return;
   }
-  for (const auto& w : info->warnings) diagnostics_.warning(at(syntax.path), w);
   auto plant = std::make_unique<ir::Plant>();
   plant->name = syntax.name.name;
   const auto display = std::filesystem::path(file_.display_name()).parent_path() / syntax.path.text;
@@ -451,6 +450,7 @@ void ModuleLowering::lower_plant(const ast::Plant& syntax) {
     plant->joints.push_back({j.name, j.q_index, j.v_index, nullptr, nullptr});
   }
   model_joints_ = info->joints;
+  scope_.plant_multi_dof_joints = info->multi_dof_joints;
   actuator_drivers_.assign(plant->joints.size(), SourceLocation{});
   module_.plant = std::move(plant);
   scope_.plant_joints = &model_joints_;
@@ -524,7 +524,8 @@ ir::Program lower(const std::vector<ParsedFile>& files, const PlantModelLoader& 
       if (c->type) {
         const auto t = parse_type(*f.source, *c->type, diagnostics);
         if (t && *t == ir::Type::boolean && value->type != ir::Type::boolean) {
-          diagnostics.error(where, "constant '" + c->name.name + "' is bool, but its value is real");
+          diagnostics.error(where,
+                            "constant '" + c->name.name + "' is bool, but its value is real");
           continue;
         }
       }

@@ -30,8 +30,12 @@ struct PlantModelInfo {
     int q_index;
     int v_index;
   };
-  std::vector<Joint> joints;
-  std::vector<std::string> warnings;  // what the model asks for that Dyson does not simulate
+  std::vector<Joint> joints;  // the 1-DOF joints, which DND reads and drives
+  struct OtherJoint {
+    std::string name;
+    std::string type;  // "spherical", "floating"
+  };
+  std::vector<OtherJoint> multi_dof_joints;  // not readable from DND yet
 };
 // Loads a model file; on failure returns nullopt and sets `error`.
 using PlantModelLoader =

@@ -3,8 +3,8 @@
 #include "runtime/name_suggestions.hpp"
 
 #include <algorithm>
-#include <optional>
 #include <numbers>
+#include <optional>
 
 namespace dyson::compiler::passes {
 
@@ -226,7 +226,10 @@ class ExpressionLowering {
 
   static const BlockSignature* find_block(std::string_view name) {
     static const std::vector<BlockSignature> blocks{
-        {"integrate", {"input", "init", "min", "max"}, 1, "integrate(u, init = 0, min = .., max = ..)"},
+        {"integrate",
+         {"input", "init", "min", "max"},
+         1,
+         "integrate(u, init = 0, min = .., max = ..)"},
         {"pre", {"input", "init"}, 1, "pre(x, init = 0)"},
         {"rising", {"input"}, 1, "rising(condition)"},
         {"falling", {"input"}, 1, "falling(condition)"},
@@ -272,8 +275,8 @@ class ExpressionLowering {
     for (std::size_t i = 0; i < block.required; ++i) {
       if (!bound[i]) {
         diagnostics().error(at(c.function), name + "() needs its '" +
-                                                std::string(block.arguments[i]) + "': " +
-                                                std::string(block.usage));
+                                                std::string(block.arguments[i]) +
+                                                "': " + std::string(block.usage));
         return std::nullopt;
       }
     }
@@ -283,8 +286,9 @@ class ExpressionLowering {
   ExprPtr block(const ast::Call& c, const BlockSignature& signature, int signal) {
     const std::string name(signature.name);
     if (constant_mode()) {
-      diagnostics().error(at(c.function), name + "() is a block, not a constant: it cannot "
-                                                 "appear in a parameter value");
+      diagnostics().error(at(c.function), name +
+                                              "() is a block, not a constant: it cannot "
+                                              "appear in a parameter value");
       return nullptr;
     }
     auto args = bind(c, signature);
@@ -336,9 +340,11 @@ class ExpressionLowering {
       ExprPtr before = discrete(name, Type::boolean, ir::constant(0, Type::boolean, where), now,
                                 nullptr, -1, where);
       ExprPtr change =
-          name == "rising"    ? ir::binary(Op::logical_and, now, ir::unary(Op::logical_not, before, where), where)
-          : name == "falling" ? ir::binary(Op::logical_and, ir::unary(Op::logical_not, now, where), before, where)
-                              : ir::binary(Op::not_equal, now, before, where);
+          name == "rising"
+              ? ir::binary(Op::logical_and, now, ir::unary(Op::logical_not, before, where), where)
+          : name == "falling"
+              ? ir::binary(Op::logical_and, ir::unary(Op::logical_not, now, where), before, where)
+              : ir::binary(Op::not_equal, now, before, where);
       const auto started = ir::reference({RefKind::started, 0, 0}, Type::boolean, where);
       return ir::binary(Op::logical_and, started, change, where);
     }
@@ -361,8 +367,8 @@ class ExpressionLowering {
     ExprPtr when = boolean(0);
     ExprPtr duration = constant_or(1, nullptr);
     if (!when || !duration) return nullptr;
-    ExprPtr last = discrete(name, Type::real, ir::unary(Op::negate, duration, where), time, when,
-                            -1, where);
+    ExprPtr last =
+        discrete(name, Type::real, ir::unary(Op::negate, duration, where), time, when, -1, where);
     return ir::binary(Op::less, ir::binary(Op::subtract, time, last, where), duration, where);
   }
 
@@ -392,8 +398,8 @@ class ExpressionLowering {
 
   // integrate(u, init, min, max): a continuous state with derivative u. As the whole definition
   // of a signal it is that signal; elsewhere it gets a hidden signal of its own.
-  ExprPtr integrate(ExprPtr derivative, ExprPtr initial, ExprPtr lower, ExprPtr upper,
-                    int signal, SourceLocation where) {
+  ExprPtr integrate(ExprPtr derivative, ExprPtr initial, ExprPtr lower, ExprPtr upper, int signal,
+                    SourceLocation where) {
     ir::Module& m = scope_.module_;
     const std::string name = state_name("integral", signal);
     const int state = static_cast<int>(m.states.size());
@@ -403,14 +409,18 @@ class ExpressionLowering {
                                  : hidden_signal(name, value);
     if (lower || upper) {
       // At a limit the state stops: no derivative that would push it further out.
-      ExprPtr out_low = lower ? ir::binary(Op::logical_and,
-                                           ir::binary(Op::less_equal, output, lower, where),
-                                           ir::binary(Op::less, derivative, ir::constant(0, Type::real, where), where), where)
-                              : nullptr;
-      ExprPtr out_high = upper ? ir::binary(Op::logical_and,
-                                            ir::binary(Op::greater_equal, output, upper, where),
-                                            ir::binary(Op::greater, derivative, ir::constant(0, Type::real, where), where), where)
-                               : nullptr;
+      ExprPtr out_low =
+          lower ? ir::binary(
+                      Op::logical_and, ir::binary(Op::less_equal, output, lower, where),
+                      ir::binary(Op::less, derivative, ir::constant(0, Type::real, where), where),
+                      where)
+                : nullptr;
+      ExprPtr out_high =
+          upper ? ir::binary(Op::logical_and, ir::binary(Op::greater_equal, output, upper, where),
+                             ir::binary(Op::greater, derivative, ir::constant(0, Type::real, where),
+                                        where),
+                             where)
+                : nullptr;
       ExprPtr stop = out_low && out_high ? ir::binary(Op::logical_or, out_low, out_high, where)
                                          : (out_low ? out_low : out_high);
       m.states[static_cast<std::size_t>(state)].derivative =
@@ -607,6 +617,15 @@ int Scope::find_joint(const ast::Identifier& joint) {
     for (std::size_t i = 0; i < plant_joints->size(); ++i) {
       if ((*plant_joints)[i].name == joint.name) return static_cast<int>(i);
       names.push_back((*plant_joints)[i].name);
+    }
+  }
+  for (const auto& other : plant_multi_dof_joints) {
+    if (other.name == joint.name) {
+      diagnostics_.error(located(file_, joint),
+                         "joint '" + joint.name + "' of '" + module_.plant->model_display_path +
+                             "' is " + other.type +
+                             "; DND reads and drives only revolute and prismatic joints so far");
+      return -1;
     }
   }
   diagnostics_.error(located(file_, joint), "the plant model '" +

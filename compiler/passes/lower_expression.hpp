@@ -35,6 +35,7 @@ class Scope {
   // The equation of each defined signal, lowered on demand by define().
   std::map<int, PendingDefinition> definitions;
   const std::vector<PlantModelInfo::Joint>* plant_joints = nullptr;
+  std::vector<PlantModelInfo::OtherJoint> plant_multi_dof_joints;
   const ir::Program* program = nullptr;  // for file-level constants
   // State machines of the module: `hop.x` reads the signal named "hop.x".
   std::set<std::string, std::less<>> machines;

@@ -9,6 +9,7 @@
 #include <Eigen/Cholesky>
 
 #include "dynamics/crba.hpp"
+#include "dynamics/kinematics.hpp"
 #include "dynamics/rnea.hpp"
 #include "dynamics/urdf_loader.hpp"
 #include "tests/dynamics/test_models.hpp"
@@ -16,6 +17,8 @@
 namespace dyson::dynamics {
 namespace {
 
+using testing::JointMix;
+using testing::random_configuration;
 using testing::random_model;
 using testing::random_urdf;
 using testing::random_vector;
@@ -26,7 +29,7 @@ using testing::vectors_near;
 void cross_check(const Model& model, std::mt19937& rng) {
   Data data(model);
   for (int trial = 0; trial < 5; ++trial) {
-    const Eigen::VectorXd q = random_vector(model.nq, rng, 3.0);
+    const Eigen::VectorXd q = random_configuration(model, rng, 3.0);
     const Eigen::VectorXd v = random_vector(model.nv, rng, 2.0);
     const Eigen::VectorXd tau = random_vector(model.nv, rng, 5.0);
     aba(model, data, q, v, tau);
@@ -63,6 +66,74 @@ TEST(Aba, MatchesRneaAndCrbaOnRandomUrdfModels) {
       const Model model = load_urdf(random_urdf(n, topology, rng), "random.urdf");
       ASSERT_EQ(model.nv, n);
       cross_check(model, rng);
+    }
+  }
+}
+
+// ABA agrees with RNEA and CRBA on trees with ball joints (random unit quaternions).
+TEST(Aba, MatchesRneaAndCrbaWithSphericalJoints) {
+  std::mt19937 rng(5);
+  for (Topology topology : {Topology::chain, Topology::tree})
+    for (int n : {1, 4, 11}) cross_check(random_model(n, topology, rng, {false, true}), rng);
+}
+
+// ABA agrees with RNEA and CRBA on floating-base trees, with and without ball joints.
+TEST(Aba, MatchesRneaAndCrbaWithFloatingBase) {
+  std::mt19937 rng(6);
+  for (Topology topology : {Topology::chain, Topology::tree}) {
+    for (int n : {1, 3, 10}) {
+      cross_check(random_model(n, topology, rng, {true, false}), rng);
+      cross_check(random_model(n, topology, rng, {true, true}), rng);
+    }
+  }
+}
+
+// The same through the URDF extension: <dyson:base type="floating"> and spherical overrides.
+TEST(Aba, MatchesRneaAndCrbaOnRandomUrdfModelsWithExtension) {
+  std::mt19937 rng(7);
+  for (Topology topology : {Topology::chain, Topology::tree}) {
+    for (int n : {2, 9}) {
+      const Model model = load_urdf(random_urdf(n, topology, rng, {true, true}), "random.urdf");
+      ASSERT_EQ(model.bodies[0].joint.type, JointType::floating);
+      ASSERT_GT(model.nq, model.nv);
+      cross_check(model, rng);
+    }
+  }
+}
+
+// External forces: ABA with f_ext inverts RNEA with the same f_ext, and matches
+// M qdd = tau - bias + sum_i J_i^T f_ext_i, where J_i's columns come from forward kinematics
+// (the body velocity for a unit velocity in one coordinate).
+TEST(Aba, ExternalForcesMatchRneaAndJacobianTranspose) {
+  std::mt19937 rng(8);
+  for (JointMix mix : {JointMix{false, false}, JointMix{true, true}}) {
+    const Model model = random_model(8, Topology::tree, rng, mix);
+    Data data(model);
+    for (int trial = 0; trial < 3; ++trial) {
+      const Eigen::VectorXd q = random_configuration(model, rng, 2.0);
+      const Eigen::VectorXd v = random_vector(model.nv, rng, 2.0);
+      const Eigen::VectorXd tau = random_vector(model.nv, rng, 5.0);
+      AlignedVector<Force> f_ext(model.bodies.size());
+      for (Force& f : f_ext) f = random_vector(6, rng, 10.0);
+
+      // sum_i J_i^T f_i, column by column of J.
+      Eigen::VectorXd generalized = Eigen::VectorXd::Zero(model.nv);
+      for (int k = 0; k < model.nv; ++k) {
+        forward_kinematics(model, data, q, Eigen::VectorXd::Unit(model.nv, k));
+        for (int i = 0; i < model.num_bodies(); ++i) generalized[k] += data.v[i].dot(f_ext[i]);
+      }
+      for (Force& f : data.f_ext) f.setZero();
+      rnea(model, data, q, v, Eigen::VectorXd::Zero(model.nv));
+      const Eigen::VectorXd bias = data.tau;
+      crba(model, data, q);
+      const Eigen::VectorXd qdd_crba = data.M.llt().solve(tau - bias + generalized);
+
+      data.f_ext = f_ext;
+      aba(model, data, q, v, tau);
+      const Eigen::VectorXd qdd = data.qdd;
+      EXPECT_TRUE(vectors_near(qdd, qdd_crba, 1e-10)) << "aba != M^-1 (tau - bias + J^T f)";
+      rnea(model, data, q, v, qdd);
+      EXPECT_TRUE(vectors_near(data.tau, tau, 1e-10)) << "rnea(aba(tau)) != tau with f_ext";
     }
   }
 }

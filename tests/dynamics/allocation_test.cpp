@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "dynamics/aba.hpp"
+#include "dynamics/configuration.hpp"
 #include "dynamics/crba.hpp"
 #include "dynamics/energy.hpp"
 #include "dynamics/kinematics.hpp"
@@ -106,6 +107,33 @@ TEST(Allocation, AlgorithmsAllocateNothingAfterConstruction) {
     crba(model, data, q);
     forward_kinematics(model, data, q, v);
     sink += kinetic_energy(model, data, q, v) + potential_energy(model, data, q);
+  }
+  EXPECT_EQ(counter.count(), 0);
+  EXPECT_TRUE(std::isfinite(sink));
+}
+
+// The same with ball joints and a floating base, plus the configuration-space operations and the
+// point-force helper.
+TEST(Allocation, QuaternionJointsAndConfigurationAllocateNothing) {
+  std::mt19937 rng(52);
+  const Model model = testing::random_model(9, testing::Topology::tree, rng, {true, true});
+  Data data(model);
+  Eigen::VectorXd q = testing::random_configuration(model, rng);
+  const Eigen::VectorXd v = testing::random_vector(model.nv, rng);
+  const Eigen::VectorXd tau = testing::random_vector(model.nv, rng);
+  Eigen::VectorXd qdot(model.nq);
+  double sink = 0.0;
+  AllocationCounter counter;
+  for (int i = 0; i < 100; ++i) {
+    forward_kinematics(model, data, q, v);
+    data.f_ext[3] += world_force_at_point(data, 3, Eigen::Vector3d(0, 0, 1), {1, 2, 3});
+    aba(model, data, q, v, tau);
+    rnea(model, data, q, v, data.qdd);
+    crba(model, data, q);
+    configuration_derivative(model, q, v, qdot);
+    integrate_configuration(model, q, v, 1e-3, q);
+    normalize_configuration(model, q);
+    sink += spatial_momentum(model, data, q, v).norm();
   }
   EXPECT_EQ(counter.count(), 0);
   EXPECT_TRUE(std::isfinite(sink));

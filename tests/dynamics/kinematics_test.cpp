@@ -5,12 +5,14 @@
 
 #include <gtest/gtest.h>
 
+#include "dynamics/configuration.hpp"
 #include "dynamics/urdf_loader.hpp"
 #include "tests/dynamics/test_models.hpp"
 
 namespace dyson::dynamics {
 namespace {
 
+using testing::random_configuration;
 using testing::random_model;
 using testing::random_vector;
 using testing::Topology;
@@ -43,6 +45,60 @@ TEST(Kinematics, PointVelocityIsDerivativeOfPosition) {
     EXPECT_TRUE(vectors_near(point_velocity(data, body, point), (plus - minus) / (2 * h), 1e-8))
         << "body " << body;
   }
+}
+
+// The same with ball joints and a floating base: q moves on the manifold along v.
+TEST(Kinematics, PointVelocityIsDerivativeOfPositionWithQuaternions) {
+  std::mt19937 rng(42);
+  const Model model = random_model(6, Topology::tree, rng, {true, true});
+  Data data(model);
+  const Eigen::VectorXd q = random_configuration(model, rng, 2.0), v = random_vector(model.nv, rng);
+  const Eigen::Vector3d point(-0.3, 0.2, 0.1);
+  const double h = 1e-6;
+  Eigen::VectorXd q_plus(model.nq), q_minus(model.nq);
+  integrate_configuration(model, q, v, h, q_plus);
+  integrate_configuration(model, q, v, -h, q_minus);
+  for (int body = 0; body < model.num_bodies(); ++body) {
+    forward_kinematics(model, data, q_plus);
+    const Eigen::Vector3d plus = point_position(data, body, point);
+    forward_kinematics(model, data, q_minus);
+    const Eigen::Vector3d minus = point_position(data, body, point);
+    forward_kinematics(model, data, q, v);
+    EXPECT_TRUE(vectors_near(point_velocity(data, body, point), (plus - minus) / (2 * h), 1e-8))
+        << "body " << body;
+  }
+}
+
+// A force applied at a point does the same work as its spatial form on the body: for any motion,
+// f_body . v_body == force . (velocity of the point), and both point helpers agree.
+TEST(Kinematics, ForceAtPointHasThePowerOfThePointForce) {
+  std::mt19937 rng(43);
+  const Model model = random_model(5, Topology::tree, rng, {true, true});
+  Data data(model);
+  const Eigen::VectorXd q = random_configuration(model, rng, 2.0);
+  for (int trial = 0; trial < 3; ++trial) {
+    forward_kinematics(model, data, q, random_vector(model.nv, rng));
+    for (int body = 0; body < model.num_bodies(); ++body) {
+      const Eigen::Vector3d point_in_body = random_vector(3, rng), force = random_vector(3, rng, 5);
+      const Eigen::Vector3d point_world = point_position(data, body, point_in_body);
+      const Force f = world_force_at_point(data, body, point_world, force);
+      EXPECT_NEAR(f.dot(data.v[body]), force.dot(point_velocity(data, body, point_in_body)), 1e-12);
+      EXPECT_TRUE(
+          vectors_near(world_force_at_body_point(data, body, point_in_body, force), f, 1e-14));
+    }
+  }
+}
+
+// A force through the body origin has no moment; its linear part is the force in body coordinates.
+TEST(Kinematics, ForceAtOriginIsPureForce) {
+  std::mt19937 rng(44);
+  const Model model = random_model(3, Topology::chain, rng, {true, false});
+  Data data(model);
+  forward_kinematics(model, data, random_configuration(model, rng, 2.0));
+  const Eigen::Vector3d force(1.0, -2.0, 3.0);
+  const Force f = world_force_at_point(data, 2, data.oMi[2].translation, force);
+  EXPECT_TRUE(vectors_near(f.head<3>(), Eigen::Vector3d::Zero(), 1e-14));
+  EXPECT_TRUE(vectors_near(data.oMi[2].rotation * f.tail<3>(), force, 1e-14));
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include "tests/dynamics/test_models.hpp"
 
+#include <algorithm>
 #include <sstream>
 
 #include "dynamics/joint.hpp"
@@ -45,15 +46,19 @@ Eigen::VectorXd random_vector(Eigen::Index size, std::mt19937& rng, double scale
   return Eigen::VectorXd::NullaryExpr(size, [&] { return scale * uniform(rng, -1.0, 1.0); });
 }
 
-Model random_model(int n, Topology topology, std::mt19937& rng) {
+Model random_model(int n, Topology topology, std::mt19937& rng, JointMix mix) {
   Model model;
   model.name = "random";
   for (int i = 0; i < n; ++i) {
     BodySpec spec;
     spec.body_name = "body" + std::to_string(i);
     spec.joint_name = "joint" + std::to_string(i);
-    spec.parent = random_parent(i, topology, rng);
-    spec.type = (rng() % 3 == 0) ? JointType::prismatic : JointType::revolute;
+    spec.parent = mix.floating_base ? (i == 0 ? -1 : std::max(0, random_parent(i, topology, rng)))
+                                    : random_parent(i, topology, rng);
+    const auto pick = rng() % 3;
+    spec.type = pick == 0 ? JointType::prismatic : JointType::revolute;
+    if (mix.spherical && pick == 1) spec.type = JointType::spherical;
+    if (mix.floating_base && i == 0) spec.type = JointType::floating;
     spec.axis = random_unit(rng) * uniform(rng, 0.5, 2.0);  // add_body normalises
     spec.X_tree = {axis_angle_rotation(random_unit(rng), uniform(rng, -3.0, 3.0)),
                    random_vector(3, rng, 0.5)};
@@ -63,10 +68,10 @@ Model random_model(int n, Topology topology, std::mt19937& rng) {
   return model;
 }
 
-std::string random_urdf(int n, Topology topology, std::mt19937& rng) {
+std::string random_urdf(int n, Topology topology, std::mt19937& rng, JointMix mix) {
   std::ostringstream urdf;
   urdf.precision(17);
-  urdf << "<robot name='random'>\n<link name='base'/>\n";
+  urdf << "<robot name='random' xmlns:dyson='urn:dyson:urdf:1'>\n";
   auto link = [&](const std::string& name) {
     const SpatialInertia in = random_inertia(rng);
     // The inertia is written in a rotated inertial frame, to exercise the loader's rotation.
@@ -83,11 +88,22 @@ std::string random_urdf(int n, Topology topology, std::mt19937& rng) {
          << "' rpy='" << xyz(random_vector(3, rng, 3.0)) << "'/><axis xyz='"
          << xyz(random_unit(rng)) << "'/></joint>\n";
   };
+  // A floating base is a root link with inertia; a fixed one is a massless world anchor.
+  if (mix.floating_base) {
+    urdf << "<dyson:base type='floating'/>\n";
+    link("base");
+  } else {
+    urdf << "<link name='base'/>\n";
+  }
   for (int i = 0; i < n; ++i) {
     const int parent = random_parent(i, topology, rng);
     const std::string parent_link = parent < 0 ? "base" : "link" + std::to_string(parent);
     const std::string name = "link" + std::to_string(i);
     const char* type = (rng() % 3 == 0) ? "prismatic" : (rng() % 2 ? "revolute" : "continuous");
+    if (mix.spherical && rng() % 3 == 0) {
+      type = "fixed";
+      urdf << "<dyson:joint name='joint" << i << "' type='spherical'/>\n";
+    }
     link(name);
     joint("joint" + std::to_string(i), type, parent_link, name);
     // Every third link carries a welded extra link; it becomes inertia, not a degree of freedom.
@@ -106,6 +122,20 @@ std::string random_urdf(int n, Topology topology, std::mt19937& rng) {
     }
   }
   return text;
+}
+
+Eigen::VectorXd random_configuration(const Model& model, std::mt19937& rng, double scale) {
+  Eigen::VectorXd q = random_vector(model.nq, rng, scale);
+  std::normal_distribution<double> normal;
+  for (const Body& body : model.bodies) {
+    const Joint& joint = body.joint;
+    if (!has_quaternion(joint.type)) continue;
+    // A normalised 4D Gaussian is uniform on the unit sphere, i.e. a uniform random rotation.
+    auto quaternion = q.segment<4>(joint.q_index + (joint.type == JointType::floating ? 3 : 0));
+    for (int k = 0; k < 4; ++k) quaternion[k] = normal(rng);
+    quaternion.normalize();
+  }
+  return q;
 }
 
 ::testing::AssertionResult vectors_near(const Eigen::VectorXd& actual,

@@ -14,10 +14,20 @@ namespace dyson::dynamics::testing {
 
 enum class Topology { chain, tree };
 
+// Which joint types a random model mixes in besides revolute and prismatic.
+struct JointMix {
+  bool floating_base = false;  // body 0 on a floating joint (n counts it)
+  bool spherical = false;      // about one joint in three spherical
+};
+
 // n bodies, revolute and prismatic mixed, random axes, placements and inertias.
-Model random_model(int n, Topology topology, std::mt19937& rng);
+Model random_model(int n, Topology topology, std::mt19937& rng, JointMix mix = {});
 // URDF text for a random tree of n moving joints plus a few fixed joints (which the loader merges).
-std::string random_urdf(int n, Topology topology, std::mt19937& rng);
+// With the mix, the text uses the Dyson extension (<dyson:base>, <dyson:joint type="spherical">).
+std::string random_urdf(int n, Topology topology, std::mt19937& rng, JointMix mix = {});
+// A random configuration: 1-DOF coordinates uniform in [-scale, scale], quaternions uniform on the
+// unit sphere, floating positions uniform in [-scale, scale]^3.
+Eigen::VectorXd random_configuration(const Model& model, std::mt19937& rng, double scale = 1.0);
 // Uniform in [-1, 1]^size, scaled.
 Eigen::VectorXd random_vector(Eigen::Index size, std::mt19937& rng, double scale = 1.0);
 

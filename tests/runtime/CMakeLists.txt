@@ -10,6 +10,7 @@ add_executable(runtime_tests
   name_suggestions_test.cpp
   number_text_test.cpp
   parameter_overrides_test.cpp
+  plant_model_test.cpp
   run_options_test.cpp
   simulator_main_test.cpp
   simulator_test.cpp

@@ -1,0 +1,150 @@
+#include "dynamics/contact.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <utility>
+
+#include "dynamics/kinematics.hpp"
+
+namespace dyson::dynamics {
+namespace {
+
+// The spring-damper forces of one point against its anchor, before the friction limit.
+struct PointForces {
+  SurfaceContact surface;
+  Eigen::Vector3d position, velocity;
+  double normal_force = 0.0;                          // N, clamped at zero
+  Eigen::Vector3d stretch = Eigen::Vector3d::Zero();  // e_t, tangential (point - anchor)
+  Eigen::Vector3d trial = Eigen::Vector3d::Zero();    // -k_p e_t - d_p v_t
+};
+
+PointForces point_forces(const Terrain& terrain, const Data& data, const ContactPoint& spec) {
+  PointForces f;
+  f.position = point_position(data, spec.body, spec.point);
+  f.velocity = point_velocity(data, spec.body, spec.point);
+  f.surface = terrain.contact(f.position);
+  return f;
+}
+
+// Fills the normal force, stretch and trial planar force for a point inside the terrain, against
+// `anchor`.
+void spring_dampers(const ContactParameters& p, const Eigen::Vector3d& anchor, PointForces& f) {
+  const Eigen::Vector3d& n = f.surface.normal;
+  const double normal_velocity = n.dot(f.velocity);
+  f.normal_force =
+      std::max(0.0, p.normal_stiffness * f.surface.depth - p.normal_damping * normal_velocity);
+  const Eigen::Vector3d offset = f.position - anchor;
+  f.stretch = offset - n * n.dot(offset);
+  const Eigen::Vector3d planar_velocity = f.velocity - n * normal_velocity;
+  f.trial = -p.planar_stiffness * f.stretch - p.planar_damping * planar_velocity;
+}
+
+}  // namespace
+
+void ContactState::clear() {
+  for (Point& point : points) point = Point{};
+}
+
+ContactModel::ContactModel(const Model& model, const ContactParameters& parameters)
+    : ContactModel(model, model.contact_points, parameters) {}
+
+ContactModel::ContactModel(const Model& model, std::vector<ContactPoint> points,
+                           const ContactParameters& parameters)
+    : num_bodies_(model.num_bodies()), points_(std::move(points)), parameters_(parameters) {
+  for (const ContactPoint& point : points_) {
+    if (point.body < 0 || point.body >= num_bodies_) {
+      throw std::invalid_argument("contact point '" + point.name + "': body index " +
+                                  std::to_string(point.body) + " out of range");
+    }
+  }
+  const ContactParameters& p = parameters_;
+  if (!(p.normal_stiffness >= 0.0 && p.normal_damping >= 0.0 && p.planar_stiffness >= 0.0 &&
+        p.planar_damping >= 0.0 && p.kinetic_friction >= 0.0 &&
+        p.kinetic_friction <= p.static_friction)) {
+    throw std::invalid_argument(
+        "contact parameters: constants must be non-negative and mu_k <= mu_s");
+  }
+}
+
+ContactState ContactModel::make_state() const {
+  ContactState state;
+  state.points.resize(points_.size());
+  return state;
+}
+
+ContactOutput ContactModel::make_output() const {
+  ContactOutput output;
+  output.points.resize(points_.size());
+  output.body_forces.assign(static_cast<std::size_t>(num_bodies_), Force::Zero());
+  return output;
+}
+
+void ContactModel::compute(const Terrain& terrain, const Data& data, const ContactState& state,
+                           ContactOutput& output) const {
+  for (Force& f : output.body_forces) f.setZero();
+  for (std::size_t i = 0; i < points_.size(); ++i) {
+    const ContactPoint& spec = points_[i];
+    const ContactState::Point& committed = state.points[i];
+    ContactOutput::Point& out = output.points[i];
+    PointForces f = point_forces(terrain, data, spec);
+    out.position = f.position;
+    out.depth = f.surface.depth;
+    out.normal = f.surface.normal;
+    if (!(f.surface.depth > 0.0)) {
+      out.in_contact = out.sliding = false;
+      out.normal_force = 0.0;
+      out.planar_force.setZero();
+      continue;
+    }
+    // A point that entered the terrain within this step has no committed anchor: its surface
+    // projection stands in (see the header).
+    const bool anchored = committed.in_contact;
+    spring_dampers(parameters_, anchored ? committed.anchor : f.surface.surface_point, f);
+    const bool sliding = anchored && committed.sliding;
+    const double limit =
+        (sliding ? parameters_.kinetic_friction : parameters_.static_friction) * f.normal_force;
+    const double trial = f.trial.norm();
+    out.in_contact = true;
+    out.sliding = sliding;
+    out.normal_force = f.normal_force;
+    out.planar_force = trial > limit ? Eigen::Vector3d(f.trial * (limit / trial)) : f.trial;
+    const Eigen::Vector3d force = f.normal_force * f.surface.normal + out.planar_force;
+    output.body_forces[spec.body] += world_force_at_body_point(data, spec.body, spec.point, force);
+  }
+}
+
+void ContactModel::update(const Terrain& terrain, const Data& data, ContactState& state) const {
+  const ContactParameters& p = parameters_;
+  for (std::size_t i = 0; i < points_.size(); ++i) {
+    ContactState::Point& s = state.points[i];
+    PointForces f = point_forces(terrain, data, points_[i]);
+    if (!(f.surface.depth > 0.0)) {
+      s = ContactState::Point{};  // lift-off clears the anchor
+      continue;
+    }
+    if (!s.in_contact) {  // first contact: anchor at the point's projection on the surface
+      s.in_contact = true;
+      s.sliding = false;
+      s.anchor = f.surface.surface_point;
+    }
+    spring_dampers(p, s.anchor, f);
+    const double trial = f.trial.norm();
+    if (!s.sliding && trial > p.static_friction * f.normal_force)
+      s.sliding = true;
+    else if (s.sliding && trial < p.kinetic_friction * f.normal_force)
+      s.sliding = false;
+    if (s.sliding) {
+      // Drag the anchor so that the spring alone carries the kinetic limit, k_p |e_t| = mu_k N.
+      const double limit = p.kinetic_friction * f.normal_force;
+      const double stretch = f.stretch.norm();
+      if (p.planar_stiffness <= 0.0) {
+        s.anchor = f.surface.surface_point;
+      } else if (p.planar_stiffness * stretch > limit) {
+        s.anchor = f.surface.surface_point - f.stretch * (limit / (p.planar_stiffness * stretch));
+      }
+    }
+  }
+}
+
+}  // namespace dyson::dynamics
