@@ -12,6 +12,8 @@
 #include <span>
 #include <string_view>
 
+#include "runtime/learner.hpp"
+
 namespace dyson::runtime {
 
 enum class SignalType : std::uint8_t { real, boolean };
@@ -92,6 +94,15 @@ class Network {
   }
 
   virtual std::span<const SignalInfo> signals() const = 0;
+
+  // Events for a variable-step solver: functions of the signals of the last `evaluate()` whose
+  // sign changes mark a threshold crossing (an edge of `x > c`, a machine guard); CVODE's root
+  // finding locates them, and the runtime then calls `update()` at that instant.
+  virtual std::size_t num_zero_crossings() const { return 0; }
+  virtual void zero_crossings(double* g) const { static_cast<void>(g); }
+
+  // The network's learning blocks, for training runs and checkpoints.
+  virtual std::span<Learner* const> learners() { return {}; }
 };
 
 }  // namespace dyson::runtime

@@ -1,0 +1,23 @@
+// The seam between a network's learning blocks (FOX units) and the runtime's training runs and
+// checkpoints: a learner has a name, a flat array of learned weights that checkpoints save and
+// load, and per-iteration state (eligibilities, held outputs) that a new iteration clears.
+#pragma once
+
+#include <span>
+
+namespace dyson::runtime {
+
+class Learner {
+ public:
+  virtual ~Learner() = default;
+  // The DND name of the block ("f1", "leg.k1"): checkpoints match weights by it.
+  virtual const char* name() const = 0;
+  // The learned weights, saved and loaded as they are; their size is fixed once built.
+  virtual std::span<double> weights() = 0;
+  // A new training iteration: the plant and controller start again, the weights stay.
+  virtual void begin_iteration() = 0;
+  // Learning on or off (off: the unit only recalls, as for the ablation of a trained controller).
+  virtual void set_learning(bool enabled) = 0;
+};
+
+}  // namespace dyson::runtime
