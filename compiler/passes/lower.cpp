@@ -46,6 +46,7 @@ class ModuleLowering {
   void lower_plant(const ast::Plant& syntax);
   void lower_equation(const ast::Path& target, const ast::Expression& value, SourceLocation loc);
   void check_completeness();
+  void warn_unused();
 
   const SourceFile& file_;
   const ast::Module& syntax_;
@@ -287,6 +288,39 @@ void ModuleLowering::check_completeness() {
                          std::string(s.kind == SignalKind::output ? "output" : "signal") + " '" +
                              s.name + "' is never defined");
     }
+  }
+  // After an error, what is unread is more likely its consequence than a second mistake.
+  if (!diagnostics_.has_errors()) warn_unused();
+}
+
+void ModuleLowering::warn_unused() {
+  // Inputs and locals that nothing reads are likely mistakes (outputs are read by the parent or
+  // the trace; hidden signals and machine members, whose names have a '.', are Dyson's own).
+  std::vector<bool> read(module_.signals.size(), false);
+  auto mark = [&](const ir::ExprPtr& e) {
+    if (!e) return;
+    ir::for_each_ref(*e, [&](const ir::Ref& r) {
+      if (r.kind == ir::RefKind::signal) read[static_cast<std::size_t>(r.index)] = true;
+    });
+  };
+  for (const auto& s : module_.signals) mark(s.definition);
+  for (const auto& s : module_.states) {
+    mark(s.derivative);
+    mark(s.initial);
+  }
+  for (const auto& d : module_.discrete_states) {
+    mark(d.next);
+    mark(d.when);
+  }
+  for (const auto& inst : module_.instances) {
+    for (const auto& e : inst.inputs) mark(e);
+  }
+  for (const auto& a : module_.actuators) mark(a.value);
+  for (std::size_t i = 0; i < module_.signals.size(); ++i) {
+    const auto& s = module_.signals[i];
+    if (read[i] || s.kind == SignalKind::output || s.name.find('.') != std::string::npos) continue;
+    diagnostics_.warning(s.location, std::string(s.kind == SignalKind::input ? "input" : "signal") +
+                                         " '" + s.name + "' is never read");
   }
 }
 

@@ -2,7 +2,9 @@
 // are checked against analytic answers, not against the implementation.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "tests/support/dyson_run.hpp"
 
@@ -131,6 +133,48 @@ TEST(Trace, StateMachineTransitionTimes) {
     const double dwell = expected_states[k] == 1 ? 0.25 : expected_states[k] == 2 ? 0.1 : dt;
     entry = changes[k].first - dt + dwell;
   }
+}
+
+}  // namespace
+
+namespace {
+
+// The block library (lib/blocks.dnd) against its definitions: a lag's exact sine response, a
+// limiter, a dead zone, a hysteresis comparator sampled at the steps, a rate limiter's bound,
+// and a PID loop that removes the steady-state error.
+TEST(Trace, LibraryBlocksBehaveAsDefined) {
+  dyson::test_support::WorkDirectory work;
+  const auto file = work.file("blocks.csv");
+  const double dt = 0.001;
+  const auto run = work.run("tests/compiler/trace/lib_blocks.dnd",
+                            {"--until", "10", "--dt", "0.001", "--trace", file.string()});
+  ASSERT_EQ(run.exit_code, 0) << run.stderr_text;
+  const auto trace = dyson::test_support::read_trace(file);
+  const auto t = trace.column("time"), u = trace.column("source");
+  const auto lagged = trace.column("lagged"), limited = trace.column("limited");
+  const auto dead = trace.column("dead_zone"), rate = trace.column("rate_limited");
+  const auto on = trace.column("switch"), tracked = trace.column("tracked");
+  const double amplitude = 2, tau = 0.1, w = 2 * std::numbers::pi, wt = w * tau, g = 1 + wt * wt;
+  bool expected_on = false;
+  double steepest = 0;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    const double lag = amplitude / g * (std::sin(w * t[i]) - wt * std::cos(w * t[i])) +
+                       amplitude * wt / g * std::exp(-t[i] / tau);
+    ASSERT_NEAR(lagged[i], lag, 1e-8) << "t = " << t[i];
+    ASSERT_EQ(limited[i], std::clamp(u[i], -1.0, 1.5)) << "t = " << t[i];
+    const double zone = std::abs(u[i]) < 0.5 ? 0.0 : u[i] - (u[i] < 0 ? -0.5 : 0.5);
+    ASSERT_EQ(dead[i], zone) << "t = " << t[i];
+    // The comparator sees its own previous value (pre), i.e. the state of the row before.
+    expected_on = u[i] > 1 ? true : (u[i] < -1 ? false : expected_on);
+    ASSERT_EQ(on[i] != 0, expected_on) << "t = " << t[i];
+    if (i > 0) {
+      const double step = std::abs(rate[i] - rate[i - 1]);
+      ASSERT_LE(step, 3 * dt * (1 + 1e-9)) << "t = " << t[i];
+      steepest = std::max(steepest, step);
+    }
+  }
+  EXPECT_GT(steepest, 0.99 * 3 * dt);  // the limit is reached: the sine is faster than 3/s
+  EXPECT_NEAR(tracked.back(), 1.0, 1e-6);
 }
 
 }  // namespace
