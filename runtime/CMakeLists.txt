@@ -1,6 +1,8 @@
 # The runtime kernel every generated simulator links: integrator, simulator loop, trace writer,
 # parameter overrides, run options; and the simulators' shared main().
 add_library(dyson_runtime SHARED
+  fox_cmac.cpp
+  fox_unit.cpp
   integrator.cpp
   name_suggestions.cpp
   number_text.cpp

@@ -6,6 +6,9 @@ target_link_libraries(runtime_test_simulator PRIVATE dyson_simulator_main dyson_
 
 add_executable(runtime_tests
   allocation_counter.cpp
+  fox_cmac_test.cpp
+  fox_eligibility_test.cpp
+  fox_unit_test.cpp
   integrator_test.cpp
   name_suggestions_test.cpp
   number_text_test.cpp

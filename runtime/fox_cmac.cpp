@@ -1,0 +1,103 @@
+#include "runtime/fox_cmac.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace dyson::runtime {
+namespace {
+
+constexpr std::uint64_t golden_gamma = 0x9e3779b97f4a7c15ULL;
+
+// A splitmix64 generator: portable, so that a seed gives the same permutations with any standard
+// library (std::shuffle's and the distributions' algorithms are implementation-defined).
+class SplitMix64 {
+ public:
+  explicit SplitMix64(std::uint64_t seed) : state_(seed) {}
+  std::uint64_t next() { return splitmix64_mix(state_ += golden_gamma); }
+  // Uniform in 0..n-1 (n small: the modulo bias is below 2^-50).
+  std::uint64_t below(std::uint64_t n) { return next() % n; }
+
+ private:
+  std::uint64_t state_;
+};
+
+void check(bool ok, const std::string& message) {
+  if (!ok) throw std::invalid_argument("FOX: " + message);
+}
+
+}  // namespace
+
+CmacAddressing::CmacAddressing(std::vector<FoxInput> inputs, int num_association_units,
+                               std::size_t num_weights, std::uint64_t seed,
+                               std::vector<std::vector<int>> displacements)
+    : inputs_(std::move(inputs)),
+      num_association_units_(num_association_units),
+      num_weights_(num_weights) {
+  check(!inputs_.empty() && inputs_.size() <= max_inputs, "a unit needs 1 to 16 inputs");
+  check(num_association_units_ >= 1, "n_a must be at least 1");
+  check(num_weights_ >= 1 && num_weights_ < (std::uint64_t{1} << 32), "n_w must be in 1..2^32-1");
+  for (std::size_t j = 0; j < inputs_.size(); ++j) {
+    const FoxInput& in = inputs_[j];
+    check(std::isfinite(in.min) && std::isfinite(in.max) && in.min < in.max,
+          "input " + std::to_string(j) + " needs finite min < max");
+    check(in.resolution >= 1, "input " + std::to_string(j) + " needs a resolution of at least 1");
+  }
+  // Displacements: a permutation of 0..n_a-1 per input, injected or drawn by Fisher-Yates.
+  SplitMix64 rng(seed);
+  displacements_.resize(inputs_.size() * na());
+  check(displacements.empty() || displacements.size() == inputs_.size(),
+        "displacements must be given for every input or for none");
+  for (std::size_t j = 0; j < inputs_.size(); ++j) {
+    int* d = &displacements_[j * na()];
+    if (!displacements.empty()) {
+      check(displacements[j].size() == na(),
+            "input " + std::to_string(j) + " needs n_a displacements");
+      std::vector<bool> seen(na(), false);
+      for (std::size_t i = 0; i < na(); ++i) {
+        const int v = displacements[j][i];
+        check(v >= 0 && v < num_association_units_ && !seen[v],
+              "the displacements of input " + std::to_string(j) +
+                  " are not a permutation of 0..n_a-1");
+        seen[v] = true;
+        d[i] = v;
+      }
+    } else {
+      for (std::size_t i = 0; i < na(); ++i) d[i] = static_cast<int>(i);
+      for (std::size_t i = na() - 1; i > 0; --i) std::swap(d[i], d[rng.below(i + 1)]);
+    }
+  }
+  hash_seed_ = rng.next();
+}
+
+int CmacAddressing::quantise(std::size_t j, double y) const {
+  const FoxInput& in = inputs_[j];
+  const double r = std::floor(in.resolution * (y - in.min) / (in.max - in.min));
+  if (!(r >= 0.0)) return 0;  // below the range, or NaN
+  if (r >= in.resolution) return in.resolution - 1;
+  return static_cast<int>(r);
+}
+
+void CmacAddressing::cell(int i, const int* q, int* p) const {
+  for (std::size_t j = 0; j < inputs_.size(); ++j)
+    p[j] = (q[j] + displacements_[j * na() + i]) / num_association_units_;
+}
+
+std::uint32_t CmacAddressing::weight_index(int i, const int* p) const {
+  // h <- mix(h xor v) over v = i, p_i1, ..., p_iny, starting from a seed-derived value.
+  std::uint64_t h = splitmix64_mix(hash_seed_ ^ static_cast<std::uint64_t>(i));
+  for (std::size_t j = 0; j < inputs_.size(); ++j)
+    h = splitmix64_mix(h ^ (static_cast<std::uint64_t>(static_cast<std::uint32_t>(p[j])) +
+                            golden_gamma * (j + 1)));
+  return static_cast<std::uint32_t>(h % num_weights_);
+}
+
+void CmacAddressing::weight_indices(const int* q, std::uint32_t* indices) const {
+  int p[max_inputs];
+  for (int i = 0; i < num_association_units_; ++i) {
+    cell(i, q, p);
+    indices[i] = weight_index(i, p);
+  }
+}
+
+}  // namespace dyson::runtime

@@ -1,0 +1,68 @@
+// The CMAC addressing of a FOX unit (thesis chapter 3; docs/fox.md, "Addressing"): quantise each
+// input, offset it by a per-input permutation of displacements, and hash each association unit's
+// cell into the unit's table of n_w physical weights. Exactly n_a weights are addressed for any
+// input; nearby inputs share most of them (local generalisation).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace dyson::runtime {
+
+// One input of a CMAC: its range and its number of quantisation steps.
+struct FoxInput {
+  double min = 0.0;
+  double max = 1.0;
+  int resolution = 100;  // res_j, quantisation steps over [min, max]
+};
+
+// The addressing of a CMAC, fixed once built. All methods are const and allocate nothing.
+class CmacAddressing {
+ public:
+  static constexpr std::size_t max_inputs = 16;
+
+  // `displacements`, when not empty, gives for each input j a permutation d_1j..d_naj of
+  // 0..n_a-1 (the chapter 3 worked example injects them); otherwise they are drawn from `seed`.
+  // Throws std::invalid_argument on a bad configuration (no input or more than max_inputs, an empty
+  // or inverted range, resolution < 1, n_a < 1, n_w < 1 or >= 2^32, displacements that are not
+  // permutations).
+  CmacAddressing(std::vector<FoxInput> inputs, int num_association_units, std::size_t num_weights,
+                 std::uint64_t seed, std::vector<std::vector<int>> displacements = {});
+
+  std::size_t num_inputs() const { return inputs_.size(); }
+  int num_association_units() const { return num_association_units_; }
+  std::size_t num_weights() const { return num_weights_; }
+  // d_ij: the displacement of association unit i (0-based) for input j.
+  int displacement(int i, std::size_t j) const { return displacements_[j * na() + i]; }
+
+  // q_j = floor(res_j (y_j - min_j) / (max_j - min_j)) after clipping y_j to [min_j, max_j],
+  // and res_j - 1 at the top; a NaN input quantises to 0.
+  int quantise(std::size_t j, double y) const;
+  // p_ij = floor((q_j + d_ij) / n_a) for every input j of association unit i.
+  void cell(int i, const int* q, int* p) const;
+  // hash(i, p_i1..p_iny) mod n_w (docs/fox.md, "Hash").
+  std::uint32_t weight_index(int i, const int* p) const;
+  // The n_a weight indices addressed by the quantised inputs q (one per association unit; two
+  // units may hash to the same weight).
+  void weight_indices(const int* q, std::uint32_t* indices) const;
+
+ private:
+  std::size_t na() const { return static_cast<std::size_t>(num_association_units_); }
+
+  std::vector<FoxInput> inputs_;
+  int num_association_units_;
+  std::size_t num_weights_;
+  std::uint64_t hash_seed_;
+  std::vector<int> displacements_;  // [j * n_a + i]
+};
+
+// splitmix64's output function (Steele, Lea & Flood, "Fast splittable pseudorandom number
+// generators", OOPSLA 2014): a bijective, well-mixed 64-bit integer hash.
+inline std::uint64_t splitmix64_mix(std::uint64_t z) {
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+
+}  // namespace dyson::runtime

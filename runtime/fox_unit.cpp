@@ -1,0 +1,240 @@
+#include "runtime/fox_unit.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <utility>
+
+namespace dyson::runtime {
+namespace {
+
+// Rebase the lazy accumulators before c^(k-B) falls below this: their differences then lose at
+// most 4 of double's 16 digits.
+constexpr double rebase_decay = 1e-4;
+constexpr std::int64_t max_rebase_period = 4096;
+
+void check(bool ok, const std::string& unit, const std::string& message) {
+  if (!ok) throw std::invalid_argument("FOX unit '" + unit + "': " + message);
+}
+
+CmacAddressing make_addressing(const std::string& name, const FoxConfig& config) {
+  try {
+    return CmacAddressing(config.inputs, config.num_association_units, config.num_weights,
+                          config.seed, config.displacements);
+  } catch (const std::invalid_argument& error) {
+    throw std::invalid_argument("FOX unit '" + name + "': " + error.what());
+  }
+}
+
+FoxConfig checked(const std::string& name, FoxConfig config) {
+  check(std::isfinite(config.dt) && config.dt > 0.0, name, "dt must be positive");
+  check(std::isfinite(config.time_constant) && config.time_constant > 0.0, name,
+        "the eligibility time constant (t_max) must be positive");
+  check(std::isfinite(config.alpha2) && config.alpha2 >= 0.0, name, "alpha2 must be >= 0");
+  check(std::isfinite(config.beta) && config.beta >= 0.0, name, "beta must be >= 0");
+  check(!config.alpha1 || (std::isfinite(*config.alpha1) && *config.alpha1 >= 0.0), name,
+        "alpha1 must be >= 0");
+  check(!std::isnan(config.output_min) && !std::isnan(config.output_max) &&
+            config.output_min <= config.output_max,
+        name, "output_min must not exceed output_max");
+  return config;
+}
+
+}  // namespace
+
+FoxUnit::FoxUnit(std::string name, FoxConfig config)
+    : name_(std::move(name)),
+      config_(checked(name_, std::move(config))),
+      addressing_(make_addressing(name_, config_)),
+      filter_(config_.profile, config_.time_constant, config_.dt),
+      alpha1_(config_.alpha1.value_or(0.01 * config_.alpha2)),
+      weights_(config_.num_weights, 0.0),
+      traces_(config_.num_weights),
+      quantised_(config_.inputs.size(), 0),
+      addressed_(config_.num_association_units),
+      active_(config_.num_association_units),
+      multiplicity_(config_.num_association_units) {
+  traced_.reserve(config_.num_weights);
+  rebase_period_ = std::clamp<std::int64_t>(
+      static_cast<std::int64_t>(std::log(1.0 / rebase_decay) / filter_.h()), 1, max_rebase_period);
+  c_pow_.resize(rebase_period_ + 1);
+  c_pow_inv_.resize(rebase_period_ + 1);
+  for (std::int64_t n = 0; n <= rebase_period_; ++n) {
+    c_pow_[n] = std::exp(-static_cast<double>(n) * filter_.h());
+    c_pow_inv_[n] = 1.0 / c_pow_[n];
+  }
+}
+
+void FoxUnit::address(const double* inputs) {
+  bool changed = !quantised_valid_;
+  for (std::size_t j = 0; j < quantised_.size(); ++j) {
+    const int q = addressing_.quantise(j, inputs[j]);
+    changed |= q != quantised_[j];
+    quantised_[j] = q;
+  }
+  if (!changed) return;  // same cells: the addressed weights are those of the last step
+  quantised_valid_ = true;
+  addressing_.weight_indices(quantised_.data(), addressed_.data());
+  // Two association units may hash to one weight: it is then active with multiplicity 2.
+  num_active_ = 0;
+  for (std::uint32_t w : addressed_) {
+    std::size_t a = 0;
+    while (a < num_active_ && active_[a] != w) ++a;
+    if (a == num_active_) {
+      active_[num_active_] = w;
+      multiplicity_[num_active_++] = 1;
+    } else {
+      ++multiplicity_[a];
+    }
+  }
+}
+
+double FoxUnit::output(const double* inputs, bool sample) {
+  if (config_.sample_and_hold && sampled_ && !sample) return output_;
+  address(inputs);
+  double x = 0.0;
+  for (std::size_t a = 0; a < num_active_; ++a) {
+    catch_up(active_[a]);
+    x += multiplicity_[a] * weights_[active_[a]];
+  }
+  raw_output_ = x;
+  output_ = std::clamp(x, config_.output_min, config_.output_max);
+  sampled_ = true;
+  return output_;
+}
+
+void FoxUnit::learn(double error, bool gate) {
+  if (!learning_) return;
+  // The gate g(t): 1 while true, or a unit impulse (1/dt for one step) at a rising edge.
+  double g = 0.0;
+  if (config_.gate_trigger == FoxGateTrigger::level)
+    g = gate ? 1.0 : 0.0;
+  else
+    g = gate && !previous_gate_ ? 1.0 / config_.dt : 0.0;
+  previous_gate_ = gate;
+  const bool gate_error = config_.gating == FoxGating::error;
+  const double drive = gate_error ? 1.0 : g;
+  // The training signal r = gamma (alpha2 e - beta x): learning plus output limiting.
+  const double r = (gate_error ? g : 1.0) * (config_.alpha2 * error - config_.beta * output_);
+  const double overshoot = raw_output_ - output_;  // nonzero only while the output is clamped
+  const double dt = config_.dt;
+
+  // The accumulators after this step: every traced weight not addressed now gets r's share
+  // lazily from them (catch_up); the addressed ones are trained directly below.
+  const std::int64_t offset = step_ - base_;
+  const double next_p = p_ + r * c_pow_[offset];
+  const double next_q = q_ + r * static_cast<double>(offset) * c_pow_[offset];
+
+  for (std::size_t a = 0; a < num_active_; ++a) {
+    const std::uint32_t w = active_[a];
+    const double m = multiplicity_[a];
+    weights_[w] -= alpha1_ * overshoot * m * dt;  // overshoot learning: immediate, no eligibility
+    Trace& t = traces_[w];
+    if (t.slot < 0) {
+      if (drive == 0.0) continue;  // never driven: no eligibility to keep
+      t = Trace{};
+      t.slot = static_cast<std::int32_t>(traced_.size());
+      traced_.push_back(w);  // within the capacity reserved at construction (n_w)
+    } else {
+      catch_up(w);
+    }
+    weights_[w] += dt * r * t.state.xi;  // dw = alpha2 e xi dt (+ output limiting), xi at t_k
+    filter_.advance(t.state, m * drive);
+    t.step = step_ + 1;
+    t.p = next_p;
+    t.q = next_q;
+  }
+  p_ = next_p;
+  q_ = next_q;
+  ++step_;
+  if (step_ - base_ >= rebase_period_) rebase();
+}
+
+void FoxUnit::catch_up(std::uint32_t weight) {
+  Trace& t = traces_[weight];
+  if (t.slot < 0 || t.step == step_) return;
+  // Steps t.step .. step_-1 passed without this weight being addressed: its eligibility decayed
+  // freely, xi_m = c^(m-s) (xi_s + (m-s) h stage_s), and it was trained with sum r_m xi_m dt.
+  const std::int64_t n = step_ - t.step;
+  const std::int64_t offset = t.step - base_;
+  const double dp = p_ - t.p;
+  const double dq = q_ - t.q;
+  const double s0 = dp * c_pow_inv_[offset];  // sum r_m c^(m-s)
+  const double s1 = (dq - static_cast<double>(offset) * dp) * c_pow_inv_[offset];  // (m-s) c^..
+  weights_[weight] += config_.dt * (t.state.xi * s0 + filter_.h() * t.state.stage * s1);
+  filter_.decay(t.state, n, c_pow_[n]);
+  t.step = step_;
+  t.p = p_;
+  t.q = q_;
+}
+
+void FoxUnit::catch_up_all() {
+  for (std::uint32_t w : traced_) catch_up(w);
+}
+
+void FoxUnit::rebase() {
+  // Bring every trace to this step, drop the negligible ones, and restart the accumulators.
+  std::size_t i = 0;
+  while (i < traced_.size()) {
+    const std::uint32_t w = traced_[i];
+    catch_up(w);
+    Trace& t = traces_[w];
+    if (std::abs(t.state.xi) < drop_threshold && std::abs(t.state.stage) < drop_threshold) {
+      t = Trace{};
+      const std::uint32_t last = traced_.back();
+      traced_.pop_back();
+      if (last != w) {
+        traced_[i] = last;
+        traces_[last].slot = static_cast<std::int32_t>(i);
+      }
+      continue;
+    }
+    t.p = 0.0;
+    t.q = 0.0;
+    ++i;
+  }
+  base_ = step_;
+  p_ = 0.0;
+  q_ = 0.0;
+}
+
+void FoxUnit::clear_traces() {
+  for (std::uint32_t w : traced_) traces_[w] = Trace{};
+  traced_.clear();
+  step_ = 0;
+  base_ = 0;
+  p_ = 0.0;
+  q_ = 0.0;
+}
+
+double FoxUnit::eligibility(std::uint32_t weight) const {
+  const Trace& t = traces_.at(weight);
+  if (t.slot < 0) return 0.0;
+  EligibilityState state = t.state;
+  filter_.decay(state, step_ - t.step, c_pow_[step_ - t.step]);
+  return state.xi;
+}
+
+std::span<double> FoxUnit::weights() {
+  catch_up_all();
+  return weights_;
+}
+
+void FoxUnit::begin_iteration() {
+  catch_up_all();  // errors already seen still train the weights they were eligible for
+  clear_traces();
+  sampled_ = false;
+  previous_gate_ = false;
+  quantised_valid_ = false;
+  num_active_ = 0;
+  output_ = 0.0;
+  raw_output_ = 0.0;
+}
+
+void FoxUnit::set_learning(bool enabled) {
+  catch_up_all();
+  clear_traces();
+  learning_ = enabled;
+}
+
+}  // namespace dyson::runtime

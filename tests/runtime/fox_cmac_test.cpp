@@ -1,0 +1,94 @@
+#include "runtime/fox_cmac.hpp"
+
+#include <gtest/gtest.h>
+#include <algorithm>
+#include <set>
+#include <stdexcept>
+#include <vector>
+
+namespace dyson::runtime {
+namespace {
+
+std::set<std::uint32_t> addressed(const CmacAddressing& cmac, const std::vector<double>& y) {
+  std::vector<int> q(y.size());
+  for (std::size_t j = 0; j < y.size(); ++j) q[j] = cmac.quantise(j, y[j]);
+  std::vector<std::uint32_t> indices(cmac.num_association_units());
+  cmac.weight_indices(q.data(), indices.data());
+  return {indices.begin(), indices.end()};
+}
+
+// Chapter 3's worked example: n_a = 5, 15 steps on [0, 1], y = (0.43, 0.23) -> q = (6, 3), and
+// the displacements (3,1,4,2,0), (2,3,4,0,1) give the cells (1,1), (1,1), (2,1), (1,0), (1,0).
+TEST(CmacAddressing, ReproducesTheChapter3WorkedExample) {
+  const CmacAddressing cmac({{0.0, 1.0, 15}, {0.0, 1.0, 15}}, 5, 1000, 1,
+                            {{3, 1, 4, 2, 0}, {2, 3, 4, 0, 1}});
+  const int q[2] = {cmac.quantise(0, 0.43), cmac.quantise(1, 0.23)};
+  EXPECT_EQ(q[0], 6);
+  EXPECT_EQ(q[1], 3);
+  const int expected[5][2] = {{1, 1}, {1, 1}, {2, 1}, {1, 0}, {1, 0}};
+  for (int i = 0; i < 5; ++i) {
+    int p[2];
+    cmac.cell(i, q, p);
+    EXPECT_EQ(p[0], expected[i][0]) << "association unit " << i + 1;
+    EXPECT_EQ(p[1], expected[i][1]) << "association unit " << i + 1;
+  }
+}
+
+// Inputs are clipped to their range, and the top of the range falls in the last step.
+TEST(CmacAddressing, QuantisationClipsToTheRange) {
+  const CmacAddressing cmac({{-2.0, 2.0, 80}}, 20, 1000, 1);
+  EXPECT_EQ(cmac.quantise(0, -5.0), 0);
+  EXPECT_EQ(cmac.quantise(0, -2.0), 0);
+  EXPECT_EQ(cmac.quantise(0, 2.0), 79);
+  EXPECT_EQ(cmac.quantise(0, 7.0), 79);
+  EXPECT_EQ(cmac.quantise(0, 0.0), 40);
+}
+
+// Drawn displacements are a permutation of 0..n_a-1 per input, and the seed fixes them.
+TEST(CmacAddressing, DrawnDisplacementsArePermutations) {
+  const CmacAddressing a({{0, 1, 100}, {0, 1, 100}, {0, 1, 100}}, 20, 1000, 7);
+  const CmacAddressing b({{0, 1, 100}, {0, 1, 100}, {0, 1, 100}}, 20, 1000, 7);
+  for (std::size_t j = 0; j < 3; ++j) {
+    std::vector<int> d;
+    for (int i = 0; i < 20; ++i) {
+      d.push_back(a.displacement(i, j));
+      EXPECT_EQ(a.displacement(i, j), b.displacement(i, j));
+    }
+    std::sort(d.begin(), d.end());
+    for (int i = 0; i < 20; ++i) EXPECT_EQ(d[i], i);
+  }
+}
+
+// Exactly n_a weights are active for any input (n_w large enough that hashing rarely collides).
+TEST(CmacAddressing, AddressesNaWeights) {
+  const CmacAddressing cmac({{0, 1, 200}, {-1, 1, 150}}, 20, 1000000, 3);
+  for (double y0 : {0.0, 0.13, 0.5, 0.99, 1.0})
+    for (double y1 : {-1.0, -0.3, 0.77}) EXPECT_EQ(addressed(cmac, {y0, y1}).size(), 20u);
+}
+
+// Local generalisation: one quantisation step apart, n_a - 1 weights are shared (exactly one
+// association unit changes cell); n_a steps apart or more along every input, none are.
+TEST(CmacAddressing, NearbyInputsShareWeightsAndFarOnesDoNot) {
+  const CmacAddressing cmac({{0, 1, 200}, {0, 1, 200}}, 20, 1000000, 5);
+  auto shared = [&](const std::vector<double>& a, const std::vector<double>& b) {
+    const auto sa = addressed(cmac, a), sb = addressed(cmac, b);
+    std::vector<std::uint32_t> common;
+    std::set_intersection(sa.begin(), sa.end(), sb.begin(), sb.end(), std::back_inserter(common));
+    return common.size();
+  };
+  const double step = 1.0 / 200;
+  EXPECT_EQ(shared({0.3025, 0.5025}, {0.3025 + step, 0.5025}), 19u);
+  EXPECT_EQ(shared({0.3025, 0.5025}, {0.3025 + 5 * step, 0.5025}), 15u);
+  EXPECT_EQ(shared({0.3025, 0.5025}, {0.3025 + 20 * step, 0.5025 + 20 * step}), 0u);
+  EXPECT_EQ(shared({0.1, 0.1}, {0.9, 0.8}), 0u);
+}
+
+// Injected displacements that are not permutations are refused.
+TEST(CmacAddressing, RefusesBadDisplacements) {
+  EXPECT_THROW(CmacAddressing({{0, 1, 15}}, 5, 100, 1, {{0, 1, 2, 2, 4}}), std::invalid_argument);
+  EXPECT_THROW(CmacAddressing({{0, 1, 15}}, 5, 100, 1, {{0, 1, 2}}), std::invalid_argument);
+  EXPECT_THROW(CmacAddressing({{1, 1, 15}}, 5, 100, 1), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace dyson::runtime
