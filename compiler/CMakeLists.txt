@@ -29,6 +29,7 @@ add_library(dyson_compiler STATIC
   ir/print.cpp
   passes/lower.cpp
   passes/lower_expression.cpp
+  passes/lower_fox.cpp
   passes/lower_machine.cpp
   passes/elaborate.cpp
   passes/schedule.cpp

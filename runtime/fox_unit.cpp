@@ -1,5 +1,7 @@
 #include "runtime/fox_unit.hpp"
 
+#include "runtime/run_error.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -235,6 +237,17 @@ void FoxUnit::set_learning(bool enabled) {
   catch_up_all();
   clear_traces();
   learning_ = enabled;
+}
+
+std::unique_ptr<FoxUnit> make_fox_unit(std::string name, FoxConfig config) {
+  if (!(config.dt > 0.0)) {
+    throw std::logic_error("FOX unit '" + name + "' built before the control period was set");
+  }
+  try {
+    return std::make_unique<FoxUnit>(std::move(name), std::move(config));
+  } catch (const std::invalid_argument& e) {
+    throw RunError(e.what());
+  }
 }
 
 }  // namespace dyson::runtime

@@ -14,6 +14,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
@@ -148,5 +149,9 @@ class FoxUnit final : public Learner {
   double output_ = 0.0;
   double raw_output_ = 0.0;
 };
+
+// For generated code: builds a unit, reporting a bad configuration (a DND setting or a --set
+// value) as a RunError naming the unit, the user's mistake, not an internal error.
+std::unique_ptr<FoxUnit> make_fox_unit(std::string name, FoxConfig config);
 
 }  // namespace dyson::runtime

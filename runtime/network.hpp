@@ -87,6 +87,9 @@ class Network {
   // and may clamp continuous states (integrator limits). It returns true when anything changed,
   // so the caller must evaluate again before using the signals.
   virtual void reset() {}
+  // The period at which `update()` will be called (the step, or the control period), set once
+  // before the first `reset()`: learning blocks are built for it.
+  virtual void set_control_period(double dt) { static_cast<void>(dt); }
   virtual bool update(double t, double* x) {
     static_cast<void>(t);
     static_cast<void>(x);

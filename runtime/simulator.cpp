@@ -168,6 +168,7 @@ void Simulator::check_state() const {
 
 RunResult Simulator::run(const StepGrid& grid, std::span<const SignalInfo> logged,
                          TraceWriter* trace) {
+  network_.set_control_period(grid.dt);
   reset();
   check_signals(logged, t_);
   if (trace != nullptr) trace->write_row(t_);

@@ -62,6 +62,7 @@ class Emitter {
          << network_.location.file->display_name() << " (system " << network_.name << ").\n"
          << "// Do not edit: change the DND source and run `dyson emit` again.\n"
          << "#include \"runtime/dnd_math.hpp\"\n"
+         << (network_.foxes.empty() ? "" : "#include \"runtime/fox_unit.hpp\"\n")
          << "#include \"runtime/network.hpp\"\n\n"
          << "#include <cmath>\n\n"
          << "namespace {\n\n"
@@ -98,6 +99,11 @@ class Emitter {
       out_ << "  void reset() override;\n"
            << "  bool update(double t_, double* x_) override;\n";
     }
+    if (!network_.foxes.empty()) {
+      out_ << "  void set_control_period(double dt) override { control_period_ = dt; }\n"
+           << "  std::span<dyson::runtime::Learner* const> learners() override { return learners_; "
+              "}\n";
+    }
     out_ << "  std::span<const SignalInfo> signals() const override;\n\n"
          << " private:\n";
     if (!network_.parameters.empty()) out_ << "  // Parameters\n";
@@ -119,6 +125,18 @@ class Emitter {
            << zero(d.type) << ";  // " << d.location.line_string() << "\n";
     }
     if (has_discrete_time()) out_ << "  bool started_ = false;  // edges need two instants\n";
+    if (!network_.foxes.empty()) {
+      out_ << "  // FOX units: built at the first reset (the control period is known then), kept\n"
+           << "  // across training iterations.\n";
+      for (const auto& f : network_.foxes) {
+        const std::string n = CppNames::mangle(f.name);
+        out_ << "  std::unique_ptr<dyson::runtime::FoxUnit> " << n << "__unit;  // "
+             << f.location.line_string() << "\n"
+             << "  double " << n << "__inputs[" << f.inputs.size() << "] = {};\n";
+      }
+      out_ << "  dyson::runtime::Learner* learners_[" << network_.foxes.size() << "] = {};\n"
+           << "  double control_period_ = 0.0;\n";
+    }
     if (!network_.signals.empty()) {
       out_ << "  SignalInfo signals_[" << network_.signals.size() << "];\n";
     }
@@ -228,6 +246,47 @@ class Emitter {
     out_ << "}\n\n";
   }
 
+  // The FoxConfig of a unit, from its (constant) settings.
+  void fox_construction(const ir::FlatFox& f, std::size_t index) {
+    const std::string n = CppNames::mangle(f.name);
+    out_ << "  if (!" << n << "__unit) {  // " << f.location.line_string() << "\n"
+         << "    dyson::runtime::FoxConfig c;\n    c.inputs = {";
+    for (std::size_t i = 0; i < f.inputs.size(); ++i) {
+      const auto& in = f.inputs[i];
+      out_ << (i ? ", " : "") << "{" << expressions_.emit(*in.min) << ", "
+           << expressions_.emit(*in.max) << ", static_cast<int>("
+           << expressions_.emit(*in.resolution) << ")}";
+    }
+    out_ << "};\n    c.dt = control_period_;\n";
+    for (const auto& [key, value] : f.settings) {
+      const std::string v = expressions_.emit(*value);
+      if (key == "n_a") out_ << "    c.num_association_units = static_cast<int>(" << v << ");\n";
+      if (key == "weights") out_ << "    c.num_weights = static_cast<std::size_t>(" << v << ");\n";
+      if (key == "t_max") out_ << "    c.time_constant = " << v << ";\n";
+      if (key == "tau") {
+        out_ << "    c.profile = dyson::runtime::EligibilityProfile::first_order;\n"
+             << "    c.time_constant = " << v << ";\n";
+      }
+      if (key == "alpha1") out_ << "    c.alpha1 = " << v << ";\n";
+      if (key == "alpha2") out_ << "    c.alpha2 = " << v << ";\n";
+      if (key == "beta") out_ << "    c.beta = " << v << ";\n";
+      if (key == "min") out_ << "    c.output_min = " << v << ";\n";
+      if (key == "max") out_ << "    c.output_max = " << v << ";\n";
+      if (key == "seed") out_ << "    c.seed = static_cast<std::uint64_t>(" << v << ");\n";
+      if (key == "gate_error") {
+        out_ << "    if (" << v << ") c.gating = dyson::runtime::FoxGating::error;\n";
+      }
+      if (key == "gate_edge") {
+        out_ << "    if (" << v
+             << ") c.gate_trigger = dyson::runtime::FoxGateTrigger::rising_edge;\n";
+      }
+    }
+    if (f.hold) out_ << "    c.sample_and_hold = true;\n";
+    out_ << "    " << n << "__unit = dyson::runtime::make_fox_unit(" << quoted(f.name)
+         << ", std::move(c));\n"
+         << "    learners_[" << index << "] = " << n << "__unit.get();\n  }\n";
+  }
+
   bool has_discrete_time() const {
     if (!network_.discrete_states.empty()) return true;
     for (const auto& s : network_.states) {
@@ -242,10 +301,11 @@ class Emitter {
     if (!has_discrete_time()) return;
     const std::string& cls = names_.class_name();
     out_ << "void " << cls << "::reset() {\n  started_ = false;\n";
+    for (std::size_t i = 0; i < network_.foxes.size(); ++i) fox_construction(network_.foxes[i], i);
     for (std::size_t i = 0; i < network_.discrete_states.size(); ++i) {
       const auto& d = network_.discrete_states[i];
-      out_ << "  " << names_.discrete(static_cast<int>(i)) << " = "
-           << expressions_.emit(*d.initial) << ";  // " << d.location.line_string() << "\n";
+      out_ << "  " << names_.discrete(static_cast<int>(i)) << " = " << expressions_.emit(*d.initial)
+           << ";  // " << d.location.line_string() << "\n";
     }
     out_ << "}\n\n";
     out_ << "bool " << cls << "::update(double t_, double* x_) {\n"
@@ -253,10 +313,28 @@ class Emitter {
     for (std::size_t i = 0; i < network_.discrete_states.size(); ++i) {
       const auto& d = network_.discrete_states[i];
       const std::string& name = names_.discrete(static_cast<int>(i));
+      if (d.fox >= 0) {
+        // A FOX unit recalls its output at this boundary's inputs (docs/fox.md).
+        const auto& f = network_.foxes[static_cast<std::size_t>(d.fox)];
+        const std::string n = CppNames::mangle(f.name);
+        for (std::size_t k = 0; k < f.inputs.size(); ++k) {
+          out_ << "  " << n << "__inputs[" << k << "] = " << expressions_.emit(*f.inputs[k].value)
+               << ";\n";
+        }
+        out_ << "  const double next" << i << "_ = " << n << "__unit->output(" << n << "__inputs"
+             << (f.hold ? ", " + expressions_.emit(*f.hold) : std::string()) << ");  // "
+             << f.location.line_string() << "\n";
+        continue;
+      }
       const std::string next = expressions_.emit(*d.next);
-      out_ << "  const " << cpp_type(d.type) << " next" << i << "_ = "
-           << (d.when ? expressions_.emit(*d.when) + " ? " + next + " : " + name : next)
+      out_ << "  const " << cpp_type(d.type) << " next" << i
+           << "_ = " << (d.when ? expressions_.emit(*d.when) + " ? " + next + " : " + name : next)
            << ";  // " << d.location.line_string() << "\n";
+    }
+    // Then each FOX unit learns from this boundary's error, under its gate.
+    for (const auto& f : network_.foxes) {
+      out_ << "  " << CppNames::mangle(f.name) << "__unit->learn(" << expressions_.emit(*f.error)
+           << ", " << expressions_.emit(*f.gate) << ");  // " << f.location.line_string() << "\n";
     }
     for (std::size_t i = 0; i < network_.discrete_states.size(); ++i) {
       const std::string& name = names_.discrete(static_cast<int>(i));

@@ -46,6 +46,23 @@ struct DiscreteState {
   ExprPtr next;     // over signals, time and discrete states
   ExprPtr when;     // bool; null: at every step boundary
   SourceLocation location;
+  int fox = -1;  // >= 0: the output of that FOX unit (`next` is its recall, see FoxBlock)
+};
+
+// A FOX learning unit (runtime/fox_unit.hpp, docs/fox.md). At each step boundary its output is
+// recalled at `inputs` (held while `hold` is false, when given), then it learns from `error`
+// under `gate`. Settings are constants: n_a, weights, t_max or tau, alpha1, alpha2, beta, min,
+// max, seed, gate_error, gate_edge.
+struct FoxBlock {
+  std::string name;
+  struct Input {
+    ExprPtr value, min, max, resolution;
+  };
+  std::vector<Input> inputs;
+  std::vector<std::pair<std::string, ExprPtr>> settings;
+  ExprPtr error, gate, hold;  // hold may be null
+  int output = -1;            // the discrete state that holds its output
+  SourceLocation location;
 };
 
 struct Module;
@@ -92,6 +109,7 @@ struct Module {
   std::vector<Signal> signals;
   std::vector<State> states;
   std::vector<DiscreteState> discrete_states;
+  std::vector<FoxBlock> foxes;
   std::vector<Instance> instances;
   std::unique_ptr<Plant> plant;  // systems only
   std::vector<Actuator> actuators;

@@ -40,7 +40,11 @@ struct FlatDiscreteState {
   Type type = Type::real;
   ExprPtr initial, next, when;
   SourceLocation location;
+  int fox = -1;  // >= 0: the output of that FOX unit
 };
+
+// A FOX unit with flat names; its expressions read only fields (sensors are hoisted).
+using FlatFox = FoxBlock;
 
 struct FlatActuator {
   int joint = 0;
@@ -55,6 +59,7 @@ struct Network {
   std::vector<FlatSignal> signals;
   std::vector<FlatState> states;
   std::vector<FlatDiscreteState> discrete_states;
+  std::vector<FlatFox> foxes;
   const Plant* plant = nullptr;
   std::vector<int> plant_initial_position;  // per joint: flat parameter index of `.q0`
   std::vector<int> plant_initial_velocity;  // per joint: flat parameter index of `.v0`

@@ -141,7 +141,32 @@ struct Machine : x3::position_tagged {
   std::vector<MachineState> states;
 };
 
-using Statement = x3::variant<Declaration, Instance, Plant, Machine, Equation>;
+// One input of a FOX unit: `value in [min, max] / resolution`.
+struct FoxInput : x3::position_tagged {
+  Expression value, min, max, resolution;
+};
+
+struct FoxInputs : x3::position_tagged {
+  std::string kind;  // "inputs"
+  std::vector<FoxInput> inputs;
+};
+
+// gate EXPR;  error EXPR;  hold EXPR;
+struct FoxClause : x3::position_tagged {
+  std::string kind;
+  Expression value;
+};
+
+using FoxItem = x3::variant<FoxInputs, FoxClause>;
+
+// fox NAME(settings) { inputs ...; gate ...; error ...; }
+struct Fox : x3::position_tagged {
+  Identifier name;
+  std::vector<Argument> settings;
+  std::vector<FoxItem> items;
+};
+
+using Statement = x3::variant<Declaration, Instance, Plant, Machine, Fox, Equation>;
 
 struct Module : x3::position_tagged {
   std::string kind;  // "module" or "system"

@@ -272,6 +272,14 @@ struct state_item_class : annotate_position {};
 struct machine_state_class : annotate_position {};
 struct machine_class : annotate_position {};
 struct machine_end_class;
+struct fox_input_class : annotate_position {};
+struct fox_inputs_class : annotate_position {};
+struct fox_clause_class : annotate_position {};
+struct fox_clause_kind_class;
+struct fox_item_class : annotate_position {};
+struct fox_class : annotate_position {};
+struct fox_settings_class : annotate_position {};
+struct fox_end_class;
 struct state_end_class;
 struct module_class : annotate_position {};
 struct import_class : annotate_position {};
@@ -298,7 +306,17 @@ const x3::rule<state_item_class, ast::StateItem> state_item = "a transition or a
 const x3::rule<machine_state_class, ast::MachineState> machine_state = "a state";
 const x3::rule<machine_class, ast::Machine> machine = "a state machine";
 const x3::rule<machine_end_class> machine_end = "'state' or '}'";
-const x3::rule<state_end_class> state_end = "an equation, a transition ('-> state when ...') or '}'";
+const x3::rule<fox_input_class, ast::FoxInput> fox_input =
+    "a FOX input ('x in [min, max] / resolution')";
+const x3::rule<fox_inputs_class, ast::FoxInputs> fox_inputs = "'inputs'";
+const x3::rule<fox_clause_kind_class, std::string> fox_clause_kind = "'gate', 'error' or 'hold'";
+const x3::rule<fox_clause_class, ast::FoxClause> fox_clause = "a FOX clause";
+const x3::rule<fox_item_class, ast::FoxItem> fox_item = "'inputs', 'gate', 'error' or 'hold'";
+const x3::rule<fox_settings_class, std::vector<ast::Argument>> fox_settings = "FOX settings";
+const x3::rule<fox_class, ast::Fox> fox = "a FOX unit";
+const x3::rule<fox_end_class> fox_end = "'inputs', 'gate', 'error', 'hold' or '}'";
+const x3::rule<state_end_class> state_end =
+    "an equation, a transition ('-> state when ...') or '}'";
 const x3::rule<module_class, ast::Module> module = "a module";
 const x3::rule<import_class, ast::Import> import = "an import";
 const x3::rule<constant_class, ast::Constant> constant = "a constant";
@@ -335,24 +353,35 @@ const auto machine_state_def = keyword("state") > identifier > '{' > *state_item
 const auto machine_end_def = lit('}');
 const auto machine_def = keyword("machine") > identifier > keyword("initial") > identifier > '{' >
                          *declaration > +machine_state > machine_end;
-const auto statement_def = declaration | instance | plant | machine | equation;
+const auto fox_input_def = expression > keyword("in") > '[' > expression > ',' > expression > ']' >
+                           '/' > expression;
+const auto fox_inputs_def = keyword_string("inputs") > (fox_input % ',') > statement_end;
+const auto fox_clause_kind_def =
+    keyword_string("gate") | keyword_string("error") | keyword_string("hold");
+const auto fox_clause_def = fox_clause_kind > expression > statement_end;
+const auto fox_item_def = fox_inputs | fox_clause;
+const auto fox_settings_def = connections | x3::attr(std::vector<ast::Argument>());
+const auto fox_end_def = lit('}');
+const auto fox_def = keyword("fox") > identifier > fox_settings > '{' > +fox_item > fox_end;
+const auto statement_def = declaration | instance | plant | machine | fox | equation;
 const auto module_def = (keyword_string("module") | keyword_string("system")) > identifier >
                         parameters > '{' > *statement > module_end;
 const auto import_def = keyword("import") > string_literal > statement_end;
-const auto constant_def = keyword("const") > identifier > -(':' > type_name) > '=' > expression >
-                          statement_end;
+const auto constant_def = keyword("const") > identifier > -(':' > type_name) > '=' > expression
+                          > statement_end;
 const auto item_def = import | constant | module;
 const auto file_def = *item > file_end;
 
-BOOST_SPIRIT_DEFINE(comment, identifier, time_unit, number, boolean, string_literal, path, type_name)
+BOOST_SPIRIT_DEFINE(comment, identifier, time_unit, number, boolean, string_literal, path,
+                    type_name)
 BOOST_SPIRIT_DEFINE(expression, or_operation, and_expression, and_operation, not_expression,
                     not_operation, comparison, comparison_operation, additive, additive_operation,
                     multiplicative, multiplicative_operation, unary, negation, power,
                     power_operation, primary, conditional, call, arguments, argument)
 BOOST_SPIRIT_DEFINE(parameter, parameters, declaration, equation, connections, instance,
                     plant_setting, plant_settings, plant, transition_kind, transition, state_item,
-                    state_end, machine_state, machine_end, machine, statement, module, import,
-                    constant, item, file,
-                    statement_end, module_end, file_end)
+                    state_end, machine_state, machine_end, machine, fox_input, fox_inputs,
+                    fox_clause_kind, fox_clause, fox_item, fox_settings, fox_end, fox, statement,
+                    module, import, constant, item, file, statement_end, module_end, file_end)
 
 }  // namespace dyson::compiler::parser::grammar

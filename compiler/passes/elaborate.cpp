@@ -15,6 +15,7 @@ struct Frame {
   const Frame* parent = nullptr;
   std::string prefix;  // "" for the system, "hold." for its instance hold
   std::vector<int> parameters, signals, states, discrete_states;
+  int first_fox = 0;  // the module's FOX units are network.foxes[first_fox...]
   std::vector<std::unique_ptr<Frame>> children;  // per instance of the module
 };
 
@@ -39,10 +40,17 @@ class Elaboration {
       network_.states.push_back(
           {frame.prefix + s.name, nullptr, nullptr, nullptr, nullptr, s.location});
     }
+    frame.first_fox = static_cast<int>(network_.foxes.size());
+    for (const auto& f : m.foxes) {
+      ir::FlatFox flat;
+      flat.name = frame.prefix + f.name;
+      flat.location = f.location;
+      network_.foxes.push_back(std::move(flat));
+    }
     for (const auto& d : m.discrete_states) {
       frame.discrete_states.push_back(static_cast<int>(network_.discrete_states.size()));
-      network_.discrete_states.push_back(
-          {frame.prefix + d.name, d.type, nullptr, nullptr, nullptr, d.location});
+      network_.discrete_states.push_back({frame.prefix + d.name, d.type, nullptr, nullptr, nullptr,
+                                          d.location, d.fox < 0 ? -1 : frame.first_fox + d.fox});
     }
     for (const auto& inst : m.instances) {
       for (const Frame* f = &frame; f; f = f->parent) {
@@ -106,6 +114,20 @@ class Elaboration {
       flat.initial = rewrite(d.initial, frame);
       flat.next = rewrite(d.next, frame);
       if (d.when) flat.when = rewrite(d.when, frame);
+    }
+    for (std::size_t i = 0; i < m.foxes.size(); ++i) {
+      const auto& f = m.foxes[i];
+      auto& flat = network_.foxes[static_cast<std::size_t>(frame.first_fox) + i];
+      for (const auto& in : f.inputs) {
+        flat.inputs.push_back({rewrite(in.value, frame), rewrite(in.min, frame),
+                               rewrite(in.max, frame), rewrite(in.resolution, frame)});
+      }
+      for (const auto& [key, value] : f.settings)
+        flat.settings.emplace_back(key, rewrite(value, frame));
+      flat.error = rewrite(f.error, frame);
+      flat.gate = rewrite(f.gate, frame);
+      if (f.hold) flat.hold = rewrite(f.hold, frame);
+      flat.output = frame.discrete_states[static_cast<std::size_t>(f.output)];
     }
     for (const auto& child : frame.children) fill(*child);
   }
@@ -172,6 +194,14 @@ ir::Network elaborate(const ir::Module& system, Diagnostics& diagnostics) {
   for (auto& d : network.discrete_states) {
     hoist(d.next, d.name + ".next", false);
     hoist(d.when, d.name + ".when", false);
+  }
+  for (auto& f : network.foxes) {
+    for (std::size_t i = 0; i < f.inputs.size(); ++i) {
+      hoist(f.inputs[i].value, f.name + ".input" + std::to_string(i + 1), false);
+    }
+    hoist(f.error, f.name + ".error", false);
+    hoist(f.gate, f.name + ".gate", false);
+    hoist(f.hold, f.name + ".hold", false);
   }
   if (system.plant) {
     // Initial joint states are parameters too, so `--set arm.hinge.q0=0.3` works.

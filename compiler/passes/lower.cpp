@@ -1,6 +1,7 @@
 #include "compiler/passes/lower.hpp"
 
 #include "compiler/passes/lower_expression.hpp"
+#include "compiler/passes/lower_fox.hpp"
 #include "compiler/passes/lower_machine.hpp"
 #include "runtime/name_suggestions.hpp"
 
@@ -144,6 +145,9 @@ void ModuleLowering::declare() {
     if (const auto* m = boost::get<ast::Machine>(&statement)) {
       if (claim_name(m->name, "machine")) declare_machine(file_, *m, module_, scope_, diagnostics_);
     }
+    if (const auto* f = boost::get<ast::Fox>(&statement)) {
+      if (claim_name(f->name, "FOX unit")) declare_fox(file_, *f, module_, scope_);
+    }
   }
 }
 
@@ -199,8 +203,13 @@ void ModuleLowering::define() {
   }
   for (const auto& statement : syntax_.body) {
     if (const auto* m = boost::get<ast::Machine>(&statement)) {
-      if (scope_.machines.count(m->name.name)) {
+      if (scope_.member_blocks.count(m->name.name)) {
         define_machine(file_, *m, module_, scope_, diagnostics_);
+      }
+    }
+    if (const auto* f = boost::get<ast::Fox>(&statement)) {
+      if (scope_.member_blocks.count(f->name.name)) {
+        define_fox(file_, *f, module_, scope_, diagnostics_);
       }
     }
   }
@@ -316,6 +325,12 @@ void ModuleLowering::warn_unused() {
     for (const auto& e : inst.inputs) mark(e);
   }
   for (const auto& a : module_.actuators) mark(a.value);
+  for (const auto& f : module_.foxes) {
+    for (const auto& in : f.inputs) mark(in.value);
+    mark(f.error);
+    mark(f.gate);
+    mark(f.hold);
+  }
   for (std::size_t i = 0; i < module_.signals.size(); ++i) {
     const auto& s = module_.signals[i];
     if (read[i] || s.kind == SignalKind::output || s.name.find('.') != std::string::npos) continue;

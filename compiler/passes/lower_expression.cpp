@@ -486,7 +486,7 @@ class ExpressionLowering {
       diagnostics().error(where, "unknown name '" + head + "'" + scope_.suggest_signal(head));
       return nullptr;
     }
-    if (scope_.machines.count(head)) {
+    if (scope_.member_blocks.count(head)) {
       if (constant_mode()) return not_constant(where, head + "." + p.parts[1].name);
       const std::string member = head + "." + p.parts[1].name;
       const int s = p.parts.size() == 2 ? m.find_signal(member) : -1;
@@ -497,7 +497,7 @@ class ExpressionLowering {
             members.push_back(std::string_view(sig.name).substr(head.size() + 1));
           }
         }
-        diagnostics().error(at(p.parts[1]), "machine " + head + " has no output or state '" +
+        diagnostics().error(at(p.parts[1]), "'" + head + "' has no output or state '" +
                                                 p.parts[1].name + "'" +
                                                 runtime::did_you_mean(p.parts[1].name, members));
         return nullptr;

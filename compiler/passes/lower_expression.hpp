@@ -37,8 +37,8 @@ class Scope {
   const std::vector<PlantModelInfo::Joint>* plant_joints = nullptr;
   std::vector<PlantModelInfo::OtherJoint> plant_multi_dof_joints;
   const ir::Program* program = nullptr;  // for file-level constants
-  // State machines of the module: `hop.x` reads the signal named "hop.x".
-  std::set<std::string, std::less<>> machines;
+  // Blocks with named members (state machines, FOX units): `hop.x` reads the signal "hop.x".
+  std::set<std::string, std::less<>> member_blocks;
 
   // Sets a signal's definition directly (blocks built from several pieces, like machines).
   void set_definition(int signal, ir::ExprPtr value, SourceLocation where);

@@ -47,12 +47,12 @@ void declare_machine(const SourceFile& file, const ast::Machine& syntax, ir::Mod
                      Scope& scope, Diagnostics& diagnostics) {
   const std::string& name = syntax.name.name;
   const SourceLocation where = located(file, syntax.name);
-  scope.machines.insert(name);
+  scope.member_blocks.insert(name);
   std::set<std::string> members{"state", "time_in_state", "next"};
   for (const auto& out : syntax.outputs) {
     if (out.kind != "output") {
-      diagnostics.error(located(file, out), "a machine declares only outputs ('output " +
-                                                out.name.name + ": real;')");
+      diagnostics.error(located(file, out),
+                        "a machine declares only outputs ('output " + out.name.name + ": real;')");
       continue;
     }
     if (!out.type) {
@@ -64,17 +64,17 @@ void declare_machine(const SourceFile& file, const ast::Machine& syntax, ir::Mod
     auto type = parse_type(file, *out.type, diagnostics);
     if (!type) continue;
     if (!members.insert(out.name.name).second) {
-      diagnostics.error(located(file, out.name), "machine " + name + " already has a member '" +
-                                                     out.name.name + "'");
+      diagnostics.error(located(file, out.name),
+                        "machine " + name + " already has a member '" + out.name.name + "'");
       continue;
     }
     add_signal(module, name + "." + out.name.name, *type, located(file, out.name));
   }
   for (const auto& state : syntax.states) {
     if (!members.insert(state.name.name).second) {
-      diagnostics.error(located(file, state.name), "machine " + name +
-                                                       " already has a state or output named '" +
-                                                       state.name.name + "'");
+      diagnostics.error(
+          located(file, state.name),
+          "machine " + name + " already has a state or output named '" + state.name.name + "'");
       continue;
     }
     add_signal(module, name + "." + state.name.name, Type::boolean, located(file, state.name));
@@ -101,9 +101,8 @@ void define_machine(const SourceFile& file, const ast::Machine& syntax, ir::Modu
 
   // The active state's index and its entry time.
   const int active = static_cast<int>(module.discrete_states.size());
-  module.discrete_states.push_back({name + ".active", Type::real,
-                                    number(initial), signal_ref(module, member("next"), where),
-                                    nullptr, where});
+  module.discrete_states.push_back({name + ".active", Type::real, number(initial),
+                                    signal_ref(module, member("next"), where), nullptr, where});
   const ExprPtr active_ref = ir::reference({RefKind::discrete, active, 0}, Type::real, where);
   const int entered = static_cast<int>(module.discrete_states.size());
   module.discrete_states.push_back(
@@ -177,8 +176,9 @@ void define_machine(const SourceFile& file, const ast::Machine& syntax, ir::Modu
           continue;
         }
         if (here) {
-          diagnostics.error(located(file, *e), "'" + out.name.name + "' is defined twice in state " +
-                                                   syntax.states[i].name.name);
+          diagnostics.error(
+              located(file, *e),
+              "'" + out.name.name + "' is defined twice in state " + syntax.states[i].name.name);
           continue;
         }
         here = scope.lower_signal_expression(e->value, -1);
@@ -211,11 +211,12 @@ void define_machine(const SourceFile& file, const ast::Machine& syntax, ir::Modu
       if (!e) continue;
       const auto& parts = e->target.parts;
       bool is_output = false;
-      for (const auto& out : syntax.outputs) is_output |= parts.size() == 1 && parts[0].name == out.name.name;
+      for (const auto& out : syntax.outputs)
+        is_output |= parts.size() == 1 && parts[0].name == out.name.name;
       if (!is_output) {
-        diagnostics.error(located(file, e->target),
-                          "a state can define only outputs of machine " + name + "; declare '" +
-                              parts[0].name + "' with 'output' inside the machine");
+        diagnostics.error(located(file, e->target), "a state can define only outputs of machine " +
+                                                        name + "; declare '" + parts[0].name +
+                                                        "' with 'output' inside the machine");
       }
     }
   }

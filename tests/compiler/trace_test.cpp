@@ -178,3 +178,40 @@ TEST(Trace, LibraryBlocksBehaveAsDefined) {
 }
 
 }  // namespace
+
+namespace {
+
+double rms_between(const std::vector<double>& t, const std::vector<double>& x, double from,
+                   double to) {
+  double sum = 0;
+  int n = 0;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (t[i] >= from && t[i] < to) {
+      sum += x[i] * x[i];
+      ++n;
+    }
+  }
+  return std::sqrt(sum / n);
+}
+
+// A FOX unit written in DND learns on line: the disturbance it cancels leaves a tenth of the
+// error after a minute; with its learning rate at zero (the ablation) the error stays.
+TEST(Trace, FoxUnitLearnsToCancelADisturbance) {
+  dyson::test_support::WorkDirectory work;
+  const auto learned = work.file("learned.csv"), ablated = work.file("ablated.csv");
+  auto run = work.run("tests/compiler/trace/fox_learns.dnd",
+                      {"--until", "60", "--trace", learned.string()});
+  ASSERT_EQ(run.exit_code, 0) << run.stderr_text;
+  run = work.run("tests/compiler/trace/fox_learns.dnd",
+                 {"--until", "60", "--set", "rate=0", "--trace", ablated.string()});
+  ASSERT_EQ(run.exit_code, 0) << run.stderr_text;
+  const auto a = dyson::test_support::read_trace(learned);
+  const auto b = dyson::test_support::read_trace(ablated);
+  const double first = rms_between(a.column("time"), a.column("x"), 0, 4);
+  const double last = rms_between(a.column("time"), a.column("x"), 56, 60);
+  const double ablation = rms_between(b.column("time"), b.column("x"), 56, 60);
+  EXPECT_LT(last, first / 10) << "first " << first << ", last " << last;
+  EXPECT_GT(ablation, 0.5) << "without learning the disturbance is not cancelled";
+}
+
+}  // namespace
