@@ -1,6 +1,11 @@
 # The runtime kernel every generated simulator links: integrator, simulator loop, trace writer,
 # parameter overrides, run options; and the simulators' shared main().
+# SUNDIALS 6 (Debian: libsundials-dev) for the CVODE integrator; only cvode_integrator.cpp sees it.
+find_package(SUNDIALS 6 REQUIRED)
+
 add_library(dyson_runtime SHARED
+  checkpoint.cpp
+  cvode_integrator.cpp
   fox_cmac.cpp
   fox_unit.cpp
   integrator.cpp
@@ -11,9 +16,13 @@ add_library(dyson_runtime SHARED
   run_command.cpp
   run_options.cpp
   simulator.cpp
-  trace_writer.cpp)
+  trace_writer.cpp
+  training_run.cpp)
 target_include_directories(dyson_runtime PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dyson_runtime PUBLIC dyson_dynamics PRIVATE dyson_warnings fmt::fmt CLI11::CLI11)
+target_link_libraries(dyson_runtime PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial
+                                            SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense
+                                            SUNDIALS::sunnonlinsolfixedpoint)
 
 # main() of a generated simulator; `dyson build` links it with the generated network's .cpp.
 add_library(dyson_simulator_main STATIC simulator_main.cpp)

@@ -1,5 +1,10 @@
 #include "runtime/integrator.hpp"
 
+#include <fmt/format.h>
+
+#include "runtime/cvode_integrator.hpp"
+#include "runtime/run_error.hpp"
+
 namespace dyson::runtime {
 
 Rk4Integrator::Rk4Integrator(OdeSystem& system)
@@ -14,7 +19,7 @@ void Rk4Integrator::reset(double /*t0*/, const double* /*x0*/) {
   // A one-step method keeps no history between steps.
 }
 
-void Rk4Integrator::advance(double t0, double t1, double* x, const double* dxdt_t0) {
+StepEnd Rk4Integrator::advance(double t0, double t1, double* x, const double* dxdt_t0) {
   const std::size_t n = k1_.size();
   const double h = t1 - t0;
   const double half = 0.5 * h;
@@ -40,6 +45,64 @@ void Rk4Integrator::advance(double t0, double t1, double* x, const double* dxdt_
   for (std::size_t i = 0; i < n; ++i) {
     x[i] += sixth * (k1[i] + 2.0 * (k2_[i] + k3_[i]) + k4_[i]);
   }
+  return {t1, false};
+}
+
+SemiImplicitEulerIntegrator::SemiImplicitEulerIntegrator(OdeSystem& system)
+    : system_(system), mechanics_(system.mechanics()), dxdt_(system.size()), dqdt_(mechanics_.nq) {}
+
+void SemiImplicitEulerIntegrator::reset(double /*t0*/, const double* /*x0*/) {}
+
+StepEnd SemiImplicitEulerIntegrator::advance(double t0, double t1, double* x,
+                                             const double* dxdt_t0) {
+  const double h = t1 - t0;
+  const double* f = dxdt_t0;
+  if (f == nullptr) {
+    system_.rhs(t0, x, dxdt_.data());
+    f = dxdt_.data();
+  }
+  const std::size_t q_begin = mechanics_.q_offset;
+  const std::size_t q_end = q_begin + mechanics_.nq;
+  // Explicit Euler for everything but q, so v1 = v0 + h a(q0, v0).
+  for (std::size_t i = 0; i < dxdt_.size(); ++i) {
+    if (i < q_begin || i >= q_end) x[i] += h * f[i];
+  }
+  // q1 = q0 + h qdot(q0, v1).
+  if (mechanics_.nq > 0) {
+    double* q = x + q_begin;
+    system_.position_derivative(q, q + mechanics_.nq, dqdt_.data());
+    for (std::size_t i = 0; i < mechanics_.nq; ++i) q[i] += h * dqdt_[i];
+  }
+  return {t1, false};
+}
+
+std::string_view solver_name(SolverKind kind) {
+  switch (kind) {
+    case SolverKind::rk4: return "rk4";
+    case SolverKind::euler: return "euler";
+    case SolverKind::cvode_bdf: return "cvode-bdf";
+    case SolverKind::cvode_adams: return "cvode-adams";
+  }
+  return "?";
+}
+
+SolverKind parse_solver(std::string_view name) {
+  for (SolverKind kind :
+       {SolverKind::rk4, SolverKind::euler, SolverKind::cvode_bdf, SolverKind::cvode_adams}) {
+    if (name == solver_name(kind)) return kind;
+  }
+  throw RunError(
+      fmt::format("--solver {}: unknown solver (rk4, euler, cvode-bdf, cvode-adams)", name));
+}
+
+std::unique_ptr<Integrator> make_integrator(OdeSystem& system, const SolverSettings& settings) {
+  switch (settings.kind) {
+    case SolverKind::rk4: return std::make_unique<Rk4Integrator>(system);
+    case SolverKind::euler: return std::make_unique<SemiImplicitEulerIntegrator>(system);
+    case SolverKind::cvode_bdf:
+    case SolverKind::cvode_adams: return std::make_unique<CvodeIntegrator>(system, settings);
+  }
+  throw RunError("unknown solver");
 }
 
 }  // namespace dyson::runtime

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 #include <fmt/ostream.h>
+#include <unistd.h>
+#include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <ostream>
@@ -11,6 +13,7 @@
 #include "runtime/run_error.hpp"
 #include "runtime/simulator.hpp"
 #include "runtime/trace_writer.hpp"
+#include "runtime/training_run.hpp"
 
 namespace dyson::runtime {
 namespace {
@@ -46,21 +49,42 @@ void run_command(Network& network, const RunOptions& options, std::ostream& out)
   if (options.list_signals) list_signals(network, out);
   if (options.list_parameters || options.list_signals) return;
 
-  const StepGrid grid = make_step_grid(options.until, options.dt);
+  const SimulatorSettings settings{{parse_solver(options.solver), options.rtol, options.atol},
+                                   control_period_steps(options.control_dt, options.dt)};
   const std::vector<SignalInfo> logged = select_signals(network, options.signals);
-  Simulator simulator(network);
+  Simulator simulator(network, settings);
+  // A run of several iterations traces them all, told apart by a first column `iteration`.
+  const bool several = options.iterations > 1;
   std::unique_ptr<TraceWriter> trace;
-  if (!options.trace.empty()) trace = std::make_unique<TraceWriter>(options.trace, logged);
-  const RunResult result = simulator.run(grid, logged, trace.get());
+  if (!options.trace.empty()) {
+    trace = std::make_unique<TraceWriter>(options.trace, logged, several);
+  }
+  std::FILE* progress = !options.quiet && ::isatty(STDERR_FILENO) != 0 ? stderr : nullptr;
+  const TrainingResult training = run_training(network, simulator, options, trace.get(), progress);
   if (trace) trace->commit();
 
   if (options.quiet) return;
-  fmt::print(out, "{}: simulated {} s in {} steps of {} s\n", network.name(),
-             format_double(result.final_time), result.steps, format_double(grid.dt));
+  const RunResult& result = training.last;
+  if (several || !options.resume.empty()) {
+    fmt::print(out, "{}: {} iterations ({} failed), {} s simulated; longest iteration {} s\n",
+               network.name(), training.iterations_run, training.failures,
+               format_double(training.simulated_seconds),
+               format_double(training.progress.best_duration));
+  } else {
+    fmt::print(out, "{}: simulated {} s in {} steps of {} s{}\n", network.name(),
+               format_double(result.final_time), result.steps, format_double(options.dt),
+               result.failed ? fmt::format(" (stopped: {} became true)", options.fail_when) : "");
+  }
+  if (!options.summary.empty()) {
+    fmt::print(out, "summary: {}\n", std::filesystem::absolute(options.summary).string());
+  }
+  if (!options.save.empty()) {
+    fmt::print(out, "checkpoint: {}\n", std::filesystem::absolute(options.save).string());
+  }
   if (trace) {
     fmt::print(out, "trace: {} ({} rows, {} columns)\n",
                std::filesystem::absolute(trace->path()).string(), trace->rows(), trace->columns());
-  } else {
+  } else if (training.iterations_run > 0) {
     fmt::print(out, "final values at t = {} s:\n", format_double(result.final_time));
     for (const SignalInfo& s : logged) fmt::print(out, "  {} = {}\n", s.name, value_text(s));
   }

@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 #include <cmath>
 
+#include "runtime/integrator.hpp"
 #include "runtime/number_text.hpp"
 #include "runtime/run_error.hpp"
 
@@ -29,6 +30,50 @@ void add_run_options(CLI::App& app, RunOptions& options) {
   app.add_flag("--list-parameters", options.list_parameters,
                "List the parameters with their values and exit");
   app.add_flag("--quiet", options.quiet, "Print no summary");
+
+  app.add_option("--solver", options.solver,
+                 "Integrator: rk4, euler (semi-implicit), cvode-bdf or cvode-adams")
+      ->capture_default_str()
+      ->type_name("NAME");
+  app.add_option("--rtol", options.rtol, "CVODE relative tolerance")->capture_default_str();
+  app.add_option("--atol", options.atol, "CVODE absolute tolerance")->capture_default_str();
+  app.add_option("--control-dt", options.control_dt,
+                 "Sample period of the discrete blocks, a multiple of --dt (0: every step)")
+      ->capture_default_str()
+      ->type_name("SECONDS");
+
+  app.add_option("--iterations", options.iterations,
+                 "Training iterations in all (a resumed run counts those already done)")
+      ->capture_default_str()
+      ->type_name("N");
+  app.add_option("--iteration-time", options.iteration_time,
+                 "Time limit of one iteration in seconds (0: --until)")
+      ->capture_default_str()
+      ->type_name("SECONDS");
+  app.add_option("--stop-after-successes", options.stop_after_successes,
+                 "Stop once this many iterations in a row reached the time limit (0: never)")
+      ->capture_default_str()
+      ->type_name("K");
+  app.add_option("--fail-when", options.fail_when,
+                 "Boolean signal that ends an iteration as failed (the robot fell)")
+      ->type_name("SIGNAL");
+  app.add_option("--summary", options.summary, "Write one CSV row per iteration to this file")
+      ->type_name("OUT.csv");
+  app.add_option("--summary-signals", options.summary_signals,
+                 "Signals whose final values the summary adds")
+      ->type_name("A,B,...")
+      ->delimiter(',')
+      ->take_all();
+  app.add_flag("--no-learning", options.no_learning, "Learners only recall (for ablations)");
+
+  app.add_option("--save", options.save,
+                 "Save the learned weights here after every iteration and at the end")
+      ->type_name("FILE");
+  app.add_option("--load", options.load, "Load learned weights before the first iteration")
+      ->type_name("FILE");
+  app.add_option("--resume", options.resume,
+                 "Load weights and continue the iteration count and the summary of a checkpoint")
+      ->type_name("FILE");
 }
 
 void validate(const RunOptions& options) {
@@ -39,6 +84,36 @@ void validate(const RunOptions& options) {
   if (!std::isfinite(options.until) || options.until < 0.0) {
     throw RunError(fmt::format("--until {}: the end time must be a non-negative number of seconds",
                                options.until));
+  }
+  static_cast<void>(parse_solver(options.solver));
+  if (!(options.rtol > 0.0) || !std::isfinite(options.rtol) || !(options.atol > 0.0) ||
+      !std::isfinite(options.atol)) {
+    throw RunError(fmt::format("--rtol {} --atol {}: the tolerances must be positive numbers",
+                               options.rtol, options.atol));
+  }
+  if (!std::isfinite(options.control_dt) || options.control_dt < 0.0) {
+    throw RunError(
+        fmt::format("--control-dt {}: the control period must be a non-negative number "
+                    "of seconds",
+                    options.control_dt));
+  }
+  if (options.iterations < 1) {
+    throw RunError(fmt::format("--iterations {}: at least one", options.iterations));
+  }
+  if (!std::isfinite(options.iteration_time) || options.iteration_time < 0.0) {
+    throw RunError(
+        fmt::format("--iteration-time {}: the time limit must be a non-negative number of seconds",
+                    options.iteration_time));
+  }
+  if (options.stop_after_successes < 0) {
+    throw RunError(fmt::format("--stop-after-successes {}: must not be negative",
+                               options.stop_after_successes));
+  }
+  if (!options.summary_signals.empty() && options.summary.empty()) {
+    throw RunError("--summary-signals needs --summary");
+  }
+  if (!options.load.empty() && !options.resume.empty()) {
+    throw RunError("--load and --resume exclude each other (--resume also loads the weights)");
   }
 }
 
@@ -53,6 +128,31 @@ std::vector<std::string> to_arguments(const RunOptions& options) {
   if (options.list_signals) words.push_back("--list-signals");
   if (options.list_parameters) words.push_back("--list-parameters");
   if (options.quiet) words.push_back("--quiet");
+  const RunOptions defaults;
+  if (options.solver != defaults.solver) words.push_back("--solver=" + options.solver);
+  if (options.rtol != defaults.rtol) words.push_back("--rtol=" + format_double(options.rtol));
+  if (options.atol != defaults.atol) words.push_back("--atol=" + format_double(options.atol));
+  if (options.control_dt != defaults.control_dt) {
+    words.push_back("--control-dt=" + format_double(options.control_dt));
+  }
+  if (options.iterations != defaults.iterations) {
+    words.push_back("--iterations=" + std::to_string(options.iterations));
+  }
+  if (options.iteration_time != defaults.iteration_time) {
+    words.push_back("--iteration-time=" + format_double(options.iteration_time));
+  }
+  if (options.stop_after_successes != defaults.stop_after_successes) {
+    words.push_back("--stop-after-successes=" + std::to_string(options.stop_after_successes));
+  }
+  if (!options.fail_when.empty()) words.push_back("--fail-when=" + options.fail_when);
+  if (!options.summary.empty()) words.push_back("--summary=" + options.summary);
+  for (const std::string& signal : options.summary_signals) {
+    words.push_back("--summary-signals=" + signal);
+  }
+  if (options.no_learning) words.push_back("--no-learning");
+  if (!options.save.empty()) words.push_back("--save=" + options.save);
+  if (!options.load.empty()) words.push_back("--load=" + options.load);
+  if (!options.resume.empty()) words.push_back("--resume=" + options.resume);
   return words;
 }
 

@@ -2,6 +2,7 @@
 // and the `dyson run` subcommand, which forwards them to a built simulator as argv words.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -21,14 +22,43 @@ struct RunOptions {
   bool list_parameters = false;
   bool quiet = false;
 
+  // Solver (integrator.hpp): rk4, euler (semi-implicit), cvode-bdf, cvode-adams; CVODE's
+  // tolerances; the discrete blocks' sample period (0: every step of --dt).
+  std::string solver = "rk4";
+  double rtol = 1e-6;
+  double atol = 1e-9;
+  double control_dt = 0.0;
+
+  // Training runs (training_run.hpp): a run is `iterations` iterations (the total, counting those
+  // a resumed checkpoint already did), each ending when the boolean signal `fail_when` is true or
+  // after `iteration_time` seconds (0: --until); stop_after_successes > 0 stops earlier, once that
+  // many iterations in a row reached the time limit.
+  std::int64_t iterations = 1;
+  double iteration_time = 0.0;
+  std::int64_t stop_after_successes = 0;
+  std::string fail_when;
+  std::string summary;                       // iteration summary CSV path
+  std::vector<std::string> summary_signals;  // final values to add to the summary
+  bool no_learning = false;                  // learners only recall (ablation)
+
+  // Checkpoints (checkpoint.hpp): weights saved after every iteration and at the end; loaded
+  // before the first iteration; resume also continues the iteration count and the summary.
+  std::string save;
+  std::string load;
+  std::string resume;
+
   bool operator==(const RunOptions&) const = default;
 };
 
 // Adds --until, --dt, --set (repeatable), --trace, --signals (comma-separated, repeatable),
-// --list-signals, --list-parameters and --quiet to `app`, bound to `options`.
+// --list-signals, --list-parameters, --quiet; --solver, --rtol, --atol, --control-dt;
+// --iterations, --iteration-time, --stop-after-successes, --fail-when, --summary,
+// --summary-signals, --no-learning; --save, --load, --resume to `app`, bound to `options`.
 void add_run_options(CLI::App& app, RunOptions& options);
 
-// Throws RunError unless dt > 0, until >= 0, both finite.
+// Throws RunError unless dt > 0, until >= 0, both finite; the solver is known; rtol, atol > 0;
+// control_dt >= 0; iterations >= 1; iteration_time >= 0; --summary-signals only with --summary;
+// --load and --resume not both.
 void validate(const RunOptions& options);
 
 // The argv words that make `add_run_options` reproduce `options` exactly (doubles in their

@@ -15,18 +15,6 @@ const char* describe(double value) {
   return std::isnan(value) ? "NaN" : "infinite";
 }
 
-// Guard the logged signals (STYLE.md, Runtime): name the signal, where it is defined, and when.
-void check_signals(std::span<const SignalInfo> logged, double t) {
-  for (const SignalInfo& signal : logged) {
-    if (signal.type != SignalType::real) continue;
-    const double value = *static_cast<const double*>(signal.value);
-    if (!std::isfinite(value)) {
-      throw RunError(fmt::format("signal '{}' ({}) is {} at t = {} s", signal.name, signal.location,
-                                 describe(value), t));
-    }
-  }
-}
-
 }  // namespace
 
 StepGrid make_step_grid(double until, double dt) {
@@ -42,7 +30,8 @@ StepGrid make_step_grid(double until, double dt) {
   return {until, dt, static_cast<std::int64_t>(steps)};
 }
 
-std::vector<SignalInfo> select_signals(const Network& network, std::span<const std::string> names) {
+std::vector<SignalInfo> select_signals(const Network& network, std::span<const std::string> names,
+                                       std::string_view option) {
   const std::span<const SignalInfo> all = network.signals();
   if (names.empty()) return {all.begin(), all.end()};
   std::vector<SignalInfo> selected;
@@ -52,7 +41,7 @@ std::vector<SignalInfo> select_signals(const Network& network, std::span<const s
     if (found == all.end()) {
       std::vector<std::string_view> known;
       for (const SignalInfo& s : all) known.push_back(s.name);
-      throw RunError(fmt::format("--signals: unknown signal '{}'{} (--list-signals lists them)",
+      throw RunError(fmt::format("{}: unknown signal '{}'{} (--list-signals lists them)", option,
                                  name, did_you_mean(name, known)));
     }
     selected.push_back(*found);
@@ -60,12 +49,33 @@ std::vector<SignalInfo> select_signals(const Network& network, std::span<const s
   return selected;
 }
 
-Simulator::Simulator(Network& network)
-    : Simulator(network,
-                network.plant() != nullptr ? load_plant_model(*network.plant()) : nullptr) {}
+std::int64_t control_period_steps(double control_dt, double dt) {
+  if (control_dt == 0.0) return 1;
+  if (!std::isfinite(control_dt) || control_dt < 0.0) {
+    throw RunError(
+        fmt::format("--control-dt {}: the control period must be a positive number of "
+                    "seconds (0: every step)",
+                    control_dt));
+  }
+  const double ratio = control_dt / dt;
+  const double nearest = std::round(ratio);
+  if (nearest < 1.0 || std::abs(ratio - nearest) > 1e-9 * nearest || nearest > 9007199254740992.0) {
+    throw RunError(fmt::format(
+        "--control-dt {} is not a whole multiple of --dt {}: the discrete blocks are updated at "
+        "step boundaries",
+        control_dt, dt));
+  }
+  return static_cast<std::int64_t>(nearest);
+}
 
-Simulator::Simulator(Network& network, std::unique_ptr<PlantModel> plant)
-    : network_(network), plant_(std::move(plant)) {
+Simulator::Simulator(Network& network, const SimulatorSettings& settings)
+    : Simulator(network, network.plant() != nullptr ? load_plant_model(*network.plant()) : nullptr,
+                settings) {}
+
+Simulator::Simulator(Network& network, std::unique_ptr<PlantModel> plant,
+                     const SimulatorSettings& settings)
+    : network_(network), plant_(std::move(plant)), settings_(settings) {
+  if (settings_.control_period < 1) throw RunError("the control period must be at least one step");
   const PlantDescription* description = network_.plant();
   if ((description != nullptr) != (plant_ != nullptr)) {
     throw RunError(
@@ -75,6 +85,7 @@ Simulator::Simulator(Network& network, std::unique_ptr<PlantModel> plant)
             : fmt::format("network '{}' has no plant, but a model was given", network_.name()));
   }
   num_network_states_ = network_.num_states();
+  num_zero_crossings_ = network_.num_zero_crossings();
   const std::span<const char* const> names = network_.state_names();
   for (std::size_t i = 0; i < num_network_states_; ++i) {
     state_names_.push_back(i < names.size() ? names[i] : fmt::format("state {}", i));
@@ -101,12 +112,12 @@ Simulator::Simulator(Network& network, std::unique_ptr<PlantModel> plant)
   dxdt_.resize(x_.size());
   tau_.resize(nv_);
   OdeSystem& state_equation = *this;
-  integrator_ = std::make_unique<Rk4Integrator>(state_equation);
+  integrator_ = make_integrator(state_equation, settings_.solver);
 }
 
 Simulator::~Simulator() = default;
 
-void Simulator::rhs(double t, const double* x, double* dxdt) {
+void Simulator::evaluate(double t, const double* x) {
   const double* q = x + num_network_states_;
   const double* v = q + nq_;
   PlantIO io;
@@ -115,15 +126,32 @@ void Simulator::rhs(double t, const double* x, double* dxdt) {
     io = {q, v, tau_.data()};
   }
   network_.evaluate(t, x, io);
+}
+
+void Simulator::rhs(double t, const double* x, double* dxdt) {
+  evaluate(t, x);
   network_.derivatives(dxdt);
   if (plant_) {
+    const double* q = x + num_network_states_;
+    const double* v = q + nq_;
     plant_->position_derivative(q, v, dxdt + num_network_states_);
     plant_->forward_dynamics(q, v, tau_.data(), dxdt + num_network_states_ + nq_);
   }
 }
 
+void Simulator::roots(double t, const double* x, double* g) {
+  evaluate(t, x);
+  network_.zero_crossings(g);
+}
+
+void Simulator::position_derivative(const double* q, const double* v, double* dqdt) {
+  plant_->position_derivative(q, v, dqdt);
+}
+
 void Simulator::reset() {
   t_ = 0.0;
+  steps_ = 0;
+  last_update_time_ = -1.0;
   network_.initial_state(x_.data());
   if (plant_) {
     double* q = x_.data() + num_network_states_;
@@ -132,6 +160,8 @@ void Simulator::reset() {
     network_.initial_plant_state(q, q + nq_);
   }
   network_.reset();
+  // A new iteration: eligibilities and held outputs start again, the weights stay.
+  for (Learner* learner : network_.learners()) learner->begin_iteration();
   check_state();
   if (plant_) {  // the plant's discrete state (contact anchors) starts afresh
     const double* q = x_.data() + num_network_states_;
@@ -141,20 +171,44 @@ void Simulator::reset() {
   rhs(t_, x_.data(), dxdt_.data());
 }
 
-void Simulator::step_to(double t1) {
-  // The signals at t_ have been seen (logged); now the discrete blocks step on them. If any
-  // changed, the signals, and so k1, must be computed again with their new outputs.
-  if (network_.update(t_, x_.data())) rhs(t_, x_.data(), dxdt_.data());
-  // dxdt_ is f(t_, x_) from the evaluation whose signals were just logged: RK4's k1.
-  integrator_->advance(t_, t1, x_.data(), dxdt_.data());
-  t_ = t1;
-  if (plant_) plant_->normalize_configuration(x_.data() + num_network_states_);
-  check_state();
-  if (plant_) {  // the step is accepted: the plant commits its discrete (contact) state
-    const double* q = x_.data() + num_network_states_;
-    plant_->end_step(q, q + nq_);
-  }
+bool Simulator::update_discrete_state() {
+  // An event located exactly at a grid time has already updated there: a second update() would
+  // advance pre() and the timers twice at one instant.
+  if (t_ == last_update_time_) return false;
+  last_update_time_ = t_;
+  if (!network_.update(t_, x_.data())) return false;
+  // The discrete outputs (and so f) or the states jumped: evaluate again, restart the integrator.
   rhs(t_, x_.data(), dxdt_.data());
+  integrator_->reset(t_, x_.data());
+  return true;
+}
+
+void Simulator::end_plant_step() {
+  if (!plant_) return;
+  // The step is accepted: the plant commits its discrete (contact) state.
+  const double* q = x_.data() + num_network_states_;
+  plant_->end_step(q, q + nq_);
+}
+
+void Simulator::step_to(double t1) {
+  // The signals at t_ have been seen (logged); now the discrete blocks step on them, if this
+  // step starts a control period.
+  if (steps_ % settings_.control_period == 0) update_discrete_state();
+  ++steps_;
+  while (true) {
+    // dxdt_ is f(t_, x_) from the last evaluation: RK4's k1.
+    const StepEnd end = integrator_->advance(t_, t1, x_.data(), dxdt_.data());
+    t_ = end.time;
+    if (plant_) plant_->normalize_configuration(x_.data() + num_network_states_);
+    check_state();
+    end_plant_step();
+    rhs(t_, x_.data(), dxdt_.data());
+    if (!end.event) break;
+    // A zero crossing located inside the step (or at its end): the discrete blocks see it now.
+    ++events_;
+    if (!update_discrete_state()) integrator_->reset(t_, x_.data());
+    if (t_ >= t1) break;
+  }
 }
 
 void Simulator::check_state() const {
@@ -166,18 +220,38 @@ void Simulator::check_state() const {
   }
 }
 
-RunResult Simulator::run(const StepGrid& grid, std::span<const SignalInfo> logged,
-                         TraceWriter* trace) {
-  network_.set_control_period(grid.dt);
+// Guard every real signal (STYLE.md, Runtime): name the signal, where it is defined, and when.
+void Simulator::check_signals() const {
+  for (const SignalInfo& signal : network_.signals()) {
+    if (signal.type != SignalType::real) continue;
+    const double value = *static_cast<const double*>(signal.value);
+    if (!std::isfinite(value)) {
+      throw RunError(fmt::format("signal '{}' ({}) is {} at t = {} s", signal.name, signal.location,
+                                 describe(value), t_));
+    }
+  }
+}
+
+void Simulator::prepare(double dt) {
+  network_.set_control_period(static_cast<double>(settings_.control_period) * dt);
+  network_.reset();
+}
+
+RunResult Simulator::run(const StepGrid& grid, TraceWriter* trace, const bool* fail_signal,
+                         StepObserver* observer) {
+  network_.set_control_period(static_cast<double>(settings_.control_period) * grid.dt);
   reset();
-  check_signals(logged, t_);
+  check_signals();
   if (trace != nullptr) trace->write_row(t_);
+  if (fail_signal != nullptr && *fail_signal) return {t_, 0, true};
   for (std::int64_t k = 1; k <= grid.steps; ++k) {
     step_to(grid.time(k));
-    check_signals(logged, t_);
+    check_signals();
     if (trace != nullptr) trace->write_row(t_);
+    if (observer != nullptr) observer->after_step(t_);
+    if (fail_signal != nullptr && *fail_signal) return {t_, k, true};
   }
-  return {t_, grid.steps};
+  return {t_, grid.steps, false};
 }
 
 }  // namespace dyson::runtime

@@ -11,6 +11,7 @@
 #include <memory>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "runtime/integrator.hpp"
@@ -35,58 +36,113 @@ struct StepGrid {
 StepGrid make_step_grid(double until, double dt);
 
 // The signals to log: all of the network's, or those named (in that order). Throws RunError for
-// an unknown name, listing the nearest ones.
-std::vector<SignalInfo> select_signals(const Network& network, std::span<const std::string> names);
+// an unknown name, naming `option` and listing the nearest names.
+std::vector<SignalInfo> select_signals(const Network& network, std::span<const std::string> names,
+                                       std::string_view option = "--signals");
 
 struct RunResult {
   double final_time = 0.0;
   std::int64_t steps = 0;
+  bool failed = false;  // stopped early because the failure signal became true
 };
+
+// Told the time after every step of a run; must not allocate.
+class StepObserver {
+ public:
+  virtual ~StepObserver() = default;
+  virtual void after_step(double t) = 0;
+};
+
+struct SimulatorSettings {
+  SolverSettings solver;
+  // The discrete blocks' sample period in steps of the grid: update() runs at the start of every
+  // control_period-th step (t = 0, T, 2T, ...), and at every located event. 1: every step.
+  std::int64_t control_period = 1;
+};
+
+// The control period in steps: --control-dt over --dt, which must be a whole number (up to
+// rounding); control_dt = 0 means every step. Throws RunError otherwise.
+std::int64_t control_period_steps(double control_dt, double dt);
 
 class Simulator final : private OdeSystem {
  public:
   // Loads the network's plant (if it has one) with the dynamics library. Call after
   // `network.bind_parameters()`: the initial state may depend on parameters.
-  explicit Simulator(Network& network);
+  explicit Simulator(Network& network, const SimulatorSettings& settings = {});
   // With a given plant model (tests, or a plant loaded elsewhere); null iff the network has none.
-  Simulator(Network& network, std::unique_ptr<PlantModel> plant);
+  Simulator(Network& network, std::unique_ptr<PlantModel> plant,
+            const SimulatorSettings& settings = {});
   ~Simulator() override;
   // The integrator holds a reference to this object (its state equation).
   Simulator(const Simulator&) = delete;
   Simulator& operator=(const Simulator&) = delete;
 
-  // Sets t = 0 and x to the initial state, and evaluates the network there.
+  // Tells the network its control period (control_period steps of dt) and resets it once, so
+  // that its learning blocks exist (generated code builds them at the first reset) before
+  // checkpoints are loaded into them. run() does the same by itself.
+  void prepare(double dt);
+  // Starts an iteration: t = 0, x the initial state, the network's discrete state reset, every
+  // learner told `begin_iteration()` (its weights stay), the plant's discrete state afresh, the
+  // integrator re-initialised; then evaluates the network at t = 0.
   void reset();
-  // One integration step from the current time to t1, then an evaluation at (t1, x): afterwards
-  // the network's signals are those at t1. Throws RunError naming the first non-finite state.
-  // Allocates nothing.
+  // One step of the grid from the current time to t1: update() first if a control instant is due,
+  // then the integration, then an evaluation at (t1, x), so that afterwards the network's signals
+  // are those at t1. With CVODE, every event located inside the step stops the integration
+  // there: the network is evaluated and update()d at the event time, the plant ends its step, and
+  // CVODE is re-initialised before it goes on to t1. Throws RunError naming the first non-finite
+  // state. Allocates nothing.
   void step_to(double t1);
 
-  // reset(), then steps over the grid. Logs `logged` at t = 0 and after every step (to `trace`
-  // if not null) and stops with a RunError if one of them is not finite.
-  RunResult run(const StepGrid& grid, std::span<const SignalInfo> logged, TraceWriter* trace);
+  // Tells the network its control period, reset(), then steps over the grid, logging at t = 0 and
+  // after every step (to `trace` if not null; the trace's columns are read through their pointers).
+  // Stops with a RunError if a state or any real signal of the network is not finite (the states
+  // are checked after every step and every event, the signals at every grid time). If `fail_signal`
+  // is not null, the run stops at the first grid time where it is true (that row is still logged).
+  // `observer`, if not null, is told the time after every step (a progress display).
+  RunResult run(const StepGrid& grid, TraceWriter* trace, const bool* fail_signal = nullptr,
+                StepObserver* observer = nullptr);
 
   double time() const { return t_; }
   std::span<const double> state() const { return x_; }
   // One name per entry of x: the network's state names, then "plant.<joint>.q" and ".v".
   std::span<const std::string> state_names() const { return state_names_; }
+  // Events located (and update()s called for them) since construction.
+  std::int64_t events() const { return events_; }
 
  private:
+  // OdeSystem: the network and the plant as one ODE, with the network's zero crossings.
   std::size_t size() const override { return x_.size(); }
   void rhs(double t, const double* x, double* dxdt) override;
+  std::size_t num_roots() const override { return num_zero_crossings_; }
+  void roots(double t, const double* x, double* g) override;
+  Mechanics mechanics() const override { return {num_network_states_, nq_, nv_}; }
+  void position_derivative(const double* q, const double* v, double* dqdt) override;
+  std::string state_name(std::size_t i) const override { return state_names_[i]; }
+
+  void evaluate(double t, const double* x);
+  // update() at the current time, unless it already ran at this very time (an event at a grid
+  // time); re-evaluates and re-initialises the integrator if anything changed.
+  bool update_discrete_state();
   void check_state() const;
+  void check_signals() const;
+  void end_plant_step();
 
   Network& network_;
   std::unique_ptr<PlantModel> plant_;
+  SimulatorSettings settings_;
   std::size_t num_network_states_ = 0;
   std::size_t nq_ = 0;
   std::size_t nv_ = 0;
+  std::size_t num_zero_crossings_ = 0;
   std::vector<double> x_;
   std::vector<double> dxdt_;  // f(t, x) at the current time: RK4's first stage of the next step
   std::vector<double> tau_;
   std::vector<std::string> state_names_;
   std::unique_ptr<Integrator> integrator_;
   double t_ = 0.0;
+  std::int64_t steps_ = 0;          // steps since reset(): which of them are control instants
+  double last_update_time_ = -1.0;  // the time of the last update(), < 0: none yet
+  std::int64_t events_ = 0;
 };
 
 }  // namespace dyson::runtime

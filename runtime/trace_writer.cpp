@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 #include <unistd.h>
 #include <cerrno>
+#include <charconv>
 #include <cstdio>
 #include <cstring>
 
@@ -19,13 +20,16 @@ constexpr std::size_t buffer_size = std::size_t{1} << 20;
 
 }  // namespace
 
-TraceWriter::TraceWriter(std::string path, std::span<const SignalInfo> columns)
+TraceWriter::TraceWriter(std::string path, std::span<const SignalInfo> columns,
+                         bool iteration_column)
     : path_(std::move(path)),
       partial_path_(path_ + ".partial"),
-      columns_(columns.begin(), columns.end()) {
-  // Each value: at most max_double_chars, plus a separator; then the newline.
-  row_capacity_ = (columns_.size() + 1) * (max_double_chars + 1) + 1;
-  std::string header = "time";
+      columns_(columns.begin(), columns.end()),
+      iteration_column_(iteration_column) {
+  // Each value: at most max_double_chars, plus a separator; then the newline; and an iteration
+  // number of at most 20 characters with its separator.
+  row_capacity_ = (columns_.size() + 1) * (max_double_chars + 1) + 1 + 21;
+  std::string header = iteration_column_ ? "iteration,time" : "time";
   for (const SignalInfo& column : columns_) {
     header += ',';
     header += column.name;
@@ -49,6 +53,10 @@ TraceWriter::~TraceWriter() {
 void TraceWriter::write_row(double time) {
   if (buffer_.size() - used_ < row_capacity_) flush();
   char* out = buffer_.data() + used_;
+  if (iteration_column_) {
+    out = std::to_chars(out, out + 20, iteration_).ptr;
+    *out++ = ',';
+  }
   out = write_double(out, time);
   for (const SignalInfo& column : columns_) {
     *out++ = ',';

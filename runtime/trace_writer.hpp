@@ -1,4 +1,6 @@
-// The CSV trace of a run: a header `time,<signal>,...`, then one row per logged step. Numbers are
+// The CSV trace of a run: a header `time,<signal>,...`, then one row per logged step. The trace
+// of a training run of several iterations has a first column `iteration` (1, 2, ...; the time
+// starts at 0 again in each iteration) and holds all of them. Numbers are
 // written in their shortest round-trip form, so parsing the trace gives back the very doubles the
 // simulation computed; booleans are 0/1.
 //
@@ -8,6 +10,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <span>
 #include <string>
 #include <vector>
@@ -20,7 +23,7 @@ class TraceWriter {
  public:
   // Creates PATH.partial and writes the header. The columns are read through their `value`
   // pointers at every `write_row`. Throws RunError (with the path and strerror) if it cannot.
-  TraceWriter(std::string path, std::span<const SignalInfo> columns);
+  TraceWriter(std::string path, std::span<const SignalInfo> columns, bool iteration_column = false);
   // Removes PATH.partial unless `commit()` succeeded.
   ~TraceWriter();
   TraceWriter(const TraceWriter&) = delete;
@@ -28,6 +31,8 @@ class TraceWriter {
 
   // Appends the columns' current values as one row. Allocates nothing.
   void write_row(double time);
+  // The `iteration` column's value in the following rows.
+  void set_iteration(std::int64_t iteration) { iteration_ = iteration; }
 
   // Flushes, syncs and closes PATH.partial, then renames it to PATH.
   void commit();
@@ -35,7 +40,7 @@ class TraceWriter {
   const std::string& path() const { return path_; }
   std::size_t rows() const { return rows_; }
   // Including the time column.
-  std::size_t columns() const { return columns_.size() + 1; }
+  std::size_t columns() const { return columns_.size() + (iteration_column_ ? 2 : 1); }
 
  private:
   void flush();
@@ -51,6 +56,8 @@ class TraceWriter {
   std::size_t rows_ = 0;
   int fd_ = -1;
   bool committed_ = false;
+  bool iteration_column_ = false;
+  std::int64_t iteration_ = 1;
 };
 
 }  // namespace dyson::runtime

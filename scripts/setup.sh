@@ -8,7 +8,7 @@ root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 
 packages=(
   cmake ninja-build g++ pkg-config
-  libeigen3-dev libboost1.74-dev liburdfdom-dev libtinyxml2-dev
+  libeigen3-dev libboost1.74-dev liburdfdom-dev libtinyxml2-dev libsundials-dev
   libcli11-dev libfmt-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libmujoco-dev

@@ -4,6 +4,7 @@
 #include "compiler/codegen/cpp_names.hpp"
 #include "compiler/diagnostics.hpp"
 
+#include <algorithm>
 #include <sstream>
 
 namespace dyson::compiler::codegen {
@@ -106,6 +107,7 @@ class Emitter {
     }
     out_ << "  std::span<const SignalInfo> signals() const override;\n\n"
          << " private:\n";
+    part_declarations();
     if (!network_.parameters.empty()) out_ << "  // Parameters\n";
     for (std::size_t i = 0; i < network_.parameters.size(); ++i) {
       const auto& p = network_.parameters[i];
@@ -143,21 +145,44 @@ class Emitter {
     out_ << "};\n\n";
   }
 
+  // The signal table the trace reads: names and member pointers as constant data, turned into
+  // addresses by one loop. (A brace-initialised array of 20,000 addresses costs g++ minutes.)
   void constructor() {
     const std::string& cls = names_.class_name();
-    out_ << cls << "::" << cls << "()";
+    out_ << cls << "::" << cls << "() {\n";
     if (!network_.signals.empty()) {
-      out_ << "\n    : signals_{\n";
+      std::vector<int> reals, bools;
       for (std::size_t i = 0; i < network_.signals.size(); ++i) {
-        const auto& s = network_.signals[i];
-        out_ << "          {" << quoted(s.name)
-             << ", SignalType::" << (s.type == Type::boolean ? "boolean" : "real") << ", &"
-             << names_.signal(static_cast<int>(i)) << ", " << quoted(s.location.line_string())
-             << "},\n";
+        (network_.signals[i].type == Type::boolean ? bools : reals).push_back(static_cast<int>(i));
       }
-      out_ << "      }";
+      auto members = [&](const char* type, const char* table, const std::vector<int>& which) {
+        if (which.empty()) return;
+        out_ << "  static constexpr " << type << " " << cls << "::*" << table << "[] = {\n";
+        for (int i : which) out_ << "      &" << cls << "::" << names_.signal(i) << ",\n";
+        out_ << "  };\n";
+      };
+      members("double", "kReal", reals);
+      members("bool", "kBool", bools);
+      out_ << "  struct Entry {\n    const char* name;\n    const char* location;\n    bool boolean;\n"
+           << "    int member;\n  };\n"
+           << "  static constexpr Entry kEntries[] = {\n";
+      int next_real = 0, next_bool = 0;
+      for (const auto& sig : network_.signals) {
+        const bool b = sig.type == Type::boolean;
+        out_ << "      {" << quoted(sig.name) << ", " << quoted(sig.location.line_string()) << ", "
+             << (b ? "true" : "false") << ", " << (b ? next_bool++ : next_real++) << "},\n";
+      }
+      out_ << "  };\n"
+           << "  for (std::size_t i = 0; i < std::size(kEntries); ++i) {\n"
+           << "    const Entry& e = kEntries[i];\n"
+           << "    signals_[i] = {e.name, e.boolean ? SignalType::boolean : SignalType::real,\n"
+           << "                   e.boolean ? static_cast<const void*>(&(this->*"
+           << (bools.empty() ? "kReal" : "kBool") << "[e.member]))\n"
+           << "                             : static_cast<const void*>(&(this->*"
+           << (reals.empty() ? "kBool" : "kReal") << "[e.member])),\n"
+           << "                   e.location};\n  }\n";
     }
-    out_ << " {}\n\n"
+    out_ << "}\n\n"
          << "std::span<const SignalInfo> " << cls << "::signals() const { return "
          << (network_.signals.empty() ? "{}" : "signals_") << "; }\n\n";
   }
@@ -216,14 +241,52 @@ class Emitter {
     out_ << "}\n\n";
   }
 
-  void evaluate() {
-    out_ << "void " << names_.class_name()
-         << "::evaluate(double t_, const double* x_, dyson::runtime::PlantIO& io_) {\n";
-    for (int i : network_.evaluation_order) {
+  // Signals are evaluated in schedule order. A large network's evaluation is split into parts
+  // of kPartSize assignments: one function of tens of thousands of statements makes g++'s
+  // optimiser superlinearly slow (Faust's single compute() takes it 50 s at 28k lines).
+  static constexpr std::size_t kPartSize = 256;
+
+  std::size_t num_parts() const {
+    return (network_.evaluation_order.size() + kPartSize - 1) / kPartSize;
+  }
+
+  void part_declarations() {
+    if (num_parts() <= 1) return;
+    for (std::size_t k = 0; k < num_parts(); ++k) {
+      out_ << "  void evaluate_part" << k
+           << "(double t_, const double* x_, const dyson::runtime::PlantIO& io_);\n";
+    }
+  }
+
+  void assignments(std::size_t begin, std::size_t end) {
+    for (std::size_t k = begin; k < end; ++k) {
+      const int i = network_.evaluation_order[k];
       const auto& s = network_.signals[static_cast<std::size_t>(i)];
       if (!s.definition) throw InternalError("signal '" + s.name + "' has no definition");
       out_ << "  " << names_.signal(i) << " = " << expressions_.emit(*s.definition) << ";  // "
            << s.location.line_string() << "\n";
+    }
+  }
+
+  void evaluate() {
+    const std::string& cls = names_.class_name();
+    const std::size_t n = network_.evaluation_order.size();
+    if (num_parts() > 1) {
+      for (std::size_t k = 0; k < num_parts(); ++k) {
+        out_ << "void " << cls << "::evaluate_part" << k
+             << "(double t_, const double* x_, const dyson::runtime::PlantIO& io_) {\n";
+        assignments(k * kPartSize, std::min(n, (k + 1) * kPartSize));
+        out_ << "  static_cast<void>(t_);\n  static_cast<void>(x_);\n  static_cast<void>(io_);\n"
+             << "}\n\n";
+      }
+    }
+    out_ << "void " << cls << "::evaluate(double t_, const double* x_, dyson::runtime::PlantIO& io_) {\n";
+    if (num_parts() > 1) {
+      for (std::size_t k = 0; k < num_parts(); ++k) {
+        out_ << "  evaluate_part" << k << "(t_, x_, io_);\n";
+      }
+    } else {
+      assignments(0, n);
     }
     for (const auto& a : network_.actuators) {
       const auto& joint = network_.plant->joints[static_cast<std::size_t>(a.joint)];

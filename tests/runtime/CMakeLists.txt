@@ -6,6 +6,8 @@ target_link_libraries(runtime_test_simulator PRIVATE dyson_simulator_main dyson_
 
 add_executable(runtime_tests
   allocation_counter.cpp
+  checkpoint_test.cpp
+  cvode_integrator_test.cpp
   fox_cmac_test.cpp
   fox_eligibility_test.cpp
   fox_unit_test.cpp
@@ -17,7 +19,8 @@ add_executable(runtime_tests
   run_options_test.cpp
   simulator_main_test.cpp
   simulator_test.cpp
-  trace_writer_test.cpp)
+  trace_writer_test.cpp
+  training_run_test.cpp)
 target_link_libraries(runtime_tests PRIVATE dyson_runtime dyson_warnings GTest::gtest_main
                                             CLI11::CLI11)
 target_compile_definitions(runtime_tests PRIVATE

@@ -57,6 +57,69 @@ TEST(RunOptions, ToArgumentsRoundTrips) {
   EXPECT_EQ(parse(to_arguments(lists)), lists);
 }
 
+// The solver, training and checkpoint options parse and round-trip through to_arguments.
+TEST(RunOptions, SolverTrainingAndCheckpointOptionsRoundTrip) {
+  const RunOptions parsed = parse({"--solver",
+                                   "cvode-bdf",
+                                   "--rtol",
+                                   "1e-8",
+                                   "--atol",
+                                   "1e-10",
+                                   "--control-dt",
+                                   "0.02",
+                                   "--iterations",
+                                   "100",
+                                   "--iteration-time",
+                                   "300",
+                                   "--stop-after-successes",
+                                   "3",
+                                   "--fail-when",
+                                   "fell",
+                                   "--summary",
+                                   "s.csv",
+                                   "--summary-signals",
+                                   "x,y",
+                                   "--no-learning",
+                                   "--save",
+                                   "w.ckpt",
+                                   "--resume",
+                                   "w.ckpt"});
+  EXPECT_EQ(parsed.solver, "cvode-bdf");
+  EXPECT_EQ(parsed.rtol, 1e-8);
+  EXPECT_EQ(parsed.atol, 1e-10);
+  EXPECT_EQ(parsed.control_dt, 0.02);
+  EXPECT_EQ(parsed.iterations, 100);
+  EXPECT_EQ(parsed.iteration_time, 300.0);
+  EXPECT_EQ(parsed.stop_after_successes, 3);
+  EXPECT_EQ(parsed.fail_when, "fell");
+  EXPECT_EQ(parsed.summary, "s.csv");
+  EXPECT_EQ(parsed.summary_signals, (std::vector<std::string>{"x", "y"}));
+  EXPECT_TRUE(parsed.no_learning);
+  EXPECT_EQ(parsed.save, "w.ckpt");
+  EXPECT_EQ(parsed.resume, "w.ckpt");
+  EXPECT_EQ(parse(to_arguments(parsed)), parsed);
+  RunOptions load;
+  load.load = "-w.ckpt";
+  EXPECT_EQ(parse(to_arguments(load)), load);
+}
+
+// Bad solver names, tolerances, counts and combinations are refused.
+TEST(RunOptions, ValidateRejectsBadTrainingOptions) {
+  const auto refused = [](auto change) {
+    RunOptions options;
+    change(options);
+    EXPECT_THROW(validate(options), RunError);
+  };
+  refused([](RunOptions& o) { o.solver = "cvode"; });
+  refused([](RunOptions& o) { o.rtol = 0.0; });
+  refused([](RunOptions& o) { o.atol = -1.0; });
+  refused([](RunOptions& o) { o.control_dt = -1.0; });
+  refused([](RunOptions& o) { o.iterations = 0; });
+  refused([](RunOptions& o) { o.iteration_time = -1.0; });
+  refused([](RunOptions& o) { o.summary_signals = {"x"}; });
+  refused([](RunOptions& o) { o.load = o.resume = "w.ckpt"; });
+}
+
 // dt must be positive, until non-negative, both finite.
 TEST(RunOptions, ValidateRejectsBadTimes) {
   EXPECT_NO_THROW(validate(RunOptions{}));

@@ -280,7 +280,7 @@ TEST(Simulator, RunAllocatesNothing) {
   TraceWriter trace(dir.file("out.csv"), logged);
   const StepGrid grid = make_step_grid(10.0, 1e-3);
   const std::size_t before = testing::allocation_count();
-  const RunResult result = simulator.run(grid, logged, &trace);
+  const RunResult result = simulator.run(grid, &trace);
   EXPECT_EQ(testing::allocation_count(), before);
   EXPECT_EQ(result.steps, 10000);
   EXPECT_EQ(trace.rows(), 10001u);
@@ -335,6 +335,45 @@ TEST(Simulator, LoadedPlantSizeMismatchIsRunError) {
   const PlantDescription description{"pendulum", "pendulum.urdf", urdf.c_str(), 2, 2};
   PassivePlantNetwork network(description, 1.0, 0.0);
   EXPECT_THROW(Simulator{network}, RunError);
+}
+
+// --control-dt 5e-3 with --dt 1e-3: update() runs at t = 0, 0.005, 0.010, ... only.
+TEST(Simulator, ControlPeriodSpacesUpdates) {
+  testing::UpdateRecorder network;
+  RunOptions options;
+  options.until = 0.1;
+  options.control_dt = 5e-3;
+  options.quiet = true;
+  std::ostringstream out;
+  run_command(network, options, out);
+  ASSERT_EQ(network.calls, 20u);
+  for (std::size_t j = 0; j < network.calls; ++j) {
+    EXPECT_EQ(network.times[j], static_cast<double>(5 * j) * 1e-3) << j;
+  }
+  // Default: every step.
+  testing::UpdateRecorder every_step;
+  options.control_dt = 0.0;
+  run_command(every_step, options, out);
+  EXPECT_EQ(every_step.calls, 100u);
+}
+
+// A control period that is not a whole number of steps is refused.
+TEST(Simulator, ControlPeriodMustBeMultipleOfStep) {
+  EXPECT_EQ(control_period_steps(0.0, 1e-3), 1);
+  EXPECT_EQ(control_period_steps(0.02, 1e-3), 20);
+  EXPECT_EQ(control_period_steps(0.3, 0.1), 3);
+  EXPECT_THROW(control_period_steps(2.5e-3, 1e-3), RunError);
+  EXPECT_THROW(control_period_steps(5e-4, 1e-3), RunError);
+}
+
+// A signal that is not logged is guarded too: its going infinite stops the run.
+TEST(Simulator, UnloggedSignalIsGuarded) {
+  ClockWithFlag network(0.5, 0.5);
+  RunOptions options;
+  options.dt = 0.125;
+  options.signals = {"clock"};
+  EXPECT_EQ(run_error_of(network, options),
+            "signal 'inverse' (clock.dnd:4) is infinite at t = 0.5 s");
 }
 
 }  // namespace

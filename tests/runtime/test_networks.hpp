@@ -3,9 +3,13 @@
 
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <span>
+#include <string>
+#include <vector>
 
+#include "runtime/learner.hpp"
 #include "runtime/network.hpp"
 #include "runtime/plant_model.hpp"
 
@@ -155,6 +159,171 @@ class SpringPlant final : public PlantModel {
  private:
   double damping_;
   std::array<std::string, 1> names_{"slider"};
+};
+
+// A ball dropped from h0 under gravity g: h' = v, v' = -g, with the zero crossing g0 = h (the
+// event "h < 0"). update() at an event reflects a falling ball, v -> -e v, and records when; so
+// the impacts are at t1 = sqrt(2 h0 / g), then every 2 v_k / g later with v_k = e^k g t1.
+class BouncingBall final : public Network {
+ public:
+  static constexpr double h0 = 1.0, g = 9.81, e = 0.8;
+  const char* name() const override { return "ball"; }
+  void bind_parameters(ParameterSource&) override {}
+  std::size_t num_states() const override { return 2; }
+  void initial_state(double* x) const override {
+    x[0] = h0;
+    x[1] = 0.0;
+  }
+  std::span<const char* const> state_names() const override { return state_names_; }
+  const PlantDescription* plant() const override { return nullptr; }
+  void initial_plant_state(double*, double*) const override {}
+  void evaluate(double, const double* x, PlantIO&) override {
+    height_ = x[0];
+    velocity_ = x[1];
+  }
+  void derivatives(double* dxdt) const override {
+    dxdt[0] = velocity_;
+    dxdt[1] = -g;
+  }
+  void reset() override { impacts = 0; }
+  bool update(double t, double* x) override {
+    ++updates;
+    if (!(height_ <= 0.0 && velocity_ < 0.0)) return false;
+    if (impacts < impact_times.size()) {
+      impact_times[impacts] = t;
+      impact_heights[impacts] = x[0];
+    }
+    ++impacts;
+    x[1] = -e * x[1];
+    return true;
+  }
+  std::size_t num_zero_crossings() const override { return 1; }
+  void zero_crossings(double* g0) const override { g0[0] = height_; }
+  std::span<const SignalInfo> signals() const override { return signals_; }
+
+  // The analytic time of impact k (0-based).
+  static double impact_time(std::size_t k) {
+    double t = std::sqrt(2.0 * h0 / g), v = g * t;
+    for (std::size_t i = 0; i < k; ++i) {
+      v *= e;
+      t += 2.0 * v / g;
+    }
+    return t;
+  }
+
+  std::size_t impacts = 0;
+  std::int64_t updates = 0;
+  std::array<double, 8> impact_times{}, impact_heights{};
+
+ private:
+  double height_ = 0.0, velocity_ = 0.0;
+  std::array<const char*, 2> state_names_{"h", "v"};
+  std::array<SignalInfo, 2> signals_{{
+      {"h", SignalType::real, &height_, "ball.dnd:2"},
+      {"v", SignalType::real, &velocity_, "ball.dnd:3"},
+  }};
+};
+
+// A clock t' = 1 whose update() records when it is called (up to 1000 times).
+class UpdateRecorder final : public Network {
+ public:
+  const char* name() const override { return "recorder"; }
+  void bind_parameters(ParameterSource&) override {}
+  std::size_t num_states() const override { return 1; }
+  void initial_state(double* x) const override { x[0] = 0.0; }
+  std::span<const char* const> state_names() const override { return state_names_; }
+  const PlantDescription* plant() const override { return nullptr; }
+  void initial_plant_state(double*, double*) const override {}
+  void evaluate(double, const double* x, PlantIO&) override { clock_ = x[0]; }
+  void derivatives(double* dxdt) const override { dxdt[0] = 1.0; }
+  bool update(double t, double*) override {
+    if (calls < times.size()) times[calls] = t;
+    ++calls;
+    return false;
+  }
+  std::span<const SignalInfo> signals() const override { return signals_; }
+
+  std::size_t calls = 0;
+  std::array<double, 1000> times{};
+
+ private:
+  double clock_ = 0.0;
+  std::array<const char*, 1> state_names_{"clock"};
+  std::array<SignalInfo, 1> signals_{{{"clock", SignalType::real, &clock_, "recorder.dnd:2"}}};
+};
+
+// A learner with a few weights that "learns" by adding 0.1 to weight 0 at each update() while
+// learning is on; it counts its iterations.
+class CountingLearner final : public Learner {
+ public:
+  CountingLearner(const char* name, std::size_t size) : name_(name), weights_(size, 0.0) {}
+  const char* name() const override { return name_.c_str(); }
+  std::span<double> weights() override { return weights_; }
+  void begin_iteration() override { ++iterations; }
+  void set_learning(bool enabled) override { learning = enabled; }
+  void learn() {
+    if (learning) weights_[0] += 0.1;
+  }
+
+  int iterations = 0;
+  bool learning = true;
+
+ private:
+  std::string name_;
+  std::vector<double> weights_;
+};
+
+// A toy training task: a clock x' = 1 "falls" (signal `fell`) once x > 0.1 + 0.001 w, where w
+// is the learner's weight 0, which grows by 0.1 per update() (100 per second at dt = 1e-3), so
+// each iteration lasts longer than the one before (about (0.1 + 0.001 w0) / 0.9 s), as long as
+// learning is on and the weights are kept. Its discrete state
+// counts the updates of the current iteration (`steps`), cleared by reset().
+class TrainingToy final : public Network {
+ public:
+  // lazy: like generated code, the learner exists only from the first reset() on.
+  explicit TrainingToy(std::size_t weights = 3, const char* learner = "k1", bool lazy = false)
+      : learner_(learner, weights) {
+    if (lazy) learners_[0] = nullptr;
+  }
+  const char* name() const override { return "toy"; }
+  void bind_parameters(ParameterSource&) override {}
+  std::size_t num_states() const override { return 1; }
+  void initial_state(double* x) const override { x[0] = 0.0; }
+  std::span<const char* const> state_names() const override { return state_names_; }
+  const PlantDescription* plant() const override { return nullptr; }
+  void initial_plant_state(double*, double*) const override {}
+  void evaluate(double, const double* x, PlantIO&) override {
+    clock_ = x[0];
+    steps_signal_ = static_cast<double>(steps_);
+    fell_ = clock_ > 0.1 + 0.001 * learner_.weights()[0];
+  }
+  void derivatives(double* dxdt) const override { dxdt[0] = 1.0; }
+  void reset() override {
+    steps_ = 0;
+    learners_[0] = &learner_;
+  }
+  bool update(double, double*) override {
+    ++steps_;
+    learner_.learn();
+    return true;
+  }
+  std::span<const SignalInfo> signals() const override { return signals_; }
+  std::span<Learner* const> learners() override { return learners_; }
+
+  CountingLearner& learner() { return learner_; }
+
+ private:
+  CountingLearner learner_;
+  std::array<Learner*, 1> learners_{&learner_};
+  double clock_ = 0.0, steps_signal_ = 0.0;
+  std::int64_t steps_ = 0;
+  bool fell_ = false;
+  std::array<const char*, 1> state_names_{"clock"};
+  std::array<SignalInfo, 3> signals_{{
+      {"clock", SignalType::real, &clock_, "toy.dnd:2"},
+      {"steps", SignalType::real, &steps_signal_, "toy.dnd:3"},
+      {"fell", SignalType::boolean, &fell_, "toy.dnd:4"},
+  }};
 };
 
 }  // namespace dyson::runtime::testing

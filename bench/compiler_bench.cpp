@@ -1,0 +1,105 @@
+// The compiler's speed (issue 4): DND to C++ for generated networks of 2,200, 7,300 and 22,000
+// blocks (flat signals), to show the growth is linear (the ns/block counter should stay flat),
+// and g++ -O2 on the 22,000-block output, against Faust's anchors (0.30 s for 2,200 nodes,
+// 10.8 s for 22,000; g++ 50 s on its 28,000-line output). The baseline in the same run is the
+// smallest size: compare the `s_per_block` counters (seconds per block) across the three sizes.
+#include "compiler/driver/compilation.hpp"
+#include "compiler/driver/process.hpp"
+#include "compiler/toolchain_paths.hpp"
+
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// One stage: 10 flat signals (ports included), an integrator, a discrete block, comparisons.
+constexpr const char* kStage = R"(module Stage(k: real = 0.5) {
+  input u: real;
+  input fb: real;
+  signal e: real = u - fb;
+  signal p: real = k * e;
+  signal i: real = integrate(e, init = 0);
+  signal d: real = 0.1 * (e - pre(e));
+  signal s: real = clamp(p + 0.2 * i + d, -1, 1);
+  signal big: bool = abs(s) > 0.5;
+  output y: real = if big then s * 0.9 else s;
+  output z: real = sin(y) + cos(e);
+}
+)";
+
+constexpr int kSignalsPerStage = 10;
+
+// A chain of stages, each fed by the one before: a network of about `blocks` flat signals.
+fs::path make_network(int blocks) {
+  const fs::path path = fs::temp_directory_path() / ("dyson_bench_" + std::to_string(blocks) + ".dnd");
+  std::ofstream out(path);
+  out << kStage << "\nsystem Chain(level: real = 1) {\n";
+  const int stages = blocks / kSignalsPerStage;
+  for (int n = 0; n < stages; ++n) {
+    const std::string prev = n == 0 ? "" : "s" + std::to_string(n - 1);
+    out << "  instance s" << n << " = Stage(k = 0.5)("
+        << (n == 0 ? "level" : prev + ".y") << ", " << (n == 0 ? "0" : prev + ".z") << ");\n";
+  }
+  out << "  output last: real = s" << stages - 1 << ".y;\n}\n";
+  return path;
+}
+
+struct Compiled {
+  std::string cpp;
+  std::size_t signals = 0;
+};
+
+Compiled compile(const fs::path& file) {
+  dyson::compiler::Compilation c({dyson::compiler::default_library_path(), ""});
+  if (!c.load(file) || !c.check()) throw std::runtime_error("the generated DND did not check");
+  auto network = c.network();
+  if (!network) throw std::runtime_error("the generated DND did not elaborate");
+  return {c.emit(*network), network->signals.size()};
+}
+
+// Parse, check, elaborate, schedule and emit: the whole `dyson emit`, in process.
+void BM_DndToCpp(benchmark::State& state) {
+  const int blocks = static_cast<int>(state.range(0));
+  const fs::path file = make_network(blocks);
+  std::size_t signals = 0;
+  for (auto _ : state) {
+    Compiled c = compile(file);
+    signals = c.signals;
+    benchmark::DoNotOptimize(c.cpp.data());
+  }
+  state.counters["blocks"] = static_cast<double>(signals);
+  state.counters["s_per_block"] =
+      benchmark::Counter(static_cast<double>(signals), benchmark::Counter::kIsIterationInvariantRate |
+                                                            benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_DndToCpp)->Arg(2200)->Arg(7300)->Arg(22000)->Unit(benchmark::kMillisecond);
+
+// g++ -O2 on the generated C++ of the 22,000-block network (one compile, wall time).
+void BM_GppOnGenerated(benchmark::State& state) {
+  const fs::path file = make_network(static_cast<int>(state.range(0)));
+  const Compiled c = compile(file);
+  const fs::path source = fs::temp_directory_path() / "dyson_bench_generated.cpp";
+  std::ofstream(source) << c.cpp;
+  std::size_t lines = 0;
+  for (char ch : c.cpp) lines += ch == '\n';
+  for (auto _ : state) {
+    const int status = dyson::compiler::run_process(
+        {dyson::compiler::kCxxCompiler, "-std=c++20", "-O2", "-w", "-c",
+         "-I" + std::string(dyson::compiler::kSourceRoot), source.string(), "-o",
+         (fs::temp_directory_path() / "dyson_bench_generated.o").string()});
+    if (status != 0) state.SkipWithError("g++ failed on the generated code");
+  }
+  state.counters["lines"] = static_cast<double>(lines);
+}
+BENCHMARK(BM_GppOnGenerated)->Arg(22000)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+
+}  // namespace
+
+BENCHMARK_MAIN();
