@@ -104,7 +104,8 @@ class Network {
   virtual std::size_t num_zero_crossings() const { return 0; }
   virtual void zero_crossings(double* g) const { static_cast<void>(g); }
 
-  // The network's learning blocks, for training runs and checkpoints.
+  // The network's learning blocks, for training runs and checkpoints. Generated FOX units are
+  // built at the first reset(), so before it the entries may be null.
   virtual std::span<Learner* const> learners() { return {}; }
 };
 
