@@ -44,8 +44,7 @@ class Emitter {
   }
 
   std::string run() {
-    header();
-    class_definition();
+    // The bodies first, so that the class can declare the parts large bodies were split into.
     constructor();
     bind_parameters();
     states();
@@ -53,6 +52,11 @@ class Emitter {
     evaluate();
     derivatives();
     discrete_update();
+    const std::string bodies = out_.str();
+    out_.str("");
+    header();
+    class_definition();
+    out_ << bodies;
     factory();
     return out_.str();
   }
@@ -126,7 +130,14 @@ class Emitter {
       out_ << "  " << cpp_type(d.type) << " " << names_.discrete(static_cast<int>(i)) << " = "
            << zero(d.type) << ";  // " << d.location.line_string() << "\n";
     }
-    if (has_discrete_time()) out_ << "  bool started_ = false;  // edges need two instants\n";
+    if (has_discrete_time()) {
+      out_ << "  bool started_ = false;  // edges need two instants\n"
+           << "  bool changed_ = false;  // in update(): did a discrete state change?\n";
+      if (!network_.discrete_states.empty()) {
+        out_ << "  double next_[" << network_.discrete_states.size()
+             << "] = {};  // update()'s new discrete states, before they are stored\n";
+      }
+    }
     if (!network_.foxes.empty()) {
       out_ << "  // FOX units: built at the first reset (the control period is known then), kept\n"
            << "  // across training iterations.\n";
@@ -188,15 +199,20 @@ class Emitter {
   }
 
   void bind_parameters() {
-    out_ << "void " << names_.class_name()
-         << "::bind_parameters(dyson::runtime::ParameterSource& p_) {\n";
+    std::vector<std::string> statements;
     for (std::size_t i = 0; i < network_.parameters.size(); ++i) {
       const auto& p = network_.parameters[i];
       const std::string value = p.default_value ? expressions_.emit(*p.default_value) : "0.0";
-      out_ << "  " << names_.parameter(static_cast<int>(i)) << " = p_.real(" << quoted(p.name)
-           << ", " << value << ")" << (p.type == Type::boolean ? " != 0.0" : "") << ";  // "
-           << p.location.line_string() << "\n";
+      statements.push_back("  " + names_.parameter(static_cast<int>(i)) + " = p_.real(" +
+                           quoted(p.name) + ", " + value + ")" +
+                           (p.type == Type::boolean ? " != 0.0" : "") + ";  // " +
+                           p.location.line_string() + "\n");
     }
+    const auto body = split("bind_parameters", "dyson::runtime::ParameterSource& p_", "p_", false,
+                            statements);
+    out_ << "void " << names_.class_name()
+         << "::bind_parameters(dyson::runtime::ParameterSource& p_) {\n";
+    for (const auto& line : body) out_ << line;
     if (network_.parameters.empty()) out_ << "  static_cast<void>(p_);\n";
     out_ << "}\n\n";
   }
@@ -241,70 +257,73 @@ class Emitter {
     out_ << "}\n\n";
   }
 
-  // Signals are evaluated in schedule order. A large network's evaluation is split into parts
-  // of kPartSize assignments: one function of tens of thousands of statements makes g++'s
-  // optimiser superlinearly slow (Faust's single compute() takes it 50 s at 28k lines).
+  // Large bodies are split into member functions of kPartSize statements, called in order:
+  // one function of tens of thousands of statements makes g++'s optimiser superlinearly slow
+  // (Faust's single compute() takes it 50 s at 28k lines). Returns the statements that stand in
+  // the function itself: the body when it is short, else the calls of its parts.
   static constexpr std::size_t kPartSize = 256;
 
-  std::size_t num_parts() const {
-    return (network_.evaluation_order.size() + kPartSize - 1) / kPartSize;
+  std::vector<std::string> split(const std::string& function, const std::string& params,
+                                 const std::string& args, bool is_const,
+                                 const std::vector<std::string>& statements,
+                                 const std::string& unused = "") {
+    if (statements.size() <= kPartSize) return statements;
+    std::vector<std::string> calls;
+    const std::string& cls = names_.class_name();
+    for (std::size_t k = 0; k * kPartSize < statements.size(); ++k) {
+      const std::string part = function + "_part" + std::to_string(k);
+      part_declarations_.push_back("  void " + part + "(" + params + ")" +
+                                   (is_const ? " const" : "") + ";\n");
+      out_ << "void " << cls << "::" << part << "(" << params << ")" << (is_const ? " const" : "")
+           << " {\n";
+      for (std::size_t i = k * kPartSize; i < std::min(statements.size(), (k + 1) * kPartSize); ++i) {
+        out_ << statements[i];
+      }
+      out_ << unused << "}\n\n";
+      calls.push_back("  " + part + "(" + args + ");\n");
+    }
+    return calls;
   }
 
   void part_declarations() {
-    if (num_parts() <= 1) return;
-    for (std::size_t k = 0; k < num_parts(); ++k) {
-      out_ << "  void evaluate_part" << k
-           << "(double t_, const double* x_, const dyson::runtime::PlantIO& io_);\n";
-    }
-  }
-
-  void assignments(std::size_t begin, std::size_t end) {
-    for (std::size_t k = begin; k < end; ++k) {
-      const int i = network_.evaluation_order[k];
-      const auto& s = network_.signals[static_cast<std::size_t>(i)];
-      if (!s.definition) throw InternalError("signal '" + s.name + "' has no definition");
-      out_ << "  " << names_.signal(i) << " = " << expressions_.emit(*s.definition) << ";  // "
-           << s.location.line_string() << "\n";
-    }
+    for (const auto& d : part_declarations_) out_ << d;
   }
 
   void evaluate() {
-    const std::string& cls = names_.class_name();
-    const std::size_t n = network_.evaluation_order.size();
-    if (num_parts() > 1) {
-      for (std::size_t k = 0; k < num_parts(); ++k) {
-        out_ << "void " << cls << "::evaluate_part" << k
-             << "(double t_, const double* x_, const dyson::runtime::PlantIO& io_) {\n";
-        assignments(k * kPartSize, std::min(n, (k + 1) * kPartSize));
-        out_ << "  static_cast<void>(t_);\n  static_cast<void>(x_);\n  static_cast<void>(io_);\n"
-             << "}\n\n";
-      }
+    std::vector<std::string> statements;
+    for (int i : network_.evaluation_order) {
+      const auto& sig = network_.signals[static_cast<std::size_t>(i)];
+      if (!sig.definition) throw InternalError("signal '" + sig.name + "' has no definition");
+      statements.push_back("  " + names_.signal(i) + " = " + expressions_.emit(*sig.definition) +
+                           ";  // " + sig.location.line_string() + "\n");
     }
-    out_ << "void " << cls << "::evaluate(double t_, const double* x_, dyson::runtime::PlantIO& io_) {\n";
-    if (num_parts() > 1) {
-      for (std::size_t k = 0; k < num_parts(); ++k) {
-        out_ << "  evaluate_part" << k << "(t_, x_, io_);\n";
-      }
-    } else {
-      assignments(0, n);
-    }
+    const std::string unused =
+        "  static_cast<void>(t_);\n  static_cast<void>(x_);\n  static_cast<void>(io_);\n";
+    const auto body = split("evaluate", "double t_, const double* x_, dyson::runtime::PlantIO& io_",
+                            "t_, x_, io_", false, statements, unused);
+    out_ << "void " << names_.class_name()
+         << "::evaluate(double t_, const double* x_, dyson::runtime::PlantIO& io_) {\n";
+    for (const auto& line : body) out_ << line;
     for (const auto& a : network_.actuators) {
       const auto& joint = network_.plant->joints[static_cast<std::size_t>(a.joint)];
       out_ << "  io_.tau[" << joint.v_index << "] = " << expressions_.emit(*a.value) << ";  // "
            << a.location.line_string() << "\n";
     }
     // Not every network reads time, states or a plant; say so rather than warn.
-    out_ << "  static_cast<void>(t_);\n  static_cast<void>(x_);\n  static_cast<void>(io_);\n"
-         << "}\n\n";
+    out_ << unused << "}\n\n";
   }
 
   void derivatives() {
-    out_ << "void " << names_.class_name() << "::derivatives(double* dxdt_) const {\n";
+    std::vector<std::string> statements;
     for (std::size_t i = 0; i < network_.states.size(); ++i) {
-      const auto& s = network_.states[i];
-      out_ << "  dxdt_[" << i << "] = " << expressions_.emit(*s.derivative) << ";  // d/dt "
-           << s.name << ", " << s.location.line_string() << "\n";
+      const auto& st = network_.states[i];
+      statements.push_back("  dxdt_[" + std::to_string(i) + "] = " +
+                           expressions_.emit(*st.derivative) + ";  // d/dt " + st.name + ", " +
+                           st.location.line_string() + "\n");
     }
+    const auto body = split("derivatives", "double* dxdt_", "dxdt_", true, statements);
+    out_ << "void " << names_.class_name() << "::derivatives(double* dxdt_) const {\n";
+    for (const auto& line : body) out_ << line;
     if (network_.states.empty()) out_ << "  static_cast<void>(dxdt_);\n";
     out_ << "}\n\n";
   }
@@ -359,65 +378,81 @@ class Emitter {
   }
 
   // reset() and update(): discrete blocks step together at each step boundary (every next value
-  // is computed from the signals before any is stored), and integrator limits are enforced.
+  // is computed from the signals into next_ before any is stored), and integrator limits are
+  // enforced. next_ and changed_ are members so that large updates can be split into parts.
   void discrete_update() {
     if (!has_discrete_time()) return;
     const std::string& cls = names_.class_name();
-    out_ << "void " << cls << "::reset() {\n  started_ = false;\n";
-    for (std::size_t i = 0; i < network_.foxes.size(); ++i) fox_construction(network_.foxes[i], i);
+    std::vector<std::string> inits;
     for (std::size_t i = 0; i < network_.discrete_states.size(); ++i) {
       const auto& d = network_.discrete_states[i];
-      out_ << "  " << names_.discrete(static_cast<int>(i)) << " = " << expressions_.emit(*d.initial)
-           << ";  // " << d.location.line_string() << "\n";
+      inits.push_back("  " + names_.discrete(static_cast<int>(i)) + " = " +
+                      expressions_.emit(*d.initial) + ";  // " + d.location.line_string() + "\n");
     }
+    const auto reset_body = split("reset", "", "", false, inits);
+    out_ << "void " << cls << "::reset() {\n  started_ = false;\n";
+    for (std::size_t i = 0; i < network_.foxes.size(); ++i) fox_construction(network_.foxes[i], i);
+    for (const auto& line : reset_body) out_ << line;
     out_ << "}\n\n";
-    out_ << "bool " << cls << "::update(double t_, double* x_) {\n"
-         << "  bool changed_ = !started_;\n";
+
+    std::vector<std::string> steps;  // first every next value, then every store
     for (std::size_t i = 0; i < network_.discrete_states.size(); ++i) {
       const auto& d = network_.discrete_states[i];
       const std::string& name = names_.discrete(static_cast<int>(i));
+      const std::string slot = "next_[" + std::to_string(i) + "]";
       if (d.fox >= 0) {
         // A FOX unit recalls its output at this boundary's inputs (docs/fox.md).
         const auto& f = network_.foxes[static_cast<std::size_t>(d.fox)];
         const std::string n = CppNames::mangle(f.name);
+        std::string text;
         for (std::size_t k = 0; k < f.inputs.size(); ++k) {
-          out_ << "  " << n << "__inputs[" << k << "] = " << expressions_.emit(*f.inputs[k].value)
-               << ";\n";
+          text += "  " + n + "__inputs[" + std::to_string(k) +
+                  "] = " + expressions_.emit(*f.inputs[k].value) + ";\n";
         }
-        out_ << "  const double next" << i << "_ = " << n << "__unit->output(" << n << "__inputs"
-             << (f.hold ? ", " + expressions_.emit(*f.hold) : std::string()) << ");  // "
-             << f.location.line_string() << "\n";
+        text += "  " + slot + " = " + n + "__unit->output(" + n + "__inputs" +
+                (f.hold ? ", " + expressions_.emit(*f.hold) : std::string()) + ");  // " +
+                f.location.line_string() + "\n";
+        steps.push_back(text);
         continue;
       }
       const std::string next = expressions_.emit(*d.next);
-      out_ << "  const " << cpp_type(d.type) << " next" << i
-           << "_ = " << (d.when ? expressions_.emit(*d.when) + " ? " + next + " : " + name : next)
-           << ";  // " << d.location.line_string() << "\n";
+      steps.push_back("  " + slot + " = " +
+                      (d.when ? expressions_.emit(*d.when) + " ? " + next + " : " + name : next) +
+                      ";  // " + d.location.line_string() + "\n");
     }
     // Then each FOX unit learns from this boundary's error, under its gate.
     for (const auto& f : network_.foxes) {
-      out_ << "  " << CppNames::mangle(f.name) << "__unit->learn(" << expressions_.emit(*f.error)
-           << ", " << expressions_.emit(*f.gate) << ");  // " << f.location.line_string() << "\n";
+      steps.push_back("  " + CppNames::mangle(f.name) + "__unit->learn(" +
+                      expressions_.emit(*f.error) + ", " + expressions_.emit(*f.gate) + ");  // " +
+                      f.location.line_string() + "\n");
     }
     for (std::size_t i = 0; i < network_.discrete_states.size(); ++i) {
+      const auto& d = network_.discrete_states[i];
       const std::string& name = names_.discrete(static_cast<int>(i));
-      out_ << "  changed_ = changed_ || next" << i << "_ != " << name << ";\n"
-           << "  " << name << " = next" << i << "_;\n";
+      const std::string slot = "next_[" + std::to_string(i) + "]";
+      const std::string value = d.type == Type::boolean ? "(" + slot + " != 0.0)" : slot;
+      steps.push_back("  changed_ = changed_ || " + value + " != " + name + ";\n  " + name +
+                      " = " + value + ";\n");
     }
     for (std::size_t i = 0; i < network_.states.size(); ++i) {
-      const auto& s = network_.states[i];
+      const auto& st = network_.states[i];
       auto limit = [&](const ir::ExprPtr& bound, const char* beyond) {
         if (!bound) return;
         const std::string value = expressions_.emit(*bound);
-        out_ << "  if (x_[" << i << "] " << beyond << " " << value << ") {  // " << s.name
-             << " limit, " << s.location.line_string() << "\n"
-             << "    x_[" << i << "] = " << value << ";\n    changed_ = true;\n  }\n";
+        const std::string x = "x_[" + std::to_string(i) + "]";
+        steps.push_back("  if (" + x + " " + beyond + " " + value + ") {  // " + st.name +
+                        " limit, " + st.location.line_string() + "\n    " + x + " = " + value +
+                        ";\n    changed_ = true;\n  }\n");
       };
-      limit(s.lower, "<");
-      limit(s.upper, ">");
+      limit(st.lower, "<");
+      limit(st.upper, ">");
     }
-    out_ << "  started_ = true;\n  static_cast<void>(t_);\n  static_cast<void>(x_);\n"
-         << "  return changed_;\n}\n\n";
+    const std::string unused = "  static_cast<void>(t_);\n  static_cast<void>(x_);\n";
+    const auto body = split("update", "double t_, double* x_", "t_, x_", false, steps, unused);
+    out_ << "bool " << cls << "::update(double t_, double* x_) {\n"
+         << "  changed_ = !started_;\n";
+    for (const auto& line : body) out_ << line;
+    out_ << "  started_ = true;\n" << unused << "  return changed_;\n}\n\n";
   }
 
   void factory() {
@@ -432,6 +467,7 @@ class Emitter {
   CppNames names_;
   CppExpression expressions_;
   std::ostringstream out_;
+  std::vector<std::string> part_declarations_;  // of the parts large bodies were split into
 };
 
 }  // namespace
