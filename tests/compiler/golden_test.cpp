@@ -83,10 +83,13 @@ std::vector<std::string> checkable_lines(const std::string& cpp) {
   std::vector<std::string> out;
   bool inside = false;
   for (const auto& line : lines_of(cpp)) {
-    if (line.rfind("void ", 0) == 0 && (line.find("::evaluate(") != std::string::npos ||
-                                        line.find("::derivatives(") != std::string::npos ||
-                                        line.find("::initial_state(") != std::string::npos ||
-                                        line.find("::bind_parameters(") != std::string::npos)) {
+    const bool function = line.rfind("void ", 0) == 0 || line.rfind("bool ", 0) == 0;
+    if (function && (line.find("::evaluate(") != std::string::npos ||
+                     line.find("::derivatives(") != std::string::npos ||
+                     line.find("::initial_state(") != std::string::npos ||
+                     line.find("::bind_parameters(") != std::string::npos ||
+                     line.find("::reset(") != std::string::npos ||
+                     line.find("::update(") != std::string::npos)) {
       inside = true;
       out.push_back(trim(line.substr(0, line.find('('))));
       continue;
