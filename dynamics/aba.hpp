@@ -18,4 +18,11 @@ namespace dyson::dynamics {
 void aba(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q,
          const Eigen::Ref<const Eigen::VectorXd>& v, const Eigen::Ref<const Eigen::VectorXd>& tau);
 
+// The same, for a caller that has just run forward_kinematics(model, data, q, v) at this state
+// (the step does, for the contact forces): data.Xup and data.v are reused, not recomputed.
+// Preconditions: that call came first with the same q and v; v.size() == nv, tau.size() == nv.
+void aba_after_kinematics(const Model& model, Data& data,
+                          const Eigen::Ref<const Eigen::VectorXd>& v,
+                          const Eigen::Ref<const Eigen::VectorXd>& tau);
+
 }  // namespace dyson::dynamics

@@ -19,11 +19,14 @@ struct PointForces {
   Eigen::Vector3d trial = Eigen::Vector3d::Zero();    // -k_p e_t - d_p v_t
 };
 
+// The point's position and surface; its velocity only when it is inside (the forces need it
+// then, and most points of a walking robot are in the air).
 PointForces point_forces(const Terrain& terrain, const Data& data, const ContactPoint& spec) {
   PointForces f;
   f.position = point_position(data, spec.body, spec.point);
-  f.velocity = point_velocity(data, spec.body, spec.point);
   f.surface = terrain.contact(f.position);
+  f.velocity =
+      f.surface.depth > 0.0 ? point_velocity(data, spec.body, spec.point) : Eigen::Vector3d::Zero();
   return f;
 }
 
@@ -58,6 +61,11 @@ ContactModel::ContactModel(const Model& model, std::vector<ContactPoint> points,
                                   std::to_string(point.body) + " out of range");
     }
   }
+  std::vector<char> needed(static_cast<std::size_t>(num_bodies_), 0);
+  for (const ContactPoint& point : points_)
+    for (int b = point.body; b >= 0 && !needed[b]; b = model.bodies[b].parent) needed[b] = 1;
+  for (int b = 0; b < num_bodies_; ++b)
+    if (needed[b]) kinematic_bodies_.push_back(b);
   const ContactParameters& p = parameters_;
   if (!(p.normal_stiffness >= 0.0 && p.normal_damping >= 0.0 && p.planar_stiffness >= 0.0 &&
         p.planar_damping >= 0.0 && p.kinetic_friction >= 0.0 &&

@@ -5,6 +5,7 @@ namespace dyson::dynamics {
 Data::Data(const Model& model)
     : Xup(model.bodies.size()),
       S(model.bodies.size()),
+      S_offset(model.bodies.size(), -1),
       oMi(model.bodies.size()),
       v(model.bodies.size(), Motion::Zero()),
       c(model.bodies.size(), Motion::Zero()),
@@ -25,6 +26,11 @@ Data::Data(const Model& model)
   for (std::size_t i = 0; i < model.bodies.size(); ++i) {
     const int nv = model.bodies[i].joint.nv;
     motion_subspace(model.bodies[i].joint, S[i]);  // constant in child coordinates (joint.hpp)
+    for (int row = 0; row + nv <= 6 && S_offset[i] < 0; ++row) {
+      JointSubspace block = JointSubspace::Zero(6, nv);
+      block.middleRows(row, nv).setIdentity();
+      if (S[i] == block) S_offset[i] = row;
+    }
     U[i].setZero(6, nv);
     F[i].setZero(6, nv);
     D[i].setZero(nv, nv);

@@ -24,10 +24,14 @@ struct Data {
   // Kinematics (forward_kinematics, and the first pass of every algorithm).
   AlignedVector<SpatialTransform> Xup;  // body_X_parent = XJ * X_tree (RBDA sec. 4.2)
   AlignedVector<JointSubspace> S;       // motion subspace, body coordinates (constant: set here)
-  AlignedVector<Pose> oMi;              // world-from-body pose
-  AlignedVector<Motion> v;              // body spatial velocity, body coordinates
-  AlignedVector<Motion> c;              // velocity-product acceleration c = cJ + v x vJ (table 7.1)
-  AlignedVector<Motion> a;              // body spatial acceleration (includes -gravity)
+  // Where S_i is a block of the identity, S = [0; 1; 0] from row S_offset[i] (a hinge or slider
+  // along a coordinate axis, a ball joint, a floating base), that row, else -1 (a skew axis).
+  // ABA then reads U = IA S, D = S^T U and S^T pA as blocks instead of multiplying by S.
+  std::vector<int> S_offset;
+  AlignedVector<Pose> oMi;  // world-from-body pose
+  AlignedVector<Motion> v;  // body spatial velocity, body coordinates
+  AlignedVector<Motion> c;  // velocity-product acceleration c = cJ + v x vJ (table 7.1)
+  AlignedVector<Motion> a;  // body spatial acceleration (includes -gravity)
 
   // Input: the external spatial force acting ON each body, in that body's coordinates at its
   // origin ([moment; force]). Zero after construction; aba() and rnea() read it, crba() does not.

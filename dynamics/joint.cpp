@@ -55,6 +55,22 @@ Eigen::Matrix3d so3_left_jacobian(const Eigen::Vector3d& phi) {
   return Eigen::Matrix3d::Identity() + a * px + b * px * px;
 }
 
+// 0, 1 or 2 when a unit axis is exactly that coordinate axis, else -1.
+int coordinate_axis(const Eigen::Vector3d& a) {
+  return a.x() == 1.0 ? 0 : a.y() == 1.0 ? 1 : a.z() == 1.0 ? 2 : -1;
+}
+
+// E = E_k(angle) E, where E_k = R_k(angle)^T is spatial_v2's rx/ry/rz (the coordinate transform
+// of a rotation by +angle about coordinate axis k): rows a and b of E, the other two axes in
+// cyclic order, turn by the angle. With E = 1 on entry this forms E_k itself.
+void turn_rows(int k, double angle, Eigen::Matrix3d& E) {
+  const double s = std::sin(angle), c = std::cos(angle);
+  const int a = (k + 1) % 3, b = (k + 2) % 3;
+  const Eigen::RowVector3d row_a = E.row(a), row_b = E.row(b);
+  E.row(a) = c * row_a + s * row_b;
+  E.row(b) = c * row_b - s * row_a;
+}
+
 }  // namespace
 
 const char* to_string(JointType type) {
@@ -106,10 +122,17 @@ Eigen::Matrix3d axis_angle_rotation(const Eigen::Vector3d& axis, double angle) {
 SpatialTransform joint_transform(const Joint& joint, const Eigen::Ref<const Eigen::VectorXd>& q) {
   const int at = joint.q_index;
   switch (joint.type) {
-    case JointType::revolute:
+    case JointType::revolute: {
       // The child frame is the joint frame rotated by +q about the axis; E maps parent
-      // coordinates into child coordinates, hence the transpose.
-      return SpatialTransform::rotation(axis_angle_rotation(joint.axis, q[at]).transpose());
+      // coordinates into child coordinates, hence the transpose. About a coordinate axis (most
+      // robots' hinges) E is spatial_v2's rx/ry/rz: one sincos, no products.
+      const int k = coordinate_axis(joint.axis);
+      if (k < 0)
+        return SpatialTransform::rotation(axis_angle_rotation(joint.axis, q[at]).transpose());
+      SpatialTransform X;
+      turn_rows(k, q[at], X.E);
+      return X;
+    }
     case JointType::prismatic: return SpatialTransform::translation(joint.axis * q[at]);
     case JointType::spherical:
       return SpatialTransform::rotation(read_quaternion(q, at).toRotationMatrix().transpose());
@@ -117,6 +140,19 @@ SpatialTransform joint_transform(const Joint& joint, const Eigen::Ref<const Eige
       return {read_quaternion(q, at + 3).toRotationMatrix().transpose(), q.segment<3>(at)};
   }
   return SpatialTransform::identity();
+}
+
+SpatialTransform joint_transform(const Joint& joint, const Eigen::Ref<const Eigen::VectorXd>& q,
+                                 const SpatialTransform& X_tree) {
+  if (joint.type == JointType::revolute) {
+    const int k = coordinate_axis(joint.axis);
+    if (k >= 0) {  // rx(q) * X_tree: XJ has no translation, so r stays X_tree's
+      SpatialTransform X = X_tree;
+      turn_rows(k, q[joint.q_index], X.E);
+      return X;
+    }
+  }
+  return joint_transform(joint, q) * X_tree;
 }
 
 void motion_subspace(const Joint& joint, JointSubspace& S) {

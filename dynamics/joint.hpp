@@ -100,6 +100,11 @@ inline void with_fixed_nv(int nv, F&& f) {
 // xlt(axis q) for prismatic, rot(R^T) for spherical, rot(R^T) xlt(p) for floating). q is the whole
 // configuration vector.
 SpatialTransform joint_transform(const Joint& joint, const Eigen::Ref<const Eigen::VectorXd>& q);
+// XJ(q) * X_tree = body_X_parent (Featherstone's Xup, RBDA sec. 4.2) without forming XJ: a hinge
+// about a coordinate axis turns two rows of X_tree's E (12 multiplications, not 27) and keeps its
+// r.
+SpatialTransform joint_transform(const Joint& joint, const Eigen::Ref<const Eigen::VectorXd>& q,
+                                 const SpatialTransform& X_tree);
 // S in child coordinates; S is resized to 6 x nv (within its fixed maximum, no allocation).
 void motion_subspace(const Joint& joint, JointSubspace& S);
 

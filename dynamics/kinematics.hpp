@@ -1,6 +1,8 @@
 // Forward kinematics: body poses (world-from-body, oMi) and body spatial velocities.
 #pragma once
 
+#include <vector>
+
 #include <Eigen/Core>
 
 #include "dynamics/data.hpp"
@@ -14,6 +16,12 @@ void forward_kinematics(const Model& model, Data& data, const Eigen::Ref<const E
 // (size nv).
 void forward_kinematics(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q,
                         const Eigen::Ref<const Eigen::VectorXd>& v);
+
+// The same for the listed bodies only: `bodies` is in increasing order and holds every listed
+// body's parent (a set closed under ancestors, such as ContactModel::kinematic_bodies()). The
+// other bodies' Xup, oMi and v are left as they were. Allocates nothing.
+void forward_kinematics(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q,
+                        const Eigen::Ref<const Eigen::VectorXd>& v, const std::vector<int>& bodies);
 
 // World position of a point given in body coordinates. Needs forward_kinematics(q) first.
 Eigen::Vector3d point_position(const Data& data, int body, const Eigen::Vector3d& point_in_body);

@@ -19,7 +19,7 @@ void rnea(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd
     const Body& body = model.bodies[i];
     const Joint& joint = body.joint;
     const int p = body.parent;
-    data.Xup[i] = joint_transform(joint, q) * body.X_tree;
+    data.Xup[i] = joint_transform(joint, q, body.X_tree);
     const Motion vJ = data.S[i] * v.segment(joint.v_index, joint.nv);
     const Motion aJ = data.S[i] * qdd.segment(joint.v_index, joint.nv);
     if (p < 0) {

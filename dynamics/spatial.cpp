@@ -24,20 +24,31 @@ Matrix6d SpatialTransform::matrix() const {
 }
 
 Matrix6d SpatialTransform::transpose_transform_inertia(const Matrix6d& I_B) const {
-  // X = [E 0; 0 E] [1 0; -rx 1], so X^T I X first rotates each 3x3 block (E^T . E), then shifts
-  // by r: with I' = [A B; B^T C], the result is [A - B rx + rx B^T - rx C rx, B + rx C; sym, C].
-  // Block-wise this is about half the flops of two 6x6 products.
-  const Eigen::Matrix3d Et = E.transpose();
-  const Eigen::Matrix3d A0 = I_B.topLeftCorner<3, 3>(), B0 = I_B.topRightCorner<3, 3>(),
-                        C0 = I_B.bottomRightCorner<3, 3>();
-  const Eigen::Matrix3d A = Et * (A0 * E), B = Et * (B0 * E), C = Et * (C0 * E);
-  const Eigen::Matrix3d rx = skew(r);
-  const Eigen::Matrix3d B_shifted = B + rx * C;  // top-right block
+  // X = [E 0; 0 E] [1 0; -rx 1], so X^T I X first rotates each 3x3 block (R . R^T with R = E^T),
+  // then shifts by r: with the rotated I' = [A B; B^T C], the result is
+  //   [A + rx B^T - T rx, T; T^T, C] with T = B + rx C
+  // (the expansion of A - B rx + rx B^T - rx C rx). Every product with rx is a column or row of
+  // cross products (as Pinocchio's SE3actOn does), so no 6x6 matrix is formed: about 200
+  // multiplications against 430 for two dense 6x6 products.
+  const Eigen::Matrix3d R = E.transpose();
   Matrix6d I_A;
-  I_A.topLeftCorner<3, 3>() = A - B * rx + rx * B.transpose() - rx * C * rx;
-  I_A.topRightCorner<3, 3>() = B_shifted;
-  I_A.bottomLeftCorner<3, 3>() = B_shifted.transpose();
-  I_A.bottomRightCorner<3, 3>() = C;
+  auto A = I_A.topLeftCorner<3, 3>();
+  auto T = I_A.topRightCorner<3, 3>();
+  auto C = I_A.bottomRightCorner<3, 3>();
+  Eigen::Matrix3d scratch;
+  scratch.noalias() = R * I_B.topLeftCorner<3, 3>();
+  A.noalias() = scratch * E;
+  scratch.noalias() = R * I_B.topRightCorner<3, 3>();
+  Eigen::Matrix3d B;
+  B.noalias() = scratch * E;
+  scratch.noalias() = R * I_B.bottomRightCorner<3, 3>();
+  C.noalias() = scratch * E;
+  for (int j = 0; j < 3; ++j) {
+    T.col(j) = B.col(j) + r.cross(C.col(j));    // T = B + rx C
+    A.col(j) += r.cross(B.row(j).transpose());  // + rx B^T (column j is r x B's row j)
+  }
+  for (int i = 0; i < 3; ++i) A.row(i) += r.cross(T.row(i).transpose()).transpose();  // - T rx
+  I_A.bottomLeftCorner<3, 3>() = T.transpose();
   return I_A;
 }
 

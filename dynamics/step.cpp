@@ -32,7 +32,9 @@ void reset_contacts(const MultibodySystem& system, StepWorkspace& workspace,
 
 void commit_contacts(const MultibodySystem& system, StepWorkspace& workspace,
                      MultibodyState& state) {
-  forward_kinematics(system.model, workspace.data, state.q, state.v);
+  // Only the contact bodies' kinematics are read: the next evaluation recomputes the rest.
+  forward_kinematics(system.model, workspace.data, state.q, state.v,
+                     system.contacts.kinematic_bodies());
   system.contacts.update(system.terrain, workspace.data, state.contact);
 }
 
@@ -48,7 +50,7 @@ void accelerations(const MultibodySystem& system, StepWorkspace& workspace,
   for (int i = 0; i < model.num_bodies(); ++i) data.f_ext[i] = workspace.contact.body_forces[i];
   workspace.tau = tau_actuator;
   add_joint_passive_forces(model, q, v, workspace.tau, system.joint_forces);
-  aba(model, data, q, v, workspace.tau);
+  aba_after_kinematics(model, data, v, workspace.tau);  // the kinematics above are reused
 }
 
 void rhs(const MultibodySystem& system, StepWorkspace& workspace, const ContactState& contact,

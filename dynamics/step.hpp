@@ -42,7 +42,8 @@ struct MultibodyState {
 };
 
 // All scratch of a step; after step() (or accelerations()), `contact` and `data` describe the last
-// evaluation and `tau` holds the total joint effort (actuators + passive).
+// evaluation and `tau` holds the total joint effort (actuators + passive), except that step()'s
+// commit leaves the end state's kinematics in data for ContactModel::kinematic_bodies().
 struct StepWorkspace {
   explicit StepWorkspace(const MultibodySystem& system);
   Data data;
@@ -56,7 +57,8 @@ struct StepWorkspace {
 MultibodyState make_state(const MultibodySystem& system, StepWorkspace& workspace);
 
 // Commits the contact state at (state.q, state.v) as the end of a step (step() does this itself):
-// anchors kept, set, dragged or cleared. Allocates nothing.
+// anchors kept, set, dragged or cleared. Runs forward kinematics on the contact bodies and their
+// ancestors only (ContactModel::kinematic_bodies()). Allocates nothing.
 void commit_contacts(const MultibodySystem& system, StepWorkspace& workspace,
                      MultibodyState& state);
 // After setting q, v by hand (a jump, not a step): clears the contact state, then anchors the

@@ -159,7 +159,9 @@ class TerrainReader {
   void check_keys(const json& object, const std::string& field,
                   std::initializer_list<const char*> known) const {
     if (!object.is_object()) fail(field, "expected an object, got " + type_of(object));
-    for (const auto& [key, value] : object.items()) {
+    for (const auto& item : object.items()) {
+      // A named reference, not a structured binding: clang 14 cannot capture bindings in lambdas.
+      const std::string& key = item.key();
       if (std::find_if(known.begin(), known.end(), [&](const char* k) { return key == k; }) ==
           known.end()) {
         std::string list;

@@ -53,10 +53,16 @@ FoxUnit::FoxUnit(std::string name, FoxConfig config)
       weights_(config_.num_weights, 0.0),
       traces_(config_.num_weights),
       quantised_(config_.inputs.size(), 0),
+      cells_(config_.inputs.size() * config_.num_association_units, 0),
+      dirty_(config_.num_association_units, 0),
       addressed_(config_.num_association_units),
       active_(config_.num_association_units),
       multiplicity_(config_.num_association_units) {
   traced_.reserve(config_.num_weights);
+  std::size_t num_buckets = 2;
+  bucket_shift_ = 63;
+  while (num_buckets < 2 * addressed_.size()) num_buckets *= 2, --bucket_shift_;
+  buckets_.assign(num_buckets, -1);
   rebase_period_ = std::clamp<std::int64_t>(
       static_cast<std::int64_t>(std::log(1.0 / rebase_decay) / filter_.h()), 1, max_rebase_period);
   c_pow_.resize(rebase_period_ + 1);
@@ -68,25 +74,50 @@ FoxUnit::FoxUnit(std::string name, FoxConfig config)
 }
 
 void FoxUnit::address(const double* inputs) {
-  bool changed = !quantised_valid_;
-  for (std::size_t j = 0; j < quantised_.size(); ++j) {
+  // Only the association units whose cell p_ij changed are re-hashed: with d_ij in 0..n_a-1,
+  // p_ij = b_j + [r_j + d_ij >= n_a] for q_j = b_j n_a + r_j, so one quantum of input j moves
+  // about one unit's cell (docs/fox.md, "Implementation").
+  const std::size_t ny = quantised_.size();
+  const int na = addressing_.num_association_units();
+  const bool all = !quantised_valid_;
+  bool changed = all;
+  for (std::size_t j = 0; j < ny; ++j) {
     const int q = addressing_.quantise(j, inputs[j]);
-    changed |= q != quantised_[j];
+    if (!all && q == quantised_[j]) continue;
     quantised_[j] = q;
+    changed = true;
+    const int b = q / na, r = q - b * na;
+    for (int i = 0; i < na; ++i) {
+      const int p = b + (r + addressing_.displacement(i, j) >= na ? 1 : 0);
+      int& cell = cells_[static_cast<std::size_t>(i) * ny + j];
+      dirty_[i] |= static_cast<std::uint8_t>(p != cell);
+      cell = p;
+    }
   }
   if (!changed) return;  // same cells: the addressed weights are those of the last step
   quantised_valid_ = true;
-  addressing_.weight_indices(quantised_.data(), addressed_.data());
-  // Two association units may hash to one weight: it is then active with multiplicity 2.
+  bool moved = false;
+  for (int i = 0; i < na; ++i) {
+    if (!dirty_[i] && !all) continue;
+    dirty_[i] = 0;
+    moved = true;
+    addressed_[i] = addressing_.weight_index(i, &cells_[static_cast<std::size_t>(i) * ny]);
+  }
+  if (!moved) return;  // q changed within every unit's cell
+  // Two association units may hash to one weight: it is then active with multiplicity 2. The
+  // active weights are kept in their units' order (the order of the output's sum).
+  std::fill(buckets_.begin(), buckets_.end(), -1);
+  const std::size_t mask = buckets_.size() - 1;
   num_active_ = 0;
   for (std::uint32_t w : addressed_) {
-    std::size_t a = 0;
-    while (a < num_active_ && active_[a] != w) ++a;
-    if (a == num_active_) {
+    std::size_t b = static_cast<std::size_t>((w * 0x9e3779b97f4a7c15ULL) >> bucket_shift_);
+    while (buckets_[b] >= 0 && active_[buckets_[b]] != w) b = (b + 1) & mask;
+    if (buckets_[b] < 0) {
+      buckets_[b] = static_cast<std::int32_t>(num_active_);
       active_[num_active_] = w;
       multiplicity_[num_active_++] = 1;
     } else {
-      ++multiplicity_[a];
+      ++multiplicity_[buckets_[b]];
     }
   }
 }

@@ -140,7 +140,11 @@ class FoxUnit final : public Learner {
   // The current step's addressing and output.
   std::vector<int> quantised_;
   bool quantised_valid_ = false;
+  std::vector<int> cells_;                // p_ij of the current step, [i * n_y + j]
+  std::vector<std::uint8_t> dirty_;       // per association unit: its cell changed this step
   std::vector<std::uint32_t> addressed_;  // n_a, one per association unit
+  std::vector<std::int32_t> buckets_;     // deduplication: open addressing, a power of two >= 2 n_a
+  int bucket_shift_ = 0;                  // 64 - log2(buckets_.size())
   std::vector<std::uint32_t> active_;     // deduplicated: the first num_active_ entries
   std::vector<int> multiplicity_;         // how many association units address each
   std::size_t num_active_ = 0;

@@ -2,6 +2,7 @@
 # the URDF loader, energy conservation, and the no-allocation guarantee.
 add_executable(dynamics_tests
   aba_test.cpp
+  allocation_counter.cpp
   allocation_test.cpp
   configuration_test.cpp
   contact_test.cpp
@@ -12,6 +13,7 @@ add_executable(dynamics_tests
   rnea_test.cpp
   robot_models_test.cpp
   spatial_test.cpp
+  step_allocation_test.cpp
   step_test.cpp
   terrain_test.cpp
   test_models.cpp
@@ -22,16 +24,11 @@ target_link_libraries(dynamics_tests PRIVATE dyson_dynamics GTest::gtest_main dy
 target_compile_definitions(dynamics_tests PRIVATE
   DYSON_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 gtest_discover_tests(dynamics_tests)
-# The full step's no-allocation check interposes malloc itself, so it is its own executable.
-add_executable(dynamics_step_allocation_tests step_allocation_test.cpp)
-target_link_libraries(dynamics_step_allocation_tests PRIVATE dyson_dynamics GTest::gtest_main
-                                                             dyson_warnings)
-gtest_discover_tests(dynamics_step_allocation_tests)
 
 # The second engine: MuJoCo cross-checks, built only when MuJoCo is installed.
 include(${CMAKE_CURRENT_SOURCE_DIR}/mujoco_dependency.cmake)
 if(TARGET dyson_mujoco)
-  add_executable(dynamics_mujoco_tests mujoco_crosscheck_test.cpp mujoco_model.cpp)
+  add_executable(dynamics_mujoco_tests mujoco_crosscheck_test.cpp mujoco_model.cpp test_models.cpp)
   target_link_libraries(dynamics_mujoco_tests PRIVATE dyson_dynamics dyson_mujoco GTest::gtest_main
                                                       dyson_warnings)
   target_compile_definitions(dynamics_mujoco_tests PRIVATE

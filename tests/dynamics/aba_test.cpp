@@ -88,6 +88,22 @@ TEST(Aba, MatchesRneaAndCrbaWithFloatingBase) {
   }
 }
 
+// Hinges and sliders along coordinate axes take ABA's shortcut for S = a column of the identity
+// (Data::S_offset) and the transforms' for rx/ry/rz: it agrees with RNEA and CRBA as well.
+TEST(Aba, MatchesRneaAndCrbaWithCoordinateAxes) {
+  std::mt19937 rng(8);
+  for (Topology topology : {Topology::chain, Topology::tree}) {
+    for (int n : {1, 4, 12}) {
+      Model model = random_model(n, topology, rng, {true, true});
+      for (Body& body : model.bodies)
+        if (body.joint.nv == 1) body.joint.axis = Eigen::Vector3d::Unit(rng() % 3);
+      const Data data(model);
+      for (int i = 0; i < model.num_bodies(); ++i) ASSERT_GE(data.S_offset[i], 0) << i;
+      cross_check(model, rng);
+    }
+  }
+}
+
 // The same through the URDF extension: <dyson:base type="floating"> and spherical overrides.
 TEST(Aba, MatchesRneaAndCrbaOnRandomUrdfModelsWithExtension) {
   std::mt19937 rng(7);

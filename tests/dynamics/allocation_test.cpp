@@ -1,9 +1,6 @@
-// Hot paths allocate nothing (STYLE.md convention 6). Eigen's dynamic storage goes through
-// std::malloc, not operator new, so this executable interposes malloc and friends (glibc's
-// __libc_* entry points do the real work) and counts calls while a guard is active. libstdc++'s
-// operator new also ends in malloc, so both routes are seen.
-#include <atomic>
-#include <cstddef>
+// Hot paths allocate nothing (STYLE.md convention 6): the algorithms after Data's construction.
+// The counter (allocation_counter.hpp) interposes malloc; step_allocation_test.cpp checks the step.
+#include <cmath>
 #include <random>
 #include <vector>
 
@@ -16,60 +13,17 @@
 #include "dynamics/kinematics.hpp"
 #include "dynamics/rnea.hpp"
 #include "dynamics/urdf_loader.hpp"
+#include "tests/dynamics/allocation_counter.hpp"
 #include "tests/dynamics/test_models.hpp"
-
-extern "C" {
-void* __libc_malloc(std::size_t size);
-void* __libc_calloc(std::size_t count, std::size_t size);
-void* __libc_realloc(void* pointer, std::size_t size);
-void* __libc_memalign(std::size_t alignment, std::size_t size);
-}
-
-namespace {
-std::atomic<bool> g_counting{false};
-std::atomic<long> g_allocations{0};
-void count() {
-  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1);
-}
-}  // namespace
-
-extern "C" {
-void* malloc(std::size_t size) noexcept {
-  count();
-  return __libc_malloc(size);
-}
-void* calloc(std::size_t n, std::size_t size) noexcept {
-  count();
-  return __libc_calloc(n, size);
-}
-void* realloc(void* pointer, std::size_t size) noexcept {
-  count();
-  return __libc_realloc(pointer, size);
-}
-void* aligned_alloc(std::size_t alignment, std::size_t size) noexcept {
-  count();
-  return __libc_memalign(alignment, size);
-}
-int posix_memalign(void** out, std::size_t alignment, std::size_t size) noexcept {
-  count();
-  *out = __libc_memalign(alignment, size);
-  return *out ? 0 : 12;  // ENOMEM
-}
-}
 
 namespace dyson::dynamics {
 namespace {
 
-// Counts allocations in a scope.
-class AllocationCounter {
- public:
-  AllocationCounter() {
-    g_allocations = 0;
-    g_counting = true;
-  }
-  ~AllocationCounter() { g_counting = false; }
-  long count() const { return g_allocations.load(); }
-};
+using testing::AllocationCounter;
+
+// Where the test's own allocations escape to, so that the compiler cannot elide them (clang
+// removes an unused new/delete or malloc/free pair, as C++14 allows).
+void* volatile g_escape = nullptr;
 
 // The counter sees operator new, std::vector and Eigen's heap storage, also from inside
 // libdyson_dynamics (Data's constructor), so the test below means something.
@@ -82,6 +36,9 @@ TEST(Allocation, CounterSeesAllocations) {
     auto* p = new int(3);
     std::vector<double> vec(10);
     Eigen::VectorXd x(100);
+    g_escape = p;
+    g_escape = vec.data();
+    g_escape = x.data();
     in_test = counter.count();
     Data data(model);
     in_library = counter.count() - in_test;

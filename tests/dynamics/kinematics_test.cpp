@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -26,6 +27,47 @@ TEST(Kinematics, PendulumTipPosition) {
   forward_kinematics(model, data, Eigen::VectorXd::Constant(1, q));
   EXPECT_TRUE(vectors_near(point_position(data, 0, {0, 0, -1}),
                            Eigen::Vector3d(-std::sin(q), 0, -std::cos(q)), 1e-15));
+}
+
+// joint_transform(joint, q, X_tree) is XJ(q) X_tree, also on the shortcut for coordinate axes,
+// and a hinge about x, y or z is the axis-angle rotation's coordinate transform.
+TEST(Kinematics, JointTransformTimesTreeIsTheProduct) {
+  std::mt19937 rng(45);
+  Model model = random_model(12, Topology::chain, rng, {true, true});
+  for (int i = 1; i < model.num_bodies(); i += 2)
+    if (model.bodies[i].joint.nv == 1) model.bodies[i].joint.axis = Eigen::Vector3d::Unit(i % 3);
+  const Eigen::VectorXd q = random_configuration(model, rng, 3.0);
+  for (const Body& body : model.bodies) {
+    const SpatialTransform XJ = joint_transform(body.joint, q);
+    const SpatialTransform expected = XJ * body.X_tree;
+    const SpatialTransform actual = joint_transform(body.joint, q, body.X_tree);
+    EXPECT_TRUE(actual.E.isApprox(expected.E, 1e-14)) << body.name;
+    EXPECT_TRUE(actual.r.isApprox(expected.r, 1e-14) || expected.r.norm() < 1e-14) << body.name;
+    if (body.joint.type == JointType::revolute) {
+      const Eigen::Matrix3d R = axis_angle_rotation(body.joint.axis, q[body.joint.q_index]);
+      EXPECT_TRUE(XJ.E.isApprox(R.transpose(), 1e-14)) << body.name;
+    }
+  }
+}
+
+// Kinematics on a list of bodies closed under ancestors equals the full pass on those bodies.
+TEST(Kinematics, BodyListMatchesFullPass) {
+  std::mt19937 rng(46);
+  const Model model = random_model(10, Topology::tree, rng, {true, false});
+  const Eigen::VectorXd q = random_configuration(model, rng), v = random_vector(model.nv, rng);
+  Data full(model), partial(model);
+  forward_kinematics(model, full, q, v);
+  std::vector<int> bodies;
+  std::vector<bool> listed(model.num_bodies(), false);
+  for (int b = model.num_bodies() - 1; b >= 0; b = model.bodies[b].parent) listed[b] = true;
+  for (int b = 0; b < model.num_bodies(); ++b)
+    if (listed[b]) bodies.push_back(b);
+  forward_kinematics(model, partial, q, v, bodies);
+  for (const int b : bodies) {
+    EXPECT_TRUE(partial.oMi[b].rotation.isApprox(full.oMi[b].rotation, 1e-15)) << b;
+    EXPECT_TRUE(vectors_near(partial.oMi[b].translation, full.oMi[b].translation, 1e-15)) << b;
+    EXPECT_TRUE(vectors_near(partial.v[b], full.v[b], 1e-15)) << b;
+  }
 }
 
 // A point's world velocity is the time derivative of its world position (finite differences).

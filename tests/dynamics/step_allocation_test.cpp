@@ -1,51 +1,10 @@
 // The full step (kinematics, contacts, joint forces, ABA, integration, contact commit) allocates
-// nothing (STYLE.md convention 6). Its own executable: it interposes malloc, as
-// allocation_test.cpp does for the algorithms, and two interposers cannot share one binary.
-#include <atomic>
-#include <cstddef>
-
+// nothing (STYLE.md convention 6), counted by allocation_counter.hpp as allocation_test.cpp does
+// for the algorithms.
 #include <gtest/gtest.h>
 
 #include "dynamics/step.hpp"
-
-extern "C" {
-void* __libc_malloc(std::size_t size);
-void* __libc_calloc(std::size_t count, std::size_t size);
-void* __libc_realloc(void* pointer, std::size_t size);
-void* __libc_memalign(std::size_t alignment, std::size_t size);
-}
-
-namespace {
-std::atomic<bool> g_counting{false};
-std::atomic<long> g_allocations{0};
-void count() {
-  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1);
-}
-}  // namespace
-
-extern "C" {
-void* malloc(std::size_t size) noexcept {
-  count();
-  return __libc_malloc(size);
-}
-void* calloc(std::size_t n, std::size_t size) noexcept {
-  count();
-  return __libc_calloc(n, size);
-}
-void* realloc(void* pointer, std::size_t size) noexcept {
-  count();
-  return __libc_realloc(pointer, size);
-}
-void* aligned_alloc(std::size_t alignment, std::size_t size) noexcept {
-  count();
-  return __libc_memalign(alignment, size);
-}
-int posix_memalign(void** out, std::size_t alignment, std::size_t size) noexcept {
-  count();
-  *out = __libc_memalign(alignment, size);
-  return *out ? 0 : 12;  // ENOMEM
-}
-}
+#include "tests/dynamics/allocation_counter.hpp"
 
 namespace dyson::dynamics {
 namespace {
@@ -90,15 +49,17 @@ TEST(StepAllocation, StepAllocatesNothing) {
   reset_contacts(system, workspace, state);
   const Eigen::VectorXd tau = Eigen::VectorXd::Constant(model.nv, 0.1);
   int in_contact = 0;
-  g_allocations = 0;
-  g_counting = true;
-  for (int k = 0; k < 200; ++k) {
-    step(system, workspace, state, tau, 1e-3,
-         k % 2 ? IntegratorKind::rk4 : IntegratorKind::semi_implicit_euler);
-    in_contact += state.contact.points[0].in_contact;
+  long allocations = 0;
+  {
+    testing::AllocationCounter counter;
+    for (int k = 0; k < 200; ++k) {
+      step(system, workspace, state, tau, 1e-3,
+           k % 2 ? IntegratorKind::rk4 : IntegratorKind::semi_implicit_euler);
+      in_contact += state.contact.points[0].in_contact;
+    }
+    allocations = counter.count();
   }
-  g_counting = false;
-  EXPECT_EQ(g_allocations.load(), 0);
+  EXPECT_EQ(allocations, 0);
   EXPECT_GT(in_contact, 0);
   EXPECT_TRUE(state.q.allFinite());
 }

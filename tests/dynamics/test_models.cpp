@@ -28,6 +28,19 @@ SpatialInertia random_inertia(std::mt19937& rng) {
   return inertia;
 }
 
+SpatialInertia random_box_inertia(std::mt19937& rng) {
+  SpatialInertia inertia;
+  inertia.mass = uniform(rng, 0.2, 3.0);
+  inertia.com = random_vector(3, rng, 0.3);
+  const double a = uniform(rng, 0.05, 0.6), b = uniform(rng, 0.05, 0.6),
+               c = uniform(rng, 0.05, 0.6);
+  const Eigen::Vector3d principal =
+      inertia.mass / 12.0 * Eigen::Vector3d(b * b + c * c, a * a + c * c, a * a + b * b);
+  const Eigen::Matrix3d R = axis_angle_rotation(random_unit(rng), uniform(rng, -3.0, 3.0));
+  inertia.inertia_com = R * principal.asDiagonal() * R.transpose();
+  return inertia;
+}
+
 int random_parent(int i, Topology topology, std::mt19937& rng) {
   if (topology == Topology::chain) return i - 1;
   return std::uniform_int_distribution<int>(-1, i - 1)(rng);
@@ -62,9 +75,10 @@ Model random_model(int n, Topology topology, std::mt19937& rng, JointMix mix) {
     spec.axis = random_unit(rng) * uniform(rng, 0.5, 2.0);  // add_body normalises
     spec.X_tree = {axis_angle_rotation(random_unit(rng), uniform(rng, -3.0, 3.0)),
                    random_vector(3, rng, 0.5)};
-    spec.inertia = random_inertia(rng);
+    spec.inertia = mix.box_inertia ? random_box_inertia(rng) : random_inertia(rng);
     add_body(model, spec);
   }
+  if (mix.random_gravity) model.gravity = random_vector(3, rng, 10.0);
   return model;
 }
 

@@ -18,9 +18,14 @@ enum class Topology { chain, tree };
 struct JointMix {
   bool floating_base = false;  // body 0 on a floating joint (n counts it)
   bool spherical = false;      // about one joint in three spherical
+  // Solid boxes of random size and orientation, whose principal moments obey the triangle
+  // inequality, which MuJoCo's compiler demands of every body (a random SPD matrix need not).
+  bool box_inertia = false;
+  bool random_gravity = false;  // model.gravity uniform in [-10, 10]^3 instead of -9.81 z
 };
 
-// n bodies, revolute and prismatic mixed, random axes, placements and inertias.
+// n bodies, revolute and prismatic mixed, random axes, placements and inertias. With a floating
+// base, body 0 is the root of everything.
 Model random_model(int n, Topology topology, std::mt19937& rng, JointMix mix = {});
 // URDF text for a random tree of n moving joints plus a few fixed joints (which the loader merges).
 // With the mix, the text uses the Dyson extension (<dyson:base>, <dyson:joint type="spherical">).
