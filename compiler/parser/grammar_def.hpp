@@ -233,7 +233,17 @@ const auto unary_def = negation | power;
 const auto negation_def = (x3::string("-") | x3::string("+")) > unary;
 const auto power_def = primary >> -power_operation;
 const auto power_operation_def = x3::string("^") > unary;
-const auto primary_def = number | boolean | conditional | call | path | ('(' > expression > ')');
+// A keyword where an operand should be (an instance named `plant`, say) is reported as such,
+// at the keyword, rather than as whatever the enclosing rule expected next.
+struct not_a_name_class;
+const x3::rule<not_a_name_class> not_a_name = "a name: this word is a keyword (docs/language.md)";
+const auto not_a_name_def = !x3::eps;
+const auto declaring_keyword =
+    lexeme[(lit("module") | "system" | "input" | "output" | "signal" | "instance" | "plant" |
+            "import" | "machine" | "fox" | "const") >>
+           !(alnum | '_')];
+const auto primary_def = number | boolean | conditional | call | path | ('(' > expression > ')') |
+                         (&declaring_keyword > not_a_name);
 const auto conditional_def = keyword("if") > expression > keyword("then") > expression >
                              keyword("else") > expression;
 const auto call_def = identifier >> '(' > arguments > ')';
@@ -372,8 +382,8 @@ const auto constant_def = keyword("const") > identifier > -(':' > type_name) > '
 const auto item_def = import | constant | module;
 const auto file_def = *item > file_end;
 
-BOOST_SPIRIT_DEFINE(comment, identifier, time_unit, number, boolean, string_literal, path,
-                    type_name)
+BOOST_SPIRIT_DEFINE(comment, identifier, not_a_name, time_unit, number, boolean, string_literal,
+                    path, type_name)
 BOOST_SPIRIT_DEFINE(expression, or_operation, and_expression, and_operation, not_expression,
                     not_operation, comparison, comparison_operation, additive, additive_operation,
                     multiplicative, multiplicative_operation, unary, negation, power,
