@@ -90,9 +90,13 @@ class Network {
   // The period at which `update()` will be called (the step, or the control period), set once
   // before the first `reset()`: learning blocks are built for it.
   virtual void set_control_period(double dt) { static_cast<void>(dt); }
-  virtual bool update(double t, double* x) {
+  // `periodic` is true at the control period's boundaries and false at an event located
+  // between them (a zero crossing found by CVODE): learning blocks train only on periodic calls,
+  // since their rates are per control period.
+  virtual bool update(double t, double* x, bool periodic) {
     static_cast<void>(t);
     static_cast<void>(x);
+    static_cast<void>(periodic);
     return false;
   }
 

@@ -171,12 +171,12 @@ void Simulator::reset() {
   rhs(t_, x_.data(), dxdt_.data());
 }
 
-bool Simulator::update_discrete_state() {
+bool Simulator::update_discrete_state(bool periodic) {
   // An event located exactly at a grid time has already updated there: a second update() would
   // advance pre() and the timers twice at one instant.
   if (t_ == last_update_time_) return false;
   last_update_time_ = t_;
-  if (!network_.update(t_, x_.data())) return false;
+  if (!network_.update(t_, x_.data(), periodic)) return false;
   // The discrete outputs (and so f) or the states jumped: evaluate again, restart the integrator.
   rhs(t_, x_.data(), dxdt_.data());
   integrator_->reset(t_, x_.data());
@@ -193,7 +193,7 @@ void Simulator::end_plant_step() {
 void Simulator::step_to(double t1) {
   // The signals at t_ have been seen (logged); now the discrete blocks step on them, if this
   // step starts a control period.
-  if (steps_ % settings_.control_period == 0) update_discrete_state();
+  if (steps_ % settings_.control_period == 0) update_discrete_state(true);
   ++steps_;
   while (true) {
     // dxdt_ is f(t_, x_) from the last evaluation: RK4's k1.
@@ -206,7 +206,7 @@ void Simulator::step_to(double t1) {
     if (!end.event) break;
     // A zero crossing located inside the step (or at its end): the discrete blocks see it now.
     ++events_;
-    if (!update_discrete_state()) integrator_->reset(t_, x_.data());
+    if (!update_discrete_state(false)) integrator_->reset(t_, x_.data());
     if (t_ >= t1) break;
   }
 }

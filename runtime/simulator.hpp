@@ -122,7 +122,7 @@ class Simulator final : private OdeSystem {
   void evaluate(double t, const double* x);
   // update() at the current time, unless it already ran at this very time (an event at a grid
   // time); re-evaluates and re-initialises the integrator if anything changed.
-  bool update_discrete_state();
+  bool update_discrete_state(bool periodic);
   void check_state() const;
   void check_signals() const;
   void end_plant_step();

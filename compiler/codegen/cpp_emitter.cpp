@@ -102,7 +102,7 @@ class Emitter {
          << "  void derivatives(double* dxdt_) const override;\n";
     if (has_discrete_time()) {
       out_ << "  void reset() override;\n"
-           << "  bool update(double t_, double* x_) override;\n";
+           << "  bool update(double t_, double* x_, bool periodic_) override;\n";
     }
     if (!network_.foxes.empty()) {
       out_ << "  void set_control_period(double dt) override { control_period_ = dt; }\n"
@@ -420,9 +420,10 @@ class Emitter {
                       (d.when ? expressions_.emit(*d.when) + " ? " + next + " : " + name : next) +
                       ";  // " + d.location.line_string() + "\n");
     }
-    // Then each FOX unit learns from this boundary's error, under its gate.
+    // Then each FOX unit learns from this boundary's error, under its gate: on the control
+    // grid only (an event between its instants would train it at a rate it was not set for).
     for (const auto& f : network_.foxes) {
-      steps.push_back("  " + CppNames::mangle(f.name) + "__unit->learn(" +
+      steps.push_back("  if (periodic_) " + CppNames::mangle(f.name) + "__unit->learn(" +
                       expressions_.emit(*f.error) + ", " + expressions_.emit(*f.gate) + ");  // " +
                       f.location.line_string() + "\n");
     }
@@ -447,9 +448,12 @@ class Emitter {
       limit(st.lower, "<");
       limit(st.upper, ">");
     }
-    const std::string unused = "  static_cast<void>(t_);\n  static_cast<void>(x_);\n";
-    const auto body = split("update", "double t_, double* x_", "t_, x_", false, steps, unused);
-    out_ << "bool " << cls << "::update(double t_, double* x_) {\n"
+    const std::string unused =
+        "  static_cast<void>(t_);\n  static_cast<void>(x_);\n  static_cast<void>(periodic_);\n";
+    const auto body =
+        split("update", "double t_, double* x_, bool periodic_", "t_, x_, periodic_", false, steps,
+              unused);
+    out_ << "bool " << cls << "::update(double t_, double* x_, bool periodic_) {\n"
          << "  changed_ = !started_;\n";
     for (const auto& line : body) out_ << line;
     out_ << "  started_ = true;\n" << unused << "  return changed_;\n}\n\n";

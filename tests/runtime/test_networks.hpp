@@ -186,7 +186,7 @@ class BouncingBall final : public Network {
     dxdt[1] = -g;
   }
   void reset() override { impacts = 0; }
-  bool update(double t, double* x) override {
+  bool update(double t, double* x, bool /*periodic*/) override {
     ++updates;
     if (!(height_ <= 0.0 && velocity_ < 0.0)) return false;
     if (impacts < impact_times.size()) {
@@ -236,7 +236,7 @@ class UpdateRecorder final : public Network {
   void initial_plant_state(double*, double*) const override {}
   void evaluate(double, const double* x, PlantIO&) override { clock_ = x[0]; }
   void derivatives(double* dxdt) const override { dxdt[0] = 1.0; }
-  bool update(double t, double*) override {
+  bool update(double t, double*, bool /*periodic*/) override {
     if (calls < times.size()) times[calls] = t;
     ++calls;
     return false;
@@ -302,7 +302,7 @@ class TrainingToy final : public Network {
     steps_ = 0;
     learners_[0] = &learner_;
   }
-  bool update(double, double*) override {
+  bool update(double, double*, bool /*periodic*/) override {
     ++steps_;
     learner_.learn();
     return true;
