@@ -174,7 +174,8 @@ class Emitter {
       };
       members("double", "kReal", reals);
       members("bool", "kBool", bools);
-      out_ << "  struct Entry {\n    const char* name;\n    const char* location;\n    bool boolean;\n"
+      out_ << "  struct Entry {\n    const char* name;\n    const char* location;\n    bool "
+              "boolean;\n"
            << "    int member;\n  };\n"
            << "  static constexpr Entry kEntries[] = {\n";
       int next_real = 0, next_bool = 0;
@@ -208,8 +209,8 @@ class Emitter {
                            (p.type == Type::boolean ? " != 0.0" : "") + ";  // " +
                            p.location.line_string() + "\n");
     }
-    const auto body = split("bind_parameters", "dyson::runtime::ParameterSource& p_", "p_", false,
-                            statements);
+    const auto body =
+        split("bind_parameters", "dyson::runtime::ParameterSource& p_", "p_", false, statements);
     out_ << "void " << names_.class_name()
          << "::bind_parameters(dyson::runtime::ParameterSource& p_) {\n";
     for (const auto& line : body) out_ << line;
@@ -276,7 +277,8 @@ class Emitter {
                                    (is_const ? " const" : "") + ";\n");
       out_ << "void " << cls << "::" << part << "(" << params << ")" << (is_const ? " const" : "")
            << " {\n";
-      for (std::size_t i = k * kPartSize; i < std::min(statements.size(), (k + 1) * kPartSize); ++i) {
+      for (std::size_t i = k * kPartSize; i < std::min(statements.size(), (k + 1) * kPartSize);
+           ++i) {
         out_ << statements[i];
       }
       out_ << unused << "}\n\n";
@@ -317,9 +319,9 @@ class Emitter {
     std::vector<std::string> statements;
     for (std::size_t i = 0; i < network_.states.size(); ++i) {
       const auto& st = network_.states[i];
-      statements.push_back("  dxdt_[" + std::to_string(i) + "] = " +
-                           expressions_.emit(*st.derivative) + ";  // d/dt " + st.name + ", " +
-                           st.location.line_string() + "\n");
+      statements.push_back("  dxdt_[" + std::to_string(i) +
+                           "] = " + expressions_.emit(*st.derivative) + ";  // d/dt " + st.name +
+                           ", " + st.location.line_string() + "\n");
     }
     const auto body = split("derivatives", "double* dxdt_", "dxdt_", true, statements);
     out_ << "void " << names_.class_name() << "::derivatives(double* dxdt_) const {\n";
@@ -432,8 +434,8 @@ class Emitter {
       const std::string& name = names_.discrete(static_cast<int>(i));
       const std::string slot = "next_[" + std::to_string(i) + "]";
       const std::string value = d.type == Type::boolean ? "(" + slot + " != 0.0)" : slot;
-      steps.push_back("  changed_ = changed_ || " + value + " != " + name + ";\n  " + name +
-                      " = " + value + ";\n");
+      steps.push_back("  changed_ = changed_ || " + value + " != " + name + ";\n  " + name + " = " +
+                      value + ";\n");
     }
     for (std::size_t i = 0; i < network_.states.size(); ++i) {
       const auto& st = network_.states[i];
@@ -450,9 +452,8 @@ class Emitter {
     }
     const std::string unused =
         "  static_cast<void>(t_);\n  static_cast<void>(x_);\n  static_cast<void>(periodic_);\n";
-    const auto body =
-        split("update", "double t_, double* x_, bool periodic_", "t_, x_, periodic_", false, steps,
-              unused);
+    const auto body = split("update", "double t_, double* x_, bool periodic_", "t_, x_, periodic_",
+                            false, steps, unused);
     out_ << "bool " << cls << "::update(double t_, double* x_, bool periodic_) {\n"
          << "  changed_ = !started_;\n";
     for (const auto& line : body) out_ << line;
