@@ -38,14 +38,15 @@ constexpr int kSignalsPerStage = 10;
 
 // A chain of stages, each fed by the one before: a network of about `blocks` flat signals.
 fs::path make_network(int blocks) {
-  const fs::path path = fs::temp_directory_path() / ("dyson_bench_" + std::to_string(blocks) + ".dnd");
+  const fs::path path =
+      fs::temp_directory_path() / ("dyson_bench_" + std::to_string(blocks) + ".dnd");
   std::ofstream out(path);
   out << kStage << "\nsystem Chain(level: real = 1) {\n";
   const int stages = blocks / kSignalsPerStage;
   for (int n = 0; n < stages; ++n) {
     const std::string prev = n == 0 ? "" : "s" + std::to_string(n - 1);
-    out << "  instance s" << n << " = Stage(k = 0.5)("
-        << (n == 0 ? "level" : prev + ".y") << ", " << (n == 0 ? "0" : prev + ".z") << ");\n";
+    out << "  instance s" << n << " = Stage(k = 0.5)(" << (n == 0 ? "level" : prev + ".y") << ", "
+        << (n == 0 ? "0" : prev + ".z") << ");\n";
   }
   out << "  output last: real = s" << stages - 1 << ".y;\n}\n";
   return path;
@@ -75,9 +76,9 @@ void BM_DndToCpp(benchmark::State& state) {
     benchmark::DoNotOptimize(c.cpp.data());
   }
   state.counters["blocks"] = static_cast<double>(signals);
-  state.counters["s_per_block"] =
-      benchmark::Counter(static_cast<double>(signals), benchmark::Counter::kIsIterationInvariantRate |
-                                                            benchmark::Counter::kInvert);
+  state.counters["s_per_block"] = benchmark::Counter(
+      static_cast<double>(signals),
+      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_DndToCpp)->Arg(2200)->Arg(7300)->Arg(22000)->Unit(benchmark::kMillisecond);
 
