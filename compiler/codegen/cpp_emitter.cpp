@@ -273,7 +273,8 @@ class Emitter {
     const std::string& cls = names_.class_name();
     for (std::size_t k = 0; k * kPartSize < statements.size(); ++k) {
       const std::string part = function + "_part" + std::to_string(k);
-      part_declarations_.push_back("  void " + part + "(" + params + ")" +
+      // noinline: a part is called once, and g++ would otherwise inline every part back.
+      part_declarations_.push_back("  [[gnu::noinline]] void " + part + "(" + params + ")" +
                                    (is_const ? " const" : "") + ";\n");
       out_ << "void " << cls << "::" << part << "(" << params << ")" << (is_const ? " const" : "")
            << " {\n";
