@@ -12,6 +12,15 @@ foreach(src ${bench_sources})
   target_link_libraries(${name} PRIVATE dyson_dynamics dyson_runtime benchmark::benchmark dyson_warnings)
 endforeach()
 target_link_libraries(compiler_bench PRIVATE dyson_compiler)
+# generated_step_bench links the controller `dyson emit` generates from step_controller.dnd.
+add_custom_command(
+  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/step_controller_generated.cpp
+  COMMAND dyson emit ${CMAKE_CURRENT_SOURCE_DIR}/step_controller.dnd
+          -o ${CMAKE_CURRENT_BINARY_DIR}/step_controller_generated.cpp
+  DEPENDS dyson ${CMAKE_CURRENT_SOURCE_DIR}/step_controller.dnd ${PROJECT_SOURCE_DIR}/lib/lljc.dnd
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+  COMMENT "dyson emit bench/step_controller.dnd")
+target_sources(generated_step_bench PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/step_controller_generated.cpp)
 if(TARGET dynamics_bench)
   target_sources(dynamics_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/dynamics/mujoco_model.cpp)
   target_link_libraries(dynamics_bench PRIVATE dyson_mujoco)
