@@ -15,6 +15,14 @@
 
 namespace dyson::runtime::testing {
 
+// What the test networks without parameters or a plant share.
+class PlantlessNetwork : public Network {
+ public:
+  void bind_parameters(ParameterSource&) override {}
+  const PlantDescription* plant() const override { return nullptr; }
+  void initial_plant_state(double*, double*) const override {}
+};
+
 // x'' = -omega^2 x as two integrators; x(0) = x0, x'(0) = 0, so x(t) = x0 cos(omega t).
 class HarmonicOscillator final : public Network {
  public:
@@ -55,17 +63,14 @@ class HarmonicOscillator final : public Network {
 
 // A clock t' = 1 with a boolean signal "late" = t > threshold, and a real signal
 // "inverse" = 1 / (t - pole), infinite at t = pole.
-class ClockWithFlag final : public Network {
+class ClockWithFlag final : public PlantlessNetwork {
  public:
   explicit ClockWithFlag(double threshold = 0.5, double pole = -1.0)
       : threshold_(threshold), pole_(pole) {}
   const char* name() const override { return "clock"; }
-  void bind_parameters(ParameterSource&) override {}
   std::size_t num_states() const override { return 1; }
   void initial_state(double* x) const override { x[0] = 0.0; }
   std::span<const char* const> state_names() const override { return state_names_; }
-  const PlantDescription* plant() const override { return nullptr; }
-  void initial_plant_state(double*, double*) const override {}
   void evaluate(double t, const double* x, PlantIO&) override {
     clock_ = x[0];
     late_ = t > threshold_;
@@ -87,15 +92,12 @@ class ClockWithFlag final : public Network {
 };
 
 // y' = 1 until t = 0.25, then y' = NaN: a derivative that blows up mid-run.
-class NanAfterQuarterSecond final : public Network {
+class NanAfterQuarterSecond final : public PlantlessNetwork {
  public:
   const char* name() const override { return "nan"; }
-  void bind_parameters(ParameterSource&) override {}
   std::size_t num_states() const override { return 1; }
   void initial_state(double* x) const override { x[0] = 0.0; }
   std::span<const char* const> state_names() const override { return state_names_; }
-  const PlantDescription* plant() const override { return nullptr; }
-  void initial_plant_state(double*, double*) const override {}
   void evaluate(double t, const double*, PlantIO&) override {
     rate_ = t < 0.25 ? 1.0 : std::numeric_limits<double>::quiet_NaN();
   }
@@ -164,19 +166,16 @@ class SpringPlant final : public PlantModel {
 // A ball dropped from h0 under gravity g: h' = v, v' = -g, with the zero crossing g0 = h (the
 // event "h < 0"). update() at an event reflects a falling ball, v -> -e v, and records when; so
 // the impacts are at t1 = sqrt(2 h0 / g), then every 2 v_k / g later with v_k = e^k g t1.
-class BouncingBall final : public Network {
+class BouncingBall final : public PlantlessNetwork {
  public:
   static constexpr double h0 = 1.0, g = 9.81, e = 0.8;
   const char* name() const override { return "ball"; }
-  void bind_parameters(ParameterSource&) override {}
   std::size_t num_states() const override { return 2; }
   void initial_state(double* x) const override {
     x[0] = h0;
     x[1] = 0.0;
   }
   std::span<const char* const> state_names() const override { return state_names_; }
-  const PlantDescription* plant() const override { return nullptr; }
-  void initial_plant_state(double*, double*) const override {}
   void evaluate(double, const double* x, PlantIO&) override {
     height_ = x[0];
     velocity_ = x[1];
@@ -225,15 +224,12 @@ class BouncingBall final : public Network {
 };
 
 // A clock t' = 1 whose update() records when it is called (up to 1000 times).
-class UpdateRecorder final : public Network {
+class UpdateRecorder final : public PlantlessNetwork {
  public:
   const char* name() const override { return "recorder"; }
-  void bind_parameters(ParameterSource&) override {}
   std::size_t num_states() const override { return 1; }
   void initial_state(double* x) const override { x[0] = 0.0; }
   std::span<const char* const> state_names() const override { return state_names_; }
-  const PlantDescription* plant() const override { return nullptr; }
-  void initial_plant_state(double*, double*) const override {}
   void evaluate(double, const double* x, PlantIO&) override { clock_ = x[0]; }
   void derivatives(double* dxdt) const override { dxdt[0] = 1.0; }
   bool update(double t, double*, bool /*periodic*/) override {
@@ -278,7 +274,7 @@ class CountingLearner final : public Learner {
 // each iteration lasts longer than the one before (about (0.1 + 0.001 w0) / 0.9 s), as long as
 // learning is on and the weights are kept. Its discrete state
 // counts the updates of the current iteration (`steps`), cleared by reset().
-class TrainingToy final : public Network {
+class TrainingToy final : public PlantlessNetwork {
  public:
   // lazy: like generated code, the learner exists only from the first reset() on.
   explicit TrainingToy(std::size_t weights = 3, const char* learner = "k1", bool lazy = false)
@@ -286,12 +282,9 @@ class TrainingToy final : public Network {
     if (lazy) learners_[0] = nullptr;
   }
   const char* name() const override { return "toy"; }
-  void bind_parameters(ParameterSource&) override {}
   std::size_t num_states() const override { return 1; }
   void initial_state(double* x) const override { x[0] = 0.0; }
   std::span<const char* const> state_names() const override { return state_names_; }
-  const PlantDescription* plant() const override { return nullptr; }
-  void initial_plant_state(double*, double*) const override {}
   void evaluate(double, const double* x, PlantIO&) override {
     clock_ = x[0];
     steps_signal_ = static_cast<double>(steps_);
