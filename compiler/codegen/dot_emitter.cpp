@@ -53,7 +53,6 @@ class DotEmitter {
       if (r.kind == ir::RefKind::state) integrator_of_[i] = r.index;
       if (r.kind == ir::RefKind::discrete) discrete_of_[i].insert(r.index);
       if (r.kind == ir::RefKind::sensor) reads_plant_.insert(i);
-      if (r.kind == ir::RefKind::time) reads_time_.insert(i);
     });
   }
 
@@ -154,7 +153,8 @@ class DotEmitter {
         });
         for (int f : from) {
           out_ << "  s" << f << " -> plant [color=\"#3c8d2f\", label=\"" << escape(joint.name)
-               << ".torque\", fontsize=8];\n";
+               << (joint.kind == ir::JointKind::prismatic ? ".force" : ".torque")
+               << "\", fontsize=8];\n";
         }
       }
     }
@@ -165,7 +165,6 @@ class DotEmitter {
   std::map<int, int> integrator_of_;
   std::map<int, std::set<int>> discrete_of_;
   std::set<int> reads_plant_;
-  std::set<int> reads_time_;
 };
 
 }  // namespace

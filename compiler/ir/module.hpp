@@ -86,6 +86,7 @@ struct Plant {
   int num_velocities = 0;
   struct Joint {
     std::string name;
+    JointKind kind = JointKind::revolute;  // revolute: driven by `.torque`; prismatic: `.force`
     int q_index = 0;
     int v_index = 0;
     ExprPtr initial_position;  // null: 0

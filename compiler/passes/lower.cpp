@@ -261,10 +261,15 @@ void ModuleLowering::lower_equation(const ast::Path& target, const ast::Expressi
     const std::string& quantity = parts[2].name;
     const int j = scope_.find_joint(parts[1]);
     if (j < 0) return;
-    if (quantity != "torque" && quantity != "force") {
-      diagnostics_.error(at(parts[2]), "'" + head + "." + joint + "." + quantity +
-                                           "' cannot be driven: a joint's actuator is '" + head +
-                                           "." + joint + ".torque' (or '.force')");
+    // A revolute joint takes a torque, a prismatic one a force: the name says which it is.
+    const bool prismatic =
+        module_.plant->joints[static_cast<std::size_t>(j)].kind == ir::JointKind::prismatic;
+    const std::string actuator = prismatic ? "force" : "torque";
+    if (quantity != actuator) {
+      diagnostics_.error(at(parts[2]),
+                         "'" + head + "." + joint + "." + quantity + "' cannot be driven: joint '" +
+                             joint + "' is " + (prismatic ? "prismatic" : "revolute") +
+                             ", its actuator is '" + head + "." + joint + "." + actuator + "'");
       return;
     }
     if (actuator_drivers_[static_cast<std::size_t>(j)].valid()) {
@@ -496,7 +501,7 @@ void ModuleLowering::lower_plant(const ast::Plant& syntax) {
   plant->num_velocities = info->num_velocities;
   plant->location = at(syntax.name);
   for (const auto& j : info->joints) {
-    plant->joints.push_back({j.name, j.q_index, j.v_index, nullptr, nullptr});
+    plant->joints.push_back({j.name, j.kind, j.q_index, j.v_index, nullptr, nullptr});
   }
   model_joints_ = info->joints;
   scope_.plant_multi_dof_joints = info->multi_dof_joints;

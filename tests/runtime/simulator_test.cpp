@@ -16,11 +16,14 @@
 #include "runtime/run_error.hpp"
 #include "runtime/trace_writer.hpp"
 #include "tests/runtime/allocation_counter.hpp"
+#include "tests/runtime/run_support.hpp"
 #include "tests/runtime/scratch_directory.hpp"
 #include "tests/runtime/test_networks.hpp"
 
 namespace dyson::runtime {
 namespace {
+
+using testing::run_error_of;
 
 using testing::ClockWithFlag;
 using testing::HarmonicOscillator;
@@ -47,16 +50,6 @@ std::vector<std::vector<double>> read_trace(const std::string& path,
     rows.push_back(row);
   }
   return rows;
-}
-
-std::string run_error_of(Network& network, const RunOptions& options) {
-  std::ostringstream out;
-  try {
-    run_command(network, options, out);
-  } catch (const RunError& e) {
-    return e.what();
-  }
-  return "";
 }
 
 // The grid's last time is `until` exactly, also when until is not a multiple of dt.

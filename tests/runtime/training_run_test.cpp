@@ -11,11 +11,14 @@
 #include "runtime/number_text.hpp"
 #include "runtime/run_command.hpp"
 #include "runtime/run_error.hpp"
+#include "tests/runtime/run_support.hpp"
 #include "tests/runtime/scratch_directory.hpp"
 #include "tests/runtime/test_networks.hpp"
 
 namespace dyson::runtime {
 namespace {
+
+using testing::run_error_of;
 
 using testing::read_text;
 using testing::ScratchDirectory;
@@ -59,16 +62,6 @@ RunOptions training_options(const ScratchDirectory& dir, int iterations) {
   options.summary_signals = {"clock", "steps", "fell"};
   options.quiet = true;
   return options;
-}
-
-std::string run_error_of(Network& network, const RunOptions& options) {
-  std::ostringstream out;
-  try {
-    run_command(network, options, out);
-  } catch (const RunError& e) {
-    return e.what();
-  }
-  return "";
 }
 
 // Each iteration starts from the initial state (the clock and the discrete step count end equal
