@@ -31,6 +31,7 @@ add_library(dyson_compiler STATIC
   passes/lower_expression.cpp
   passes/lower_fox.cpp
   passes/lower_machine.cpp
+  passes/lower_plant.cpp
   passes/elaborate.cpp
   passes/schedule.cpp
   codegen/cpp_names.cpp

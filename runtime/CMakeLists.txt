@@ -12,7 +12,9 @@ add_library(dyson_runtime SHARED
   name_suggestions.cpp
   number_text.cpp
   parameter_overrides.cpp
+  plant_measurement.cpp
   plant_model.cpp
+  plant_sensors.cpp
   run_command.cpp
   run_options.cpp
   simulator.cpp

@@ -1,6 +1,8 @@
 // The few DND functions that <cmath> lacks, inline for generated code.
 #pragma once
 
+#include <cmath>
+
 namespace dyson::runtime {
 
 // The thesis' sgn (eq. 7.3): +1 or -1, never 0, so that `k * sgn(speed)` keeps its magnitude
@@ -16,6 +18,33 @@ inline double sign(double x) {
 
 inline double clamp(double x, double lo, double hi) {
   return x < lo ? lo : (x > hi ? hi : x);
+}
+
+// A floating base's initial coordinates (dynamics/joint.hpp: q = (p, w, x, y, z), v = [omega;
+// v_origin] in body coordinates) from the plant settings: position, Z-Y-X Euler angles (rad) and
+// a world-frame linear velocity, at zero angular velocity.
+inline void floating_base_state(double x, double y, double z, double roll, double pitch, double yaw,
+                                double vx, double vy, double vz, double* q, double* v) {
+  const double cr = std::cos(0.5 * roll), sr = std::sin(0.5 * roll);
+  const double cp = std::cos(0.5 * pitch), sp = std::sin(0.5 * pitch);
+  const double cy = std::cos(0.5 * yaw), sy = std::sin(0.5 * yaw);
+  q[0] = x;
+  q[1] = y;
+  q[2] = z;
+  q[3] = cr * cp * cy + sr * sp * sy;  // Q = Qz(yaw) Qy(pitch) Qx(roll)
+  q[4] = sr * cp * cy - cr * sp * sy;
+  q[5] = cr * sp * cy + sr * cp * sy;
+  q[6] = cr * cp * sy - sr * sp * cy;
+  // v_origin = R^T v_world, R = Rz(yaw) Ry(pitch) Rx(roll).
+  const double cR = std::cos(roll), sR = std::sin(roll), cP = std::cos(pitch), sP = std::sin(pitch),
+               cY = std::cos(yaw), sY = std::sin(yaw);
+  const double r[3][3] = {{cY * cP, cY * sP * sR - sY * cR, cY * sP * cR + sY * sR},
+                          {sY * cP, sY * sP * sR + cY * cR, sY * sP * cR - cY * sR},
+                          {-sP, cP * sR, cP * cR}};
+  for (int i = 0; i < 3; ++i) {
+    v[i] = 0.0;
+    v[3 + i] = r[0][i] * vx + r[1][i] * vy + r[2][i] * vz;
+  }
 }
 
 }  // namespace dyson::runtime

@@ -13,6 +13,7 @@
 #include <string_view>
 
 #include "runtime/learner.hpp"
+#include "runtime/plant_measurement.hpp"
 
 namespace dyson::runtime {
 
@@ -34,14 +35,20 @@ class ParameterSource {
   virtual double real(std::string_view qualified_name, double default_value) = 0;
 };
 
-// What the network's `plant` declaration asks the runtime to simulate. The URDF text is embedded
-// in the generated code, so a simulator does not depend on files that may move.
+// What the network's `plant` declaration asks the runtime to simulate. The URDF and terrain texts
+// are embedded in the generated code, so a simulator does not depend on files that may move.
 struct PlantDescription {
   const char* name;            // the DND name of the plant
   const char* urdf_path;       // where the compiler read the model, for messages
   const char* urdf_text;       // the model itself
   std::size_t num_positions;   // nq the compiler saw; checked again when the runtime loads it
   std::size_t num_velocities;  // nv
+  // The measured sensors the network reads, in the order of PlantIO::measurements.
+  const MeasurementRequest* measurements = nullptr;
+  std::size_t num_measurements = 0;
+  // The world: a terrain JSON file (dynamics/terrain.hpp); null: table 7.1's flat ground.
+  const char* terrain_path = nullptr;
+  const char* terrain_text = nullptr;
 };
 
 // The plant's side of one evaluation: sensors in, actuators out, all in model joint order.
@@ -49,6 +56,9 @@ struct PlantIO {
   const double* q = nullptr;  // joint positions (nq)
   const double* v = nullptr;  // joint velocities (nv)
   double* tau = nullptr;      // joint efforts (nv); zeroed by the runtime before `evaluate()`
+  // The values of PlantDescription::measurements at (q, v), computed by the runtime before
+  // `evaluate()`; booleans are 0 or 1.
+  const double* measurements = nullptr;
 };
 
 // A compiled DND system. It is constructed once; `bind_parameters()` fixes its parameters before a

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "runtime/plant_sensors.hpp"
 #include "runtime/run_error.hpp"
 
 #include <Eigen/Core>
@@ -24,13 +25,16 @@ namespace {
 // rest: the committed ContactState and the step workspace (Data and scratch).
 class RigidBodyPlant final : public PlantModel {
  public:
-  RigidBodyPlant(dynamics::Model model, const dynamics::Terrain& terrain)
+  RigidBodyPlant(dynamics::Model model, const dynamics::Terrain& terrain,
+                 const PlantDescription& plant)
       : model_(with_gravity(std::move(model), terrain.gravity)),
         terrain_(terrain),
         contacts_(model_, terrain_.ground),
         system_{model_, terrain_, contacts_, {}},
         workspace_(system_),
         contact_state_(contacts_.make_state()),
+        sensors_(model_, contacts_, {plant.measurements, plant.num_measurements}, plant.name),
+        sensor_contacts_(contacts_.make_output()),
         joint_names_(model_.joint_names.begin(), model_.joint_names.end()) {}
 
   std::size_t num_positions() const override { return static_cast<std::size_t>(model_.nq); }
@@ -61,6 +65,19 @@ class RigidBodyPlant final : public PlantModel {
     dynamics::normalize_configuration(model_, Eigen::Map<Eigen::VectorXd>(q, model_.nq));
   }
 
+  std::size_t num_measurements() const override { return sensors_.size(); }
+
+  void measure(const double* q, const double* v, double* out) override {
+    if (sensors_.size() == 0) return;
+    dynamics::forward_kinematics(model_, workspace_.data,
+                                 Eigen::Map<const Eigen::VectorXd>(q, model_.nq),
+                                 Eigen::Map<const Eigen::VectorXd>(v, model_.nv));
+    if (sensors_.needs_contacts()) {
+      contacts_.compute(terrain_, workspace_.data, contact_state_, sensor_contacts_);
+    }
+    sensors_.measure(model_, terrain_, workspace_.data, sensor_contacts_, q, out);
+  }
+
   void reset_discrete_state(const double* q, const double* v) override {
     contact_state_.clear();
     end_step(q, v);
@@ -85,13 +102,21 @@ class RigidBodyPlant final : public PlantModel {
   const dynamics::MultibodySystem system_;
   dynamics::StepWorkspace workspace_;
   dynamics::ContactState contact_state_;
+  const PlantSensors sensors_;
+  dynamics::ContactOutput sensor_contacts_;  // contact forces at the measured state
   std::vector<std::string> joint_names_;
 };
 
 }  // namespace
 
 std::unique_ptr<PlantModel> load_plant_model(const PlantDescription& plant) {
-  return load_plant_model(plant, dynamics::Terrain());
+  if (plant.terrain_text == nullptr) return load_plant_model(plant, dynamics::Terrain());
+  const char* source = plant.terrain_path != nullptr ? plant.terrain_path : "terrain";
+  try {
+    return load_plant_model(plant, dynamics::load_terrain(plant.terrain_text, source));
+  } catch (const dynamics::TerrainError& e) {
+    throw RunError(fmt::format("plant '{}': {}", plant.name, e.what()));
+  }
 }
 
 std::unique_ptr<PlantModel> load_plant_model(const PlantDescription& plant,
@@ -105,7 +130,7 @@ std::unique_ptr<PlantModel> load_plant_model(const PlantDescription& plant,
         "for nq = {}, nv = {}; rebuild the simulator",
         plant.name, plant.urdf_path, nq, nv, plant.num_positions, plant.num_velocities));
   }
-  return std::make_unique<RigidBodyPlant>(std::move(model), terrain);
+  return std::make_unique<RigidBodyPlant>(std::move(model), terrain, plant);
 }
 
 }  // namespace dyson::runtime

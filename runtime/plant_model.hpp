@@ -43,6 +43,11 @@ class PlantModel {
   virtual void normalize_configuration(double* /*q*/) const {}
 
   virtual void reset_discrete_state(const double* /*q*/, const double* /*v*/) {}
+
+  // The measured sensors the network asked for (PlantDescription::measurements), at (q, v) under
+  // the committed discrete state: `out` holds num_measurements() values. Allocates nothing.
+  virtual std::size_t num_measurements() const { return 0; }
+  virtual void measure(const double* /*q*/, const double* /*v*/, double* /*out*/) {}
   // A step to (q, v) was accepted: the discrete state moves on (contact anchors set, dragged or
   // cleared; stick/slip switches). Called once after every step, never inside one. Allocates
   // nothing.
@@ -51,8 +56,10 @@ class PlantModel {
 
 // Loads the plant's URDF text with the dynamics library and checks its nq/nv against the counts
 // the compiler saw. Throws RunError on a mismatch, dyson::dynamics::ModelError on a bad model.
-// The plant stands on the flat ground of table 7.1 (dynamics::Terrain's default), or on
-// `terrain`, whose gravity replaces the model's; the model's contact points touch it.
+// The plant stands on the terrain the description embeds, else on the flat ground of table 7.1
+// (dynamics::Terrain's default), or on `terrain` when given; the terrain's gravity replaces the
+// model's, and the model's contact points touch it. Resolves the description's measurements
+// (RunError for names the model does not have).
 std::unique_ptr<PlantModel> load_plant_model(const PlantDescription& plant);
 std::unique_ptr<PlantModel> load_plant_model(const PlantDescription& plant,
                                              const dynamics::Terrain& terrain);

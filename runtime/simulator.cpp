@@ -111,6 +111,15 @@ Simulator::Simulator(Network& network, std::unique_ptr<PlantModel> plant,
   x_.resize(num_network_states_ + nq_ + nv_);
   dxdt_.resize(x_.size());
   tau_.resize(nv_);
+  if (plant_) {
+    if (plant_->num_measurements() != description->num_measurements) {
+      throw RunError(fmt::format(
+          "plant '{}': the model measures {} sensors, but the network "
+          "reads {}",
+          description->name, plant_->num_measurements(), description->num_measurements));
+    }
+    measurements_.resize(plant_->num_measurements());
+  }
   OdeSystem& state_equation = *this;
   integrator_ = make_integrator(state_equation, settings_.solver);
 }
@@ -123,7 +132,8 @@ void Simulator::evaluate(double t, const double* x) {
   PlantIO io;
   if (plant_) {
     std::fill(tau_.begin(), tau_.end(), 0.0);
-    io = {q, v, tau_.data()};
+    if (!measurements_.empty()) plant_->measure(q, v, measurements_.data());
+    io = {q, v, tau_.data(), measurements_.data()};
   }
   network_.evaluate(t, x, io);
 }

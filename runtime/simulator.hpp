@@ -137,6 +137,7 @@ class Simulator final : private OdeSystem {
   std::vector<double> x_;
   std::vector<double> dxdt_;  // f(t, x) at the current time: RK4's first stage of the next step
   std::vector<double> tau_;
+  std::vector<double> measurements_;  // the plant's measured sensors (PlantIO::measurements)
   std::vector<std::string> state_names_;
   std::unique_ptr<Integrator> integrator_;
   double t_ = 0.0;

@@ -74,12 +74,32 @@ class Emitter {
          << "using dyson::runtime::SignalInfo;\n"
          << "using dyson::runtime::SignalType;\n\n";
     if (network_.plant) {
-      out_ << "// The plant's model, " << network_.plant->model_display_path
+      const ir::Plant& plant = *network_.plant;
+      out_ << "// The plant's model, " << plant.model_display_path
            << ", embedded so that the simulator stands alone.\n"
-           << "constexpr char kPlantModel[] = " << raw_string(network_.plant->model_text) << ";\n\n"
-           << "constexpr dyson::runtime::PlantDescription kPlant{" << quoted(network_.plant->name)
-           << ", " << quoted(network_.plant->model_display_path) << ", kPlantModel, "
-           << network_.plant->num_positions << ", " << network_.plant->num_velocities << "};\n\n";
+           << "constexpr char kPlantModel[] = " << raw_string(plant.model_text) << ";\n\n";
+      if (!plant.terrain_text.empty()) {
+        out_ << "// Its world, " << plant.terrain_display_path << ".\n"
+             << "constexpr char kTerrain[] = " << raw_string(plant.terrain_text) << ";\n\n";
+      }
+      if (!plant.measurements.empty()) {
+        out_ << "// The measured sensors read below as io_.measurements[i], in this order.\n"
+             << "constexpr dyson::runtime::MeasurementRequest kMeasurements[] = {\n";
+        for (const auto& m : plant.measurements) {
+          out_ << "    {" << quoted(m.target) << ", " << quoted(m.quantity) << "},\n";
+        }
+        out_ << "};\n\n";
+      }
+      out_ << "constexpr dyson::runtime::PlantDescription kPlant{" << quoted(plant.name) << ", "
+           << quoted(plant.model_display_path) << ", kPlantModel, " << plant.num_positions << ", "
+           << plant.num_velocities << ", "
+           << (plant.measurements.empty()
+                   ? "nullptr, 0"
+                   : "kMeasurements, " + std::to_string(plant.measurements.size()))
+           << ", "
+           << (plant.terrain_text.empty() ? "nullptr, nullptr"
+                                          : quoted(plant.terrain_display_path) + ", kTerrain")
+           << "};\n\n";
     }
   }
 
@@ -247,10 +267,20 @@ class Emitter {
     if (network_.plant) {
       for (std::size_t j = 0; j < network_.plant->joints.size(); ++j) {
         const auto& joint = network_.plant->joints[j];
-        out_ << "  q_[" << joint.q_index
-             << "] = " << names_.parameter(network_.plant_initial_position[j]) << ";\n"
-             << "  v_[" << joint.v_index
-             << "] = " << names_.parameter(network_.plant_initial_velocity[j]) << ";\n";
+        const auto& slots = network_.plant_initial[j];
+        switch (joint.kind) {
+          case ir::JointKind::revolute:
+          case ir::JointKind::prismatic:
+            out_ << "  q_[" << joint.q_index << "] = " << names_.parameter(slots[0]) << ";\n"
+                 << "  v_[" << joint.v_index << "] = " << names_.parameter(slots[1]) << ";\n";
+            break;
+          case ir::JointKind::floating:
+            out_ << "  dyson::runtime::floating_base_state(";
+            for (int slot : slots) out_ << names_.parameter(slot) << ", ";
+            out_ << "q_ + " << joint.q_index << ", v_ + " << joint.v_index << ");\n";
+            break;
+          case ir::JointKind::spherical: break;  // identity, at rest (the neutral q)
+        }
       }
     } else {
       out_ << "  static_cast<void>(q_);\n  static_cast<void>(v_);\n";
@@ -308,9 +338,8 @@ class Emitter {
          << "::evaluate(double t_, const double* x_, dyson::runtime::PlantIO& io_) {\n";
     for (const auto& line : body) out_ << line;
     for (const auto& a : network_.actuators) {
-      const auto& joint = network_.plant->joints[static_cast<std::size_t>(a.joint)];
-      out_ << "  io_.tau[" << joint.v_index << "] = " << expressions_.emit(*a.value) << ";  // "
-           << a.location.line_string() << "\n";
+      out_ << "  io_.tau[" << a.coordinate << "] = " << expressions_.emit(*a.value) << ";  // "
+           << network_.plant->name << "." << a.name << ", " << a.location.line_string() << "\n";
     }
     // Not every network reads time, states or a plant; say so rather than warn.
     out_ << unused << "}\n\n";

@@ -148,10 +148,17 @@ std::string CppExpression::emit_ref(const ir::Expr& e) const {
     case ir::RefKind::started: return "started_";
     case ir::RefKind::sensor: {
       if (!plant_) throw InternalError("sensor read without a plant");
-      const auto& joint = plant_->joints[static_cast<std::size_t>(r.index)];
-      return r.port == static_cast<int>(ir::SensorQuantity::position)
-                 ? "io_.q[" + std::to_string(joint.q_index) + "]"
-                 : "io_.v[" + std::to_string(joint.v_index) + "]";
+      const std::string index = std::to_string(r.index);
+      switch (static_cast<ir::SensorQuantity>(r.port)) {
+        case ir::SensorQuantity::position: return "io_.q[" + index + "]";
+        case ir::SensorQuantity::velocity: return "io_.v[" + index + "]";
+        case ir::SensorQuantity::measured: {
+          const auto& m = plant_->measurements[static_cast<std::size_t>(r.index)];
+          const std::string value = "io_.measurements[" + index + "]";
+          return m.type == ir::Type::boolean ? "(" + value + " != 0.0)" : value;
+        }
+      }
+      throw InternalError("unknown sensor quantity");
     }
     case ir::RefKind::instance_output: break;
   }

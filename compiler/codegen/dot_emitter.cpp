@@ -146,14 +146,12 @@ class DotEmitter {
     }
     if (network_.plant) {
       for (const auto& a : network_.actuators) {
-        const auto& joint = network_.plant->joints[static_cast<std::size_t>(a.joint)];
         std::set<int> from;
         ir::for_each_ref(*a.value, [&](const ir::Ref& r) {
           if (r.kind == ir::RefKind::signal) from.insert(r.index);
         });
         for (int f : from) {
-          out_ << "  s" << f << " -> plant [color=\"#3c8d2f\", label=\"" << escape(joint.name)
-               << (joint.kind == ir::JointKind::prismatic ? ".force" : ".torque")
+          out_ << "  s" << f << " -> plant [color=\"#3c8d2f\", label=\"" << escape(a.name)
                << "\", fontsize=8];\n";
         }
       }

@@ -6,6 +6,7 @@
 #include "compiler/passes/elaborate.hpp"
 #include "compiler/passes/schedule.hpp"
 #include "compiler/version.hpp"
+#include "dynamics/terrain.hpp"
 #include "dynamics/urdf_loader.hpp"
 
 #include <cstdlib>
@@ -99,7 +100,7 @@ bool Compilation::load(const fs::path& main_file) {
 
 bool Compilation::check() {
   if (diagnostics_.has_errors()) return false;
-  program_ = passes::lower(files_, load_plant_model, diagnostics_);
+  program_ = passes::lower(files_, {load_plant_model, load_terrain_text}, diagnostics_);
   return !diagnostics_.has_errors();
 }
 
@@ -146,7 +147,8 @@ std::string Compilation::emit_graph(const ir::Network& network) const {
   return codegen::emit_dot(network);
 }
 
-std::optional<passes::PlantModelInfo> load_plant_model(const fs::path& path, std::string& error) {
+namespace {
+std::optional<std::string> read_file(const fs::path& path, std::string& error) {
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     error = "cannot read '" + path.string() + "'";
@@ -154,25 +156,50 @@ std::optional<passes::PlantModelInfo> load_plant_model(const fs::path& path, std
   }
   std::ostringstream text;
   text << in.rdbuf();
+  return std::move(text).str();
+}
+
+passes::PlantModelInfo::Joint joint_info(const dynamics::Model& model, std::size_t j) {
+  using dynamics::JointType;
+  ir::JointKind kind = ir::JointKind::revolute;
+  switch (model.bodies[j].joint.type) {
+    case JointType::revolute: kind = ir::JointKind::revolute; break;
+    case JointType::prismatic: kind = ir::JointKind::prismatic; break;
+    case JointType::spherical: kind = ir::JointKind::spherical; break;
+    case JointType::floating: kind = ir::JointKind::floating; break;
+  }
+  return {model.joint_names[j], kind, model.joint_q_index[j], model.joint_v_index[j]};
+}
+}  // namespace
+
+std::optional<passes::PlantModelInfo> load_plant_model(const fs::path& path, std::string& error) {
+  auto text = read_file(path, error);
+  if (!text) return std::nullopt;
   try {
-    const dynamics::Model model = dynamics::load_urdf(text.str(), path.filename().string());
+    const dynamics::Model model = dynamics::load_urdf(*text, path.filename().string());
     passes::PlantModelInfo info;
-    info.text = std::move(text).str();
+    info.text = std::move(*text);
     info.num_positions = model.nq;
     info.num_velocities = model.nv;
     for (std::size_t j = 0; j < model.joint_names.size(); ++j) {
-      const auto type = model.bodies[j].joint.type;
-      if (type != dynamics::JointType::revolute && type != dynamics::JointType::prismatic) {
-        info.multi_dof_joints.push_back({model.joint_names[j], dynamics::to_string(type)});
-        continue;
-      }
-      info.joints.push_back({model.joint_names[j],
-                             type == dynamics::JointType::prismatic ? ir::JointKind::prismatic
-                                                                    : ir::JointKind::revolute,
-                             model.joint_q_index[j], model.joint_v_index[j]});
+      info.joints.push_back(joint_info(model, j));
     }
+    info.links = model.body_names;
+    for (const auto& c : model.contact_points) info.contact_points.push_back(c.name);
     return info;
   } catch (const dynamics::ModelError& e) {
+    error = e.what();
+    return std::nullopt;
+  }
+}
+
+std::optional<std::string> load_terrain_text(const fs::path& path, std::string& error) {
+  auto text = read_file(path, error);
+  if (!text) return std::nullopt;
+  try {
+    static_cast<void>(dynamics::load_terrain(*text, path.filename().string()));
+    return text;
+  } catch (const dynamics::TerrainError& e) {
     error = e.what();
     return std::nullopt;
   }

@@ -62,5 +62,7 @@ class Compilation {
 // The seam to the dynamics library: loads a URDF model for plant checks.
 std::optional<passes::PlantModelInfo> load_plant_model(const std::filesystem::path& path,
                                                        std::string& error);
+// Reads and checks a terrain JSON file; returns its text.
+std::optional<std::string> load_terrain_text(const std::filesystem::path& path, std::string& error);
 
 }  // namespace dyson::compiler

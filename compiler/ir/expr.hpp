@@ -21,11 +21,13 @@ std::string_view type_name(Type t);
 // `started` is false until the first step boundary, so that edges cannot fire at t = 0.
 enum class RefKind { parameter, signal, state, discrete, instance_output, sensor, time, started };
 
-enum class SensorQuantity { position, velocity };
+// A plant sensor: a joint position coordinate (index into q), a velocity coordinate (into v), or
+// a measured quantity (index into Plant::measurements).
+enum class SensorQuantity { position, velocity, measured };
 
 struct Ref {
   RefKind kind = RefKind::time;
-  int index = 0;  // parameter/signal/state/instance index; joint index for sensors
+  int index = 0;  // parameter/signal/state/instance index; q/v/measurement index for sensors
   int port = 0;   // instance_output: the module's signal index; sensor: SensorQuantity
 };
 

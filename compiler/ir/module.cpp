@@ -2,6 +2,19 @@
 
 namespace dyson::compiler::ir {
 
+std::span<const char* const> initial_settings(JointKind kind) {
+  static constexpr const char* kOneDof[] = {"q0", "v0"};
+  static constexpr const char* kFloating[] = {"x0",   "y0",  "z0",  "roll0", "pitch0",
+                                              "yaw0", "vx0", "vy0", "vz0"};
+  switch (kind) {
+    case JointKind::revolute:
+    case JointKind::prismatic: return kOneDof;
+    case JointKind::floating: return kFloating;
+    case JointKind::spherical: break;
+  }
+  return {};
+}
+
 int Module::find_signal(std::string_view n) const {
   for (std::size_t i = 0; i < signals.size(); ++i) {
     if (signals[i].name == n) return static_cast<int>(i);

@@ -5,6 +5,7 @@
 #include "compiler/ir/expr.hpp"
 
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -75,29 +76,46 @@ struct Instance {
   SourceLocation location;
 };
 
-enum class JointKind { revolute, prismatic };
+enum class JointKind { revolute, prismatic, spherical, floating };
+
+// The initial-state settings a joint of this kind takes in the plant block (`hinge.q0 = 0.3;`),
+// each also a run parameter (`--set arm.hinge.q0=0.3`): revolute and prismatic q0, v0; floating
+// x0 y0 z0 (m), roll0 pitch0 yaw0 (Z-Y-X Euler, rad), vx0 vy0 vz0 (world, m/s); spherical none
+// (it starts at the identity, at rest).
+std::span<const char* const> initial_settings(JointKind kind);
 
 // A robot model bound to the system, loaded and checked at compile time.
 struct Plant {
   std::string name;
-  std::string model_display_path;  // as the user's file names it, resolved for messages
-  std::string model_text;          // the URDF, embedded in the generated code
+  std::string model_display_path;    // as the user's file names it, resolved for messages
+  std::string model_text;            // the URDF, embedded in the generated code
+  std::string terrain_display_path;  // empty: table 7.1's flat ground
+  std::string terrain_text;          // the terrain JSON, embedded too
   int num_positions = 0;
   int num_velocities = 0;
   struct Joint {
     std::string name;
-    JointKind kind = JointKind::revolute;  // revolute: driven by `.torque`; prismatic: `.force`
+    JointKind kind = JointKind::revolute;
     int q_index = 0;
     int v_index = 0;
-    ExprPtr initial_position;  // null: 0
-    ExprPtr initial_velocity;  // null: 0
+    std::vector<ExprPtr> initial;  // per initial_settings(kind); null: 0
   };
-  std::vector<Joint> joints;  // in model order
+  std::vector<Joint> joints;  // every movable joint, in model order
+  // A measured sensor the network reads (runtime/plant_measurement.hpp), in first-use order;
+  // a sensor Ref with SensorQuantity::measured indexes this.
+  struct Measurement {
+    std::string target;    // link, contact point or ball joint
+    std::string quantity;  // "vx", "contact", "angle_x"
+    Type type = Type::real;
+  };
+  std::vector<Measurement> measurements;
   SourceLocation location;
 };
 
+// `plant.joint.torque = value;` (or `.force`, `.torque_x`): one velocity coordinate's effort.
 struct Actuator {
-  int joint = 0;
+  int coordinate = 0;  // velocity index
+  std::string name;    // "hinge.torque", for code comments and the graph
   ExprPtr value;
   SourceLocation location;
 };

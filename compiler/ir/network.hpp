@@ -46,11 +46,7 @@ struct FlatDiscreteState {
 // A FOX unit with flat names; its expressions read only fields (sensors are hoisted).
 using FlatFox = FoxBlock;
 
-struct FlatActuator {
-  int joint = 0;
-  ExprPtr value;
-  SourceLocation location;
-};
+using FlatActuator = Actuator;
 
 struct Network {
   std::string name;
@@ -61,8 +57,8 @@ struct Network {
   std::vector<FlatDiscreteState> discrete_states;
   std::vector<FlatFox> foxes;
   const Plant* plant = nullptr;
-  std::vector<int> plant_initial_position;  // per joint: flat parameter index of `.q0`
-  std::vector<int> plant_initial_velocity;  // per joint: flat parameter index of `.v0`
+  // Per plant joint, per initial_settings(kind): the flat parameter that holds it.
+  std::vector<std::vector<int>> plant_initial;
   std::vector<FlatActuator> actuators;
   std::vector<int> evaluation_order;  // signal indices; set by passes/schedule
 };

@@ -108,15 +108,34 @@ class Printer {
       case RefKind::discrete: return "held(" + network_.discrete_states[i].name + ")";
       case RefKind::time: return "time";
       case RefKind::started: return "started";
-      case RefKind::sensor: {
-        const std::string joint = network_.plant ? network_.plant->joints[i].name : "?";
-        const std::string plant = network_.plant ? network_.plant->name : "plant";
-        return plant + "." + joint +
-               (r.port == static_cast<int>(SensorQuantity::position) ? ".pos" : ".vel");
-      }
+      case RefKind::sensor: return sensor_name(r);
       case RefKind::instance_output: break;
     }
     throw InternalError("unelaborated reference printed");
+  }
+
+  // plant.joint.pos / .vel / .rate_x, or plant.target.quantity for a measured sensor.
+  std::string sensor_name(const Ref& r) const {
+    if (!network_.plant) return "plant.?";
+    const Plant& plant = *network_.plant;
+    const std::string prefix = plant.name + ".";
+    const auto quantity = static_cast<SensorQuantity>(r.port);
+    if (quantity == SensorQuantity::measured) {
+      const auto& m = plant.measurements[static_cast<std::size_t>(r.index)];
+      return prefix + m.target + "." + m.quantity;
+    }
+    for (const auto& joint : plant.joints) {
+      const int first = quantity == SensorQuantity::position ? joint.q_index : joint.v_index;
+      if (r.index < first) continue;
+      if (joint.kind == JointKind::spherical && quantity == SensorQuantity::velocity &&
+          r.index < first + 3) {
+        return prefix + joint.name + ".rate_" + "xyz"[r.index - first];
+      }
+      if (r.index == first) {
+        return prefix + joint.name + (quantity == SensorQuantity::position ? ".pos" : ".vel");
+      }
+    }
+    return prefix + "?";
   }
 
   const Network& network_;

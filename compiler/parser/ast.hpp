@@ -111,11 +111,18 @@ struct PlantSetting : x3::position_tagged {
   Expression value;
 };
 
-// plant NAME = urdf("file.urdf") { joint.q0 = ...; }
+// `, terrain = "course.json"` after the model file.
+struct PlantOption : x3::position_tagged {
+  Identifier name;
+  StringLiteral value;
+};
+
+// plant NAME = urdf("file.urdf"[, terrain = "file.json"]) { joint.q0 = ...; }
 struct Plant : x3::position_tagged {
   Identifier name;
   Identifier loader;
   StringLiteral path;
+  std::vector<PlantOption> options;
   std::vector<PlantSetting> settings;
 };
 

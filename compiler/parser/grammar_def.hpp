@@ -273,6 +273,7 @@ struct equation_class : annotate_position {};
 struct instance_class : annotate_position {};
 struct connections_class : annotate_position {};
 struct plant_setting_class : annotate_position {};
+struct plant_option_class : annotate_position {};
 struct plant_class : annotate_position {};
 struct plant_settings_class : annotate_position {};
 struct statement_class : annotate_position {};
@@ -307,6 +308,8 @@ const x3::rule<equation_class, ast::Equation> equation = "an equation";
 const x3::rule<instance_class, ast::Instance> instance = "an instance";
 const x3::rule<connections_class, std::vector<ast::Argument>> connections = "a connection list";
 const x3::rule<plant_setting_class, ast::PlantSetting> plant_setting = "a plant setting";
+const x3::rule<plant_option_class, ast::PlantOption> plant_option =
+    "an option (terrain = \"file.json\")";
 const x3::rule<plant_settings_class, std::vector<ast::PlantSetting>> plant_settings = "'{' or ';'";
 const x3::rule<plant_class, ast::Plant> plant = "a plant";
 const x3::rule<statement_class, ast::Statement> statement = "a statement";
@@ -353,8 +356,9 @@ const auto instance_def = keyword("instance") > identifier > '=' > identifier > 
 const auto plant_setting_def = path > '=' > expression > statement_end;
 const auto plant_settings_def =
     ('{' > *plant_setting > '}') | (lit(';') >> x3::attr(std::vector<ast::PlantSetting>()));
-const auto plant_def =
-    keyword("plant") > identifier > '=' > identifier > '(' > string_literal > ')' > plant_settings;
+const auto plant_option_def = identifier > '=' > string_literal;
+const auto plant_def = keyword("plant") > identifier > '=' > identifier > '(' > string_literal >
+                       *(',' > plant_option) > ')' > plant_settings;
 const auto transition_kind_def = keyword_string("when") | keyword_string("after");
 const auto transition_def = lit("->") > identifier > transition_kind > expression > statement_end;
 const auto state_item_def = transition | equation;
@@ -389,9 +393,10 @@ BOOST_SPIRIT_DEFINE(expression, or_operation, and_expression, and_operation, not
                     multiplicative, multiplicative_operation, unary, negation, power,
                     power_operation, primary, conditional, call, arguments, argument)
 BOOST_SPIRIT_DEFINE(parameter, parameters, declaration, equation, connections, instance,
-                    plant_setting, plant_settings, plant, transition_kind, transition, state_item,
-                    state_end, machine_state, machine_end, machine, fox_input, fox_inputs,
-                    fox_clause_kind, fox_clause, fox_item, fox_settings, fox_end, fox, statement,
-                    module, import, constant, item, file, statement_end, module_end, file_end)
+                    plant_setting, plant_settings, plant_option, plant, transition_kind, transition,
+                    state_item, state_end, machine_state, machine_end, machine, fox_input,
+                    fox_inputs, fox_clause_kind, fox_clause, fox_item, fox_settings, fox_end, fox,
+                    statement, module, import, constant, item, file, statement_end, module_end,
+                    file_end)
 
 }  // namespace dyson::compiler::parser::grammar

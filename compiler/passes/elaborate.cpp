@@ -209,18 +209,20 @@ ir::Network elaborate(const ir::Module& system, Diagnostics& diagnostics) {
     network.plant = &plant;
     for (const auto& joint : plant.joints) {
       const std::string base = plant.name + "." + joint.name + ".";
-      auto add = [&](const char* suffix, const ir::ExprPtr& value) {
-        network.parameters.push_back({base + suffix, ir::Type::real,
+      const auto settings = ir::initial_settings(joint.kind);
+      std::vector<int>& slots = network.plant_initial.emplace_back();
+      for (std::size_t k = 0; k < settings.size(); ++k) {
+        const ir::ExprPtr& value = joint.initial[k];
+        network.parameters.push_back({base + settings[k], ir::Type::real,
                                       value ? elaboration.rewrite(value, top)
                                             : ir::constant(0.0, ir::Type::real, plant.location),
                                       value ? value->location : plant.location});
-        return static_cast<int>(network.parameters.size()) - 1;
-      };
-      network.plant_initial_position.push_back(add("q0", joint.initial_position));
-      network.plant_initial_velocity.push_back(add("v0", joint.initial_velocity));
+        slots.push_back(static_cast<int>(network.parameters.size()) - 1);
+      }
     }
     for (const auto& a : system.actuators) {
-      network.actuators.push_back({a.joint, elaboration.rewrite(a.value, top), a.location});
+      network.actuators.push_back(
+          {a.coordinate, a.name, elaboration.rewrite(a.value, top), a.location});
     }
   }
   return network;

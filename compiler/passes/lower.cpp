@@ -3,6 +3,7 @@
 #include "compiler/passes/lower_expression.hpp"
 #include "compiler/passes/lower_fox.hpp"
 #include "compiler/passes/lower_machine.hpp"
+#include "compiler/passes/lower_plant.hpp"
 #include "runtime/name_suggestions.hpp"
 
 #include <map>
@@ -19,13 +20,12 @@ using ir::Type;
 class ModuleLowering {
  public:
   ModuleLowering(const SourceFile& file, const ast::Module& syntax, ir::Module& module,
-                 const ir::Program& program, const PlantModelLoader& load_model,
-                 Diagnostics& diagnostics)
+                 const ir::Program& program, const PlantLoaders& loaders, Diagnostics& diagnostics)
       : file_(file),
         syntax_(syntax),
         module_(module),
         program_(program),
-        load_model_(load_model),
+        loaders_(loaders),
         diagnostics_(diagnostics),
         scope_{file, module, diagnostics} {
     scope_.program = &program;
@@ -53,17 +53,18 @@ class ModuleLowering {
   const ast::Module& syntax_;
   ir::Module& module_;
   const ir::Program& program_;
-  const PlantModelLoader& load_model_;
+  const PlantLoaders& loaders_;
   Diagnostics& diagnostics_;
   Scope scope_;
   std::map<std::string, SourceLocation, std::less<>> declared_;
-  std::vector<SourceLocation> actuator_drivers_;  // per plant joint: where it is driven
-  std::vector<PlantModelInfo::Joint> model_joints_;
+  std::unique_ptr<PlantBinding> plant_;
+  // Per plant velocity coordinate: where its actuator is driven.
+  std::vector<SourceLocation> actuator_drivers_;
   // Actuator equations, lowered once every equation is registered.
   struct PendingActuator {
     const ast::Expression* value;
     SourceLocation location;
-    int joint;
+    PlantBinding::ActuatorTarget target;
   };
   std::vector<PendingActuator> pending_actuators_;
 };
@@ -215,7 +216,7 @@ void ModuleLowering::define() {
   }
   for (const auto& a : pending_actuators_) {
     if (auto e = scope_.lower_signal_expression(*a.value, -1)) {
-      module_.actuators.push_back({a.joint, e, a.location});
+      module_.actuators.push_back({a.target.coordinate, a.target.name, e, a.location});
     }
   }
   // Definitions are lowered on demand (an untyped signal takes its definition's type), so the
@@ -257,28 +258,16 @@ void ModuleLowering::lower_equation(const ast::Path& target, const ast::Expressi
     return;
   }
   if (module_.plant && head == module_.plant->name && parts.size() == 3) {
-    const std::string& joint = parts[1].name;
-    const std::string& quantity = parts[2].name;
-    const int j = scope_.find_joint(parts[1]);
-    if (j < 0) return;
-    // A revolute joint takes a torque, a prismatic one a force: the name says which it is.
-    const bool prismatic =
-        module_.plant->joints[static_cast<std::size_t>(j)].kind == ir::JointKind::prismatic;
-    const std::string actuator = prismatic ? "force" : "torque";
-    if (quantity != actuator) {
-      diagnostics_.error(at(parts[2]),
-                         "'" + head + "." + joint + "." + quantity + "' cannot be driven: joint '" +
-                             joint + "' is " + (prismatic ? "prismatic" : "revolute") +
-                             ", its actuator is '" + head + "." + joint + "." + actuator + "'");
+    const auto actuator = plant_->actuator(target);
+    if (!actuator) return;
+    auto& driver = actuator_drivers_[static_cast<std::size_t>(actuator->coordinate)];
+    if (driver.valid()) {
+      diagnostics_.error(loc, "actuator '" + head + "." + actuator->name + "' is driven twice");
+      diagnostics_.note(driver, "it is first driven here");
       return;
     }
-    if (actuator_drivers_[static_cast<std::size_t>(j)].valid()) {
-      diagnostics_.error(loc, "actuator '" + head + "." + joint + "' is driven twice");
-      diagnostics_.note(actuator_drivers_[static_cast<std::size_t>(j)], "it is first driven here");
-      return;
-    }
-    actuator_drivers_[static_cast<std::size_t>(j)] = loc;
-    pending_actuators_.push_back({&value, loc, j});
+    driver = loc;
+    pending_actuators_.push_back({&value, loc, *actuator});
     return;
   }
   const int inst = scope_.find_instance(head);
@@ -480,51 +469,25 @@ void ModuleLowering::lower_plant(const ast::Plant& syntax) {
     return;
   }
   if (!claim_name(syntax.name, "plant")) return;
-  if (syntax.loader.name != "urdf") {
-    diagnostics_.error(at(syntax.loader), "unknown model format '" + syntax.loader.name +
-                                              "'; write urdf(\"file.urdf\")");
-    return;
-  }
-  const std::filesystem::path path = file_.path().parent_path() / syntax.path.text;
-  std::string error;
-  auto info = load_model_(path, error);
-  if (!info) {
-    diagnostics_.error(at(syntax.path), "cannot load the plant model: " + error);
-    return;
-  }
-  auto plant = std::make_unique<ir::Plant>();
-  plant->name = syntax.name.name;
-  const auto display = std::filesystem::path(file_.display_name()).parent_path() / syntax.path.text;
-  plant->model_display_path = display.lexically_normal().string();
-  plant->model_text = std::move(info->text);
-  plant->num_positions = info->num_positions;
-  plant->num_velocities = info->num_velocities;
-  plant->location = at(syntax.name);
-  for (const auto& j : info->joints) {
-    plant->joints.push_back({j.name, j.kind, j.q_index, j.v_index, nullptr, nullptr});
-  }
-  model_joints_ = info->joints;
-  scope_.plant_multi_dof_joints = info->multi_dof_joints;
-  actuator_drivers_.assign(plant->joints.size(), SourceLocation{});
-  module_.plant = std::move(plant);
-  scope_.plant_joints = &model_joints_;
+  plant_ = PlantBinding::load(file_, syntax, loaders_, diagnostics_);
+  if (!plant_) return;
+  module_.plant = plant_->take_plant();
+  actuator_drivers_.assign(static_cast<std::size_t>(module_.plant->num_velocities),
+                           SourceLocation{});
+  scope_.plant = plant_.get();
 
   for (const auto& setting : syntax.settings) {
-    const auto& parts = setting.target.parts;
-    if (parts.size() != 2 || (parts[1].name != "q0" && parts[1].name != "v0")) {
-      diagnostics_.error(at(setting.target),
-                         "a plant setting is 'joint.q0 = value;' (initial position) or "
-                         "'joint.v0 = value;' (initial velocity)");
-      continue;
-    }
-    const int j = scope_.find_joint(parts[0]);
-    if (j < 0) continue;
+    const auto target = plant_->setting(setting.target);
+    if (!target) continue;
     auto value = scope_.lower_constant(setting.value, static_cast<int>(module_.parameters.size()));
     if (!value) continue;
-    auto& joint = module_.plant->joints[static_cast<std::size_t>(j)];
-    auto& slot = parts[1].name == "q0" ? joint.initial_position : joint.initial_velocity;
+    auto& joint = module_.plant->joints[static_cast<std::size_t>(target->joint)];
+    auto& slot = joint.initial[static_cast<std::size_t>(target->slot)];
     if (slot) {
-      diagnostics_.error(at(setting), "'" + joint.name + "." + parts[1].name + "' is set twice");
+      diagnostics_.error(at(setting), "'" + joint.name + "." +
+                                          ir::initial_settings(
+                                              joint.kind)[static_cast<std::size_t>(target->slot)] +
+                                          "' is set twice");
       continue;
     }
     slot = value;
@@ -533,7 +496,7 @@ void ModuleLowering::lower_plant(const ast::Plant& syntax) {
 
 }  // namespace
 
-ir::Program lower(const std::vector<ParsedFile>& files, const PlantModelLoader& load_model,
+ir::Program lower(const std::vector<ParsedFile>& files, const PlantLoaders& loaders,
                   Diagnostics& diagnostics) {
   ir::Program program;
   struct Pending {
@@ -589,7 +552,7 @@ ir::Program lower(const std::vector<ParsedFile>& files, const PlantModelLoader& 
   std::vector<std::unique_ptr<ModuleLowering>> lowerings;
   for (const auto& p : pending) {
     lowerings.push_back(std::make_unique<ModuleLowering>(*p.file, *p.syntax, *p.module, program,
-                                                         load_model, diagnostics));
+                                                         loaders, diagnostics));
     lowerings.back()->declare();
   }
   for (auto& l : lowerings) l->define_parameters();

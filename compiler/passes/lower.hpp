@@ -30,21 +30,26 @@ struct PlantModelInfo {
     int q_index;
     int v_index;
   };
-  std::vector<Joint> joints;  // the 1-DOF joints, which DND reads and drives
-  struct OtherJoint {
-    std::string name;
-    std::string type;  // "spherical", "floating"
-  };
-  std::vector<OtherJoint> multi_dof_joints;  // not readable from DND yet
+  std::vector<Joint> joints;                // every movable joint, in model order
+  std::vector<std::string> links;           // the model's bodies (fixed joints merged)
+  std::vector<std::string> contact_points;  // the URDF extension's <dyson:contact> names
 };
 // Loads a model file; on failure returns nullopt and sets `error`.
 using PlantModelLoader =
     std::function<std::optional<PlantModelInfo>(const std::filesystem::path&, std::string& error)>;
+// Reads and checks a terrain file (dynamics/terrain.hpp's JSON); returns its text, or nullopt
+// and sets `error`.
+using TerrainLoader =
+    std::function<std::optional<std::string>(const std::filesystem::path&, std::string& error)>;
+struct PlantLoaders {
+  PlantModelLoader model;
+  TerrainLoader terrain;
+};
 
 // Lowers all files of one program (the main file and everything it imports, in any order).
 // Precondition: every file parsed. Errors go to `diagnostics`; the result is complete only when
 // none were reported.
-ir::Program lower(const std::vector<ParsedFile>& files, const PlantModelLoader& load_model,
+ir::Program lower(const std::vector<ParsedFile>& files, const PlantLoaders& loaders,
                   Diagnostics& diagnostics);
 
 }  // namespace dyson::compiler::passes

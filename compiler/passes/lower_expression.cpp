@@ -1,5 +1,6 @@
 #include "compiler/passes/lower_expression.hpp"
 
+#include "compiler/passes/lower_plant.hpp"
 #include "runtime/name_suggestions.hpp"
 
 #include <algorithm>
@@ -479,8 +480,8 @@ class ExpressionLowering {
         return nullptr;
       }
       if (m.plant && head == m.plant->name) {
-        diagnostics().error(where, "'" + head + "' is the plant; read a joint's sensor, e.g. '" +
-                                       head + ".<joint>.pos'");
+        diagnostics().error(where, "'" + head + "' is the plant; read a sensor, e.g. '" + head +
+                                       ".<joint>.pos' or '" + head + ".<link>.z'");
         return nullptr;
       }
       diagnostics().error(where, "unknown name '" + head + "'" + scope_.suggest_signal(head));
@@ -530,17 +531,7 @@ class ExpressionLowering {
     }
     if (m.plant && head == m.plant->name) {
       if (constant_mode()) return not_constant(where, head + "." + p.parts[1].name);
-      const int j = scope_.find_joint(p.parts[1]);
-      if (j < 0) return nullptr;
-      const std::string quantity = p.parts.size() == 3 ? p.parts[2].name : "";
-      if (quantity != "pos" && quantity != "vel") {
-        diagnostics().error(
-            where, "a joint's sensors are '" + head + "." + p.parts[1].name + ".pos' and '.vel'");
-        return nullptr;
-      }
-      const auto q =
-          quantity == "pos" ? ir::SensorQuantity::position : ir::SensorQuantity::velocity;
-      return ir::reference({RefKind::sensor, j, static_cast<int>(q)}, Type::real, where);
+      return scope_.plant->read(p, where);
     }
     diagnostics().error(where, "unknown name '" + head + "'" + scope_.suggest_signal(head));
     return nullptr;
@@ -608,30 +599,6 @@ int Scope::find_instance(std::string_view name) const {
   for (std::size_t i = 0; i < module_.instances.size(); ++i) {
     if (module_.instances[i].name == name) return static_cast<int>(i);
   }
-  return -1;
-}
-
-int Scope::find_joint(const ast::Identifier& joint) {
-  std::vector<std::string_view> names;
-  if (plant_joints) {
-    for (std::size_t i = 0; i < plant_joints->size(); ++i) {
-      if ((*plant_joints)[i].name == joint.name) return static_cast<int>(i);
-      names.push_back((*plant_joints)[i].name);
-    }
-  }
-  for (const auto& other : plant_multi_dof_joints) {
-    if (other.name == joint.name) {
-      diagnostics_.error(located(file_, joint),
-                         "joint '" + joint.name + "' of '" + module_.plant->model_display_path +
-                             "' is " + other.type +
-                             "; DND reads and drives only revolute and prismatic joints so far");
-      return -1;
-    }
-  }
-  diagnostics_.error(located(file_, joint), "the plant model '" +
-                                                module_.plant->model_display_path +
-                                                "' has no movable joint '" + joint.name + "'" +
-                                                runtime::did_you_mean(joint.name, names));
   return -1;
 }
 

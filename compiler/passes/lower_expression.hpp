@@ -19,6 +19,8 @@ SourceLocation located(const SourceFile& file, const x3::position_tagged& node);
 std::optional<ir::Type> parse_type(const SourceFile& file, const ast::TypeName& name,
                                    Diagnostics& diagnostics);
 
+class PlantBinding;  // lower_plant.hpp
+
 struct PendingDefinition {
   const ast::Expression* value;
   SourceLocation location;  // the equation
@@ -34,8 +36,7 @@ class Scope {
   std::set<int> untyped;
   // The equation of each defined signal, lowered on demand by define().
   std::map<int, PendingDefinition> definitions;
-  const std::vector<PlantModelInfo::Joint>* plant_joints = nullptr;
-  std::vector<PlantModelInfo::OtherJoint> plant_multi_dof_joints;
+  PlantBinding* plant = nullptr;         // the system's plant, once bound
   const ir::Program* program = nullptr;  // for file-level constants
   // Blocks with named members (state machines, FOX units): `hop.x` reads the signal "hop.x".
   std::set<std::string, std::less<>> member_blocks;
@@ -51,8 +52,6 @@ class Scope {
   ir::ExprPtr lower_constant(const ast::Expression& e, int parameter_limit);
 
   int find_instance(std::string_view name) const;
-  // The plant joint's index; reports an unknown joint (with suggestions) and returns -1.
-  int find_joint(const ast::Identifier& joint);
   std::string suggest_signal(std::string_view name) const;
 
  private:

@@ -78,15 +78,26 @@ std::string trim(std::string s) {
   return b == std::string::npos ? "" : s.substr(b, e - b + 1);
 }
 
-// The generated lines worth pinning: the bodies of the functions that carry the network's meaning.
+// The generated lines worth pinning: the bodies of the functions that carry the network's meaning,
+// and what the network asks of its plant (the description and its measured sensors).
 std::vector<std::string> checkable_lines(const std::string& cpp) {
   std::vector<std::string> out;
   bool inside = false;
+  bool in_measurements = false;
+  const bool has_plant = cpp.find("kPlant{") != std::string::npos;
   for (const auto& line : lines_of(cpp)) {
+    if (line.rfind("constexpr dyson::runtime::PlantDescription", 0) == 0) out.push_back(line);
+    if (line.rfind("constexpr dyson::runtime::MeasurementRequest", 0) == 0) in_measurements = true;
+    if (in_measurements) {
+      out.push_back(trim(line));
+      in_measurements = line != "};";
+      continue;
+    }
     const bool function = line.rfind("void ", 0) == 0 || line.rfind("bool ", 0) == 0;
     if (function && (line.find("::evaluate(") != std::string::npos ||
                      line.find("::derivatives(") != std::string::npos ||
                      line.find("::initial_state(") != std::string::npos ||
+                     (has_plant && line.find("::initial_plant_state(") != std::string::npos) ||
                      line.find("::bind_parameters(") != std::string::npos ||
                      line.find("::reset(") != std::string::npos ||
                      line.find("::update(") != std::string::npos)) {

@@ -215,3 +215,50 @@ TEST(Trace, FoxUnitLearnsToCancelADisturbance) {
 }
 
 }  // namespace
+
+namespace {
+
+using dyson::test_support::read_trace;
+using dyson::test_support::WorkDirectory;
+
+// Plant sensors through a whole simulator: the falling hopper's body position and velocity are
+// ballistic, its foot is 0.015 m (the sole's half thickness) higher than the sole, and contact
+// turns on at the first sample after t = sqrt(2 drop / g), with a ground force from then on.
+TEST(Trace, PlantSensorsOfAFallingHopper) {
+  WorkDirectory work;
+  const auto file = work.file("fall.csv");
+  const auto run = work.run("tests/compiler/trace/falling_hopper.dnd",
+                            {"--until", "0.2", "--dt", "0.001", "--trace", file.string()});
+  ASSERT_EQ(run.exit_code, 0) << run.stderr_text;
+  const auto trace = read_trace(file);
+  const auto time = trace.column("time"), x = trace.column("x"), z = trace.column("z");
+  const auto vx = trace.column("vx"), vz = trace.column("vz"), pitch = trace.column("pitch");
+  const auto clearance = trace.column("clearance"), touching = trace.column("touching");
+  const auto corner = trace.column("corner"), push = trace.column("push");
+  const double g = 9.81, drop = 0.1, contact_time = std::sqrt(2.0 * drop / g);
+  std::size_t checked = 0;
+  for (std::size_t i = 0; i < time.size(); ++i) {
+    const double t = time[i];
+    if (t < contact_time) {
+      ASSERT_NEAR(x[i], 0.3 * t, 1e-9) << "t = " << t;
+      ASSERT_NEAR(z[i], 0.865 - 0.5 * g * t * t, 1e-9) << "t = " << t;
+      ASSERT_NEAR(vx[i], 0.3, 1e-9) << "t = " << t;
+      ASSERT_NEAR(vz[i], -g * t, 1e-9) << "t = " << t;
+      ASSERT_NEAR(pitch[i], 0.0, 1e-9) << "t = " << t;
+      ASSERT_NEAR(clearance[i], drop - 0.5 * g * t * t + 0.015, 1e-9) << "t = " << t;
+      ASSERT_EQ(touching[i], 0.0) << "t = " << t;
+      ASSERT_EQ(push[i], 0.0) << "t = " << t;
+      ++checked;
+    } else if (t > contact_time + 1e-3 && t < contact_time + 0.02) {
+      ASSERT_EQ(touching[i], 1.0) << "t = " << t;
+      ASSERT_GT(push[i], 0.0) << "t = " << t;
+      // Friction at the sole tips the forward-moving hopper onto its front edge soon after.
+      if (t < contact_time + 0.005) {
+        ASSERT_EQ(corner[i], 1.0) << "t = " << t;
+      }
+    }
+  }
+  EXPECT_GT(checked, 100u);
+}
+
+}  // namespace

@@ -16,6 +16,7 @@ add_executable(runtime_tests
   number_text_test.cpp
   parameter_overrides_test.cpp
   plant_model_test.cpp
+  plant_sensors_test.cpp
   run_options_test.cpp
   simulator_main_test.cpp
   simulator_test.cpp
