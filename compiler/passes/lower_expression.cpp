@@ -179,11 +179,12 @@ class ExpressionLowering {
   ExprPtr node(const x3::forward_ast<ast::Call>& c_ast) {
     const ast::Call& c = c_ast.get();
     const std::string& name = c.function.name;
+    if (name == "der") return derivative(c);
     if (const auto* b = find_block(name)) return block(c, *b, -1);
     const auto* builtin = find_function(name);
     if (!builtin) {
-      std::vector<std::string_view> names{"integrate", "pre",   "rising", "falling", "edge",
-                                          "hold",      "since", "pulse",  "gate"};
+      std::vector<std::string_view> names{"integrate", "der",  "pre",   "rising", "falling",
+                                          "edge",      "hold", "since", "pulse",  "gate"};
       for (const auto& f : kFunctions) names.push_back(f.name);
       diagnostics().error(at(c.function),
                           "unknown function '" + name + "'" + runtime::did_you_mean(name, names));
@@ -370,6 +371,62 @@ class ExpressionLowering {
     ExprPtr last =
         discrete(name, Type::real, ir::unary(Op::negate, duration, where), time, when, -1, where);
     return ir::binary(Op::less, ir::binary(Op::subtract, time, last, where), duration, where);
+  }
+
+  // der(x): the derivative of a signal that is a continuous state (`x = integrate(u, ...)`), as
+  // the solver sees it (0 where a limit holds the state). The derivative gets a signal of its
+  // own, `x.der`, which the state's derivative and every der(x) read.
+  ExprPtr derivative(const ast::Call& c) {
+    if (constant_mode()) {
+      diagnostics().error(at(c.function),
+                          "der() changes during a run: it cannot appear in a "
+                          "parameter value");
+      return nullptr;
+    }
+    const ast::Operand* o =
+        c.arguments.size() == 1 && !c.arguments[0].name ? innermost(c.arguments[0].value) : nullptr;
+    const auto* path = o ? boost::get<ast::Path>(o) : nullptr;
+    if (!path || path->parts.size() != 1) {
+      diagnostics().error(at(c), "der() takes one name: der(x), where x is a signal of " +
+                                     scope_.module_.name + " defined by integrate(...)");
+      return nullptr;
+    }
+    const std::string& x = path->parts[0].name;
+    ir::Module& m = scope_.module_;
+    const int signal = m.find_signal(x);
+    const auto pending = scope_.definitions.find(signal);
+    const ast::Operand* definition =
+        pending != scope_.definitions.end() ? innermost(*pending->second.value) : nullptr;
+    const auto* call = definition ? boost::get<x3::forward_ast<ast::Call>>(definition) : nullptr;
+    if (!call || call->get().function.name != "integrate") {
+      diagnostics().error(at(*path), "'" + x +
+                                         "' is not a continuous state: der() needs a signal "
+                                         "defined by integrate(...), e.g. 'signal " +
+                                         x + ": real = integrate(u);'");
+      if (pending != scope_.definitions.end()) {
+        diagnostics().note(pending->second.location, "'" + x + "' is defined here");
+      }
+      return nullptr;
+    }
+    if (scope_.in_progress_.count(signal)) {
+      diagnostics().error(at(c), "der(" + x + ") inside the definition of " + x +
+                                     " itself: a derivative cannot depend on itself");
+      return nullptr;
+    }
+    scope_.define(signal);
+    const ExprPtr& value = m.signals[static_cast<std::size_t>(signal)].definition;
+    if (!value || value->kind != ir::ExprKind::ref || value->ref.kind != RefKind::state) {
+      return nullptr;  // its definition had an error, already reported
+    }
+    const int state = value->ref.index;
+    auto [it, inserted] = scope_.derivative_signals_.emplace(state, -1);
+    if (inserted) {
+      ir::State& s = m.states[static_cast<std::size_t>(state)];
+      const ExprPtr rate = hidden_signal(x + ".der", s.derivative);
+      s.derivative = rate;
+      it->second = rate->ref.index;
+    }
+    return ir::reference({RefKind::signal, it->second, 0}, Type::real, at(c));
   }
 
   // A name for a block's state: the signal it defines, or `signal.blockN`.

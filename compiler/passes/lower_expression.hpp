@@ -64,6 +64,7 @@ class Scope {
   Diagnostics& diagnostics_;
   std::set<int> in_progress_;
   std::set<int> done_;
+  std::map<int, int> derivative_signals_;  // continuous state -> its `x.der` signal
   int hidden_blocks_ = 0;
 };
 

@@ -215,3 +215,29 @@ TEST(Trace, FoxUnitLearnsToCancelADisturbance) {
 }
 
 }  // namespace
+
+namespace {
+
+// der() of an integrator's output is its input: cos(t) for x = integral of cos, and for a
+// harmonic oscillator p' = q and q' = -omega^2 p, row by row, to rounding.
+TEST(Trace, DerivativeOfAnIntegratorIsItsInput) {
+  dyson::test_support::WorkDirectory work;
+  const auto file = work.file("der.csv");
+  const auto run = work.run("tests/compiler/trace/derivative.dnd",
+                            {"--until", "5", "--dt", "0.001", "--trace", file.string()});
+  ASSERT_EQ(run.exit_code, 0) << run.stderr_text;
+  const auto trace = dyson::test_support::read_trace(file);
+  const auto t = trace.column("time"), x = trace.column("x"), dx = trace.column("dx");
+  const auto p = trace.column("p"), q = trace.column("q");
+  const auto dp = trace.column("dp"), dq = trace.column("dq");
+  ASSERT_EQ(t.size(), 5001u);
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    ASSERT_NEAR(dx[i], std::cos(t[i]), 1e-12) << "t = " << t[i];
+    ASSERT_NEAR(x[i], std::sin(t[i]), 1e-9) << "t = " << t[i];
+    ASSERT_NEAR(dp[i], q[i], 1e-12) << "t = " << t[i];
+    ASSERT_NEAR(dq[i], -9.0 * p[i], 1e-12) << "t = " << t[i];
+    ASSERT_NEAR(dp[i], -3.0 * std::sin(3.0 * t[i]), 1e-8) << "t = " << t[i];
+  }
+}
+
+}  // namespace
