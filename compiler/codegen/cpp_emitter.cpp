@@ -418,7 +418,8 @@ class Emitter {
         steps.push_back(text);
         continue;
       }
-      const std::string next = expressions_.emit(*d.next);
+      std::string next = expressions_.emit(*d.next);
+      if (d.when && d.next->kind == ir::ExprKind::select) next = "(" + next + ")";
       steps.push_back("  " + slot + " = " +
                       (d.when ? expressions_.emit(*d.when) + " ? " + next + " : " + name : next) +
                       ";  // " + d.location.line_string() + "\n");

@@ -126,18 +126,24 @@ struct Transition : x3::position_tagged {
   Expression condition;
 };
 
-using StateItem = x3::variant<Transition, Equation>;
+// entry { v = expression; ... }: assignments to machine variables when the state is entered.
+struct EntryAction : x3::position_tagged {
+  std::string kind;  // "entry"
+  std::vector<Equation> assignments;
+};
+
+using StateItem = x3::variant<Transition, EntryAction, Equation>;
 
 struct MachineState : x3::position_tagged {
   Identifier name;
   std::vector<StateItem> items;
 };
 
-// machine NAME initial STATE { output ...; state S { out = ...; -> T when c; } ... }
+// machine NAME initial STATE { output ...; signal ...; state S { out = ...; -> T when c; } }
 struct Machine : x3::position_tagged {
   Identifier name;
   Identifier initial;
-  std::vector<Declaration> outputs;
+  std::vector<Declaration> members;  // outputs, and signals local to the machine
   std::vector<MachineState> states;
 };
 

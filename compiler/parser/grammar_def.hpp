@@ -278,6 +278,8 @@ struct plant_settings_class : annotate_position {};
 struct statement_class : annotate_position {};
 struct transition_class : annotate_position {};
 struct transition_kind_class;
+struct entry_action_class : annotate_position {};
+struct entry_end_class;
 struct state_item_class : annotate_position {};
 struct machine_state_class : annotate_position {};
 struct machine_class : annotate_position {};
@@ -312,6 +314,8 @@ const x3::rule<plant_class, ast::Plant> plant = "a plant";
 const x3::rule<statement_class, ast::Statement> statement = "a statement";
 const x3::rule<transition_class, ast::Transition> transition = "a transition";
 const x3::rule<transition_kind_class, std::string> transition_kind = "'when' or 'after'";
+const x3::rule<entry_action_class, ast::EntryAction> entry_action = "an entry action";
+const x3::rule<entry_end_class> entry_end = "an assignment or '}'";
 const x3::rule<state_item_class, ast::StateItem> state_item = "a transition or an equation";
 const x3::rule<machine_state_class, ast::MachineState> machine_state = "a state";
 const x3::rule<machine_class, ast::Machine> machine = "a state machine";
@@ -326,7 +330,7 @@ const x3::rule<fox_settings_class, std::vector<ast::Argument>> fox_settings = "F
 const x3::rule<fox_class, ast::Fox> fox = "a FOX unit";
 const x3::rule<fox_end_class> fox_end = "'inputs', 'gate', 'error', 'hold' or '}'";
 const x3::rule<state_end_class> state_end =
-    "an equation, a transition ('-> state when ...') or '}'";
+    "an equation, a transition ('-> state when ...'), 'entry { ... }' or '}'";
 const x3::rule<module_class, ast::Module> module = "a module";
 const x3::rule<import_class, ast::Import> import = "an import";
 const x3::rule<constant_class, ast::Constant> constant = "a constant";
@@ -357,7 +361,10 @@ const auto plant_def =
     keyword("plant") > identifier > '=' > identifier > '(' > string_literal > ')' > plant_settings;
 const auto transition_kind_def = keyword_string("when") | keyword_string("after");
 const auto transition_def = lit("->") > identifier > transition_kind > expression > statement_end;
-const auto state_item_def = transition | equation;
+// `entry` is a keyword only before '{', so a machine member may still be named entry.
+const auto entry_end_def = lit('}');
+const auto entry_action_def = (keyword_string("entry") >> '{') > *equation > entry_end;
+const auto state_item_def = transition | entry_action | equation;
 const auto state_end_def = lit('}');
 const auto machine_state_def = keyword("state") > identifier > '{' > *state_item > state_end;
 const auto machine_end_def = lit('}');
@@ -389,7 +396,8 @@ BOOST_SPIRIT_DEFINE(expression, or_operation, and_expression, and_operation, not
                     multiplicative, multiplicative_operation, unary, negation, power,
                     power_operation, primary, conditional, call, arguments, argument)
 BOOST_SPIRIT_DEFINE(parameter, parameters, declaration, equation, connections, instance,
-                    plant_setting, plant_settings, plant, transition_kind, transition, state_item,
+                    plant_setting, plant_settings, plant, transition_kind, transition, entry_end,
+                    entry_action, state_item,
                     state_end, machine_state, machine_end, machine, fox_input, fox_inputs,
                     fox_clause_kind, fox_clause, fox_item, fox_settings, fox_end, fox, statement,
                     module, import, constant, item, file, statement_end, module_end, file_end)

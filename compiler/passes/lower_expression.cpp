@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <numbers>
 #include <optional>
+#include <utility>
 
 namespace dyson::compiler::passes {
 
@@ -502,6 +503,11 @@ class ExpressionLowering {
     ir::Module& m = scope_.module_;
     if (p.parts.size() == 1) {
       if (head == "pi") return ir::constant(std::numbers::pi, Type::real, where);
+      if (const auto local = scope_.local_names.find(head); local != scope_.local_names.end()) {
+        if (constant_mode()) return not_constant(where, head);
+        return ir::reference({RefKind::signal, local->second, 0}, scope_.signal_type(local->second),
+                             where);
+      }
       if (head == "time") {
         if (constant_mode()) return not_constant(where, "time");
         return ir::reference({RefKind::time, 0, 0}, Type::real, where);
@@ -546,6 +552,12 @@ class ExpressionLowering {
     if (scope_.member_blocks.count(head)) {
       if (constant_mode()) return not_constant(where, head + "." + p.parts[1].name);
       const std::string member = head + "." + p.parts[1].name;
+      if (scope_.private_members.count(member) && scope_.active_machine != head) {
+        diagnostics().error(at(p.parts[1]), "'" + p.parts[1].name +
+                                                "' is a signal local to machine " + head +
+                                                "; declare it 'output' to read it outside");
+        return nullptr;
+      }
       const int s = p.parts.size() == 2 ? m.find_signal(member) : -1;
       if (s < 0) {
         std::vector<std::string_view> members;
@@ -626,8 +638,13 @@ void Scope::define(int signal) {
   const auto it = definitions.find(signal);
   if (it == definitions.end()) return;
   in_progress_.insert(signal);
+  // A module signal's definition does not see the locals of a machine being lowered.
+  auto locals = std::exchange(local_names, {});
+  auto machine = std::exchange(active_machine, {});
   ExpressionLowering lowering(*this, signal, -1);
   ExprPtr value = lowering.definition(*it->second.value);
+  local_names = std::move(locals);
+  active_machine = std::move(machine);
   in_progress_.erase(signal);
   done_.insert(signal);
   if (!value) return;

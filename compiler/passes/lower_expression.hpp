@@ -39,6 +39,11 @@ class Scope {
   const ir::Program* program = nullptr;  // for file-level constants
   // Blocks with named members (state machines, FOX units): `hop.x` reads the signal "hop.x".
   std::set<std::string, std::less<>> member_blocks;
+  // A machine's `signal` members ("hop.count"): readable only inside that machine, where
+  // `local_names` maps their bare names while the machine is lowered (`active_machine`).
+  std::set<std::string, std::less<>> private_members;
+  std::map<std::string, int, std::less<>> local_names;
+  std::string active_machine;
 
   // Sets a signal's definition directly (blocks built from several pieces, like machines).
   void set_definition(int signal, ir::ExprPtr value, SourceLocation where);

@@ -48,27 +48,36 @@ void declare_machine(const SourceFile& file, const ast::Machine& syntax, ir::Mod
   const std::string& name = syntax.name.name;
   const SourceLocation where = located(file, syntax.name);
   scope.member_blocks.insert(name);
-  std::set<std::string> members{"state", "time_in_state", "next"};
-  for (const auto& out : syntax.outputs) {
-    if (out.kind != "output") {
-      diagnostics.error(located(file, out),
-                        "a machine declares only outputs ('output " + out.name.name + ": real;')");
+  std::set<std::string> members{"state", "time_in_state", "next", "entering"};
+  for (const auto& member : syntax.members) {
+    if (member.kind == "input") {
+      diagnostics.error(located(file, member),
+                        "a machine declares outputs and signals, not inputs "
+                        "('output " +
+                            member.name.name + ": real;')");
       continue;
     }
-    if (!out.type) {
-      diagnostics.error(located(file, out.name), "machine output '" + out.name.name +
-                                                     "' needs a type, e.g. 'output " +
-                                                     out.name.name + ": real;'");
+    if (!member.type) {
+      diagnostics.error(located(file, member.name), "machine " + member.kind + " '" +
+                                                        member.name.name +
+                                                        "' needs a type, e.g. '" + member.kind +
+                                                        " " + member.name.name + ": real;'");
       continue;
     }
-    auto type = parse_type(file, *out.type, diagnostics);
+    auto type = parse_type(file, *member.type, diagnostics);
     if (!type) continue;
-    if (!members.insert(out.name.name).second) {
-      diagnostics.error(located(file, out.name),
-                        "machine " + name + " already has a member '" + out.name.name + "'");
+    if (member.name.name == "time" || member.name.name == "pi") {
+      diagnostics.error(located(file, member.name),
+                        "'" + member.name.name + "' is a built-in name and cannot name a member");
       continue;
     }
-    add_signal(module, name + "." + out.name.name, *type, located(file, out.name));
+    if (!members.insert(member.name.name).second) {
+      diagnostics.error(located(file, member.name),
+                        "machine " + name + " already has a member '" + member.name.name + "'");
+      continue;
+    }
+    add_signal(module, name + "." + member.name.name, *type, located(file, member.name));
+    if (member.kind == "signal") scope.private_members.insert(name + "." + member.name.name);
   }
   for (const auto& state : syntax.states) {
     if (!members.insert(state.name.name).second) {
@@ -84,142 +93,323 @@ void declare_machine(const SourceFile& file, const ast::Machine& syntax, ir::Mod
   add_signal(module, name + ".next", Type::real, where);
 }
 
-void define_machine(const SourceFile& file, const ast::Machine& syntax, ir::Module& module,
-                    Scope& scope, Diagnostics& diagnostics) {
-  const std::string& name = syntax.name.name;
-  const SourceLocation where = located(file, syntax.name);
-  const int initial = find_state(syntax, syntax.initial.name);
-  if (initial < 0) {
-    diagnostics.error(located(file, syntax.initial),
-                      "machine " + name + " has no state '" + syntax.initial.name + "'" +
-                          runtime::did_you_mean(syntax.initial.name, state_names(syntax)));
-    return;
-  }
-  auto member = [&](const std::string& n) { return module.find_signal(name + "." + n); };
-  const auto time = ir::reference({RefKind::time, 0, 0}, Type::real, where);
-  auto number = [&](double v) { return ir::constant(v, Type::real, where); };
+namespace {
 
-  // The active state's index and its entry time.
-  const int active = static_cast<int>(module.discrete_states.size());
-  module.discrete_states.push_back({name + ".active", Type::real, number(initial),
-                                    signal_ref(module, member("next"), where), nullptr, where});
-  const ExprPtr active_ref = ir::reference({RefKind::discrete, active, 0}, Type::real, where);
-  const int entered = static_cast<int>(module.discrete_states.size());
-  module.discrete_states.push_back(
-      {name + ".entered", Type::real, number(0), time,
-       ir::binary(Op::not_equal, signal_ref(module, member("next"), where), active_ref, where),
-       where});
-  const ExprPtr entered_ref = ir::reference({RefKind::discrete, entered, 0}, Type::real, where);
-  scope.set_definition(member("state"), active_ref, where);
-  scope.set_definition(member("time_in_state"), ir::binary(Op::subtract, time, entered_ref, where),
-                       where);
-  std::vector<ExprPtr> in_state;
-  for (std::size_t i = 0; i < syntax.states.size(); ++i) {
-    const int s = member(syntax.states[i].name.name);
-    ExprPtr is_active = ir::binary(Op::equal, active_ref, number(static_cast<double>(i)), where);
-    in_state.push_back(is_active);
-    if (s >= 0) scope.set_definition(s, is_active, located(file, syntax.states[i].name));
+// One machine's lowering once its signals are declared: transitions, then members.
+class MachineDefinition {
+ public:
+  MachineDefinition(const SourceFile& file, const ast::Machine& syntax, ir::Module& module,
+                    Scope& scope, Diagnostics& diagnostics)
+      : file_(file),
+        syntax_(syntax),
+        module_(module),
+        scope_(scope),
+        diagnostics_(diagnostics),
+        name_(syntax.name.name),
+        where_(located(file, syntax.name)) {}
+
+  void run() {
+    const int initial = find_state(syntax_, syntax_.initial.name);
+    if (initial < 0) {
+      diagnostics_.error(located(file_, syntax_.initial),
+                         "machine " + name_ + " has no state '" + syntax_.initial.name + "'" +
+                             runtime::did_you_mean(syntax_.initial.name, state_names(syntax_)));
+      return;
+    }
+    // The machine's signals are read inside it by their bare names.
+    for (const auto& m : syntax_.members) {
+      if (m.kind != "signal" || member(m.name.name) < 0) continue;
+      if (hides_module_name(m.name)) continue;
+      scope_.local_names[m.name.name] = member(m.name.name);
+    }
+    scope_.active_machine = name_;
+    define_state(initial);
+    define_transitions();
+    for (const auto& m : syntax_.members) {
+      if (m.kind == "input" || member(m.name.name) < 0) continue;
+      if (is_variable(m.name.name)) {
+        define_variable(m);
+      } else {
+        define_per_state(m);
+      }
+    }
+    check_targets();
+    scope_.local_names.clear();
+    scope_.active_machine.clear();
+  }
+
+ private:
+  int member(const std::string& n) const { return module_.find_signal(name_ + "." + n); }
+  ExprPtr number(double v) const { return ir::constant(v, Type::real, where_); }
+  SourceLocation at(const x3::position_tagged& node) const { return located(file_, node); }
+
+  bool hides_module_name(const ast::Identifier& id) {
+    const std::string& n = id.name;
+    const bool taken = module_.find_signal(n) >= 0 || module_.find_parameter(n) >= 0 ||
+                       scope_.find_instance(n) >= 0 || scope_.member_blocks.count(n) > 0 ||
+                       (scope_.program && scope_.program->find_constant(n));
+    if (taken) {
+      diagnostics_.error(at(id), "machine signal '" + n + "' would hide the '" + n + "' of " +
+                                     module_.name + "; rename one of them");
+    }
+    return taken;
+  }
+
+  // The active state's index, its entry time, and the signals that read them.
+  void define_state(int initial) {
+    const auto time = ir::reference({RefKind::time, 0, 0}, Type::real, where_);
+    const int active = static_cast<int>(module_.discrete_states.size());
+    module_.discrete_states.push_back({name_ + ".active", Type::real, number(initial),
+                                       signal_ref(module_, member("next"), where_), nullptr,
+                                       where_});
+    active_ = ir::reference({RefKind::discrete, active, 0}, Type::real, where_);
+    const int entered = static_cast<int>(module_.discrete_states.size());
+    module_.discrete_states.push_back(
+        {name_ + ".entered", Type::real, number(0), time,
+         ir::binary(Op::not_equal, signal_ref(module_, member("next"), where_), active_, where_),
+         where_});
+    const ExprPtr entered_ref = ir::reference({RefKind::discrete, entered, 0}, Type::real, where_);
+    scope_.set_definition(member("state"), active_, where_);
+    scope_.set_definition(member("time_in_state"),
+                          ir::binary(Op::subtract, time, entered_ref, where_), where_);
+    for (std::size_t i = 0; i < syntax_.states.size(); ++i) {
+      const int s = member(syntax_.states[i].name.name);
+      ExprPtr is_active = ir::binary(Op::equal, active_, number(static_cast<double>(i)), where_);
+      in_state_.push_back(is_active);
+      if (s >= 0) scope_.set_definition(s, is_active, located(file_, syntax_.states[i].name));
+    }
   }
 
   // Transitions: in each state, the first whose guard holds; otherwise stay.
-  ExprPtr next = active_ref;
-  for (std::size_t i = syntax.states.size(); i-- > 0;) {
-    ExprPtr choice = active_ref;
-    const auto& items = syntax.states[i].items;
-    for (std::size_t k = items.size(); k-- > 0;) {
-      const auto* t = boost::get<ast::Transition>(&items[k]);
-      if (!t) continue;
-      const int target = find_state(syntax, t->target.name);
-      if (target < 0) {
-        diagnostics.error(located(file, t->target),
-                          "machine " + name + " has no state '" + t->target.name + "'" +
-                              runtime::did_you_mean(t->target.name, state_names(syntax)));
-        continue;
-      }
-      ExprPtr guard = scope.lower_signal_expression(t->condition, -1);
-      if (!guard) continue;
-      if (t->kind == "after") {
-        if (guard->type != Type::real) {
-          diagnostics.error(located(file, t->condition), "'after' needs a duration (s)");
+  void define_transitions() {
+    ExprPtr next = active_;
+    for (std::size_t i = syntax_.states.size(); i-- > 0;) {
+      ExprPtr choice = active_;
+      const auto& items = syntax_.states[i].items;
+      for (std::size_t k = items.size(); k-- > 0;) {
+        const auto* t = boost::get<ast::Transition>(&items[k]);
+        if (!t) continue;
+        const int target = find_state(syntax_, t->target.name);
+        if (target < 0) {
+          diagnostics_.error(located(file_, t->target),
+                             "machine " + name_ + " has no state '" + t->target.name + "'" +
+                                 runtime::did_you_mean(t->target.name, state_names(syntax_)));
           continue;
         }
-        // Half a nanosecond of slack, so that `after 0.1 s` on a 1 ms grid takes exactly 100
-        // steps rather than 101 when t - entered rounds to 0.09999999999999998.
-        guard = ir::binary(Op::greater_equal,
-                           ir::binary(Op::add, signal_ref(module, member("time_in_state"), where),
-                                      number(kAfterTolerance), where),
-                           guard, where);
-      } else if (guard->type != Type::boolean) {
-        diagnostics.error(located(file, t->condition),
-                          "a transition's 'when' needs a bool condition, but this is real");
-        continue;
+        ExprPtr guard = scope_.lower_signal_expression(t->condition, -1);
+        if (!guard) continue;
+        if (t->kind == "after") {
+          if (guard->type != Type::real) {
+            diagnostics_.error(located(file_, t->condition), "'after' needs a duration (s)");
+            continue;
+          }
+          // Half a nanosecond of slack, so that `after 0.1 s` on a 1 ms grid takes exactly 100
+          // steps rather than 101 when t - entered rounds to 0.09999999999999998.
+          guard =
+              ir::binary(Op::greater_equal,
+                         ir::binary(Op::add, signal_ref(module_, member("time_in_state"), where_),
+                                    number(kAfterTolerance), where_),
+                         guard, where_);
+        } else if (guard->type != Type::boolean) {
+          diagnostics_.error(located(file_, t->condition),
+                             "a transition's 'when' needs a bool condition, but this is real");
+          continue;
+        }
+        choice = ir::select(guard, number(target), choice, located(file_, *t));
       }
-      choice = ir::select(guard, number(target), choice, located(file, *t));
+      next = ir::select(in_state_[i], choice, next, where_);
     }
-    next = ir::select(in_state[i], choice, next, where);
+    scope_.set_definition(member("next"), next, where_);
   }
-  scope.set_definition(member("next"), next, where);
 
-  // Outputs: the active state's equation, or the declaration's value.
-  for (const auto& out : syntax.outputs) {
-    const int signal = member(out.name.name);
-    if (signal < 0 || out.kind != "output") continue;
-    const Type type = module.signals[static_cast<std::size_t>(signal)].type;
-    ExprPtr fallback = out.value ? scope.lower_signal_expression(*out.value, -1) : nullptr;
+  // A member assigned in an entry action is a variable: it holds its value between entries.
+  bool is_variable(const std::string& n) const {
+    for (const auto& state : syntax_.states) {
+      for (const auto& item : state.items) {
+        const auto* entry = boost::get<ast::EntryAction>(&item);
+        if (!entry) continue;
+        for (const auto& a : entry->assignments) {
+          if (a.target.parts.size() == 1 && a.target.parts[0].name == n) return true;
+        }
+      }
+    }
+    return false;
+  }
+
+  // `m.entering`: true at the boundary where a state is entered, the first one included (the
+  // initial state is entered at the first step boundary, unless the machine leaves it at once).
+  ExprPtr entering() {
+    if (entering_) return entering_;
+    const int s = add_signal(module_, name_ + ".entering", Type::boolean, where_);
+    const auto started = ir::reference({RefKind::started, 0, 0}, Type::boolean, where_);
+    scope_.set_definition(
+        s,
+        ir::binary(
+            Op::logical_or,
+            ir::binary(Op::not_equal, signal_ref(module_, member("next"), where_), active_, where_),
+            ir::unary(Op::logical_not, started, where_), where_),
+        where_);
+    entering_ = signal_ref(module_, s, where_);
+    return entering_;
+  }
+
+  // A variable: a discrete state that takes the entered state's assignment at that boundary.
+  void define_variable(const ast::Declaration& declaration) {
+    const std::string& n = declaration.name.name;
+    const int signal = member(n);
+    const Type type = module_.signals[static_cast<std::size_t>(signal)].type;
+    // After an error a placeholder keeps the member from being reported again as undefined.
+    const auto placeholder = [&] {
+      scope_.set_definition(signal, ir::constant(0, type, where_), at(declaration.name));
+    };
+    if (!declaration.value) {
+      diagnostics_.error(at(declaration.name),
+                         "'" + n + "' is assigned on entry, so it is a variable of machine " +
+                             name_ + " and needs an initial value, e.g. '" + declaration.kind +
+                             " " + n + ": real = 0;'");
+      placeholder();
+      return;
+    }
+    ExprPtr initial =
+        scope_.lower_constant(*declaration.value, static_cast<int>(module_.parameters.size()));
+    if (!initial) {
+      placeholder();
+      return;
+    }
+    if (type == Type::boolean && initial->type != Type::boolean) {
+      diagnostics_.error(at(*declaration.value), "'" + n + "' is bool, but this is real");
+      placeholder();
+      return;
+    }
+    const int index = static_cast<int>(module_.discrete_states.size());
+    module_.discrete_states.push_back(
+        {name_ + "." + n + ".state", type, initial, nullptr, entering(), at(declaration.name)});
+    const ExprPtr held = ir::reference({RefKind::discrete, index, 0}, type, at(declaration.name));
+    const ExprPtr next_state = signal_ref(module_, member("next"), where_);
+    ExprPtr next = held;
+    for (std::size_t i = syntax_.states.size(); i-- > 0;) {
+      ExprPtr here;
+      for (const auto& item : syntax_.states[i].items) {
+        const auto* entry = boost::get<ast::EntryAction>(&item);
+        if (!entry) continue;
+        for (const auto& a : entry->assignments) {
+          if (a.target.parts.size() != 1 || a.target.parts[0].name != n) continue;
+          if (here) {
+            diagnostics_.error(at(a), "'" + n + "' is assigned twice on entry to state " +
+                                          syntax_.states[i].name.name);
+            continue;
+          }
+          here = scope_.lower_signal_expression(a.value, -1);
+          if (here && type == Type::boolean && here->type != Type::boolean) {
+            diagnostics_.error(at(a.value), "'" + n + "' is bool, but this is real");
+            here = nullptr;
+          }
+        }
+      }
+      if (!here) continue;
+      next = ir::select(ir::binary(Op::equal, next_state, number(static_cast<double>(i)), where_),
+                        here, next, here->location);
+    }
+    module_.discrete_states[static_cast<std::size_t>(index)].next = next;
+    scope_.set_definition(signal, held, at(declaration.name));
+    // An equation in a state would make it a per-state value as well: one or the other.
+    for (const auto& state : syntax_.states) {
+      for (const auto& item : state.items) {
+        const auto* e = boost::get<ast::Equation>(&item);
+        if (e && e->target.parts.size() == 1 && e->target.parts[0].name == n) {
+          diagnostics_.error(at(*e), "'" + n + "' is assigned on entry, so it is a variable of " +
+                                         "machine " + name_ +
+                                         "; it cannot also be defined in state " + state.name.name);
+        }
+      }
+    }
+  }
+
+  // A per-state member: the active state's equation, or the declaration's value.
+  void define_per_state(const ast::Declaration& declaration) {
+    const std::string& n = declaration.name.name;
+    const int signal = member(n);
+    const Type type = module_.signals[static_cast<std::size_t>(signal)].type;
+    ExprPtr fallback =
+        declaration.value ? scope_.lower_signal_expression(*declaration.value, -1) : nullptr;
     ExprPtr value;  // the last state's value is the chain's final `else`
     bool complete = true;
-    for (std::size_t i = syntax.states.size(); i-- > 0;) {
+    for (std::size_t i = syntax_.states.size(); i-- > 0;) {
       ExprPtr here;
-      for (const auto& item : syntax.states[i].items) {
+      for (const auto& item : syntax_.states[i].items) {
         const auto* e = boost::get<ast::Equation>(&item);
-        if (!e || e->target.parts.size() != 1 || e->target.parts[0].name != out.name.name) {
-          continue;
-        }
+        if (!e || e->target.parts.size() != 1 || e->target.parts[0].name != n) continue;
         if (here) {
-          diagnostics.error(
-              located(file, *e),
-              "'" + out.name.name + "' is defined twice in state " + syntax.states[i].name.name);
+          diagnostics_.error(
+              at(*e), "'" + n + "' is defined twice in state " + syntax_.states[i].name.name);
           continue;
         }
-        here = scope.lower_signal_expression(e->value, -1);
+        here = scope_.lower_signal_expression(e->value, -1);
         if (here && type == Type::boolean && here->type != Type::boolean) {
-          diagnostics.error(located(file, e->value),
-                            "'" + out.name.name + "' is bool, but this is real");
+          diagnostics_.error(at(e->value), "'" + n + "' is bool, but this is real");
           here = nullptr;
         }
       }
       if (!here) here = fallback;
       if (!here) {
         complete = false;
-        diagnostics.error(located(file, syntax.states[i].name),
-                          "state " + syntax.states[i].name.name + " of machine " + name +
-                              " does not define output '" + out.name.name +
-                              "', and it has no default ('output " + out.name.name +
-                              ": real = value;')");
+        diagnostics_.error(located(file_, syntax_.states[i].name),
+                           "state " + syntax_.states[i].name.name + " of machine " + name_ +
+                               " does not define " + declaration.kind + " '" + n +
+                               "', and it has no default ('" + declaration.kind + " " + n +
+                               ": real = value;')");
         continue;
       }
-      value = value ? ir::select(in_state[i], here, value, here->location) : here;
+      value = value ? ir::select(in_state_[i], here, value, here->location) : here;
     }
-    // An incomplete output has been reported; a placeholder keeps it from being reported again.
-    if (!complete || !value) value = ir::constant(0, type, where);
-    scope.set_definition(signal, value, located(file, out.name));
+    // An incomplete member has been reported; a placeholder keeps it from being reported again.
+    if (!complete || !value) value = ir::constant(0, type, where_);
+    scope_.set_definition(signal, value, at(declaration.name));
   }
-  // Equations in a state may define only the machine's outputs.
-  for (const auto& state : syntax.states) {
-    for (const auto& item : state.items) {
-      const auto* e = boost::get<ast::Equation>(&item);
-      if (!e) continue;
-      const auto& parts = e->target.parts;
-      bool is_output = false;
-      for (const auto& out : syntax.outputs)
-        is_output |= parts.size() == 1 && parts[0].name == out.name.name;
-      if (!is_output) {
-        diagnostics.error(located(file, e->target), "a state can define only outputs of machine " +
-                                                        name + "; declare '" + parts[0].name +
-                                                        "' with 'output' inside the machine");
+
+  // Equations and entry assignments in a state may define only the machine's members.
+  void check_targets() {
+    auto check = [&](const ast::Equation& e, const char* how) {
+      const auto& parts = e.target.parts;
+      bool is_member = false;
+      for (const auto& m : syntax_.members) {
+        is_member |= m.kind != "input" && parts.size() == 1 && parts[0].name == m.name.name;
+      }
+      if (!is_member) {
+        diagnostics_.error(at(e.target), std::string("a state can ") + how +
+                                             " only members of machine " + name_ + "; declare '" +
+                                             parts[0].name +
+                                             "' with 'output' or 'signal' inside "
+                                             "the machine");
+      }
+    };
+    for (const auto& state : syntax_.states) {
+      for (const auto& item : state.items) {
+        if (const auto* e = boost::get<ast::Equation>(&item)) check(*e, "define");
+        if (const auto* entry = boost::get<ast::EntryAction>(&item)) {
+          for (const auto& a : entry->assignments) check(a, "assign");
+        }
       }
     }
   }
+
+  const SourceFile& file_;
+  const ast::Machine& syntax_;
+  ir::Module& module_;
+  Scope& scope_;
+  Diagnostics& diagnostics_;
+  const std::string name_;
+  const SourceLocation where_;
+  ExprPtr active_;
+  ExprPtr entering_;
+  std::vector<ExprPtr> in_state_;
+};
+
+}  // namespace
+
+void define_machine(const SourceFile& file, const ast::Machine& syntax, ir::Module& module,
+                    Scope& scope, Diagnostics& diagnostics) {
+  MachineDefinition(file, syntax, module, scope, diagnostics).run();
 }
 
 }  // namespace dyson::compiler::passes

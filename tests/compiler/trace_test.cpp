@@ -241,3 +241,49 @@ TEST(Trace, DerivativeOfAnIntegratorIsItsInput) {
 }
 
 }  // namespace
+
+namespace {
+
+// Entry actions take effect at the boundary that enters the state (shown one row later): run
+// counts its entries and samples the time of each; idle samples its entry time into a
+// machine-local variable, at the first boundary too (the initial state's entry), and its guard
+// fires at the first boundary 50.5 ms after that.
+TEST(Trace, EntryActionsSampleAtTransitions) {
+  dyson::test_support::WorkDirectory work;
+  const auto file = work.file("entries.csv");
+  const double dt = 0.001;
+  const auto run = work.run("tests/compiler/trace/entry_actions.dnd",
+                            {"--until", "2", "--dt", "0.001", "--trace", file.string()});
+  ASSERT_EQ(run.exit_code, 0) << run.stderr_text;
+  const auto trace = dyson::test_support::read_trace(file);
+  const auto time = trace.column("time"), state = trace.column("state");
+  const auto entries = trace.column("entries"), sampled = trace.column("sampled");
+  const auto armed = trace.column("idle_since");
+  ASSERT_EQ(entries[0], 0.0);
+  ASSERT_EQ(sampled[0], -1.0);
+  ASSERT_EQ(armed[0], -1.0);
+  double expected_entries = 0, expected_sampled = -1, expected_armed = 0;
+  for (std::size_t i = 1; i < time.size(); ++i) {
+    if (state[i] != state[i - 1]) {
+      const double boundary = time[i] - dt;
+      if (state[i] == 1) {
+        // The first boundary at which both conditions hold.
+        const double due = std::max(0.3, expected_armed + 0.0505);
+        EXPECT_GE(boundary, due - 1e-9) << "t = " << time[i];
+        EXPECT_LT(boundary - dt, due - 1e-9) << "t = " << time[i];
+        ++expected_entries;
+        expected_sampled = boundary;
+      }
+      if (state[i] == 0) expected_armed = boundary;
+    }
+    ASSERT_EQ(entries[i], expected_entries) << "t = " << time[i];
+    ASSERT_NEAR(sampled[i], expected_sampled, 1e-12) << "t = " << time[i];
+    ASSERT_NEAR(armed[i], expected_armed, 1e-12) << "t = " << time[i];
+  }
+  // A cycle is 0.25 s in run, 0.1 s in rest and 51 steps in idle: run is entered at 0.3,
+  // 0.701, 1.102, 1.503 and 1.904.
+  EXPECT_EQ(expected_entries, 5);
+  EXPECT_NEAR(expected_sampled, 1.904, 1e-9);
+}
+
+}  // namespace
