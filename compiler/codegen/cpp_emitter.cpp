@@ -342,7 +342,8 @@ class Emitter {
            << expressions_.emit(*in.max) << ", static_cast<int>("
            << expressions_.emit(*in.resolution) << ")}";
     }
-    out_ << "};\n    c.dt = control_period_;\n";
+    out_ << "};\n    c.dt = " << (f.period > 0 ? cpp_real_literal(f.period) : "control_period_")
+         << ";\n";
     for (const auto& [key, value] : f.settings) {
       const std::string v = expressions_.emit(*value);
       if (key == "n_a") out_ << "    c.num_association_units = static_cast<int>(" << v << ");\n";
@@ -407,14 +408,20 @@ class Emitter {
         // A FOX unit recalls its output at this boundary's inputs (docs/fox.md).
         const auto& f = network_.foxes[static_cast<std::size_t>(d.fox)];
         const std::string n = CppNames::mangle(f.name);
+        // Under a sample rate it recalls only at the ticks and holds its output between them.
+        const std::string indent = d.when ? "    " : "  ";
         std::string text;
+        if (d.when) {
+          text += "  " + slot + " = " + name + ";\n  if (" + expressions_.emit(*d.when) + ") {\n";
+        }
         for (std::size_t k = 0; k < f.inputs.size(); ++k) {
-          text += "  " + n + "__inputs[" + std::to_string(k) +
+          text += indent + n + "__inputs[" + std::to_string(k) +
                   "] = " + expressions_.emit(*f.inputs[k].value) + ";\n";
         }
-        text += "  " + slot + " = " + n + "__unit->output(" + n + "__inputs" +
+        text += indent + slot + " = " + n + "__unit->output(" + n + "__inputs" +
                 (f.hold ? ", " + expressions_.emit(*f.hold) : std::string()) + ");  // " +
                 f.location.line_string() + "\n";
+        if (d.when) text += "  }\n";
         steps.push_back(text);
         continue;
       }
@@ -427,9 +434,10 @@ class Emitter {
     // Then each FOX unit learns from this boundary's error, under its gate: on the control
     // grid only (an event between its instants would train it at a rate it was not set for).
     for (const auto& f : network_.foxes) {
-      steps.push_back("  if (periodic_) " + CppNames::mangle(f.name) + "__unit->learn(" +
-                      expressions_.emit(*f.error) + ", " + expressions_.emit(*f.gate) + ");  // " +
-                      f.location.line_string() + "\n");
+      const std::string tick = f.tick ? " && " + expressions_.emit(*f.tick) : std::string();
+      steps.push_back("  if (periodic_" + tick + ") " + CppNames::mangle(f.name) +
+                      "__unit->learn(" + expressions_.emit(*f.error) + ", " +
+                      expressions_.emit(*f.gate) + ");  // " + f.location.line_string() + "\n");
     }
     for (std::size_t i = 0; i < network_.discrete_states.size(); ++i) {
       const auto& d = network_.discrete_states[i];

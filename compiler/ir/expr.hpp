@@ -18,10 +18,13 @@ std::string_view type_name(Type t);
 // continuous states, the outputs of its instances, the plant's sensors, and time. After
 // elaboration (passes/elaborate) only flat parameters, signals, states, sensors and time remain.
 // `discrete` reads a discrete block's state (its value held since the last step boundary);
-// `started` is false until the first step boundary, so that edges cannot fire at t = 0.
+// `started` is false until the first step boundary, so that edges cannot fire at t = 0; with
+// port kEdgeClock it is an edge's clock, which under a module's sample rate also needs the tick.
 enum class RefKind { parameter, signal, state, discrete, instance_output, sensor, time, started };
 
 enum class SensorQuantity { position, velocity };
+
+constexpr int kEdgeClock = 1;  // Ref::port of `started` in an edge
 
 struct Ref {
   RefKind kind = RefKind::time;

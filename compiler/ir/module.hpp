@@ -62,6 +62,10 @@ struct FoxBlock {
   std::vector<std::pair<std::string, ExprPtr>> settings;
   ExprPtr error, gate, hold;  // hold may be null
   int output = -1;            // the discrete state that holds its output
+  // Under a module sample rate (flat networks only): the unit recalls and learns only when
+  // `tick` holds, and its control period is `period` (s); null and 0 otherwise.
+  ExprPtr tick;
+  double period = 0;
   SourceLocation location;
 };
 
@@ -106,6 +110,7 @@ struct Module {
   std::string name;
   bool is_system = false;
   SourceLocation location;
+  double rate_period = 0;  // s; > 0: `rate`, its discrete blocks step at that period
   std::vector<Parameter> parameters;
   std::vector<Signal> signals;
   std::vector<State> states;

@@ -25,7 +25,7 @@ struct Path : x3::position_tagged {
 
 struct Number : x3::position_tagged {
   double value = 0;
-  std::string unit;  // "", "s" or "ms"
+  std::string unit;  // "", "s", "ms" or "Hz"
 };
 
 struct Boolean : x3::position_tagged {
@@ -178,6 +178,7 @@ struct Module : x3::position_tagged {
   std::string kind;  // "module" or "system"
   Identifier name;
   std::vector<Parameter> parameters;
+  boost::optional<Number> rate;  // rate 100 Hz, rate 10 ms
   std::vector<Statement> body;
 };
 

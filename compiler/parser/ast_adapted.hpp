@@ -31,7 +31,7 @@ BOOST_FUSION_ADAPT_STRUCT(dyson::compiler::ast::FoxInput, value, min, max, resol
 BOOST_FUSION_ADAPT_STRUCT(dyson::compiler::ast::FoxInputs, kind, inputs)
 BOOST_FUSION_ADAPT_STRUCT(dyson::compiler::ast::FoxClause, kind, value)
 BOOST_FUSION_ADAPT_STRUCT(dyson::compiler::ast::Fox, name, settings, items)
-BOOST_FUSION_ADAPT_STRUCT(dyson::compiler::ast::Module, kind, name, parameters, body)
+BOOST_FUSION_ADAPT_STRUCT(dyson::compiler::ast::Module, kind, name, parameters, rate, body)
 BOOST_FUSION_ADAPT_STRUCT(dyson::compiler::ast::Import, path)
 BOOST_FUSION_ADAPT_STRUCT(dyson::compiler::ast::Constant, name, type, value)
 BOOST_FUSION_ADAPT_STRUCT(dyson::compiler::ast::File, items)

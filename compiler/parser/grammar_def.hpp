@@ -118,7 +118,7 @@ const x3::real_parser<double, strict_real_policies> unsigned_real;
 
 struct number_class : annotate_position {};
 const x3::rule<number_class, ast::Number> number = "a number";
-// A unit of time may follow a number: `0.3 s`, `20 ms`.
+// A unit may follow a number: `0.3 s`, `20 ms`, `100 Hz`.
 const auto set_number = [](auto& ctx) {
   x3::_val(ctx).value = boost::fusion::at_c<0>(x3::_attr(ctx));
   const auto& unit = boost::fusion::at_c<1>(x3::_attr(ctx));
@@ -126,8 +126,9 @@ const auto set_number = [](auto& ctx) {
   x3::_val(ctx).id_first = offset_of(ctx);
 };
 struct time_unit_class;
-const x3::rule<time_unit_class, std::string> time_unit = "a unit of time";
-const auto time_unit_def = lexeme[(x3::string("ms") | x3::string("s")) >> !(alnum | '_')];
+const x3::rule<time_unit_class, std::string> time_unit = "a unit (s, ms or Hz)";
+const auto time_unit_def =
+    lexeme[(x3::string("ms") | x3::string("s") | x3::string("Hz")) >> !(alnum | '_')];
 const auto number_def = (lexeme[unsigned_real >> !(alpha | '_')] >> -time_unit)[set_number];
 
 struct boolean_class : annotate_position {};
@@ -300,6 +301,7 @@ struct item_class : annotate_position {};
 struct file_class : annotate_position, report_syntax_error {};
 struct statement_end_class;
 struct module_end_class;
+struct module_rate_class;
 struct file_end_class;
 
 const x3::rule<parameter_class, ast::Parameter> parameter = "a parameter";
@@ -338,6 +340,7 @@ const x3::rule<item_class, ast::Item> item = "a module, system, constant or impo
 const x3::rule<file_class, ast::File> file = "a DND file";
 const x3::rule<statement_end_class> statement_end = "';'";
 const x3::rule<module_end_class> module_end = "a statement or '}'";
+const x3::rule<module_rate_class, ast::Number> module_rate = "a sample rate ('rate 100 Hz')";
 const x3::rule<file_end_class> file_end = "'module', 'system', 'const' or 'import'";
 
 const auto statement_end_def = lit(';');
@@ -381,8 +384,10 @@ const auto fox_settings_def = connections | x3::attr(std::vector<ast::Argument>(
 const auto fox_end_def = lit('}');
 const auto fox_def = keyword("fox") > identifier > fox_settings > '{' > +fox_item > fox_end;
 const auto statement_def = declaration | instance | plant | machine | fox | equation;
+// `rate` is a keyword only between a module's parameters and its body.
+const auto module_rate_def = keyword("rate") > number;
 const auto module_def = (keyword_string("module") | keyword_string("system")) > identifier >
-                        parameters > '{' > *statement > module_end;
+                        parameters > -module_rate > '{' > *statement > module_end;
 const auto import_def = keyword("import") > string_literal > statement_end;
 const auto constant_def = keyword("const") > identifier > -(':' > type_name) > '=' > expression
                           > statement_end;
@@ -400,6 +405,7 @@ BOOST_SPIRIT_DEFINE(parameter, parameters, declaration, equation, connections, i
                     entry_action, state_item,
                     state_end, machine_state, machine_end, machine, fox_input, fox_inputs,
                     fox_clause_kind, fox_clause, fox_item, fox_settings, fox_end, fox, statement,
-                    module, import, constant, item, file, statement_end, module_end, file_end)
+                    module_rate, module, import, constant, item, file, statement_end, module_end,
+                    file_end)
 
 }  // namespace dyson::compiler::parser::grammar

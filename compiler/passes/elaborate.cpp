@@ -16,6 +16,10 @@ struct Frame {
   std::string prefix;  // "" for the system, "hold." for its instance hold
   std::vector<int> parameters, signals, states, discrete_states;
   int first_fox = 0;  // the module's FOX units are network.foxes[first_fox...]
+  // The sample rate its discrete blocks step at: the module's own, else its parent's; null and
+  // 0: every step boundary.
+  ir::ExprPtr tick;
+  double period = 0;
   std::vector<std::unique_ptr<Frame>> children;  // per instance of the module
 };
 
@@ -51,6 +55,15 @@ class Elaboration {
       frame.discrete_states.push_back(static_cast<int>(network_.discrete_states.size()));
       network_.discrete_states.push_back({frame.prefix + d.name, d.type, nullptr, nullptr, nullptr,
                                           d.location, d.fox < 0 ? -1 : frame.first_fox + d.fox});
+    }
+    // A sample rate applies to the module's discrete blocks and to those of the instances
+    // inside it that have no rate of their own.
+    if (m.rate_period > 0) {
+      frame.period = m.rate_period;
+      frame.tick = add_clock(frame.prefix, m, m.rate_period);
+    } else if (frame.parent) {
+      frame.period = frame.parent->period;
+      frame.tick = frame.parent->tick;
     }
     for (const auto& inst : m.instances) {
       for (const Frame* f = &frame; f; f = f->parent) {
@@ -114,6 +127,10 @@ class Elaboration {
       flat.initial = rewrite(d.initial, frame);
       flat.next = rewrite(d.next, frame);
       if (d.when) flat.when = rewrite(d.when, frame);
+      if (frame.tick) {
+        flat.when = flat.when ? ir::binary(ir::Op::logical_and, frame.tick, flat.when, d.location)
+                              : frame.tick;
+      }
     }
     for (std::size_t i = 0; i < m.foxes.size(); ++i) {
       const auto& f = m.foxes[i];
@@ -128,6 +145,8 @@ class Elaboration {
       flat.gate = rewrite(f.gate, frame);
       if (f.hold) flat.hold = rewrite(f.hold, frame);
       flat.output = frame.discrete_states[static_cast<std::size_t>(f.output)];
+      flat.tick = frame.tick;
+      flat.period = frame.period;
     }
     for (const auto& child : frame.children) fill(*child);
   }
@@ -151,15 +170,49 @@ class Elaboration {
                            ->signals[static_cast<std::size_t>(r.port)];
           flat.port = 0;
           break;
+        case RefKind::started:
+          // An edge under a sample rate fires only at a tick, once per crossing.
+          if (r.port == ir::kEdgeClock && frame.tick) {
+            return ir::binary(ir::Op::logical_and, std::make_shared<ir::Expr>(node), frame.tick,
+                              node.location);
+          }
+          return std::make_shared<ir::Expr>(node);
         case RefKind::sensor:
-        case RefKind::time:
-        case RefKind::started: return std::make_shared<ir::Expr>(node);
+        case RefKind::time: return std::make_shared<ir::Expr>(node);
       }
       return ir::reference(flat, node.type, node.location);
     });
   }
 
  private:
+  // A module's clock: `rate.due`, the time of its next tick, and `rate.tick`, true at the first
+  // step boundary at or after each multiple of the period (with half a nanosecond of slack, as
+  // `after`, so that a period of ten steps is exactly ten steps).
+  ir::ExprPtr add_clock(const std::string& prefix, const ir::Module& m, double period) {
+    const SourceLocation where = m.location;
+    auto number = [&](double v) { return ir::constant(v, ir::Type::real, where); };
+    const auto now =
+        ir::binary(ir::Op::add, ir::reference({RefKind::time, 0, 0}, ir::Type::real, where),
+                   number(5e-10), where);
+    const int due = static_cast<int>(network_.discrete_states.size());
+    const auto due_ref = ir::reference({RefKind::discrete, due, 0}, ir::Type::real, where);
+    const int tick = static_cast<int>(network_.signals.size());
+    network_.signals.push_back({prefix + "rate.tick", ir::Type::boolean,
+                                ir::binary(ir::Op::greater_equal, now, due_ref, where), where,
+                                m.name, prefix});
+    const auto tick_ref = ir::reference({RefKind::signal, tick, 0}, ir::Type::boolean, where);
+    const auto next = ir::binary(
+        ir::Op::multiply,
+        ir::binary(ir::Op::add,
+                   ir::call(ir::Function::floor,
+                            {ir::binary(ir::Op::divide, now, number(period), where)}, where),
+                   number(1), where),
+        number(period), where);
+    network_.discrete_states.push_back(
+        {prefix + "rate.due", ir::Type::real, number(0), next, tick_ref, where, -1});
+    return tick_ref;
+  }
+
   ir::Network& network_;
   Diagnostics& diagnostics_;
 };

@@ -41,6 +41,7 @@ class ModuleLowering {
   SourceLocation at(const x3::position_tagged& node) const { return located(file_, node); }
   bool claim_name(const ast::Identifier& name, const char* what);
   void declare_parameter(const ast::Parameter& p);
+  void declare_rate(const ast::Number& rate);
   void declare_signal(const ast::Declaration& d);
   void declare_instance(const ast::Instance& syntax);
   void connect_instance(ir::Instance& inst, const ast::Instance& syntax);
@@ -101,6 +102,22 @@ void ModuleLowering::declare_parameter(const ast::Parameter& p) {
   module_.parameters.push_back(std::move(param));
 }
 
+// `rate 100 Hz` or `rate 10 ms`: the period at which the module's discrete blocks step.
+void ModuleLowering::declare_rate(const ast::Number& rate) {
+  if (rate.unit.empty()) {
+    diagnostics_.error(at(rate), "a sample rate needs a unit: 'rate " +
+                                     std::to_string(static_cast<long long>(rate.value)) +
+                                     " Hz' (a frequency) or 'rate 10 ms' (a period)");
+    return;
+  }
+  if (!(rate.value > 0)) {
+    diagnostics_.error(at(rate), "a sample rate must be positive");
+    return;
+  }
+  module_.rate_period =
+      rate.unit == "Hz" ? 1 / rate.value : (rate.unit == "ms" ? rate.value * 1e-3 : rate.value);
+}
+
 void ModuleLowering::declare_signal(const ast::Declaration& d) {
   if (!claim_name(d.name, "signal")) return;
   ir::Signal s;
@@ -139,6 +156,7 @@ void ModuleLowering::declare_signal(const ast::Declaration& d) {
 void ModuleLowering::declare() {
   module_.location = at(syntax_.name);
   module_.is_system = syntax_.kind == "system";
+  if (syntax_.rate) declare_rate(*syntax_.rate);
   for (const auto& p : syntax_.parameters) declare_parameter(p);
   for (const auto& statement : syntax_.body) {
     if (const auto* d = boost::get<ast::Declaration>(&statement)) declare_signal(*d);

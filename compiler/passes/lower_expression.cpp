@@ -347,8 +347,8 @@ class ExpressionLowering {
           : name == "falling"
               ? ir::binary(Op::logical_and, ir::unary(Op::logical_not, now, where), before, where)
               : ir::binary(Op::not_equal, now, before, where);
-      const auto started = ir::reference({RefKind::started, 0, 0}, Type::boolean, where);
-      return ir::binary(Op::logical_and, started, change, where);
+      const auto clock = ir::reference({RefKind::started, 0, ir::kEdgeClock}, Type::boolean, where);
+      return ir::binary(Op::logical_and, clock, change, where);
     }
     if (name == "hold") {
       ExprPtr input = expression(*(*args)[0]);

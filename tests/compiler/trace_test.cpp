@@ -287,3 +287,47 @@ TEST(Trace, EntryActionsSampleAtTransitions) {
 }
 
 }  // namespace
+
+namespace {
+
+// A module at 100 Hz under a 1 kHz simulation: its pre holds the time of the last tick for ten
+// rows, its edge fires once per crossing at the first tick past it, its machine's `after 25 ms`
+// waits for the tick at 30 ms; the system's own pre still steps every row.
+TEST(Trace, ModuleSampleRateStepsItsBlocksAtTicks) {
+  dyson::test_support::WorkDirectory work;
+  const auto file = work.file("rate.csv");
+  const auto run = work.run("tests/compiler/trace/sample_rate.dnd",
+                            {"--until", "2", "--dt", "0.001", "--trace", file.string()});
+  ASSERT_EQ(run.exit_code, 0) << run.stderr_text;
+  const auto trace = dyson::test_support::read_trace(file);
+  const auto time = trace.column("time"), slow = trace.column("slow_previous");
+  const auto fast = trace.column("fast_previous"), up = trace.column("slow_up");
+  const auto phase = trace.column("slow_phase");
+  ASSERT_EQ(time.size(), 2001u);
+  ASSERT_EQ(slow[0], -1.0);
+  ASSERT_EQ(fast[0], -1.0);
+  std::vector<double> rises;
+  std::size_t last_change = 1;
+  for (std::size_t i = 1; i < time.size(); ++i) {
+    ASSERT_EQ(fast[i], time[i - 1]) << "t = " << time[i];
+    // Ticks at rows 0, 10, 20, ...; a row shows the value stored at the last tick before it.
+    ASSERT_EQ(slow[i], time[10 * ((i - 1) / 10)]) << "t = " << time[i];
+    if (up[i] != 0) {
+      EXPECT_EQ(i % 10, 0u) << "an edge fires at a tick, t = " << time[i];
+      rises.push_back(time[i]);
+    }
+    if (phase[i] != phase[i - 1]) {
+      EXPECT_EQ(i - last_change, 30u) << "t = " << time[i];
+      last_change = i;
+    }
+  }
+  ASSERT_EQ(rises.size(), 2u);  // sin(2 pi t) > 0.5 from 1/12 and 1 + 1/12 on
+  for (std::size_t k = 0; k < rises.size(); ++k) {
+    const double crossing = static_cast<double>(k) + 1.0 / 12.0;
+    EXPECT_GE(rises[k], crossing);
+    EXPECT_LT(rises[k], crossing + 0.01);
+  }
+  EXPECT_GT(last_change, 1900u);  // the machine kept blinking
+}
+
+}  // namespace
