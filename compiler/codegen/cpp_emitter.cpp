@@ -13,6 +13,7 @@ namespace {
 
 using ir::Type;
 
+// An int is held in a double (exact to 2^53), so traces and parameters treat it as a number.
 std::string cpp_type(Type t) {
   return t == Type::boolean ? "bool" : "double";
 }
@@ -204,9 +205,13 @@ class Emitter {
     for (std::size_t i = 0; i < network_.parameters.size(); ++i) {
       const auto& p = network_.parameters[i];
       const std::string value = p.default_value ? expressions_.emit(*p.default_value) : "0.0";
-      statements.push_back("  " + names_.parameter(static_cast<int>(i)) + " = p_.real(" +
-                           quoted(p.name) + ", " + value + ")" +
-                           (p.type == Type::boolean ? " != 0.0" : "") + ";  // " +
+      std::string bound = "p_.real(" + quoted(p.name) + ", " + value + ")";
+      if (p.type == Type::boolean) bound += " != 0.0";
+      // An int parameter refuses a --set value that is not whole rather than rounding it.
+      if (p.type == Type::integer) {
+        bound = "dyson::runtime::whole_parameter(" + quoted(p.name) + ", " + bound + ")";
+      }
+      statements.push_back("  " + names_.parameter(static_cast<int>(i)) + " = " + bound + ";  // " +
                            p.location.line_string() + "\n");
     }
     const auto body =

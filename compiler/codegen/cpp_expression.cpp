@@ -74,6 +74,7 @@ const char* cpp_function(ir::Function f) {
     case F::sgn: return "dyson::runtime::sgn";
     case F::sign: return "dyson::runtime::sign";
     case F::clamp: return "dyson::runtime::clamp";
+    case F::to_int: return "std::trunc";
   }
   return "?";
 }

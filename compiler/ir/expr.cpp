@@ -5,7 +5,7 @@
 namespace dyson::compiler::ir {
 
 std::string_view type_name(Type t) {
-  return t == Type::real ? "real" : "bool";
+  return t == Type::real ? "real" : (t == Type::boolean ? "bool" : "int");
 }
 
 bool is_unary(Op op) {
@@ -70,7 +70,10 @@ ExprPtr unary(Op op, ExprPtr operand, SourceLocation where) {
   require(is_unary(op) && operand, "unary() needs a unary operator and an operand");
   const bool logical = op == Op::logical_not;
   require(!logical || operand->type == Type::boolean, "'not' of a non-boolean");
-  auto e = make(ExprKind::unary, logical ? Type::boolean : Type::real, where);
+  const Type type = logical                          ? Type::boolean
+                    : operand->type == Type::integer ? Type::integer
+                                                     : Type::real;
+  auto e = make(ExprKind::unary, type, where);
   e->op = op;
   e->operands = {std::move(operand)};
   return e;
@@ -82,7 +85,12 @@ ExprPtr binary(Op op, ExprPtr lhs, ExprPtr rhs, SourceLocation where) {
     require(lhs->type == Type::boolean && rhs->type == Type::boolean, "logic on non-booleans");
   }
   const bool boolean = is_logical(op) || is_comparison(op);
-  auto e = make(ExprKind::binary, boolean ? Type::boolean : Type::real, where);
+  const bool whole =
+      (op == Op::add || op == Op::subtract || op == Op::multiply || op == Op::modulo) &&
+      is_whole(lhs->type) && is_whole(rhs->type) &&
+      (lhs->type == Type::integer || rhs->type == Type::integer);
+  auto e =
+      make(ExprKind::binary, boolean ? Type::boolean : (whole ? Type::integer : Type::real), where);
   e->op = op;
   e->operands = {std::move(lhs), std::move(rhs)};
   return e;
@@ -91,8 +99,8 @@ ExprPtr binary(Op op, ExprPtr lhs, ExprPtr rhs, SourceLocation where) {
 ExprPtr select(ExprPtr condition, ExprPtr if_true, ExprPtr if_false, SourceLocation where) {
   require(condition && if_true && if_false, "select() needs three operands");
   require(condition->type == Type::boolean, "select() condition is not boolean");
-  const Type t = (if_true->type == Type::boolean && if_false->type == Type::boolean) ? Type::boolean
-                                                                                     : Type::real;
+  const Type a = if_true->type, b = if_false->type;
+  const Type t = a == b ? a : is_whole(a) && is_whole(b) ? Type::integer : Type::real;
   auto e = make(ExprKind::select, t, where);
   e->operands = {std::move(condition), std::move(if_true), std::move(if_false)};
   return e;
@@ -100,7 +108,15 @@ ExprPtr select(ExprPtr condition, ExprPtr if_true, ExprPtr if_false, SourceLocat
 
 ExprPtr call(Function function, std::vector<ExprPtr> arguments, SourceLocation where) {
   for (const auto& a : arguments) require(a != nullptr, "call() with a missing argument");
-  auto e = make(ExprKind::call, Type::real, where);
+  // int(x) is an int; abs, min, max, clamp and sign of ints stay ints.
+  bool whole = !arguments.empty();
+  for (const auto& a : arguments) whole = whole && a->type == Type::integer;
+  const bool preserves = function == Function::abs || function == Function::min ||
+                         function == Function::max || function == Function::clamp ||
+                         function == Function::sign;
+  auto e = make(ExprKind::call,
+                function == Function::to_int || (whole && preserves) ? Type::integer : Type::real,
+                where);
   e->function = function;
   e->operands = std::move(arguments);
   return e;

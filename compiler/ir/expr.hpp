@@ -11,8 +11,13 @@
 
 namespace dyson::compiler::ir {
 
-enum class Type { real, boolean };
+// int values are whole numbers; generated code holds them in doubles, exact to 2^53.
+enum class Type { real, boolean, integer };
 std::string_view type_name(Type t);
+// Arithmetic accepts all three; bool and int are counted as numbers where a real is expected.
+inline bool is_whole(Type t) {
+  return t == Type::boolean || t == Type::integer;
+}
 
 // What a reference names. Inside a module: its parameters, signals (inputs, outputs, locals),
 // continuous states, the outputs of its instances, the plant's sensors, and time. After
@@ -75,7 +80,8 @@ enum class Function {
   hypot,
   sgn,
   sign,
-  clamp
+  clamp,
+  to_int  // int(x): x truncated towards zero, the one conversion from real to int
 };
 
 struct Expr;
@@ -102,8 +108,9 @@ std::string_view op_spelling(Op op);  // as written in DND
 // --- Factories ---------------------------------------------------------------------------------
 ExprPtr constant(double value, Type type, SourceLocation where);
 ExprPtr reference(Ref ref, Type type, SourceLocation where);
-// Arithmetic takes real or bool operands (bool counts as 0 or 1, as the thesis' tables write
-// `(not s1) * e1`); logic takes bool operands; comparisons give bool.
+// Arithmetic takes real, int or bool operands (bool counts as 0 or 1, as the thesis' tables write
+// `(not s1) * e1`); + - * % and negation of ints (or an int and a bool) give int, / and ^ give
+// real; logic takes bool operands; comparisons give bool.
 ExprPtr unary(Op op, ExprPtr operand, SourceLocation where);
 ExprPtr binary(Op op, ExprPtr lhs, ExprPtr rhs, SourceLocation where);
 ExprPtr select(ExprPtr condition, ExprPtr if_true, ExprPtr if_false, SourceLocation where);

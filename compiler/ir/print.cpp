@@ -53,6 +53,7 @@ const char* function_name(Function f) {
     case F::sgn: return "sgn";
     case F::sign: return "sign";
     case F::clamp: return "clamp";
+    case F::to_int: return "int";
   }
   return "?";
 }

@@ -160,7 +160,7 @@ const auto add_part = [](auto& ctx) {
 const auto path_def = identifier[add_part] >> *('.' > identifier[add_part]);
 
 struct type_name_class : annotate_position {};
-const x3::rule<type_name_class, ast::TypeName> type_name = "a type (real or bool)";
+const x3::rule<type_name_class, ast::TypeName> type_name = "a type (real, bool or int)";
 const auto set_type = [](auto& ctx) {
   x3::_val(ctx).name = x3::_attr(ctx).name;
   x3::_val(ctx).id_first = x3::_attr(ctx).id_first;

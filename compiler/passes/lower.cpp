@@ -176,7 +176,13 @@ void ModuleLowering::define_parameters() {
     const int index = module_.find_parameter(p.name.name);
     if (index < 0 || !p.default_value) continue;
     auto value = scope_.lower_constant(*p.default_value, index);
-    if (value) module_.parameters[static_cast<std::size_t>(index)].default_value = value;
+    auto& param = module_.parameters[static_cast<std::size_t>(index)];
+    if (value && !converts_implicitly(value->type, param.type)) {
+      diagnostics_.error(located(file_, *p.default_value),
+                         conversion_message(param.name, param.type, value->type));
+      continue;
+    }
+    if (value) param.default_value = value;
   }
   if (module_.is_system) {
     for (std::size_t i = 0; i < module_.parameters.size(); ++i) {
@@ -427,6 +433,14 @@ void ModuleLowering::connect_instance(ir::Instance& inst, const ast::Instance& s
       continue;
     }
     slot = scope_.lower_constant(a.value, static_cast<int>(module_.parameters.size()));
+    const auto& param = target->parameters[static_cast<std::size_t>(index)];
+    if (slot && !converts_implicitly(slot->type, param.type)) {
+      diagnostics_.error(located(file_, a.value),
+                         "parameter '" + param.name + "' of " + what + " is " +
+                             std::string(ir::type_name(param.type)) + ", but this is " +
+                             std::string(ir::type_name(slot->type)));
+      slot = ir::constant(0, param.type, slot->location);  // reported; not missing either
+    }
   }
   for (std::size_t i = 0; i < target->parameters.size(); ++i) {
     if (!inst.parameters[i] && !target->parameters[i].default_value) {
@@ -468,10 +482,12 @@ void ModuleLowering::connect_instance(ir::Instance& inst, const ast::Instance& s
     auto value = scope_.lower_signal_expression(a.value, -1);
     if (value) {
       const Type expected = target->signals[static_cast<std::size_t>(signal)].type;
-      if (expected == Type::boolean && value->type != Type::boolean) {
+      if (!converts_implicitly(value->type, expected)) {
         diagnostics_.error(located(file_, a.value),
                            "input '" + target->signals[static_cast<std::size_t>(signal)].name +
-                               "' of " + what + " is bool, but a real is connected");
+                               "' of " + what + " is " + std::string(ir::type_name(expected)) +
+                               ", but " + (value->type == Type::real ? "a real" : "an int") +
+                               " is connected");
         continue;
       }
       slot = value;
@@ -595,9 +611,10 @@ ir::Program lower(const std::vector<ParsedFile>& files, const PlantModelLoader& 
       if (!value) continue;
       if (c->type) {
         const auto t = parse_type(*f.source, *c->type, diagnostics);
-        if (t && *t == ir::Type::boolean && value->type != ir::Type::boolean) {
-          diagnostics.error(where,
-                            "constant '" + c->name.name + "' is bool, but its value is real");
+        if (t && !converts_implicitly(value->type, *t)) {
+          diagnostics.error(where, "constant '" + c->name.name + "' is " +
+                                       std::string(ir::type_name(*t)) + ", but its value is " +
+                                       std::string(ir::type_name(value->type)));
           continue;
         }
       }

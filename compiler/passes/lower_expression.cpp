@@ -3,6 +3,7 @@
 #include "runtime/name_suggestions.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <numbers>
 #include <optional>
 #include <utility>
@@ -23,12 +24,21 @@ std::optional<Type> parse_type(const SourceFile& file, const ast::TypeName& name
                                Diagnostics& diagnostics) {
   if (name.name == "real") return Type::real;
   if (name.name == "bool") return Type::boolean;
-  if (name.name == "int") {
-    diagnostics.error(located(file, name), "type 'int' is not implemented yet; use 'real'");
-    return std::nullopt;
-  }
-  diagnostics.error(located(file, name), "unknown type '" + name.name + "'; expected real or bool");
+  if (name.name == "int") return Type::integer;
+  diagnostics.error(located(file, name),
+                    "unknown type '" + name.name + "'; expected real, bool or int");
   return std::nullopt;
+}
+
+bool converts_implicitly(Type from, Type to) {
+  return from == to || to == Type::real || (to == Type::integer && from == Type::boolean);
+}
+
+std::string conversion_message(const std::string& name, Type to, Type from) {
+  const std::string message = "'" + name + "' is " + std::string(ir::type_name(to)) +
+                              ", but this is " + std::string(ir::type_name(from));
+  if (to == Type::boolean) return message + "; compare it with a threshold, e.g. 'x > 0'";
+  return message + "; convert it explicitly, e.g. 'int(floor(x))' (int() truncates)";
 }
 
 namespace {
@@ -52,6 +62,7 @@ constexpr BuiltinFunction kFunctions[] = {
     {"max", ir::Function::max, 2},     {"pow", ir::Function::pow, 2},
     {"hypot", ir::Function::hypot, 2}, {"sgn", ir::Function::sgn, 1},
     {"sign", ir::Function::sign, 1},   {"clamp", ir::Function::clamp, 3},
+    {"int", ir::Function::to_int, 1},
 };
 
 Op binary_op(const std::string& s) {
@@ -144,8 +155,12 @@ class ExpressionLowering {
     return boost::apply_visitor([this](const auto& node) { return this->node(node); }, o);
   }
 
+  // A literal without a unit whose value is whole is an int (`3`, `2.0`); it counts as a real
+  // wherever a real is expected.
   ExprPtr node(const ast::Number& n) {
-    return ir::constant(n.unit == "ms" ? n.value * 1e-3 : n.value, Type::real, at(n));
+    const bool whole = n.unit.empty() && n.value == std::trunc(n.value) && n.value < 9.007e15;
+    return ir::constant(n.unit == "ms" ? n.value * 1e-3 : n.value,
+                        whole ? Type::integer : Type::real, at(n));
   }
   ExprPtr node(const ast::Boolean& b) {
     return ir::constant(b.value ? 1.0 : 0.0, Type::boolean, at(b));
@@ -652,9 +667,15 @@ void Scope::define(int signal) {
   if (untyped.count(signal)) {
     s.type = value->type;
   } else if (s.type == Type::boolean && value->type != Type::boolean) {
-    diagnostics_.error(it->second.location, "'" + s.name +
-                                                "' is bool, but its definition is real; compare "
-                                                "it with a threshold, e.g. 'x > 0'");
+    diagnostics_.error(it->second.location, "'" + s.name + "' is bool, but its definition is " +
+                                                std::string(ir::type_name(value->type)) +
+                                                "; compare it with a threshold, e.g. 'x > 0'");
+    return;
+  } else if (!converts_implicitly(value->type, s.type)) {
+    diagnostics_.error(it->second.location, "'" + s.name + "' is int, but its definition is " +
+                                                std::string(ir::type_name(value->type)) +
+                                                "; convert it explicitly, e.g. 'int(floor(x))' "
+                                                "(int() truncates)");
     return;
   }
   s.definition = value;

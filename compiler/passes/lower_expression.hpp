@@ -19,6 +19,12 @@ SourceLocation located(const SourceFile& file, const x3::position_tagged& node);
 std::optional<ir::Type> parse_type(const SourceFile& file, const ast::TypeName& name,
                                    Diagnostics& diagnostics);
 
+// Whether a value of type `from` may stand where `to` is declared: bool and int count as reals,
+// bool as an int; a real never silently becomes an int or a bool, nor an int a bool.
+bool converts_implicitly(ir::Type from, ir::Type to);
+// "'name' is int, but this is real; ..." with the explicit conversion to write instead.
+std::string conversion_message(const std::string& name, ir::Type to, ir::Type from);
+
 struct PendingDefinition {
   const ast::Expression* value;
   SourceLocation location;  // the equation

@@ -199,7 +199,7 @@ class MachineDefinition {
         ExprPtr guard = scope_.lower_signal_expression(t->condition, -1);
         if (!guard) continue;
         if (t->kind == "after") {
-          if (guard->type != Type::real) {
+          if (guard->type == Type::boolean) {
             diagnostics_.error(located(file_, t->condition), "'after' needs a duration (s)");
             continue;
           }
@@ -276,8 +276,8 @@ class MachineDefinition {
       placeholder();
       return;
     }
-    if (type == Type::boolean && initial->type != Type::boolean) {
-      diagnostics_.error(at(*declaration.value), "'" + n + "' is bool, but this is real");
+    if (!converts_implicitly(initial->type, type)) {
+      diagnostics_.error(at(*declaration.value), conversion_message(n, type, initial->type));
       placeholder();
       return;
     }
@@ -300,8 +300,8 @@ class MachineDefinition {
             continue;
           }
           here = scope_.lower_signal_expression(a.value, -1);
-          if (here && type == Type::boolean && here->type != Type::boolean) {
-            diagnostics_.error(at(a.value), "'" + n + "' is bool, but this is real");
+          if (here && !converts_implicitly(here->type, type)) {
+            diagnostics_.error(at(a.value), conversion_message(n, type, here->type));
             here = nullptr;
           }
         }
@@ -345,8 +345,8 @@ class MachineDefinition {
           continue;
         }
         here = scope_.lower_signal_expression(e->value, -1);
-        if (here && type == Type::boolean && here->type != Type::boolean) {
-          diagnostics_.error(at(e->value), "'" + n + "' is bool, but this is real");
+        if (here && !converts_implicitly(here->type, type)) {
+          diagnostics_.error(at(e->value), conversion_message(n, type, here->type));
           here = nullptr;
         }
       }

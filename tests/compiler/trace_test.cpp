@@ -331,3 +331,32 @@ TEST(Trace, ModuleSampleRateStepsItsBlocksAtTicks) {
 }
 
 }  // namespace
+
+namespace {
+
+// int arithmetic is exact: the counter adds `step` once per crossing, its remainder and its
+// quotient follow; an int parameter refuses a --set value that is not whole.
+TEST(Trace, IntCounterIsExactAndRefusesRealParameters) {
+  dyson::test_support::WorkDirectory work;
+  const auto file = work.file("ints.csv");
+  auto run = work.run("tests/compiler/trace/int_counter.dnd",
+                      {"--until", "3.5", "--dt", "0.001", "--trace", file.string()});
+  ASSERT_EQ(run.exit_code, 0) << run.stderr_text;
+  const auto trace = dyson::test_support::read_trace(file);
+  const auto time = trace.column("time"), up = trace.column("up"), count = trace.column("count");
+  const auto phase = trace.column("phase"), half = trace.column("half");
+  double rises = 0;
+  for (std::size_t i = 0; i < time.size(); ++i) {
+    ASSERT_EQ(count[i], 2 * rises) << "t = " << time[i];  // pre: the edges before this row
+    ASSERT_EQ(phase[i], std::fmod(2 * rises, 3)) << "t = " << time[i];
+    ASSERT_EQ(half[i], 2 * rises / 4) << "t = " << time[i];
+    if (up[i] != 0) ++rises;
+  }
+  EXPECT_EQ(rises, 4);  // at 1/12 + k, k = 0..3
+  run = work.run("tests/compiler/trace/int_counter.dnd", {"--until", "1", "--set", "step=1.5"});
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_NE(run.stderr_text.find("parameter 'step' is an int"), std::string::npos)
+      << run.stderr_text;
+}
+
+}  // namespace
