@@ -40,9 +40,11 @@ struct Call;
 struct Unary;
 struct Conditional;
 struct Expression;
+struct VectorLiteral;
 
 using Operand = x3::variant<Number, Boolean, x3::forward_ast<Call>, Path, x3::forward_ast<Unary>,
-                            x3::forward_ast<Conditional>, x3::forward_ast<Expression>>;
+                            x3::forward_ast<Conditional>, x3::forward_ast<Expression>,
+                            x3::forward_ast<VectorLiteral>>;
 
 // One `op operand` link of a left-associative chain at one precedence level.
 struct Operation : x3::position_tagged {
@@ -62,6 +64,11 @@ struct Unary : x3::position_tagged {
 
 struct Conditional : x3::position_tagged {
   Expression condition, if_true, if_false;
+};
+
+// [a, b, c]: so far only the breakpoints and values of lookup().
+struct VectorLiteral : x3::position_tagged {
+  std::vector<Expression> items;
 };
 
 // `name = value` or a positional `value`, in calls and instance connections.

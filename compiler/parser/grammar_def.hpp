@@ -183,6 +183,7 @@ struct negation_class : annotate_position {};
 struct power_class : annotate_position {};
 struct primary_class : annotate_position {};
 struct conditional_class : annotate_position {};
+struct vector_literal_class : annotate_position {};
 struct call_class : annotate_position {};
 struct argument_class : annotate_position {};
 struct arguments_class : annotate_position {};
@@ -205,6 +206,7 @@ const x3::rule<negation_class, ast::Unary> negation = "an expression";
 const x3::rule<power_class, ast::Expression> power = "an expression";
 const x3::rule<primary_class, ast::Operand> primary = "an expression";
 const x3::rule<conditional_class, ast::Conditional> conditional = "an if-then-else expression";
+const x3::rule<vector_literal_class, ast::VectorLiteral> vector_literal = "a vector ('[1, 2, 3]')";
 const x3::rule<call_class, ast::Call> call = "a function call";
 const x3::rule<argument_class, ast::Argument> argument = "an argument";
 const x3::rule<arguments_class, std::vector<ast::Argument>> arguments = "an argument list";
@@ -244,7 +246,12 @@ const auto declaring_keyword =
             "import" | "machine" | "fox" | "const") >>
            !(alnum | '_')];
 const auto primary_def = number | boolean | conditional | call | path | ('(' > expression > ')') |
-                         (&declaring_keyword > not_a_name);
+                         vector_literal | (&declaring_keyword > not_a_name);
+const auto set_vector = [](auto& ctx) {
+  x3::_val(ctx).items = x3::_attr(ctx);
+  x3::_val(ctx).id_first = offset_of(ctx);
+};
+const auto vector_literal_def = ('[' > (expression % ',') > ']')[set_vector];
 const auto conditional_def = keyword("if") > expression > keyword("then") > expression >
                              keyword("else") > expression;
 const auto call_def = identifier >> '(' > arguments > ')';
@@ -399,7 +406,7 @@ BOOST_SPIRIT_DEFINE(comment, identifier, not_a_name, time_unit, number, boolean,
 BOOST_SPIRIT_DEFINE(expression, or_operation, and_expression, and_operation, not_expression,
                     not_operation, comparison, comparison_operation, additive, additive_operation,
                     multiplicative, multiplicative_operation, unary, negation, power,
-                    power_operation, primary, conditional, call, arguments, argument)
+                    power_operation, primary, conditional, vector_literal, call, arguments, argument)
 BOOST_SPIRIT_DEFINE(parameter, parameters, declaration, equation, connections, instance,
                     plant_setting, plant_settings, plant, transition_kind, transition, entry_end,
                     entry_action, state_item,

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 #include <optional>
+#include <sstream>
 #include <utility>
 
 namespace dyson::compiler::passes {
@@ -167,6 +168,13 @@ class ExpressionLowering {
   }
   ExprPtr node(const x3::forward_ast<ast::Expression>& e) { return expression(e.get()); }
 
+  ExprPtr node(const x3::forward_ast<ast::VectorLiteral>& v) {
+    diagnostics().error(at(v.get()),
+                        "a vector can only be an argument of lookup() so far "
+                        "(vector signals are designed: docs/language.md)");
+    return nullptr;
+  }
+
   ExprPtr node(const x3::forward_ast<ast::Unary>& u_ast) {
     const ast::Unary& u = u_ast.get();
     ExprPtr operand_value = operand(u.operand);
@@ -196,11 +204,13 @@ class ExpressionLowering {
     const ast::Call& c = c_ast.get();
     const std::string& name = c.function.name;
     if (name == "der") return derivative(c);
+    if (name == "lookup") return lookup(c);
     if (const auto* b = find_block(name)) return block(c, *b, -1);
     const auto* builtin = find_function(name);
     if (!builtin) {
-      std::vector<std::string_view> names{"integrate", "der",  "pre",   "rising", "falling",
-                                          "edge",      "hold", "since", "pulse",  "gate"};
+      std::vector<std::string_view> names{"integrate", "der",     "lookup", "pre",
+                                          "rising",    "falling", "edge",   "hold",
+                                          "since",     "pulse",   "gate"};
       for (const auto& f : kFunctions) names.push_back(f.name);
       diagnostics().error(at(c.function),
                           "unknown function '" + name + "'" + runtime::did_you_mean(name, names));
@@ -443,6 +453,122 @@ class ExpressionLowering {
       it->second = rate->ref.index;
     }
     return ir::reference({RefKind::signal, it->second, 0}, Type::real, at(c));
+  }
+
+  // The value of a constant expression of numbers (no parameters), or nullopt.
+  static std::optional<double> fold(const ir::Expr& e) {
+    if (e.kind == ir::ExprKind::constant) return e.value;
+    if (e.kind == ir::ExprKind::unary && e.op == Op::negate) {
+      if (auto v = fold(*e.operands[0])) return -*v;
+    }
+    if (e.kind == ir::ExprKind::binary) {
+      const auto a = fold(*e.operands[0]), b = fold(*e.operands[1]);
+      if (!a || !b) return std::nullopt;
+      switch (e.op) {
+        case Op::add: return *a + *b;
+        case Op::subtract: return *a - *b;
+        case Op::multiply: return *a * *b;
+        case Op::divide: return *a / *b;
+        default: return std::nullopt;
+      }
+    }
+    return std::nullopt;
+  }
+
+  // lookup(x, [x0, x1, ...], [y0, y1, ...]): piecewise-linear interpolation over breakpoints
+  // (numbers, strictly increasing, checked here), clamped to y0 below x0 and to the last value
+  // above the last breakpoint. The values may use parameters. Lowered to a chain of selects.
+  ExprPtr lookup(const ast::Call& c) {
+    const std::string usage = "lookup(x, [x0, x1, ...], [y0, y1, ...])";
+    if (c.arguments.size() != 3 || c.arguments[0].name || c.arguments[1].name ||
+        c.arguments[2].name) {
+      diagnostics().error(at(c.function), "lookup() takes three arguments: " + usage);
+      return nullptr;
+    }
+    auto vector = [&](const ast::Argument& a) -> const ast::VectorLiteral* {
+      const ast::Operand* o = innermost(a.value);
+      const auto* v = o ? boost::get<x3::forward_ast<ast::VectorLiteral>>(o) : nullptr;
+      if (!v) diagnostics().error(at(a), "lookup() needs a vector here ('[0, 1, 2]'): " + usage);
+      return v ? &v->get() : nullptr;
+    };
+    const ast::VectorLiteral* xs = vector(c.arguments[1]);
+    const ast::VectorLiteral* ys = vector(c.arguments[2]);
+    if (!xs || !ys) return nullptr;
+    if (xs->items.size() != ys->items.size() || xs->items.size() < 2) {
+      diagnostics().error(at(*ys),
+                          "lookup() needs as many values as breakpoints, at least two, "
+                          "but there are " +
+                              std::to_string(xs->items.size()) + " breakpoints and " +
+                              std::to_string(ys->items.size()) + " values");
+      return nullptr;
+    }
+    ExprPtr x = expression(c.arguments[0].value);
+    if (!x) return nullptr;
+    if (x->type == Type::boolean) {
+      diagnostics().error(at(c.arguments[0]), "lookup() needs a number to look up, not a bool");
+      return nullptr;
+    }
+    const SourceLocation where = at(c);
+    const int all_parameters = static_cast<int>(scope_.module_.parameters.size());
+    std::vector<double> breakpoints;
+    std::vector<ExprPtr> values;
+    for (std::size_t i = 0; i < xs->items.size(); ++i) {
+      ExprPtr bx = scope_.lower_constant(xs->items[i], 0);
+      ExprPtr by = scope_.lower_constant(ys->items[i], all_parameters);
+      if (!bx || !by) return nullptr;
+      const auto value = fold(*bx);
+      if (!value) {
+        diagnostics().error(located(scope_.file_, xs->items[i]),
+                            "a lookup() breakpoint must be a number (constants allowed)");
+        return nullptr;
+      }
+      if (!breakpoints.empty() && !(*value > breakpoints.back())) {
+        diagnostics().error(located(scope_.file_, xs->items[i]),
+                            "lookup() breakpoints must increase strictly, but " +
+                                cpp_number(*value) + " follows " + cpp_number(breakpoints.back()));
+        return nullptr;
+      }
+      if (by->type == Type::boolean) {
+        diagnostics().error(located(scope_.file_, ys->items[i]),
+                            "a lookup() value must be a number, not a bool");
+        return nullptr;
+      }
+      breakpoints.push_back(*value);
+      values.push_back(by);
+    }
+    // x is read once per segment: give an expression a signal of its own.
+    if (x->kind != ir::ExprKind::ref) x = hidden_signal(state_name("lookup", -1), x);
+    auto number = [&](double v) { return ir::constant(v, Type::real, where); };
+    const std::size_t n = breakpoints.size();
+    ExprPtr result = values[n - 1];
+    for (std::size_t i = n - 1; i-- > 0;) {
+      // y_i + (x - x_i) * slope_i, the slope folded when the values are numbers.
+      const auto y0 = fold(*values[i]), y1 = fold(*values[i + 1]);
+      const double dx = breakpoints[i + 1] - breakpoints[i];
+      ExprPtr slope =
+          y0 && y1
+              ? number((*y1 - *y0) / dx)
+              : ir::binary(Op::divide, ir::binary(Op::subtract, values[i + 1], values[i], where),
+                           number(dx), where);
+      // Written as it reads: `x + 1.0` for x - (-1), no `0.0 +`, no `(x - 0.0)`, no `* 0.0`.
+      const double x0 = breakpoints[i];
+      ExprPtr offset =
+          x0 == 0 ? x
+                  : ir::binary(x0 < 0 ? Op::add : Op::subtract, x, number(std::fabs(x0)), where);
+      ExprPtr segment = ir::binary(Op::multiply, offset, slope, where);
+      if (!y0 || *y0 != 0) segment = ir::binary(Op::add, values[i], segment, where);
+      if (y0 && y1 && *y0 == *y1) segment = values[i];
+      result = ir::select(ir::binary(Op::less_equal, x, number(breakpoints[i + 1]), where), segment,
+                          result, where);
+    }
+    return ir::select(ir::binary(Op::less_equal, x, number(breakpoints[0]), where), values[0],
+                      result, where);
+  }
+
+  static std::string cpp_number(double v) {
+    std::ostringstream out;
+    out << v;
+    return out.str();
   }
 
   // A name for a block's state: the signal it defines, or `signal.blockN`.

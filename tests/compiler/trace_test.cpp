@@ -360,3 +360,32 @@ TEST(Trace, IntCounterIsExactAndRefusesRealParameters) {
 }
 
 }  // namespace
+
+namespace {
+
+// Piecewise-linear interpolation of a ramp, against the table computed here, and clamped at
+// both ends; the second table's value is a parameter.
+TEST(Trace, LookupTableInterpolatesAndClamps) {
+  dyson::test_support::WorkDirectory work;
+  const auto file = work.file("lookup.csv");
+  const auto run =
+      work.run("tests/compiler/trace/lookup_table.dnd",
+               {"--until", "2", "--dt", "0.001", "--set", "scale=4", "--trace", file.string()});
+  ASSERT_EQ(run.exit_code, 0) << run.stderr_text;
+  const auto trace = dyson::test_support::read_trace(file);
+  const auto t = trace.column("time"), y = trace.column("y"), z = trace.column("z");
+  const std::vector<double> xs{-0.5, 0, 1.5, 2}, ys{1, 0, 3, -1};
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    const double x = 2 * t[i] - 1;
+    double expected = x <= xs.front() ? ys.front() : ys.back();
+    for (std::size_t k = 0; k + 1 < xs.size(); ++k) {
+      if (x > xs[k] && x <= xs[k + 1]) {
+        expected = ys[k] + (ys[k + 1] - ys[k]) * (x - xs[k]) / (xs[k + 1] - xs[k]);
+      }
+    }
+    ASSERT_NEAR(y[i], expected, 1e-12) << "t = " << t[i];
+    ASSERT_NEAR(z[i], 4 * std::clamp(x, 0.0, 1.0), 1e-12) << "t = " << t[i];
+  }
+}
+
+}  // namespace
