@@ -2,6 +2,9 @@
 #pragma once
 
 #include <cmath>
+#include <string>
+
+#include "runtime/run_error.hpp"
 
 namespace dyson::runtime {
 
@@ -45,6 +48,16 @@ inline void floating_base_state(double x, double y, double z, double roll, doubl
     v[i] = 0.0;
     v[3 + i] = r[0][i] * vx + r[1][i] * vy + r[2][i] * vz;
   }
+}
+
+// The value of an int parameter (bind_parameters() only): a real never silently becomes an int,
+// so `--set n=2.5` is refused, and so is a whole number beyond a double's exact range.
+inline double whole_parameter(const char* name, double value) {
+  if (value != std::trunc(value) || std::fabs(value) > 9007199254740992.0) {
+    throw RunError(std::string("parameter '") + name + "' is an int, but " + std::to_string(value) +
+                   " is not a whole number (within 2^53)");
+  }
+  return value;
 }
 
 }  // namespace dyson::runtime

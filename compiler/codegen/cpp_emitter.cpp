@@ -13,6 +13,7 @@ namespace {
 
 using ir::Type;
 
+// An int is held in a double (exact to 2^53), so traces and parameters treat it as a number.
 std::string cpp_type(Type t) {
   return t == Type::boolean ? "bool" : "double";
 }
@@ -224,9 +225,13 @@ class Emitter {
     for (std::size_t i = 0; i < network_.parameters.size(); ++i) {
       const auto& p = network_.parameters[i];
       const std::string value = p.default_value ? expressions_.emit(*p.default_value) : "0.0";
-      statements.push_back("  " + names_.parameter(static_cast<int>(i)) + " = p_.real(" +
-                           quoted(p.name) + ", " + value + ")" +
-                           (p.type == Type::boolean ? " != 0.0" : "") + ";  // " +
+      std::string bound = "p_.real(" + quoted(p.name) + ", " + value + ")";
+      if (p.type == Type::boolean) bound += " != 0.0";
+      // An int parameter refuses a --set value that is not whole rather than rounding it.
+      if (p.type == Type::integer) {
+        bound = "dyson::runtime::whole_parameter(" + quoted(p.name) + ", " + bound + ")";
+      }
+      statements.push_back("  " + names_.parameter(static_cast<int>(i)) + " = " + bound + ";  // " +
                            p.location.line_string() + "\n");
     }
     const auto body =
@@ -371,7 +376,8 @@ class Emitter {
            << expressions_.emit(*in.max) << ", static_cast<int>("
            << expressions_.emit(*in.resolution) << ")}";
     }
-    out_ << "};\n    c.dt = control_period_;\n";
+    out_ << "};\n    c.dt = " << (f.period > 0 ? cpp_real_literal(f.period) : "control_period_")
+         << ";\n";
     for (const auto& [key, value] : f.settings) {
       const std::string v = expressions_.emit(*value);
       if (key == "n_a") out_ << "    c.num_association_units = static_cast<int>(" << v << ");\n";
@@ -436,18 +442,25 @@ class Emitter {
         // A FOX unit recalls its output at this boundary's inputs (docs/fox.md).
         const auto& f = network_.foxes[static_cast<std::size_t>(d.fox)];
         const std::string n = CppNames::mangle(f.name);
+        // Under a sample rate it recalls only at the ticks and holds its output between them.
+        const std::string indent = d.when ? "    " : "  ";
         std::string text;
+        if (d.when) {
+          text += "  " + slot + " = " + name + ";\n  if (" + expressions_.emit(*d.when) + ") {\n";
+        }
         for (std::size_t k = 0; k < f.inputs.size(); ++k) {
-          text += "  " + n + "__inputs[" + std::to_string(k) +
+          text += indent + n + "__inputs[" + std::to_string(k) +
                   "] = " + expressions_.emit(*f.inputs[k].value) + ";\n";
         }
-        text += "  " + slot + " = " + n + "__unit->output(" + n + "__inputs" +
+        text += indent + slot + " = " + n + "__unit->output(" + n + "__inputs" +
                 (f.hold ? ", " + expressions_.emit(*f.hold) : std::string()) + ");  // " +
                 f.location.line_string() + "\n";
+        if (d.when) text += "  }\n";
         steps.push_back(text);
         continue;
       }
-      const std::string next = expressions_.emit(*d.next);
+      std::string next = expressions_.emit(*d.next);
+      if (d.when && d.next->kind == ir::ExprKind::select) next = "(" + next + ")";
       steps.push_back("  " + slot + " = " +
                       (d.when ? expressions_.emit(*d.when) + " ? " + next + " : " + name : next) +
                       ";  // " + d.location.line_string() + "\n");
@@ -455,9 +468,10 @@ class Emitter {
     // Then each FOX unit learns from this boundary's error, under its gate: on the control
     // grid only (an event between its instants would train it at a rate it was not set for).
     for (const auto& f : network_.foxes) {
-      steps.push_back("  if (periodic_) " + CppNames::mangle(f.name) + "__unit->learn(" +
-                      expressions_.emit(*f.error) + ", " + expressions_.emit(*f.gate) + ");  // " +
-                      f.location.line_string() + "\n");
+      const std::string tick = f.tick ? " && " + expressions_.emit(*f.tick) : std::string();
+      steps.push_back("  if (periodic_" + tick + ") " + CppNames::mangle(f.name) +
+                      "__unit->learn(" + expressions_.emit(*f.error) + ", " +
+                      expressions_.emit(*f.gate) + ");  // " + f.location.line_string() + "\n");
     }
     for (std::size_t i = 0; i < network_.discrete_states.size(); ++i) {
       const auto& d = network_.discrete_states[i];

@@ -25,7 +25,7 @@ struct Path : x3::position_tagged {
 
 struct Number : x3::position_tagged {
   double value = 0;
-  std::string unit;  // "", "s" or "ms"
+  std::string unit;  // "", "s", "ms" or "Hz"
 };
 
 struct Boolean : x3::position_tagged {
@@ -40,9 +40,11 @@ struct Call;
 struct Unary;
 struct Conditional;
 struct Expression;
+struct VectorLiteral;
 
 using Operand = x3::variant<Number, Boolean, x3::forward_ast<Call>, Path, x3::forward_ast<Unary>,
-                            x3::forward_ast<Conditional>, x3::forward_ast<Expression>>;
+                            x3::forward_ast<Conditional>, x3::forward_ast<Expression>,
+                            x3::forward_ast<VectorLiteral>>;
 
 // One `op operand` link of a left-associative chain at one precedence level.
 struct Operation : x3::position_tagged {
@@ -62,6 +64,11 @@ struct Unary : x3::position_tagged {
 
 struct Conditional : x3::position_tagged {
   Expression condition, if_true, if_false;
+};
+
+// [a, b, c]: so far only the breakpoints and values of lookup().
+struct VectorLiteral : x3::position_tagged {
+  std::vector<Expression> items;
 };
 
 // `name = value` or a positional `value`, in calls and instance connections.
@@ -133,18 +140,24 @@ struct Transition : x3::position_tagged {
   Expression condition;
 };
 
-using StateItem = x3::variant<Transition, Equation>;
+// entry { v = expression; ... }: assignments to machine variables when the state is entered.
+struct EntryAction : x3::position_tagged {
+  std::string kind;  // "entry"
+  std::vector<Equation> assignments;
+};
+
+using StateItem = x3::variant<Transition, EntryAction, Equation>;
 
 struct MachineState : x3::position_tagged {
   Identifier name;
   std::vector<StateItem> items;
 };
 
-// machine NAME initial STATE { output ...; state S { out = ...; -> T when c; } ... }
+// machine NAME initial STATE { output ...; signal ...; state S { out = ...; -> T when c; } }
 struct Machine : x3::position_tagged {
   Identifier name;
   Identifier initial;
-  std::vector<Declaration> outputs;
+  std::vector<Declaration> members;  // outputs, and signals local to the machine
   std::vector<MachineState> states;
 };
 
@@ -179,6 +192,7 @@ struct Module : x3::position_tagged {
   std::string kind;  // "module" or "system"
   Identifier name;
   std::vector<Parameter> parameters;
+  boost::optional<Number> rate;  // rate 100 Hz, rate 10 ms
   std::vector<Statement> body;
 };
 

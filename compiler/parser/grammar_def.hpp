@@ -118,7 +118,7 @@ const x3::real_parser<double, strict_real_policies> unsigned_real;
 
 struct number_class : annotate_position {};
 const x3::rule<number_class, ast::Number> number = "a number";
-// A unit of time may follow a number: `0.3 s`, `20 ms`.
+// A unit may follow a number: `0.3 s`, `20 ms`, `100 Hz`.
 const auto set_number = [](auto& ctx) {
   x3::_val(ctx).value = boost::fusion::at_c<0>(x3::_attr(ctx));
   const auto& unit = boost::fusion::at_c<1>(x3::_attr(ctx));
@@ -126,8 +126,9 @@ const auto set_number = [](auto& ctx) {
   x3::_val(ctx).id_first = offset_of(ctx);
 };
 struct time_unit_class;
-const x3::rule<time_unit_class, std::string> time_unit = "a unit of time";
-const auto time_unit_def = lexeme[(x3::string("ms") | x3::string("s")) >> !(alnum | '_')];
+const x3::rule<time_unit_class, std::string> time_unit = "a unit (s, ms or Hz)";
+const auto time_unit_def =
+    lexeme[(x3::string("ms") | x3::string("s") | x3::string("Hz")) >> !(alnum | '_')];
 const auto number_def = (lexeme[unsigned_real >> !(alpha | '_')] >> -time_unit)[set_number];
 
 struct boolean_class : annotate_position {};
@@ -159,7 +160,7 @@ const auto add_part = [](auto& ctx) {
 const auto path_def = identifier[add_part] >> *('.' > identifier[add_part]);
 
 struct type_name_class : annotate_position {};
-const x3::rule<type_name_class, ast::TypeName> type_name = "a type (real or bool)";
+const x3::rule<type_name_class, ast::TypeName> type_name = "a type (real, bool or int)";
 const auto set_type = [](auto& ctx) {
   x3::_val(ctx).name = x3::_attr(ctx).name;
   x3::_val(ctx).id_first = x3::_attr(ctx).id_first;
@@ -182,6 +183,7 @@ struct negation_class : annotate_position {};
 struct power_class : annotate_position {};
 struct primary_class : annotate_position {};
 struct conditional_class : annotate_position {};
+struct vector_literal_class : annotate_position {};
 struct call_class : annotate_position {};
 struct argument_class : annotate_position {};
 struct arguments_class : annotate_position {};
@@ -204,6 +206,7 @@ const x3::rule<negation_class, ast::Unary> negation = "an expression";
 const x3::rule<power_class, ast::Expression> power = "an expression";
 const x3::rule<primary_class, ast::Operand> primary = "an expression";
 const x3::rule<conditional_class, ast::Conditional> conditional = "an if-then-else expression";
+const x3::rule<vector_literal_class, ast::VectorLiteral> vector_literal = "a vector ('[1, 2, 3]')";
 const x3::rule<call_class, ast::Call> call = "a function call";
 const x3::rule<argument_class, ast::Argument> argument = "an argument";
 const x3::rule<arguments_class, std::vector<ast::Argument>> arguments = "an argument list";
@@ -243,7 +246,12 @@ const auto declaring_keyword =
             "import" | "machine" | "fox" | "const") >>
            !(alnum | '_')];
 const auto primary_def = number | boolean | conditional | call | path | ('(' > expression > ')') |
-                         (&declaring_keyword > not_a_name);
+                         vector_literal | (&declaring_keyword > not_a_name);
+const auto set_vector = [](auto& ctx) {
+  x3::_val(ctx).items = x3::_attr(ctx);
+  x3::_val(ctx).id_first = offset_of(ctx);
+};
+const auto vector_literal_def = ('[' > (expression % ',') > ']')[set_vector];
 const auto conditional_def = keyword("if") > expression > keyword("then") > expression >
                              keyword("else") > expression;
 const auto call_def = identifier >> '(' > arguments > ')';
@@ -279,6 +287,8 @@ struct plant_settings_class : annotate_position {};
 struct statement_class : annotate_position {};
 struct transition_class : annotate_position {};
 struct transition_kind_class;
+struct entry_action_class : annotate_position {};
+struct entry_end_class;
 struct state_item_class : annotate_position {};
 struct machine_state_class : annotate_position {};
 struct machine_class : annotate_position {};
@@ -299,6 +309,7 @@ struct item_class : annotate_position {};
 struct file_class : annotate_position, report_syntax_error {};
 struct statement_end_class;
 struct module_end_class;
+struct module_rate_class;
 struct file_end_class;
 
 const x3::rule<parameter_class, ast::Parameter> parameter = "a parameter";
@@ -315,6 +326,8 @@ const x3::rule<plant_class, ast::Plant> plant = "a plant";
 const x3::rule<statement_class, ast::Statement> statement = "a statement";
 const x3::rule<transition_class, ast::Transition> transition = "a transition";
 const x3::rule<transition_kind_class, std::string> transition_kind = "'when' or 'after'";
+const x3::rule<entry_action_class, ast::EntryAction> entry_action = "an entry action";
+const x3::rule<entry_end_class> entry_end = "an assignment or '}'";
 const x3::rule<state_item_class, ast::StateItem> state_item = "a transition or an equation";
 const x3::rule<machine_state_class, ast::MachineState> machine_state = "a state";
 const x3::rule<machine_class, ast::Machine> machine = "a state machine";
@@ -329,7 +342,7 @@ const x3::rule<fox_settings_class, std::vector<ast::Argument>> fox_settings = "F
 const x3::rule<fox_class, ast::Fox> fox = "a FOX unit";
 const x3::rule<fox_end_class> fox_end = "'inputs', 'gate', 'error', 'hold' or '}'";
 const x3::rule<state_end_class> state_end =
-    "an equation, a transition ('-> state when ...') or '}'";
+    "an equation, a transition ('-> state when ...'), 'entry { ... }' or '}'";
 const x3::rule<module_class, ast::Module> module = "a module";
 const x3::rule<import_class, ast::Import> import = "an import";
 const x3::rule<constant_class, ast::Constant> constant = "a constant";
@@ -337,6 +350,7 @@ const x3::rule<item_class, ast::Item> item = "a module, system, constant or impo
 const x3::rule<file_class, ast::File> file = "a DND file";
 const x3::rule<statement_end_class> statement_end = "';'";
 const x3::rule<module_end_class> module_end = "a statement or '}'";
+const x3::rule<module_rate_class, ast::Number> module_rate = "a sample rate ('rate 100 Hz')";
 const x3::rule<file_end_class> file_end = "'module', 'system', 'const' or 'import'";
 
 const auto statement_end_def = lit(';');
@@ -361,7 +375,10 @@ const auto plant_def = keyword("plant") > identifier > '=' > identifier > '(' > 
                        *(',' > plant_option) > ')' > plant_settings;
 const auto transition_kind_def = keyword_string("when") | keyword_string("after");
 const auto transition_def = lit("->") > identifier > transition_kind > expression > statement_end;
-const auto state_item_def = transition | equation;
+// `entry` is a keyword only before '{', so a machine member may still be named entry.
+const auto entry_end_def = lit('}');
+const auto entry_action_def = (keyword_string("entry") >> '{') > *equation > entry_end;
+const auto state_item_def = transition | entry_action | equation;
 const auto state_end_def = lit('}');
 const auto machine_state_def = keyword("state") > identifier > '{' > *state_item > state_end;
 const auto machine_end_def = lit('}');
@@ -378,8 +395,10 @@ const auto fox_settings_def = connections | x3::attr(std::vector<ast::Argument>(
 const auto fox_end_def = lit('}');
 const auto fox_def = keyword("fox") > identifier > fox_settings > '{' > +fox_item > fox_end;
 const auto statement_def = declaration | instance | plant | machine | fox | equation;
+// `rate` is a keyword only between a module's parameters and its body.
+const auto module_rate_def = keyword("rate") > number;
 const auto module_def = (keyword_string("module") | keyword_string("system")) > identifier >
-                        parameters > '{' > *statement > module_end;
+                        parameters > -module_rate > '{' > *statement > module_end;
 const auto import_def = keyword("import") > string_literal > statement_end;
 const auto constant_def = keyword("const") > identifier > -(':' > type_name) > '=' > expression
                           > statement_end;
@@ -391,12 +410,13 @@ BOOST_SPIRIT_DEFINE(comment, identifier, not_a_name, time_unit, number, boolean,
 BOOST_SPIRIT_DEFINE(expression, or_operation, and_expression, and_operation, not_expression,
                     not_operation, comparison, comparison_operation, additive, additive_operation,
                     multiplicative, multiplicative_operation, unary, negation, power,
-                    power_operation, primary, conditional, call, arguments, argument)
+                    power_operation, primary, conditional, vector_literal, call, arguments,
+                    argument)
 BOOST_SPIRIT_DEFINE(parameter, parameters, declaration, equation, connections, instance,
                     plant_setting, plant_settings, plant_option, plant, transition_kind, transition,
-                    state_item, state_end, machine_state, machine_end, machine, fox_input,
-                    fox_inputs, fox_clause_kind, fox_clause, fox_item, fox_settings, fox_end, fox,
-                    statement, module, import, constant, item, file, statement_end, module_end,
-                    file_end)
+                    entry_end, entry_action, state_item, state_end, machine_state, machine_end,
+                    machine, fox_input, fox_inputs, fox_clause_kind, fox_clause, fox_item,
+                    fox_settings, fox_end, fox, statement, module_rate, module, import, constant,
+                    item, file, statement_end, module_end, file_end)
 
 }  // namespace dyson::compiler::parser::grammar

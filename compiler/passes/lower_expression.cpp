@@ -4,8 +4,11 @@
 #include "runtime/name_suggestions.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <numbers>
 #include <optional>
+#include <sstream>
+#include <utility>
 
 namespace dyson::compiler::passes {
 
@@ -23,12 +26,21 @@ std::optional<Type> parse_type(const SourceFile& file, const ast::TypeName& name
                                Diagnostics& diagnostics) {
   if (name.name == "real") return Type::real;
   if (name.name == "bool") return Type::boolean;
-  if (name.name == "int") {
-    diagnostics.error(located(file, name), "type 'int' is not implemented yet; use 'real'");
-    return std::nullopt;
-  }
-  diagnostics.error(located(file, name), "unknown type '" + name.name + "'; expected real or bool");
+  if (name.name == "int") return Type::integer;
+  diagnostics.error(located(file, name),
+                    "unknown type '" + name.name + "'; expected real, bool or int");
   return std::nullopt;
+}
+
+bool converts_implicitly(Type from, Type to) {
+  return from == to || to == Type::real || (to == Type::integer && from == Type::boolean);
+}
+
+std::string conversion_message(const std::string& name, Type to, Type from) {
+  const std::string message = "'" + name + "' is " + std::string(ir::type_name(to)) +
+                              ", but this is " + std::string(ir::type_name(from));
+  if (to == Type::boolean) return message + "; compare it with a threshold, e.g. 'x > 0'";
+  return message + "; convert it explicitly, e.g. 'int(floor(x))' (int() truncates)";
 }
 
 namespace {
@@ -52,6 +64,7 @@ constexpr BuiltinFunction kFunctions[] = {
     {"max", ir::Function::max, 2},     {"pow", ir::Function::pow, 2},
     {"hypot", ir::Function::hypot, 2}, {"sgn", ir::Function::sgn, 1},
     {"sign", ir::Function::sign, 1},   {"clamp", ir::Function::clamp, 3},
+    {"int", ir::Function::to_int, 1},
 };
 
 Op binary_op(const std::string& s) {
@@ -144,13 +157,24 @@ class ExpressionLowering {
     return boost::apply_visitor([this](const auto& node) { return this->node(node); }, o);
   }
 
+  // A literal without a unit whose value is whole is an int (`3`, `2.0`); it counts as a real
+  // wherever a real is expected.
   ExprPtr node(const ast::Number& n) {
-    return ir::constant(n.unit == "ms" ? n.value * 1e-3 : n.value, Type::real, at(n));
+    const bool whole = n.unit.empty() && n.value == std::trunc(n.value) && n.value < 9.007e15;
+    return ir::constant(n.unit == "ms" ? n.value * 1e-3 : n.value,
+                        whole ? Type::integer : Type::real, at(n));
   }
   ExprPtr node(const ast::Boolean& b) {
     return ir::constant(b.value ? 1.0 : 0.0, Type::boolean, at(b));
   }
   ExprPtr node(const x3::forward_ast<ast::Expression>& e) { return expression(e.get()); }
+
+  ExprPtr node(const x3::forward_ast<ast::VectorLiteral>& v) {
+    diagnostics().error(at(v.get()),
+                        "a vector can only be an argument of lookup() so far "
+                        "(vector signals are designed: docs/language.md)");
+    return nullptr;
+  }
 
   ExprPtr node(const x3::forward_ast<ast::Unary>& u_ast) {
     const ast::Unary& u = u_ast.get();
@@ -180,11 +204,14 @@ class ExpressionLowering {
   ExprPtr node(const x3::forward_ast<ast::Call>& c_ast) {
     const ast::Call& c = c_ast.get();
     const std::string& name = c.function.name;
+    if (name == "der") return derivative(c);
+    if (name == "lookup") return lookup(c);
     if (const auto* b = find_block(name)) return block(c, *b, -1);
     const auto* builtin = find_function(name);
     if (!builtin) {
-      std::vector<std::string_view> names{"integrate", "pre",   "rising", "falling", "edge",
-                                          "hold",      "since", "pulse",  "gate"};
+      std::vector<std::string_view> names{"integrate", "der",     "lookup", "pre",
+                                          "rising",    "falling", "edge",   "hold",
+                                          "since",     "pulse",   "gate"};
       for (const auto& f : kFunctions) names.push_back(f.name);
       diagnostics().error(at(c.function),
                           "unknown function '" + name + "'" + runtime::did_you_mean(name, names));
@@ -346,8 +373,8 @@ class ExpressionLowering {
           : name == "falling"
               ? ir::binary(Op::logical_and, ir::unary(Op::logical_not, now, where), before, where)
               : ir::binary(Op::not_equal, now, before, where);
-      const auto started = ir::reference({RefKind::started, 0, 0}, Type::boolean, where);
-      return ir::binary(Op::logical_and, started, change, where);
+      const auto clock = ir::reference({RefKind::started, 0, ir::kEdgeClock}, Type::boolean, where);
+      return ir::binary(Op::logical_and, clock, change, where);
     }
     if (name == "hold") {
       ExprPtr input = expression(*(*args)[0]);
@@ -371,6 +398,178 @@ class ExpressionLowering {
     ExprPtr last =
         discrete(name, Type::real, ir::unary(Op::negate, duration, where), time, when, -1, where);
     return ir::binary(Op::less, ir::binary(Op::subtract, time, last, where), duration, where);
+  }
+
+  // der(x): the derivative of a signal that is a continuous state (`x = integrate(u, ...)`), as
+  // the solver sees it (0 where a limit holds the state). The derivative gets a signal of its
+  // own, `x.der`, which the state's derivative and every der(x) read.
+  ExprPtr derivative(const ast::Call& c) {
+    if (constant_mode()) {
+      diagnostics().error(at(c.function),
+                          "der() changes during a run: it cannot appear in a "
+                          "parameter value");
+      return nullptr;
+    }
+    const ast::Operand* o =
+        c.arguments.size() == 1 && !c.arguments[0].name ? innermost(c.arguments[0].value) : nullptr;
+    const auto* path = o ? boost::get<ast::Path>(o) : nullptr;
+    if (!path || path->parts.size() != 1) {
+      diagnostics().error(at(c), "der() takes one name: der(x), where x is a signal of " +
+                                     scope_.module_.name + " defined by integrate(...)");
+      return nullptr;
+    }
+    const std::string& x = path->parts[0].name;
+    ir::Module& m = scope_.module_;
+    const int signal = m.find_signal(x);
+    const auto pending = scope_.definitions.find(signal);
+    const ast::Operand* definition =
+        pending != scope_.definitions.end() ? innermost(*pending->second.value) : nullptr;
+    const auto* call = definition ? boost::get<x3::forward_ast<ast::Call>>(definition) : nullptr;
+    if (!call || call->get().function.name != "integrate") {
+      diagnostics().error(at(*path), "'" + x +
+                                         "' is not a continuous state: der() needs a signal "
+                                         "defined by integrate(...), e.g. 'signal " +
+                                         x + ": real = integrate(u);'");
+      if (pending != scope_.definitions.end()) {
+        diagnostics().note(pending->second.location, "'" + x + "' is defined here");
+      }
+      return nullptr;
+    }
+    if (scope_.in_progress_.count(signal)) {
+      diagnostics().error(at(c), "der(" + x + ") inside the definition of " + x +
+                                     " itself: a derivative cannot depend on itself");
+      return nullptr;
+    }
+    scope_.define(signal);
+    const ExprPtr& value = m.signals[static_cast<std::size_t>(signal)].definition;
+    if (!value || value->kind != ir::ExprKind::ref || value->ref.kind != RefKind::state) {
+      return nullptr;  // its definition had an error, already reported
+    }
+    const int state = value->ref.index;
+    auto [it, inserted] = scope_.derivative_signals_.emplace(state, -1);
+    if (inserted) {
+      ir::State& s = m.states[static_cast<std::size_t>(state)];
+      const ExprPtr rate = hidden_signal(x + ".der", s.derivative);
+      s.derivative = rate;
+      it->second = rate->ref.index;
+    }
+    return ir::reference({RefKind::signal, it->second, 0}, Type::real, at(c));
+  }
+
+  // The value of a constant expression of numbers (no parameters), or nullopt.
+  static std::optional<double> fold(const ir::Expr& e) {
+    if (e.kind == ir::ExprKind::constant) return e.value;
+    if (e.kind == ir::ExprKind::unary && e.op == Op::negate) {
+      if (auto v = fold(*e.operands[0])) return -*v;
+    }
+    if (e.kind == ir::ExprKind::binary) {
+      const auto a = fold(*e.operands[0]), b = fold(*e.operands[1]);
+      if (!a || !b) return std::nullopt;
+      switch (e.op) {
+        case Op::add: return *a + *b;
+        case Op::subtract: return *a - *b;
+        case Op::multiply: return *a * *b;
+        case Op::divide: return *a / *b;
+        default: return std::nullopt;
+      }
+    }
+    return std::nullopt;
+  }
+
+  // lookup(x, [x0, x1, ...], [y0, y1, ...]): piecewise-linear interpolation over breakpoints
+  // (numbers, strictly increasing, checked here), clamped to y0 below x0 and to the last value
+  // above the last breakpoint. The values may use parameters. Lowered to a chain of selects.
+  ExprPtr lookup(const ast::Call& c) {
+    const std::string usage = "lookup(x, [x0, x1, ...], [y0, y1, ...])";
+    if (c.arguments.size() != 3 || c.arguments[0].name || c.arguments[1].name ||
+        c.arguments[2].name) {
+      diagnostics().error(at(c.function), "lookup() takes three arguments: " + usage);
+      return nullptr;
+    }
+    auto vector = [&](const ast::Argument& a) -> const ast::VectorLiteral* {
+      const ast::Operand* o = innermost(a.value);
+      const auto* v = o ? boost::get<x3::forward_ast<ast::VectorLiteral>>(o) : nullptr;
+      if (!v) diagnostics().error(at(a), "lookup() needs a vector here ('[0, 1, 2]'): " + usage);
+      return v ? &v->get() : nullptr;
+    };
+    const ast::VectorLiteral* xs = vector(c.arguments[1]);
+    const ast::VectorLiteral* ys = vector(c.arguments[2]);
+    if (!xs || !ys) return nullptr;
+    if (xs->items.size() != ys->items.size() || xs->items.size() < 2) {
+      diagnostics().error(at(*ys),
+                          "lookup() needs as many values as breakpoints, at least two, "
+                          "but there are " +
+                              std::to_string(xs->items.size()) + " breakpoints and " +
+                              std::to_string(ys->items.size()) + " values");
+      return nullptr;
+    }
+    ExprPtr x = expression(c.arguments[0].value);
+    if (!x) return nullptr;
+    if (x->type == Type::boolean) {
+      diagnostics().error(at(c.arguments[0]), "lookup() needs a number to look up, not a bool");
+      return nullptr;
+    }
+    const SourceLocation where = at(c);
+    const int all_parameters = static_cast<int>(scope_.module_.parameters.size());
+    std::vector<double> breakpoints;
+    std::vector<ExprPtr> values;
+    for (std::size_t i = 0; i < xs->items.size(); ++i) {
+      ExprPtr bx = scope_.lower_constant(xs->items[i], 0);
+      ExprPtr by = scope_.lower_constant(ys->items[i], all_parameters);
+      if (!bx || !by) return nullptr;
+      const auto value = fold(*bx);
+      if (!value) {
+        diagnostics().error(located(scope_.file_, xs->items[i]),
+                            "a lookup() breakpoint must be a number (constants allowed)");
+        return nullptr;
+      }
+      if (!breakpoints.empty() && !(*value > breakpoints.back())) {
+        diagnostics().error(located(scope_.file_, xs->items[i]),
+                            "lookup() breakpoints must increase strictly, but " +
+                                cpp_number(*value) + " follows " + cpp_number(breakpoints.back()));
+        return nullptr;
+      }
+      if (by->type == Type::boolean) {
+        diagnostics().error(located(scope_.file_, ys->items[i]),
+                            "a lookup() value must be a number, not a bool");
+        return nullptr;
+      }
+      breakpoints.push_back(*value);
+      values.push_back(by);
+    }
+    // x is read once per segment: give an expression a signal of its own.
+    if (x->kind != ir::ExprKind::ref) x = hidden_signal(state_name("lookup", -1), x);
+    auto number = [&](double v) { return ir::constant(v, Type::real, where); };
+    const std::size_t n = breakpoints.size();
+    ExprPtr result = values[n - 1];
+    for (std::size_t i = n - 1; i-- > 0;) {
+      // y_i + (x - x_i) * slope_i, the slope folded when the values are numbers.
+      const auto y0 = fold(*values[i]), y1 = fold(*values[i + 1]);
+      const double dx = breakpoints[i + 1] - breakpoints[i];
+      ExprPtr slope =
+          y0 && y1
+              ? number((*y1 - *y0) / dx)
+              : ir::binary(Op::divide, ir::binary(Op::subtract, values[i + 1], values[i], where),
+                           number(dx), where);
+      // Written as it reads: `x + 1.0` for x - (-1), no `0.0 +`, no `(x - 0.0)`, no `* 0.0`.
+      const double x0 = breakpoints[i];
+      ExprPtr offset =
+          x0 == 0 ? x
+                  : ir::binary(x0 < 0 ? Op::add : Op::subtract, x, number(std::fabs(x0)), where);
+      ExprPtr segment = ir::binary(Op::multiply, offset, slope, where);
+      if (!y0 || *y0 != 0) segment = ir::binary(Op::add, values[i], segment, where);
+      if (y0 && y1 && *y0 == *y1) segment = values[i];
+      result = ir::select(ir::binary(Op::less_equal, x, number(breakpoints[i + 1]), where), segment,
+                          result, where);
+    }
+    return ir::select(ir::binary(Op::less_equal, x, number(breakpoints[0]), where), values[0],
+                      result, where);
+  }
+
+  static std::string cpp_number(double v) {
+    std::ostringstream out;
+    out << v;
+    return out.str();
   }
 
   // A name for a block's state: the signal it defines, or `signal.blockN`.
@@ -446,6 +645,11 @@ class ExpressionLowering {
     ir::Module& m = scope_.module_;
     if (p.parts.size() == 1) {
       if (head == "pi") return ir::constant(std::numbers::pi, Type::real, where);
+      if (const auto local = scope_.local_names.find(head); local != scope_.local_names.end()) {
+        if (constant_mode()) return not_constant(where, head);
+        return ir::reference({RefKind::signal, local->second, 0}, scope_.signal_type(local->second),
+                             where);
+      }
       if (head == "time") {
         if (constant_mode()) return not_constant(where, "time");
         return ir::reference({RefKind::time, 0, 0}, Type::real, where);
@@ -490,6 +694,12 @@ class ExpressionLowering {
     if (scope_.member_blocks.count(head)) {
       if (constant_mode()) return not_constant(where, head + "." + p.parts[1].name);
       const std::string member = head + "." + p.parts[1].name;
+      if (scope_.private_members.count(member) && scope_.active_machine != head) {
+        diagnostics().error(at(p.parts[1]), "'" + p.parts[1].name +
+                                                "' is a signal local to machine " + head +
+                                                "; declare it 'output' to read it outside");
+        return nullptr;
+      }
       const int s = p.parts.size() == 2 ? m.find_signal(member) : -1;
       if (s < 0) {
         std::vector<std::string_view> members;
@@ -560,8 +770,13 @@ void Scope::define(int signal) {
   const auto it = definitions.find(signal);
   if (it == definitions.end()) return;
   in_progress_.insert(signal);
+  // A module signal's definition does not see the locals of a machine being lowered.
+  auto locals = std::exchange(local_names, {});
+  auto machine = std::exchange(active_machine, {});
   ExpressionLowering lowering(*this, signal, -1);
   ExprPtr value = lowering.definition(*it->second.value);
+  local_names = std::move(locals);
+  active_machine = std::move(machine);
   in_progress_.erase(signal);
   done_.insert(signal);
   if (!value) return;
@@ -569,9 +784,15 @@ void Scope::define(int signal) {
   if (untyped.count(signal)) {
     s.type = value->type;
   } else if (s.type == Type::boolean && value->type != Type::boolean) {
-    diagnostics_.error(it->second.location, "'" + s.name +
-                                                "' is bool, but its definition is real; compare "
-                                                "it with a threshold, e.g. 'x > 0'");
+    diagnostics_.error(it->second.location, "'" + s.name + "' is bool, but its definition is " +
+                                                std::string(ir::type_name(value->type)) +
+                                                "; compare it with a threshold, e.g. 'x > 0'");
+    return;
+  } else if (!converts_implicitly(value->type, s.type)) {
+    diagnostics_.error(it->second.location, "'" + s.name + "' is int, but its definition is " +
+                                                std::string(ir::type_name(value->type)) +
+                                                "; convert it explicitly, e.g. 'int(floor(x))' "
+                                                "(int() truncates)");
     return;
   }
   s.definition = value;

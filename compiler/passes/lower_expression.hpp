@@ -20,6 +20,11 @@ std::optional<ir::Type> parse_type(const SourceFile& file, const ast::TypeName& 
                                    Diagnostics& diagnostics);
 
 class PlantBinding;  // lower_plant.hpp
+// Whether a value of type `from` may stand where `to` is declared: bool and int count as reals,
+// bool as an int; a real never silently becomes an int or a bool, nor an int a bool.
+bool converts_implicitly(ir::Type from, ir::Type to);
+// "'name' is int, but this is real; ..." with the explicit conversion to write instead.
+std::string conversion_message(const std::string& name, ir::Type to, ir::Type from);
 
 struct PendingDefinition {
   const ast::Expression* value;
@@ -40,6 +45,11 @@ class Scope {
   const ir::Program* program = nullptr;  // for file-level constants
   // Blocks with named members (state machines, FOX units): `hop.x` reads the signal "hop.x".
   std::set<std::string, std::less<>> member_blocks;
+  // A machine's `signal` members ("hop.count"): readable only inside that machine, where
+  // `local_names` maps their bare names while the machine is lowered (`active_machine`).
+  std::set<std::string, std::less<>> private_members;
+  std::map<std::string, int, std::less<>> local_names;
+  std::string active_machine;
 
   // Sets a signal's definition directly (blocks built from several pieces, like machines).
   void set_definition(int signal, ir::ExprPtr value, SourceLocation where);
@@ -63,6 +73,7 @@ class Scope {
   Diagnostics& diagnostics_;
   std::set<int> in_progress_;
   std::set<int> done_;
+  std::map<int, int> derivative_signals_;  // continuous state -> its `x.der` signal
   int hidden_blocks_ = 0;
 };
 

@@ -223,7 +223,8 @@ using dyson::test_support::WorkDirectory;
 
 // Plant sensors through a whole simulator: the falling hopper's body position and velocity are
 // ballistic, its foot is 0.015 m (the sole's half thickness) higher than the sole, and contact
-// turns on at the first sample after t = sqrt(2 drop / g), with a ground force from then on.
+// turns on at the first sample after t = sqrt(2 drop / g), with a ground force. (The light foot
+// then bounces: table 7.1's contact damping pushes 0.3 kg off at a 1.4 m/s impact.)
 TEST(Trace, PlantSensorsOfAFallingHopper) {
   WorkDirectory work;
   const auto file = work.file("fall.csv");
@@ -237,6 +238,7 @@ TEST(Trace, PlantSensorsOfAFallingHopper) {
   const auto corner = trace.column("corner"), push = trace.column("push");
   const double g = 9.81, drop = 0.1, contact_time = std::sqrt(2.0 * drop / g);
   std::size_t checked = 0;
+  bool landed = false;
   for (std::size_t i = 0; i < time.size(); ++i) {
     const double t = time[i];
     if (t < contact_time) {
@@ -249,16 +251,190 @@ TEST(Trace, PlantSensorsOfAFallingHopper) {
       ASSERT_EQ(touching[i], 0.0) << "t = " << t;
       ASSERT_EQ(push[i], 0.0) << "t = " << t;
       ++checked;
-    } else if (t > contact_time + 1e-3 && t < contact_time + 0.02) {
+    } else if (!landed) {  // the first sample past the contact time
+      landed = true;
+      ASSERT_LT(t, contact_time + 1e-3);
       ASSERT_EQ(touching[i], 1.0) << "t = " << t;
+      ASSERT_EQ(corner[i], 1.0) << "t = " << t;
       ASSERT_GT(push[i], 0.0) << "t = " << t;
-      // Friction at the sole tips the forward-moving hopper onto its front edge soon after.
-      if (t < contact_time + 0.005) {
-        ASSERT_EQ(corner[i], 1.0) << "t = " << t;
-      }
     }
   }
+  EXPECT_TRUE(landed);
   EXPECT_GT(checked, 100u);
+}
+
+}  // namespace
+
+namespace {
+
+// der() of an integrator's output is its input: cos(t) for x = integral of cos, and for a
+// harmonic oscillator p' = q and q' = -omega^2 p, row by row, to rounding.
+TEST(Trace, DerivativeOfAnIntegratorIsItsInput) {
+  dyson::test_support::WorkDirectory work;
+  const auto file = work.file("der.csv");
+  const auto run = work.run("tests/compiler/trace/derivative.dnd",
+                            {"--until", "5", "--dt", "0.001", "--trace", file.string()});
+  ASSERT_EQ(run.exit_code, 0) << run.stderr_text;
+  const auto trace = dyson::test_support::read_trace(file);
+  const auto t = trace.column("time"), x = trace.column("x"), dx = trace.column("dx");
+  const auto p = trace.column("p"), q = trace.column("q");
+  const auto dp = trace.column("dp"), dq = trace.column("dq");
+  ASSERT_EQ(t.size(), 5001u);
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    ASSERT_NEAR(dx[i], std::cos(t[i]), 1e-12) << "t = " << t[i];
+    ASSERT_NEAR(x[i], std::sin(t[i]), 1e-9) << "t = " << t[i];
+    ASSERT_NEAR(dp[i], q[i], 1e-12) << "t = " << t[i];
+    ASSERT_NEAR(dq[i], -9.0 * p[i], 1e-12) << "t = " << t[i];
+    ASSERT_NEAR(dp[i], -3.0 * std::sin(3.0 * t[i]), 1e-8) << "t = " << t[i];
+  }
+}
+
+}  // namespace
+
+namespace {
+
+// Entry actions take effect at the boundary that enters the state (shown one row later): run
+// counts its entries and samples the time of each; idle samples its entry time into a
+// machine-local variable, at the first boundary too (the initial state's entry), and its guard
+// fires at the first boundary 50.5 ms after that.
+TEST(Trace, EntryActionsSampleAtTransitions) {
+  dyson::test_support::WorkDirectory work;
+  const auto file = work.file("entries.csv");
+  const double dt = 0.001;
+  const auto run = work.run("tests/compiler/trace/entry_actions.dnd",
+                            {"--until", "2", "--dt", "0.001", "--trace", file.string()});
+  ASSERT_EQ(run.exit_code, 0) << run.stderr_text;
+  const auto trace = dyson::test_support::read_trace(file);
+  const auto time = trace.column("time"), state = trace.column("state");
+  const auto entries = trace.column("entries"), sampled = trace.column("sampled");
+  const auto armed = trace.column("idle_since");
+  ASSERT_EQ(entries[0], 0.0);
+  ASSERT_EQ(sampled[0], -1.0);
+  ASSERT_EQ(armed[0], -1.0);
+  double expected_entries = 0, expected_sampled = -1, expected_armed = 0;
+  for (std::size_t i = 1; i < time.size(); ++i) {
+    if (state[i] != state[i - 1]) {
+      const double boundary = time[i] - dt;
+      if (state[i] == 1) {
+        // The first boundary at which both conditions hold.
+        const double due = std::max(0.3, expected_armed + 0.0505);
+        EXPECT_GE(boundary, due - 1e-9) << "t = " << time[i];
+        EXPECT_LT(boundary - dt, due - 1e-9) << "t = " << time[i];
+        ++expected_entries;
+        expected_sampled = boundary;
+      }
+      if (state[i] == 0) expected_armed = boundary;
+    }
+    ASSERT_EQ(entries[i], expected_entries) << "t = " << time[i];
+    ASSERT_NEAR(sampled[i], expected_sampled, 1e-12) << "t = " << time[i];
+    ASSERT_NEAR(armed[i], expected_armed, 1e-12) << "t = " << time[i];
+  }
+  // A cycle is 0.25 s in run, 0.1 s in rest and 51 steps in idle: run is entered at 0.3,
+  // 0.701, 1.102, 1.503 and 1.904.
+  EXPECT_EQ(expected_entries, 5);
+  EXPECT_NEAR(expected_sampled, 1.904, 1e-9);
+}
+
+}  // namespace
+
+namespace {
+
+// A module at 100 Hz under a 1 kHz simulation: its pre holds the time of the last tick for ten
+// rows, its edge fires once per crossing at the first tick past it, its machine's `after 25 ms`
+// waits for the tick at 30 ms; the system's own pre still steps every row.
+TEST(Trace, ModuleSampleRateStepsItsBlocksAtTicks) {
+  dyson::test_support::WorkDirectory work;
+  const auto file = work.file("rate.csv");
+  const auto run = work.run("tests/compiler/trace/sample_rate.dnd",
+                            {"--until", "2", "--dt", "0.001", "--trace", file.string()});
+  ASSERT_EQ(run.exit_code, 0) << run.stderr_text;
+  const auto trace = dyson::test_support::read_trace(file);
+  const auto time = trace.column("time"), slow = trace.column("slow_previous");
+  const auto fast = trace.column("fast_previous"), up = trace.column("slow_up");
+  const auto phase = trace.column("slow_phase");
+  ASSERT_EQ(time.size(), 2001u);
+  ASSERT_EQ(slow[0], -1.0);
+  ASSERT_EQ(fast[0], -1.0);
+  std::vector<double> rises;
+  std::size_t last_change = 1;
+  for (std::size_t i = 1; i < time.size(); ++i) {
+    ASSERT_EQ(fast[i], time[i - 1]) << "t = " << time[i];
+    // Ticks at rows 0, 10, 20, ...; a row shows the value stored at the last tick before it.
+    ASSERT_EQ(slow[i], time[10 * ((i - 1) / 10)]) << "t = " << time[i];
+    if (up[i] != 0) {
+      EXPECT_EQ(i % 10, 0u) << "an edge fires at a tick, t = " << time[i];
+      rises.push_back(time[i]);
+    }
+    if (phase[i] != phase[i - 1]) {
+      EXPECT_EQ(i - last_change, 30u) << "t = " << time[i];
+      last_change = i;
+    }
+  }
+  ASSERT_EQ(rises.size(), 2u);  // sin(2 pi t) > 0.5 from 1/12 and 1 + 1/12 on
+  for (std::size_t k = 0; k < rises.size(); ++k) {
+    const double crossing = static_cast<double>(k) + 1.0 / 12.0;
+    EXPECT_GE(rises[k], crossing);
+    EXPECT_LT(rises[k], crossing + 0.01);
+  }
+  EXPECT_GT(last_change, 1900u);  // the machine kept blinking
+}
+
+}  // namespace
+
+namespace {
+
+// int arithmetic is exact: the counter adds `step` once per crossing, its remainder and its
+// quotient follow; an int parameter refuses a --set value that is not whole.
+TEST(Trace, IntCounterIsExactAndRefusesRealParameters) {
+  dyson::test_support::WorkDirectory work;
+  const auto file = work.file("ints.csv");
+  auto run = work.run("tests/compiler/trace/int_counter.dnd",
+                      {"--until", "3.5", "--dt", "0.001", "--trace", file.string()});
+  ASSERT_EQ(run.exit_code, 0) << run.stderr_text;
+  const auto trace = dyson::test_support::read_trace(file);
+  const auto time = trace.column("time"), up = trace.column("up"), count = trace.column("count");
+  const auto phase = trace.column("phase"), half = trace.column("half");
+  double rises = 0;
+  for (std::size_t i = 0; i < time.size(); ++i) {
+    ASSERT_EQ(count[i], 2 * rises) << "t = " << time[i];  // pre: the edges before this row
+    ASSERT_EQ(phase[i], std::fmod(2 * rises, 3)) << "t = " << time[i];
+    ASSERT_EQ(half[i], 2 * rises / 4) << "t = " << time[i];
+    if (up[i] != 0) ++rises;
+  }
+  EXPECT_EQ(rises, 4);  // at 1/12 + k, k = 0..3
+  run = work.run("tests/compiler/trace/int_counter.dnd", {"--until", "1", "--set", "step=1.5"});
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_NE(run.stderr_text.find("parameter 'step' is an int"), std::string::npos)
+      << run.stderr_text;
+}
+
+}  // namespace
+
+namespace {
+
+// Piecewise-linear interpolation of a ramp, against the table computed here, and clamped at
+// both ends; the second table's value is a parameter.
+TEST(Trace, LookupTableInterpolatesAndClamps) {
+  dyson::test_support::WorkDirectory work;
+  const auto file = work.file("lookup.csv");
+  const auto run =
+      work.run("tests/compiler/trace/lookup_table.dnd",
+               {"--until", "2", "--dt", "0.001", "--set", "scale=4", "--trace", file.string()});
+  ASSERT_EQ(run.exit_code, 0) << run.stderr_text;
+  const auto trace = dyson::test_support::read_trace(file);
+  const auto t = trace.column("time"), y = trace.column("y"), z = trace.column("z");
+  const std::vector<double> xs{-0.5, 0, 1.5, 2}, ys{1, 0, 3, -1};
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    const double x = 2 * t[i] - 1;
+    double expected = x <= xs.front() ? ys.front() : ys.back();
+    for (std::size_t k = 0; k + 1 < xs.size(); ++k) {
+      if (x > xs[k] && x <= xs[k + 1]) {
+        expected = ys[k] + (ys[k + 1] - ys[k]) * (x - xs[k]) / (xs[k + 1] - xs[k]);
+      }
+    }
+    ASSERT_NEAR(y[i], expected, 1e-12) << "t = " << t[i];
+    ASSERT_NEAR(z[i], 4 * std::clamp(x, 0.0, 1.0), 1e-12) << "t = " << t[i];
+  }
 }
 
 }  // namespace
