@@ -73,7 +73,9 @@ void run_command(Network& network, const RunOptions& options, std::ostream& out)
   } else {
     fmt::print(out, "{}: simulated {} s in {} steps of {} s{}\n", network.name(),
                format_double(result.final_time), result.steps, format_double(options.dt),
-               result.failed ? fmt::format(" (stopped: {} became true)", options.fail_when) : "");
+               result.failed      ? fmt::format(" (stopped: {} became true)", options.fail_when)
+               : result.succeeded ? fmt::format(" (done: {} became true)", options.succeed_when)
+                                  : "");
   }
   if (!options.summary.empty()) {
     fmt::print(out, "summary: {}\n", std::filesystem::absolute(options.summary).string());

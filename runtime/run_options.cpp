@@ -51,11 +51,14 @@ void add_run_options(CLI::App& app, RunOptions& options) {
       ->capture_default_str()
       ->type_name("SECONDS");
   app.add_option("--stop-after-successes", options.stop_after_successes,
-                 "Stop once this many iterations in a row reached the time limit (0: never)")
+                 "Stop once this many iterations in a row did not fail (0: never)")
       ->capture_default_str()
       ->type_name("K");
   app.add_option("--fail-when", options.fail_when,
                  "Boolean signal that ends an iteration as failed (the robot fell)")
+      ->type_name("SIGNAL");
+  app.add_option("--succeed-when", options.succeed_when,
+                 "Boolean signal that ends an iteration as succeeded (the task is done)")
       ->type_name("SIGNAL");
   app.add_option("--summary", options.summary, "Write one CSV row per iteration to this file")
       ->type_name("OUT.csv");
@@ -145,6 +148,7 @@ std::vector<std::string> to_arguments(const RunOptions& options) {
     words.push_back("--stop-after-successes=" + std::to_string(options.stop_after_successes));
   }
   if (!options.fail_when.empty()) words.push_back("--fail-when=" + options.fail_when);
+  if (!options.succeed_when.empty()) words.push_back("--succeed-when=" + options.succeed_when);
   if (!options.summary.empty()) words.push_back("--summary=" + options.summary);
   for (const std::string& signal : options.summary_signals) {
     words.push_back("--summary-signals=" + signal);

@@ -30,13 +30,15 @@ struct RunOptions {
   double control_dt = 0.0;
 
   // Training runs (training_run.hpp): a run is `iterations` iterations (the total, counting those
-  // a resumed checkpoint already did), each ending when the boolean signal `fail_when` is true or
-  // after `iteration_time` seconds (0: --until); stop_after_successes > 0 stops earlier, once that
-  // many iterations in a row reached the time limit.
+  // a resumed checkpoint already did), each ending as failed when the boolean signal `fail_when`
+  // is true, as succeeded when `succeed_when` is (the course is done), or after `iteration_time`
+  // seconds (0: --until); stop_after_successes > 0 stops earlier, once that many iterations in a
+  // row did not fail.
   std::int64_t iterations = 1;
   double iteration_time = 0.0;
   std::int64_t stop_after_successes = 0;
   std::string fail_when;
+  std::string succeed_when;
   std::string summary;                       // iteration summary CSV path
   std::vector<std::string> summary_signals;  // final values to add to the summary
   bool no_learning = false;                  // learners only recall (ablation)

@@ -1,5 +1,7 @@
 #include "runtime/simulator.hpp"
 
+#include <optional>
+
 #include <fmt/format.h>
 #include <algorithm>
 #include <cmath>
@@ -247,21 +249,26 @@ void Simulator::prepare(double dt) {
   network_.reset();
 }
 
-RunResult Simulator::run(const StepGrid& grid, TraceWriter* trace, const bool* fail_signal,
+RunResult Simulator::run(const StepGrid& grid, TraceWriter* trace, StopSignals stop,
                          StepObserver* observer) {
+  const auto stopped = [&](std::int64_t k) -> std::optional<RunResult> {
+    if (stop.fail != nullptr && *stop.fail) return RunResult{t_, k, true, false};
+    if (stop.succeed != nullptr && *stop.succeed) return RunResult{t_, k, false, true};
+    return std::nullopt;
+  };
   network_.set_control_period(static_cast<double>(settings_.control_period) * grid.dt);
   reset();
   check_signals();
   if (trace != nullptr) trace->write_row(t_);
-  if (fail_signal != nullptr && *fail_signal) return {t_, 0, true};
+  if (const auto result = stopped(0)) return *result;
   for (std::int64_t k = 1; k <= grid.steps; ++k) {
     step_to(grid.time(k));
     check_signals();
     if (trace != nullptr) trace->write_row(t_);
     if (observer != nullptr) observer->after_step(t_);
-    if (fail_signal != nullptr && *fail_signal) return {t_, k, true};
+    if (const auto result = stopped(k)) return *result;
   }
-  return {t_, grid.steps, false};
+  return {t_, grid.steps, false, false};
 }
 
 }  // namespace dyson::runtime

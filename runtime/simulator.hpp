@@ -43,7 +43,14 @@ std::vector<SignalInfo> select_signals(const Network& network, std::span<const s
 struct RunResult {
   double final_time = 0.0;
   std::int64_t steps = 0;
-  bool failed = false;  // stopped early because the failure signal became true
+  bool failed = false;     // stopped early because the failure signal became true
+  bool succeeded = false;  // stopped early because the success signal became true
+};
+
+// Boolean signals that end a run early (training_run's --fail-when and --succeed-when).
+struct StopSignals {
+  const bool* fail = nullptr;
+  const bool* succeed = nullptr;
 };
 
 // Told the time after every step of a run; must not allocate.
@@ -96,10 +103,11 @@ class Simulator final : private OdeSystem {
   // Tells the network its control period, reset(), then steps over the grid, logging at t = 0 and
   // after every step (to `trace` if not null; the trace's columns are read through their pointers).
   // Stops with a RunError if a state or any real signal of the network is not finite (the states
-  // are checked after every step and every event, the signals at every grid time). If `fail_signal`
-  // is not null, the run stops at the first grid time where it is true (that row is still logged).
-  // `observer`, if not null, is told the time after every step (a progress display).
-  RunResult run(const StepGrid& grid, TraceWriter* trace, const bool* fail_signal = nullptr,
+  // are checked after every step and every event, the signals at every grid time). The run stops
+  // at the first grid time where a stop signal is true (that row is still logged; failure wins
+  // when both are). `observer`, if not null, is told the time after every step (a progress
+  // display).
+  RunResult run(const StepGrid& grid, TraceWriter* trace, StopSignals stop = {},
                 StepObserver* observer = nullptr);
 
   double time() const { return t_; }

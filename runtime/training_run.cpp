@@ -26,16 +26,16 @@ std::string value_text(const SignalInfo& s) {
   return format_double(*static_cast<const double*>(s.value));
 }
 
-// The --fail-when signal: it must exist and be boolean.
-const bool* failure_signal(const Network& network, const std::string& name) {
+// The --fail-when or --succeed-when signal: it must exist and be boolean.
+const bool* stop_signal(const Network& network, const std::string& name, const char* option) {
   if (name.empty()) return nullptr;
   const std::vector<std::string> names = {name};
-  const SignalInfo signal = select_signals(network, names, "--fail-when").front();
+  const SignalInfo signal = select_signals(network, names, option).front();
   if (signal.type != SignalType::boolean) {
     throw RunError(
-        fmt::format("--fail-when {}: the signal ({}) is real; a failure condition is a "
-                    "boolean signal",
-                    name, signal.location));
+        fmt::format("{} {}: the signal ({}) is real; a stop condition is a boolean "
+                    "signal",
+                    option, name, signal.location));
   }
   return static_cast<const bool*>(signal.value);
 }
@@ -201,7 +201,8 @@ std::string progress_text(std::int64_t iteration, double duration, double best,
 
 TrainingResult run_training(Network& network, Simulator& simulator, const RunOptions& options,
                             TraceWriter* trace, std::FILE* progress) {
-  const bool* fail_signal = failure_signal(network, options.fail_when);
+  const StopSignals stop{stop_signal(network, options.fail_when, "--fail-when"),
+                         stop_signal(network, options.succeed_when, "--succeed-when")};
   // Only the signals asked for (select_signals would give all of them for none).
   const std::vector<SignalInfo> summary_signals =
       options.summary_signals.empty()
@@ -238,7 +239,7 @@ TrainingResult run_training(Network& network, Simulator& simulator, const RunOpt
       line->begin_iteration(iteration, result.simulated_seconds);
       line->set_best(state.best_duration);
     }
-    result.last = simulator.run(grid, trace, fail_signal, line.get());
+    result.last = simulator.run(grid, trace, stop, line.get());
     const double duration = result.last.final_time;
 
     ++result.iterations_run;
@@ -250,7 +251,9 @@ TrainingResult run_training(Network& network, Simulator& simulator, const RunOpt
 
     if (summary) {
       std::string row = fmt::format("{},{},{}", iteration, format_double(duration),
-                                    result.last.failed ? "failed" : "time_limit");
+                                    result.last.failed      ? "failed"
+                                    : result.last.succeeded ? "succeeded"
+                                                            : "time_limit");
       for (const SignalInfo& s : summary_signals) row += "," + value_text(s);
       summary->append(row + '\n');
     }

@@ -5,13 +5,15 @@
 <robot name="hopper" xmlns:dyson="urn:dyson:urdf:1">
   <dyson:base type="floating"/>
 
-  <!-- The body: 10 kg (thesis), a 0.3 x 0.3 x 0.4 m box centred on the hip; its top is 0.965 m
-       above the ground when the leg is at its nominal length. -->
+  <!-- The body: 10 kg (thesis) centred on the hip, its mass spread out in a frame about 1 m
+       across (as Raibert's hoppers carry theirs), so that its pitch and roll inertia (1 kg m^2)
+       is several times the leg's about the hip: swinging the leg in flight then tilts the body
+       little. -->
   <link name="body">
     <inertial>
       <origin xyz="0 0 0"/>
       <mass value="10.0"/>
-      <inertia ixx="0.208333" ixy="0" ixz="0" iyy="0.208333" iyz="0" izz="0.15"/>
+      <inertia ixx="1.0" ixy="0" ixz="0" iyy="1.0" iyz="0" izz="0.5"/>
     </inertial>
   </link>
 
@@ -45,19 +47,19 @@
   <dyson:limit joint="leg_length" lower="-0.25" upper="0.1" stiffness="20000" damping="200"/>
   <dyson:friction joint="leg_length" viscous="1.0" coulomb="1.0"/>
 
-  <!-- The foot with its inner rod: 0.5 kg, a 0.16 x 0.16 x 0.03 m plate (the thesis: "the foot has
+  <!-- The foot with its inner rod: 0.3 kg, a 0.1 x 0.1 x 0.03 m plate (the thesis: "the foot has
        a significant width"), origin at its centre. -->
   <link name="foot">
     <inertial>
       <origin xyz="0 0 0"/>
-      <mass value="0.5"/>
-      <inertia ixx="0.001104" ixy="0" ixz="0" iyy="0.001104" iyz="0" izz="0.002133"/>
+      <mass value="0.3"/>
+      <inertia ixx="0.000273" ixy="0" ixz="0" iyy="0.000273" iyz="0" izz="0.0005"/>
     </inertial>
   </link>
 
   <!-- Ground contact at the sole's four corners. -->
-  <dyson:contact name="foot_front_left" link="foot" xyz="0.08 0.08 -0.015"/>
-  <dyson:contact name="foot_front_right" link="foot" xyz="0.08 -0.08 -0.015"/>
-  <dyson:contact name="foot_back_left" link="foot" xyz="-0.08 0.08 -0.015"/>
-  <dyson:contact name="foot_back_right" link="foot" xyz="-0.08 -0.08 -0.015"/>
+  <dyson:contact name="foot_front_left" link="foot" xyz="0.05 0.05 -0.015"/>
+  <dyson:contact name="foot_front_right" link="foot" xyz="0.05 -0.05 -0.015"/>
+  <dyson:contact name="foot_back_left" link="foot" xyz="-0.05 0.05 -0.015"/>
+  <dyson:contact name="foot_back_right" link="foot" xyz="-0.05 -0.05 -0.015"/>
 </robot>

@@ -78,7 +78,7 @@ TEST(RobotModels, HopperLoadsWithItsDegreesOfFreedom) {
   EXPECT_EQ(model.bodies[model.find_joint("leg_length")].joint.type, JointType::prismatic);
   EXPECT_EQ(model.contact_points.size(), 4u);
   EXPECT_DOUBLE_EQ(body_mass(model, "body"), 10.0);  // section 7.5.1
-  EXPECT_NEAR(total_mass(model), 11.5, 1e-12);
+  EXPECT_NEAR(total_mass(model), 11.3, 1e-12);
 }
 
 TEST(RobotModels, HopperAbaAgreesWithRnea) {

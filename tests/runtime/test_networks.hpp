@@ -289,6 +289,7 @@ class TrainingToy final : public PlantlessNetwork {
     clock_ = x[0];
     steps_signal_ = static_cast<double>(steps_);
     fell_ = clock_ > 0.1 + 0.001 * learner_.weights()[0];
+    done_ = clock_ >= 0.25 - 1e-9;
   }
   void derivatives(double* dxdt) const override { dxdt[0] = 1.0; }
   void reset() override {
@@ -311,11 +312,13 @@ class TrainingToy final : public PlantlessNetwork {
   double clock_ = 0.0, steps_signal_ = 0.0;
   std::int64_t steps_ = 0;
   bool fell_ = false;
+  bool done_ = false;  // the task is done at t = 0.25 s
   std::array<const char*, 1> state_names_{"clock"};
-  std::array<SignalInfo, 3> signals_{{
+  std::array<SignalInfo, 4> signals_{{
       {"clock", SignalType::real, &clock_, "toy.dnd:2"},
       {"steps", SignalType::real, &steps_signal_, "toy.dnd:3"},
       {"fell", SignalType::boolean, &fell_, "toy.dnd:4"},
+      {"done", SignalType::boolean, &done_, "toy.dnd:5"},
   }};
 };
 

@@ -214,6 +214,24 @@ TEST(TrainingRun, TraceHasIterationColumn) {
   EXPECT_EQ(previous.rfind("2,", 0), 0u);
 }
 
+// --succeed-when ends an iteration as succeeded at the first sample where its signal holds, and
+// successes count towards --stop-after-successes.
+TEST(TrainingRun, SucceedWhenEndsIterationsAsSucceeded) {
+  ScratchDirectory dir;
+  TrainingToy network;
+  RunOptions options = training_options(dir, 5);
+  options.fail_when.clear();
+  options.succeed_when = "done";
+  options.stop_after_successes = 2;
+  run_command(network, options, std::cout);
+  const std::vector<SummaryRow> rows = read_summary(dir.file("summary.csv"));
+  ASSERT_EQ(rows.size(), 2u);
+  for (const auto& row : rows) {
+    EXPECT_EQ(row.end, "succeeded");
+    EXPECT_NEAR(row.duration, 0.25, 1e-12);
+  }
+}
+
 // --fail-when must name a boolean signal; unknown names get suggestions.
 TEST(TrainingRun, FailWhenMustBeBooleanSignal) {
   ScratchDirectory dir;
