@@ -58,6 +58,7 @@ void run_command(Network& network, const RunOptions& options, std::ostream& out)
   std::unique_ptr<TraceWriter> trace;
   if (!options.trace.empty()) {
     trace = std::make_unique<TraceWriter>(options.trace, logged, several);
+    trace->set_interval(options.trace_every);
   }
   std::FILE* progress = !options.quiet && ::isatty(STDERR_FILENO) != 0 ? stderr : nullptr;
   const TrainingResult training = run_training(network, simulator, options, trace.get(), progress);

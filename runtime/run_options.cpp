@@ -22,6 +22,10 @@ void add_run_options(CLI::App& app, RunOptions& options) {
       ->take_all();
   app.add_option("--trace", options.trace, "Write the logged signals to this CSV file")
       ->type_name("OUT.csv");
+  app.add_option("--trace-every", options.trace_every,
+                 "Log every N-th step of --dt (and each iteration's first)")
+      ->capture_default_str()
+      ->type_name("N");
   app.add_option("--signals", options.signals, "Signals to log (default: all)")
       ->type_name("A,B,...")
       ->delimiter(',')
@@ -108,6 +112,9 @@ void validate(const RunOptions& options) {
         fmt::format("--iteration-time {}: the time limit must be a non-negative number of seconds",
                     options.iteration_time));
   }
+  if (options.trace_every < 1) {
+    throw RunError(fmt::format("--trace-every {}: at least 1 (every step)", options.trace_every));
+  }
   if (options.stop_after_successes < 0) {
     throw RunError(fmt::format("--stop-after-successes {}: must not be negative",
                                options.stop_after_successes));
@@ -127,6 +134,9 @@ std::vector<std::string> to_arguments(const RunOptions& options) {
                                     "--dt=" + format_double(options.dt)};
   for (const std::string& assignment : options.set) words.push_back("--set=" + assignment);
   if (!options.trace.empty()) words.push_back("--trace=" + options.trace);
+  if (options.trace_every != 1) {
+    words.push_back("--trace-every=" + std::to_string(options.trace_every));
+  }
   for (const std::string& signal : options.signals) words.push_back("--signals=" + signal);
   if (options.list_signals) words.push_back("--list-signals");
   if (options.list_parameters) words.push_back("--list-parameters");

@@ -17,6 +17,7 @@ struct RunOptions {
   double dt = 1e-3;                  // step and logging interval, seconds
   std::vector<std::string> set;      // "NAME=VALUE" parameter overrides
   std::string trace;                 // CSV output path; empty: no trace, print final values
+  std::int64_t trace_every = 1;      // log every N-th step (and each iteration's first)
   std::vector<std::string> signals;  // signals to log; empty: all
   bool list_signals = false;
   bool list_parameters = false;

@@ -51,6 +51,7 @@ TraceWriter::~TraceWriter() {
 }
 
 void TraceWriter::write_row(double time) {
+  if (calls_++ % interval_ != 0) return;
   if (buffer_.size() - used_ < row_capacity_) flush();
   char* out = buffer_.data() + used_;
   if (iteration_column_) {

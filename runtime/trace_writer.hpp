@@ -29,10 +29,16 @@ class TraceWriter {
   TraceWriter(const TraceWriter&) = delete;
   TraceWriter& operator=(const TraceWriter&) = delete;
 
-  // Appends the columns' current values as one row. Allocates nothing.
+  // Appends the columns' current values as one row (only every `interval`-th call since the
+  // iteration began, the first included: long training traces stay small). Allocates nothing.
   void write_row(double time);
-  // The `iteration` column's value in the following rows.
-  void set_iteration(std::int64_t iteration) { iteration_ = iteration; }
+  // The `iteration` column's value in the following rows; the interval counts from here.
+  void set_iteration(std::int64_t iteration) {
+    iteration_ = iteration;
+    calls_ = 0;
+  }
+  // Log every `steps`-th row (>= 1; 1, the default: every row).
+  void set_interval(std::int64_t steps) { interval_ = steps < 1 ? 1 : steps; }
 
   // Flushes, syncs and closes PATH.partial, then renames it to PATH.
   void commit();
@@ -58,6 +64,8 @@ class TraceWriter {
   bool committed_ = false;
   bool iteration_column_ = false;
   std::int64_t iteration_ = 1;
+  std::int64_t interval_ = 1;
+  std::int64_t calls_ = 0;
 };
 
 }  // namespace dyson::runtime

@@ -1,28 +1,10 @@
 #!/usr/bin/env bash
-# The main job on the default example: set up and build Dyson, then simulate the PD-held
-# pendulum (examples/pendulum) for 5 s and draw its angle. Results go to ./results/pendulum/.
+# The main job on the default example: set up and build Dyson, then train the hopping monoped
+# of thesis section 7.5 (examples/hopper) until it hops three laps of its square course over the
+# ramp (about 20 s on 2 cores). Results (iteration summary, trace, learned weights, pictures) go
+# to ./results/hopper/; docs/hopper.md explains them.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 "$root/scripts/setup.sh"
-
-out="$root/results/pendulum"
-mkdir -p "$out"
-cd "$root"
-build/compiler/dyson run examples/pendulum/pendulum.dnd --until 5 --trace "$out/pendulum.csv"
-
-if command -v gnuplot >/dev/null; then
-  gnuplot <<GNUPLOT
-set terminal pngcairo size 900,500 noenhanced
-set output "$out/pendulum.png"
-set datafile separator ","
-set key bottom right
-set xlabel "time (s)"
-set ylabel "rad"
-set grid
-set title "examples/pendulum: LLJC holding the pendulum at ref = 0.5 rad"
-plot "$out/pendulum.csv" using 1:"theta" with lines lw 2 title "theta (joint angle)", \
-     "" using 1:"hold.ref" with lines dt 2 title "ref (LLJC reference)"
-GNUPLOT
-  echo "plot: $out/pendulum.png"
-fi
-echo "results: $out"
+"$root/examples/hopper/train.sh"
+echo "results: $root/results/hopper"

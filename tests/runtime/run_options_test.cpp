@@ -117,6 +117,7 @@ TEST(RunOptions, ValidateRejectsBadTrainingOptions) {
   refused([](RunOptions& o) { o.iterations = 0; });
   refused([](RunOptions& o) { o.iteration_time = -1.0; });
   refused([](RunOptions& o) { o.summary_signals = {"x"}; });
+  refused([](RunOptions& o) { o.trace_every = 0; });
   refused([](RunOptions& o) { o.load = o.resume = "w.ckpt"; });
 }
 

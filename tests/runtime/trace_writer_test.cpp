@@ -47,6 +47,28 @@ TEST(TraceWriter, WritesHeaderAndRows) {
   EXPECT_EQ(trace.columns(), 3u);
 }
 
+// With an interval of 3, the rows of calls 0, 3, 6 are kept; a new iteration starts counting again.
+TEST(TraceWriter, IntervalKeepsEveryNthRowFromEachIterationsStart) {
+  ScratchDirectory dir;
+  double a = 0.0;
+  const SignalInfo columns[] = {{"a", SignalType::real, &a, "t.dnd:1"}};
+  TraceWriter trace(dir.file("out.csv"), columns, true);
+  trace.set_interval(3);
+  for (int k = 0; k < 7; ++k) {
+    a = k;
+    trace.write_row(0.1 * k);
+  }
+  trace.set_iteration(2);
+  for (int k = 0; k < 2; ++k) {
+    a = 10 + k;
+    trace.write_row(0.1 * k);
+  }
+  trace.commit();
+  EXPECT_EQ(read_text(dir.file("out.csv")),
+            "iteration,time,a\n1,0,0\n1,0.30000000000000004,3\n1,0.6000000000000001,6\n2,0,10\n");
+  EXPECT_EQ(trace.rows(), 4u);
+}
+
 // Parsing the written numbers gives back bit-identical doubles.
 TEST(TraceWriter, NumbersRoundTripBitExactly) {
   ScratchDirectory dir;

@@ -1,0 +1,89 @@
+// Issue 6's learning bound: the hopping monoped of examples/hopper, trained from zero FOX weights
+// with the default (fixed) seed, first hops three laps of the square course over the ramp
+// without falling within 20 iterations; with learning off the same controller falls before it
+// finishes the first lap. (Other seeds: docs/hopper.md.)
+#include <gtest/gtest.h>
+
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "tests/support/dyson_run.hpp"
+
+namespace dyson::examples {
+namespace {
+
+using test_support::read_text;
+using test_support::split_commas;
+using test_support::WorkDirectory;
+
+struct Iteration {
+  double duration;
+  std::string end;
+  double laps;
+};
+
+// The rows of an iteration summary written with --summary-signals laps.
+std::vector<Iteration> iterations_of(const std::filesystem::path& summary) {
+  std::vector<Iteration> rows;
+  std::istringstream lines(read_text(summary));
+  std::string line;
+  std::getline(lines, line);
+  EXPECT_EQ(line, "iteration,duration,end,laps");
+  while (std::getline(lines, line)) {
+    const auto fields = split_commas(line);
+    rows.push_back({std::stod(fields.at(1)), fields.at(2), std::stod(fields.at(3))});
+  }
+  return rows;
+}
+
+std::vector<Iteration> train(WorkDirectory& work, const std::string& summary, int iterations,
+                             bool learning) {
+  std::vector<std::string> args{"--dt",
+                                "0.001",
+                                "--iterations",
+                                std::to_string(iterations),
+                                "--iteration-time",
+                                "300",
+                                "--stop-after-successes",
+                                "1",
+                                "--fail-when",
+                                "fell",
+                                "--succeed-when",
+                                "done",
+                                "--summary",
+                                work.file(summary).string(),
+                                "--summary-signals",
+                                "laps",
+                                "--signals",
+                                "x",
+                                "--quiet"};
+  if (!learning) args.push_back("--no-learning");
+  const auto run = work.run("examples/hopper/hopper.dnd", args);
+  EXPECT_EQ(run.exit_code, 0) << run.stderr_text;
+  return iterations_of(work.file(summary));
+}
+
+// The untrained hopper falls within seconds; within 20 iterations one does three laps.
+TEST(Hopper, LearnsThreeLapsWithinTwentyIterations) {
+  WorkDirectory work;
+  const auto rows = train(work, "summary.csv", 20, true);
+  ASSERT_FALSE(rows.empty());
+  EXPECT_EQ(rows.front().end, "failed");
+  EXPECT_LT(rows.front().duration, 10.0) << "the untrained controller should fall at once";
+  EXPECT_EQ(rows.back().end, "succeeded") << "no iteration of 20 did three laps";
+  EXPECT_EQ(rows.back().laps, 3.0);
+  for (std::size_t i = 0; i + 1 < rows.size(); ++i) EXPECT_EQ(rows[i].end, "failed");
+}
+
+// The ablation: with learning off (k1 = k4 = 0) it falls before finishing the first lap.
+TEST(Hopper, WithoutLearningFallsBeforeTheFirstLap) {
+  WorkDirectory work;
+  const auto rows = train(work, "ablation.csv", 1, false);
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows.front().end, "failed");
+  EXPECT_EQ(rows.front().laps, 0.0);
+}
+
+}  // namespace
+}  // namespace dyson::examples
