@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <map>
 #include <memory>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -82,16 +83,18 @@ void BM_Biped18Units(benchmark::State& state) {
     units.push_back(std::make_unique<FoxUnit>("f" + std::to_string(u),
                                               biped_like(100000, inputs, t_max[f], u + 1)));
   }
-  std::vector<const Trajectory*> steps;
-  for (int u = 0; u < 18; ++u) steps.push_back(trajectory(u).data());
-  int k = 0;
+  // The 18 units' inputs interleaved by step, as generated code has them at hand in one place,
+  // rather than 18 separate streams of precomputed inputs competing for the caches.
+  std::vector<Trajectory> steps(static_cast<std::size_t>(trajectory_steps) * 18);
+  for (int u = 0; u < 18; ++u)
+    for (int k = 0; k < trajectory_steps; ++k) steps[k * 18 + u] = trajectory(u)[k];
+  const Trajectory* step = steps.data();
   for (auto _ : state) {
-    for (int u = 0; u < 18; ++u) {
-      const Trajectory& traj = steps[u][k];
-      benchmark::DoNotOptimize(units[u]->output(traj.y));
-      units[u]->learn(traj.error, traj.gate);
+    for (int u = 0; u < 18; ++u, ++step) {
+      benchmark::DoNotOptimize(units[u]->output(step->y));
+      units[u]->learn(step->error, step->gate);
     }
-    k = k + 1 == trajectory_steps ? 0 : k + 1;
+    if (step == steps.data() + steps.size()) step = steps.data();
   }
   std::size_t traced = 0;
   for (const auto& unit : units) traced += unit->num_traced();
@@ -99,23 +102,35 @@ void BM_Biped18Units(benchmark::State& state) {
 }
 BENCHMARK(BM_Biped18Units)->Unit(benchmark::kMicrosecond);
 
-// Prints the step-time ratio n_w = 10^6 / 10^4 after the table.
+// Prints the step-time ratio n_w = 10^6 / 10^4 and the biped's step time after the table, in
+// CPU time (the machine is shared), from the medians when --benchmark_repetitions is given.
 class RatioReporter : public benchmark::ConsoleReporter {
  public:
   void ReportRuns(const std::vector<Run>& runs) override {
     ConsoleReporter::ReportRuns(runs);
-    for (const Run& run : runs) times_[run.benchmark_name()] = run.GetAdjustedRealTime();
+    for (const Run& run : runs) {
+      const bool median = run.run_type == Run::RT_Aggregate && run.aggregate_name == "median";
+      if (run.run_type == Run::RT_Iteration && !medians_.contains(run.run_name.str()))
+        times_[run.run_name.str()] = run.GetAdjustedCPUTime();
+      if (median)
+        medians_.insert(run.run_name.str()), times_[run.run_name.str()] = run.GetAdjustedCPUTime();
+    }
   }
   void Finalize() override {
     ConsoleReporter::Finalize();
     const double small = times_["BM_FoxStep/10000"], large = times_["BM_FoxStep/1000000"];
+    const char* what = medians_.empty() ? "CPU time" : "median CPU time";
     if (small > 0 && large > 0)
-      std::printf("FOX step time ratio n_w = 10^6 / 10^4: %.3f (must be within 1.2)\n",
+      std::printf("FOX step time ratio n_w = 10^6 / 10^4 (%s): %.3f (must be within 1.2)\n", what,
                   large / small);
+    if (times_["BM_Biped18Units"] > 0)
+      std::printf("biped, 18 units of 100,000 weights (%s): %.2f us per step (goal: under 2)\n",
+                  what, times_["BM_Biped18Units"]);
   }
 
  private:
   std::map<std::string, double> times_;
+  std::set<std::string> medians_;
 };
 
 }  // namespace

@@ -7,8 +7,6 @@
 namespace dyson::runtime {
 namespace {
 
-constexpr std::uint64_t golden_gamma = 0x9e3779b97f4a7c15ULL;
-
 // A splitmix64 generator: portable, so that a seed gives the same permutations with any standard
 // library (std::shuffle's and the distributions' algorithms are implementation-defined).
 class SplitMix64 {
@@ -32,6 +30,7 @@ CmacAddressing::CmacAddressing(std::vector<FoxInput> inputs, int num_association
                                std::size_t num_weights, std::uint64_t seed,
                                std::vector<std::vector<int>> displacements)
     : inputs_(std::move(inputs)),
+      num_inputs_(inputs_.size()),
       num_association_units_(num_association_units),
       num_weights_(num_weights) {
   check(!inputs_.empty() && inputs_.size() <= max_inputs, "a unit needs 1 to 16 inputs");
@@ -68,28 +67,16 @@ CmacAddressing::CmacAddressing(std::vector<FoxInput> inputs, int num_association
     }
   }
   hash_seed_ = rng.next();
-}
-
-int CmacAddressing::quantise(std::size_t j, double y) const {
-  const FoxInput& in = inputs_[j];
-  const double r = std::floor(in.resolution * (y - in.min) / (in.max - in.min));
-  if (!(r >= 0.0)) return 0;  // below the range, or NaN
-  if (r >= in.resolution) return in.resolution - 1;
-  return static_cast<int>(r);
+  modulo_multiplier_ = ~uint128{0} / num_weights_ + 1;
+  units_by_displacement_.resize(displacements_.size());
+  for (std::size_t j = 0; j < inputs_.size(); ++j)
+    for (int i = 0; i < num_association_units_; ++i)
+      units_by_displacement_[j * na() + displacement(i, j)] = i;
 }
 
 void CmacAddressing::cell(int i, const int* q, int* p) const {
   for (std::size_t j = 0; j < inputs_.size(); ++j)
     p[j] = (q[j] + displacements_[j * na() + i]) / num_association_units_;
-}
-
-std::uint32_t CmacAddressing::weight_index(int i, const int* p) const {
-  // h <- mix(h xor v) over v = i, p_i1, ..., p_iny, starting from a seed-derived value.
-  std::uint64_t h = splitmix64_mix(hash_seed_ ^ static_cast<std::uint64_t>(i));
-  for (std::size_t j = 0; j < inputs_.size(); ++j)
-    h = splitmix64_mix(h ^ (static_cast<std::uint64_t>(static_cast<std::uint32_t>(p[j])) +
-                            golden_gamma * (j + 1)));
-  return static_cast<std::uint32_t>(h % num_weights_);
 }
 
 void CmacAddressing::weight_indices(const int* q, std::uint32_t* indices) const {

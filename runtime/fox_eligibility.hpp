@@ -33,6 +33,7 @@ class EligibilityFilter {
   //   second order: xi' = c xi + h c s + (1 - c - h c) u,  s' = c s + (1 - c) u
   //   first order:  xi' = c xi + (1 - c) u
   // with c = exp(-dt / T) and h = dt / T (the exact solution of T s. = u - s, T xi. = s - xi).
+  // (FoxUnit's slots do the same two at a time: keep them in step.)
   void advance(EligibilityState& e, double u) const {
     if (second_order_) {
       e.xi = c_ * e.xi + h_ * c_ * e.stage + drive_gain_xi_ * u;
@@ -49,8 +50,9 @@ class EligibilityFilter {
   }
 
   bool second_order() const { return second_order_; }
-  double c() const { return c_; }  // exp(-dt / T)
-  double h() const { return h_; }  // dt / T
+  double c() const { return c_; }                          // exp(-dt / T)
+  double h() const { return h_; }                          // dt / T
+  double drive_gain_xi() const { return drive_gain_xi_; }  // 1 - c - h c (first order: 1 - c)
 
  private:
   bool second_order_;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 #include <utility>
 
@@ -14,6 +15,83 @@ namespace {
 // most 4 of double's 16 digits.
 constexpr double rebase_decay = 1e-4;
 constexpr std::int64_t max_rebase_period = 4096;
+
+// Slots for n_a association units: an even number, for the two-lane sums (the last one, when
+// n_a is odd, never holds a weight).
+std::size_t num_slots(int num_association_units) {
+  return static_cast<std::size_t>(num_association_units + 1) / 2 * 2;
+}
+
+// Two doubles operated on together (GCC's and Clang's generic vectors: SSE2 on x86-64, plain
+// pairs of operations elsewhere); each lane's arithmetic is the scalar one.
+typedef double Pair __attribute__((vector_size(16)));
+inline Pair splat(double x) {
+  return Pair{x, x};
+}
+inline Pair load(const double* p) {
+  Pair v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+inline void store(double* p, Pair v) {
+  std::memcpy(p, &v, sizeof v);
+}
+
+// The slots' arrays, and one step's coefficients for them.
+struct Slots {
+  double* weight;
+  double* xi;
+  double* stage;
+  const double* multiplicity;
+  std::size_t size;  // even
+};
+struct SlotStep {
+  double shrink, dt, rate, drive, c, hc, gain_xi, gain_stage;
+};
+
+// One step of the slots, two at a time: w -= alpha1 overshoot m dt (overshoot learning,
+// immediate), w += dt r xi (learning and output limiting, xi at t_k), then the filter's advance
+// with the drive m u (fox_eligibility.hpp's equations, term by term); returns the sum of m w in
+// slot_sum()'s order. A slot holding no weight has multiplicity and state 0 and stays 0, so no
+// slot is tested. The cases are instantiated apart so that terms that are exactly zero (no
+// overshoot: the output is not clamped; no drive: the gate is closed) are not computed.
+template <bool Overshoot, bool Driven, bool SecondOrder>
+double train(const Slots& s, const SlotStep& k) {
+  const Pair shrink = splat(k.shrink), dt = splat(k.dt), rate = splat(k.rate), u = splat(k.drive);
+  const Pair c = splat(k.c), hc = splat(k.hc), gain_xi = splat(k.gain_xi);
+  const Pair gain_stage = splat(k.gain_stage);
+  Pair sum = splat(0.0);
+  for (std::size_t i = 0; i < s.size; i += 2) {
+    const Pair m = load(s.multiplicity + i);
+    Pair w = load(s.weight + i), xi = load(s.xi + i), stage = load(s.stage + i);
+    if constexpr (Overshoot) w -= shrink * m * dt;
+    w += rate * xi;
+    if constexpr (Driven) {
+      const Pair um = m * u;
+      if constexpr (SecondOrder) {
+        xi = c * xi + hc * stage + gain_xi * um;
+        stage = c * stage + gain_stage * um;
+      } else {
+        xi = c * xi + gain_xi * um;
+      }
+    } else if constexpr (SecondOrder) {
+      xi = c * xi + hc * stage;
+      stage = c * stage;
+    } else {
+      xi = c * xi;
+    }
+    store(s.weight + i, w);
+    store(s.xi + i, xi);
+    if constexpr (SecondOrder) store(s.stage + i, stage);
+    sum += m * w;
+  }
+  return sum[0] + sum[1];
+}
+
+// A hint that the line at p is about to be used (GCC and Clang).
+inline void prefetch(const void* p) {
+  __builtin_prefetch(p);
+}
 
 void check(bool ok, const std::string& unit, const std::string& message) {
   if (!ok) throw std::invalid_argument("FOX unit '" + unit + "': " + message);
@@ -50,86 +128,277 @@ FoxUnit::FoxUnit(std::string name, FoxConfig config)
       addressing_(make_addressing(name_, config_)),
       filter_(config_.profile, config_.time_constant, config_.dt),
       alpha1_(config_.alpha1.value_or(0.01 * config_.alpha2)),
+      num_inputs_(config_.inputs.size()),
+      num_units_(config_.num_association_units),
       weights_(config_.num_weights, 0.0),
-      traces_(config_.num_weights),
+      addressed_(config_.num_association_units, 0),
+      owner_(config_.num_association_units, -1),
+      num_slots_(num_slots(config_.num_association_units)),
+      slot_storage_(4 * num_slots_, 0.0),
+      slot_weight_(slot_storage_.data()),
+      slot_xi_(slot_weight_ + num_slots_),
+      slot_stage_(slot_xi_ + num_slots_),
+      slot_multiplicity_(slot_stage_ + num_slots_),
+      slot_trace_(num_slots(config_.num_association_units), -1),
       quantised_(config_.inputs.size(), 0),
       cells_(config_.inputs.size() * config_.num_association_units, 0),
-      dirty_(config_.num_association_units, 0),
-      addressed_(config_.num_association_units),
+      changed_(config_.num_association_units),
+      is_changed_(config_.num_association_units, 0),
+      lookahead_(config_.inputs.size()),
+      lookahead_cells_(config_.inputs.size() * config_.inputs.size(), 0),
+      direction_(config_.inputs.size(), 1),
       active_(config_.num_association_units),
       multiplicity_(config_.num_association_units) {
-  traced_.reserve(config_.num_weights);
-  std::size_t num_buckets = 2;
-  bucket_shift_ = 63;
-  while (num_buckets < 2 * addressed_.size()) num_buckets *= 2, --bucket_shift_;
-  buckets_.assign(num_buckets, -1);
+  untraced_units_.reserve(config_.num_association_units);
+  // Room for every weight's trace, so that no step allocates; only the traces in use are touched.
+  traces_.reserve(config_.num_weights);
+  std::size_t max_buckets = 16;
+  while (max_buckets < 2 * config_.num_weights) max_buckets *= 2;
+  trace_index_.reserve(max_buckets);
+  min_trace_buckets_ = std::min<std::size_t>(max_buckets, 1024);
+  index_traces(min_trace_buckets_);
   rebase_period_ = std::clamp<std::int64_t>(
       static_cast<std::int64_t>(std::log(1.0 / rebase_decay) / filter_.h()), 1, max_rebase_period);
   c_pow_.resize(rebase_period_ + 1);
-  c_pow_inv_.resize(rebase_period_ + 1);
+  c_pow_inverse_.resize(rebase_period_ + 1);
   for (std::int64_t n = 0; n <= rebase_period_; ++n) {
-    c_pow_[n] = std::exp(-static_cast<double>(n) * filter_.h());
-    c_pow_inv_[n] = 1.0 / c_pow_[n];
+    c_pow_[n] = c_pow(n);
+    c_pow_inverse_[n] = 1.0 / c_pow_[n];
   }
 }
 
 void FoxUnit::address(const double* inputs) {
-  // Only the association units whose cell p_ij changed are re-hashed: with d_ij in 0..n_a-1,
-  // p_ij = b_j + [r_j + d_ij >= n_a] for q_j = b_j n_a + r_j, so one quantum of input j moves
-  // about one unit's cell (docs/fox.md, "Implementation").
-  const std::size_t ny = quantised_.size();
-  const int na = addressing_.num_association_units();
-  const bool all = !quantised_valid_;
-  bool changed = all;
+  const std::size_t ny = num_inputs_;
+  const int na = num_units_;
+  if (!quantised_valid_) {  // the first call of an iteration: every unit, from scratch
+    quantised_valid_ = true;
+    for (std::size_t j = 0; j < ny; ++j) quantised_[j] = addressing_.quantise(j, inputs[j]);
+    for (int i = 0; i < na; ++i)
+      if (owner_[i] >= 0) detach(i);
+    for (int i = 0; i < na; ++i) {
+      int* cell = &cells_[static_cast<std::size_t>(i) * ny];
+      addressing_.cell(i, quantised_.data(), cell);
+      attach(i, addressing_.weight_index(i, cell));
+    }
+    for (std::size_t j = 0; j < ny; ++j) look_ahead(j);
+    sum_valid_ = false;
+    return;
+  }
+  // The guesses made at earlier steps: their index buckets have arrived, so their traces can be
+  // found and prefetched in turn.
+  for (std::size_t j = 0; j < ny; ++j) {
+    Lookahead& guess = lookahead_[j];
+    if (!guess.trace_pending) continue;
+    guess.trace_pending = false;
+    const std::int32_t t = find_trace(guess.weight);
+    if (t >= 0) prefetch(&traces_[t]);
+  }
+  // Only the association units whose cell p_ij changed are re-hashed. With d_ij a permutation
+  // of 0..n_a-1, p_ij = floor((q_j + d_ij) / n_a) changes between q and q' exactly for the units
+  // whose q_j + d_ij crosses a multiple of n_a: one unit per quantum, found by the inverse
+  // permutation (docs/fox.md, "Implementation").
+  std::size_t num_changed = 0;
+  auto mark = [&](int i) {
+    if (!is_changed_[i]) is_changed_[i] = 1, changed_[num_changed++] = i;
+  };
+  std::uint32_t moved_inputs = 0;  // bit j: q_j changed
   for (std::size_t j = 0; j < ny; ++j) {
     const int q = addressing_.quantise(j, inputs[j]);
-    if (!all && q == quantised_[j]) continue;
+    const int previous = quantised_[j];
+    if (q == previous) continue;
     quantised_[j] = q;
-    changed = true;
-    const int b = q / na, r = q - b * na;
-    for (int i = 0; i < na; ++i) {
-      const int p = b + (r + addressing_.displacement(i, j) >= na ? 1 : 0);
-      int& cell = cells_[static_cast<std::size_t>(i) * ny + j];
-      dirty_[i] |= static_cast<std::uint8_t>(p != cell);
-      cell = p;
+    moved_inputs |= 1u << j;
+    direction_[j] = q > previous ? 1 : -1;
+    const int lo = std::min(q, previous), hi = std::max(q, previous);
+    if (hi - lo >= na) {
+      for (int i = 0; i < na; ++i) {
+        int& cell = cells_[static_cast<std::size_t>(i) * ny + j];
+        const int p = (q + addressing_.displacement(i, j)) / na;
+        if (p != cell) cell = p, mark(i);
+      }
+      continue;
+    }
+    for (int v = lo + 1; v <= hi; ++v) {  // v + d = 0 (mod n_a): the unit with d crosses
+      const int d = (na - v % na) % na;
+      const int i = addressing_.unit_with_displacement(j, d);
+      cells_[static_cast<std::size_t>(i) * ny + j] = (q + d) / na;
+      mark(i);
     }
   }
-  if (!changed) return;  // same cells: the addressed weights are those of the last step
-  quantised_valid_ = true;
-  bool moved = false;
-  for (int i = 0; i < na; ++i) {
-    if (!dirty_[i] && !all) continue;
-    dirty_[i] = 0;
-    moved = true;
-    addressed_[i] = addressing_.weight_index(i, &cells_[static_cast<std::size_t>(i) * ny]);
+  if (moved_inputs == 0) return;
+  for (std::size_t k = 0; k < num_changed; ++k) {
+    const int i = changed_[k];
+    const std::uint32_t w = rehash(i);
+    if (w == addressed_[i]) continue;
+    detach(i);
+    attach(i, w);
+    sum_valid_ = false;
   }
-  if (!moved) return;  // q changed within every unit's cell
-  // Two association units may hash to one weight: it is then active with multiplicity 2. The
-  // active weights are kept in their units' order (the order of the output's sum).
-  std::fill(buckets_.begin(), buckets_.end(), -1);
-  const std::size_t mask = buckets_.size() - 1;
-  num_active_ = 0;
-  for (std::uint32_t w : addressed_) {
-    std::size_t b = static_cast<std::size_t>((w * 0x9e3779b97f4a7c15ULL) >> bucket_shift_);
-    while (buckets_[b] >= 0 && active_[buckets_[b]] != w) b = (b + 1) & mask;
-    if (buckets_[b] < 0) {
-      buckets_[b] = static_cast<std::int32_t>(num_active_);
-      active_[num_active_] = w;
-      multiplicity_[num_active_++] = 1;
-    } else {
-      ++multiplicity_[buckets_[b]];
+  // New guesses for the inputs that moved, and for those whose guessed unit moved.
+  for (std::size_t j = 0; j < ny; ++j) {
+    const int guessed = lookahead_[j].unit;
+    if ((moved_inputs >> j & 1u) || (guessed >= 0 && is_changed_[guessed])) look_ahead(j);
+  }
+  for (std::size_t k = 0; k < num_changed; ++k) is_changed_[changed_[k]] = 0;
+}
+
+std::uint32_t FoxUnit::rehash(int unit) const {
+  // The weight of the unit's new cell: the guess's, when a guess foresaw exactly this cell.
+  const std::size_t ny = num_inputs_;
+  const int* cell = &cells_[static_cast<std::size_t>(unit) * ny];
+  for (std::size_t j = 0; j < ny; ++j) {
+    if (lookahead_[j].unit != unit) continue;
+    const int* guessed = &lookahead_cells_[j * ny];
+    bool same = true;
+    for (std::size_t jj = 0; jj < ny; ++jj) same &= cell[jj] == guessed[jj];
+    if (same) return lookahead_[j].weight;
+  }
+  return addressing_.weight_index(unit, cell);
+}
+
+void FoxUnit::look_ahead(std::size_t j) {
+  // The next quantum of input j in its last direction, q -> q + s, moves the one unit whose
+  // q + s + d_ij (s = 1) or q + d_ij (s = -1) is a multiple of n_a.
+  const std::size_t ny = num_inputs_;
+  const int na = num_units_;
+  Lookahead& guess = lookahead_[j];
+  const int q = quantised_[j], next = q + direction_[j];
+  if (next < 0 || next >= config_.inputs[j].resolution) {
+    guess.unit = -1;
+    return;
+  }
+  const int v = std::max(q, next);
+  const int d = (na - v % na) % na;
+  const int i = addressing_.unit_with_displacement(j, d);
+  int* cell = &lookahead_cells_[j * ny];
+  std::copy_n(&cells_[static_cast<std::size_t>(i) * ny], ny, cell);
+  cell[j] = (next + d) / na;
+  guess.unit = i;
+  guess.weight = addressing_.weight_index(i, cell);
+  guess.trace_pending = true;
+  // What the change will touch: the weight it addresses and its index bucket (its trace next
+  // step, once the bucket is in), and the weight and trace it leaves.
+  prefetch(&weights_[guess.weight]);
+  prefetch(&trace_index_[(guess.weight * golden_gamma) >> trace_index_shift_]);
+  if (owner_[i] == i) {
+    prefetch(&weights_[addressed_[i]]);
+    if (slot_trace_[i] >= 0) prefetch(&traces_[slot_trace_[i]]);
+  }
+}
+
+void FoxUnit::attach(int unit, std::uint32_t weight) {
+  // Two association units may hash to one weight: it is then active with multiplicity 2, held
+  // by the lower unit's slot.
+  const int na = num_units_;
+  int matches = 0;  // a quick count first (no early exit, vectorised): collisions are rare
+  for (int j = 0; j < na; ++j) matches += addressed_[j] == weight ? 1 : 0;
+  addressed_[unit] = weight;
+  int holder = -1;
+  for (int j = 0; matches > 0 && j < na && holder < 0; ++j)
+    if (j != unit && owner_[j] >= 0 && addressed_[j] == weight) holder = owner_[j];
+  if (holder < 0) {
+    take(unit, weight);
+    return;
+  }
+  if (holder < unit) {
+    owner_[unit] = holder;
+    slot_multiplicity_[holder] += 1.0;
+    return;
+  }
+  move_slot(holder, unit);
+  slot_multiplicity_[unit] += 1.0;
+  for (int j = 0; j < na; ++j)
+    if (owner_[j] == holder) owner_[j] = unit;
+  owner_[unit] = unit;
+}
+
+void FoxUnit::detach(int unit) {
+  const int holder = owner_[unit];
+  owner_[unit] = -1;
+  if (holder != unit) {
+    slot_multiplicity_[holder] -= 1.0;
+    return;
+  }
+  // The unit held the weight: the next unit addressing it takes the slot over, if any.
+  const int na = num_units_;
+  int next = -1;
+  for (int j = unit + 1; j < na; ++j) {
+    if (owner_[j] != unit) continue;
+    if (next < 0) {
+      next = j;
+      move_slot(unit, next);
+      slot_multiplicity_[next] -= 1.0;
     }
+    owner_[j] = next;
   }
+  if (next < 0) release(unit);
+}
+
+void FoxUnit::take(int unit, std::uint32_t weight) {
+  // A weight becomes addressed: its trace, if it has one, catches up with the training it missed.
+  const std::int32_t t = find_trace(weight);
+  if (t >= 0) {
+    Trace& trace = traces_[t];
+    catch_up(trace);
+    trace.owner = unit;
+    slot_xi_[unit] = trace.state.xi;
+    slot_stage_[unit] = trace.state.stage;
+  } else {
+    slot_xi_[unit] = 0.0;
+    slot_stage_[unit] = 0.0;
+    ++num_untraced_slots_;
+    if (untraced_units_.size() < untraced_units_.capacity()) untraced_units_.push_back(unit);
+  }
+  slot_trace_[unit] = t;
+  slot_weight_[unit] = weights_[weight];
+  slot_multiplicity_[unit] = 1.0;
+  owner_[unit] = unit;
+}
+
+void FoxUnit::release(int unit) {
+  // A weight is no longer addressed: its value goes back to the table, its eligibility to its
+  // trace, valid at this step with the accumulators' values now.
+  weights_[addressed_[unit]] = slot_weight_[unit];
+  const std::int32_t t = slot_trace_[unit];
+  if (t >= 0) {
+    Trace& trace = traces_[t];
+    trace.state = {slot_stage_[unit], slot_xi_[unit]};
+    trace.step = step_;
+    trace.p = p_;
+    trace.q = q_;
+    trace.inverse = c_pow_inverse_[step_ - base_];
+    trace.owner = -1;
+  } else {
+    --num_untraced_slots_;
+  }
+  clear_slot(unit);
+}
+
+void FoxUnit::move_slot(int from, int to) {
+  slot_weight_[to] = slot_weight_[from];
+  slot_xi_[to] = slot_xi_[from];
+  slot_stage_[to] = slot_stage_[from];
+  slot_multiplicity_[to] = slot_multiplicity_[from];
+  slot_trace_[to] = slot_trace_[from];
+  if (slot_trace_[to] >= 0) traces_[slot_trace_[to]].owner = to;
+  clear_slot(from);
+}
+
+void FoxUnit::clear_slot(int unit) {
+  slot_weight_[unit] = 0.0;
+  slot_xi_[unit] = 0.0;
+  slot_stage_[unit] = 0.0;
+  slot_multiplicity_[unit] = 0.0;
+  slot_trace_[unit] = -1;
 }
 
 double FoxUnit::output(const double* inputs, bool sample) {
   if (config_.sample_and_hold && sampled_ && !sample) return output_;
+  if (weights_synced_) load_slots();
   address(inputs);
-  double x = 0.0;
-  for (std::size_t a = 0; a < num_active_; ++a) {
-    catch_up(active_[a]);
-    x += multiplicity_[a] * weights_[active_[a]];
-  }
+  // The sum of the addressed weights, each counted with its multiplicity: learn() computed it
+  // already, unless a slot changed since.
+  const double x = sum_valid_ ? slot_sum_ : slot_sum();
   raw_output_ = x;
   output_ = std::clamp(x, config_.output_min, config_.output_max);
   sampled_ = true;
@@ -138,6 +407,7 @@ double FoxUnit::output(const double* inputs, bool sample) {
 
 void FoxUnit::learn(double error, bool gate) {
   if (!learning_) return;
+  if (weights_synced_) load_slots();
   // The gate g(t): 1 while true, or a unit impulse (1/dt for one step) at a rising edge.
   double g = 0.0;
   if (config_.gate_trigger == FoxGateTrigger::level)
@@ -152,120 +422,238 @@ void FoxUnit::learn(double error, bool gate) {
   const double overshoot = raw_output_ - output_;  // nonzero only while the output is clamped
   const double dt = config_.dt;
 
-  // The accumulators after this step: every traced weight not addressed now gets r's share
-  // lazily from them (catch_up); the addressed ones are trained directly below.
-  const std::int64_t offset = step_ - base_;
-  const double next_p = p_ + r * c_pow_[offset];
-  const double next_q = q_ + r * static_cast<double>(offset) * c_pow_[offset];
-
-  for (std::size_t a = 0; a < num_active_; ++a) {
-    const std::uint32_t w = active_[a];
-    const double m = multiplicity_[a];
-    weights_[w] -= alpha1_ * overshoot * m * dt;  // overshoot learning: immediate, no eligibility
-    Trace& t = traces_[w];
-    if (t.slot < 0) {
-      if (drive == 0.0) continue;  // never driven: no eligibility to keep
-      t = Trace{};
-      t.slot = static_cast<std::int32_t>(traced_.size());
-      traced_.push_back(w);  // within the capacity reserved at construction (n_w)
-    } else {
-      catch_up(w);
-    }
-    weights_[w] += dt * r * t.state.xi;  // dw = alpha2 e xi dt (+ output limiting), xi at t_k
-    filter_.advance(t.state, m * drive);
-    t.step = step_ + 1;
-    t.p = next_p;
-    t.q = next_q;
+  // The addressed weights, in their slots: trained with xi at t_k, then their eligibilities
+  // advanced with this step's drive, and the next output's sum taken on the way (output()
+  // reuses it unless a slot changes in between).
+  SlotStep k;
+  k.shrink = alpha1_ * overshoot;
+  k.dt = dt;
+  k.rate = dt * r;
+  k.drive = drive;
+  k.c = filter_.c();
+  k.hc = filter_.h() * filter_.c();
+  k.gain_xi = filter_.drive_gain_xi();
+  k.gain_stage = 1.0 - filter_.c();
+  Slots slots{slot_weight_, slot_xi_, slot_stage_, slot_multiplicity_, num_slots_};
+  const bool overshooting = k.shrink != 0.0, driven = drive != 0.0;
+  if (filter_.second_order()) {
+    if (overshooting)
+      slot_sum_ = driven ? train<true, true, true>(slots, k) : train<true, false, true>(slots, k);
+    else
+      slot_sum_ = driven ? train<false, true, true>(slots, k) : train<false, false, true>(slots, k);
+  } else {
+    if (overshooting)
+      slot_sum_ = driven ? train<true, true, false>(slots, k) : train<true, false, false>(slots, k);
+    else
+      slot_sum_ =
+          driven ? train<false, true, false>(slots, k) : train<false, false, false>(slots, k);
   }
-  p_ = next_p;
-  q_ = next_q;
+  sum_valid_ = true;
+  // A weight driven for the first time since its trace was dropped is traced from now on: those
+  // taken since the last drive, and, should a slot have moved meanwhile, a search for the rest.
+  if (num_untraced_slots_ > 0 && drive != 0.0) {
+    for (int i : untraced_units_)
+      if (owner_[i] == i && slot_trace_[i] < 0) add_trace(i);
+    for (int i = 0; num_untraced_slots_ > 0 && i < num_units_; ++i)
+      if (owner_[i] == i && slot_trace_[i] < 0) add_trace(i);
+  }
+  if (drive != 0.0) untraced_units_.clear();
+
+  // The accumulators after this step: every traced weight not addressed now gets r's share
+  // lazily from them (catch_up).
+  const std::int64_t offset = step_ - base_;
+  // Read in order, a line in 8 steps.
+  prefetch(&c_pow_[std::min(offset + 16, rebase_period_)]);
+  prefetch(&c_pow_inverse_[std::min(offset + 16, rebase_period_)]);
+  p_ += r * c_pow_[offset];
+  q_ += r * static_cast<double>(offset) * c_pow_[offset];
   ++step_;
   if (step_ - base_ >= rebase_period_) rebase();
 }
 
-void FoxUnit::catch_up(std::uint32_t weight) {
-  Trace& t = traces_[weight];
-  if (t.slot < 0 || t.step == step_) return;
+void FoxUnit::catch_up(Trace& t) {
+  if (t.step == step_) return;
   // Steps t.step .. step_-1 passed without this weight being addressed: its eligibility decayed
   // freely, xi_m = c^(m-s) (xi_s + (m-s) h stage_s), and it was trained with sum r_m xi_m dt.
   const std::int64_t n = step_ - t.step;
   const std::int64_t offset = t.step - base_;
   const double dp = p_ - t.p;
   const double dq = q_ - t.q;
-  const double s0 = dp * c_pow_inv_[offset];  // sum r_m c^(m-s)
-  const double s1 = (dq - static_cast<double>(offset) * dp) * c_pow_inv_[offset];  // (m-s) c^..
-  weights_[weight] += config_.dt * (t.state.xi * s0 + filter_.h() * t.state.stage * s1);
-  filter_.decay(t.state, n, c_pow_[n]);
+  // c^-(s-B) was kept with the trace and c^(k-B) is the table's current entry: the table is not
+  // read at the trace's scattered steps.
+  const double inverse = t.inverse;
+  const double s0 = dp * inverse;                                       // sum r_m c^(m-s)
+  const double s1 = (dq - static_cast<double>(offset) * dp) * inverse;  // sum r_m (m-s) c^(m-s)
+  weights_[t.weight] += config_.dt * (t.state.xi * s0 + filter_.h() * t.state.stage * s1);
+  filter_.decay(t.state, n, c_pow_[step_ - base_] * inverse);  // c^n = c^(k-B) c^-(s-B)
   t.step = step_;
   t.p = p_;
   t.q = q_;
+  t.inverse = c_pow_inverse_[step_ - base_];
 }
 
-void FoxUnit::catch_up_all() {
-  for (std::uint32_t w : traced_) catch_up(w);
+void FoxUnit::sync_weights() {
+  if (weights_synced_) return;
+  for (int i = 0; i < static_cast<int>(owner_.size()); ++i)
+    if (owner_[i] == i) weights_[addressed_[i]] = slot_weight_[i];
+  for (Trace& t : traces_)
+    if (t.owner < 0) catch_up(t);
+  weights_synced_ = true;
+}
+
+void FoxUnit::load_slots() {
+  for (int i = 0; i < static_cast<int>(owner_.size()); ++i)
+    if (owner_[i] == i) slot_weight_[i] = weights_[addressed_[i]];
+  weights_synced_ = false;
+  sum_valid_ = false;
+}
+
+double FoxUnit::slot_sum() const {
+  // Two lanes, even and odd slots, then their sum: the order learn() sums in.
+  Pair sum = splat(0.0);
+  for (std::size_t i = 0; i < num_slots_; i += 2)
+    sum += load(&slot_multiplicity_[i]) * load(&slot_weight_[i]);
+  return sum[0] + sum[1];
 }
 
 void FoxUnit::rebase() {
   // Bring every trace to this step, drop the negligible ones, and restart the accumulators.
-  std::size_t i = 0;
-  while (i < traced_.size()) {
-    const std::uint32_t w = traced_[i];
-    catch_up(w);
-    Trace& t = traces_[w];
+  std::size_t kept = 0;
+  constexpr std::size_t ahead = 8;  // the weights of traces soon caught up, scattered over n_w
+  for (std::size_t k = 0; k < std::min(ahead, traces_.size()); ++k)
+    prefetch(&weights_[traces_[k].weight]);
+  for (std::size_t k = 0; k < traces_.size(); ++k) {
+    if (k + ahead < traces_.size()) prefetch(&weights_[traces_[k + ahead].weight]);
+    Trace t = traces_[k];
+    const int unit = t.owner;
+    if (unit < 0) {
+      catch_up(t);
+    } else {
+      t.state = {slot_stage_[unit], slot_xi_[unit]};
+    }
     if (std::abs(t.state.xi) < drop_threshold && std::abs(t.state.stage) < drop_threshold) {
-      t = Trace{};
-      const std::uint32_t last = traced_.back();
-      traced_.pop_back();
-      if (last != w) {
-        traced_[i] = last;
-        traces_[last].slot = static_cast<std::int32_t>(i);
+      if (unit >= 0) {
+        slot_xi_[unit] = 0.0;
+        slot_stage_[unit] = 0.0;
+        slot_trace_[unit] = -1;
+        ++num_untraced_slots_;
       }
       continue;
     }
     t.p = 0.0;
     t.q = 0.0;
-    ++i;
+    t.inverse = 1.0;
+    if (unit >= 0) slot_trace_[unit] = static_cast<std::int32_t>(kept);
+    traces_[kept++] = t;
   }
+  traces_.resize(kept);
+  std::size_t num_buckets = min_trace_buckets_;
+  while (num_buckets < 4 * kept && num_buckets < trace_index_.capacity()) num_buckets *= 2;
+  index_traces(num_buckets);
   base_ = step_;
   p_ = 0.0;
   q_ = 0.0;
 }
 
 void FoxUnit::clear_traces() {
-  for (std::uint32_t w : traced_) traces_[w] = Trace{};
-  traced_.clear();
+  traces_.clear();
+  index_traces(min_trace_buckets_);
+  num_untraced_slots_ = 0;
+  for (int i = 0; i < static_cast<int>(owner_.size()); ++i) {
+    slot_xi_[i] = 0.0;
+    slot_stage_[i] = 0.0;
+    slot_trace_[i] = -1;
+    if (owner_[i] == i) ++num_untraced_slots_;
+  }
   step_ = 0;
   base_ = 0;
   p_ = 0.0;
   q_ = 0.0;
 }
 
+std::int32_t FoxUnit::find_trace(std::uint32_t weight) const {
+  const std::size_t mask = trace_index_.size() - 1;
+  for (std::size_t b = (weight * golden_gamma) >> trace_index_shift_;; b = (b + 1) & mask) {
+    const TraceBucket& bucket = trace_index_[b];
+    if (bucket.trace < 0) return -1;
+    if (bucket.weight == weight) return bucket.trace;
+  }
+}
+
+void FoxUnit::add_trace(int unit) {
+  // Within the capacity reserved at construction: at most n_w traces, 2 n_w buckets.
+  if (2 * (traces_.size() + 1) > trace_index_.size()) {
+    index_traces(2 * trace_index_.size());
+  }
+  const auto t = static_cast<std::int32_t>(traces_.size());
+  Trace trace;
+  trace.weight = addressed_[unit];
+  trace.owner = unit;
+  traces_.push_back(trace);
+  const std::size_t mask = trace_index_.size() - 1;
+  std::size_t b = (trace.weight * golden_gamma) >> trace_index_shift_;
+  while (trace_index_[b].trace >= 0) b = (b + 1) & mask;
+  trace_index_[b] = {trace.weight, t};
+  slot_trace_[unit] = t;
+  --num_untraced_slots_;
+}
+
+void FoxUnit::index_traces(std::size_t num_buckets) {
+  trace_index_.assign(num_buckets, TraceBucket{0, -1});
+  trace_index_shift_ = 64;
+  for (std::size_t n = num_buckets; n > 1; n /= 2) --trace_index_shift_;
+  const std::size_t mask = num_buckets - 1;
+  for (std::size_t k = 0; k < traces_.size(); ++k) {
+    std::size_t b = (traces_[k].weight * golden_gamma) >> trace_index_shift_;
+    while (trace_index_[b].trace >= 0) b = (b + 1) & mask;
+    trace_index_[b] = {traces_[k].weight, static_cast<std::int32_t>(k)};
+  }
+}
+
+std::size_t FoxUnit::list_active() const {
+  std::size_t n = 0;
+  for (int i = 0; i < static_cast<int>(owner_.size()); ++i) {
+    if (owner_[i] != i) continue;
+    active_[n] = addressed_[i];
+    multiplicity_[n++] = static_cast<int>(slot_multiplicity_[i]);
+  }
+  return n;
+}
+
 double FoxUnit::eligibility(std::uint32_t weight) const {
-  const Trace& t = traces_.at(weight);
-  if (t.slot < 0) return 0.0;
-  EligibilityState state = t.state;
-  filter_.decay(state, step_ - t.step, c_pow_[step_ - t.step]);
+  if (weight >= weights_.size()) throw std::out_of_range("FOX: weight index out of range");
+  const std::int32_t t = find_trace(weight);
+  if (t < 0) return 0.0;
+  const Trace& trace = traces_[t];
+  if (trace.owner >= 0) return slot_xi_[trace.owner];
+  EligibilityState state = trace.state;
+  filter_.decay(state, step_ - trace.step, c_pow_[step_ - trace.step]);
   return state.xi;
 }
 
 std::span<double> FoxUnit::weights() {
-  catch_up_all();
+  sync_weights();
   return weights_;
 }
 
 void FoxUnit::begin_iteration() {
-  catch_up_all();  // errors already seen still train the weights they were eligible for
+  sync_weights();  // errors already seen still train the weights they were eligible for
   clear_traces();
+  for (int i = 0; i < static_cast<int>(owner_.size()); ++i) {
+    owner_[i] = -1;
+    clear_slot(i);
+  }
+  num_untraced_slots_ = 0;
+  sum_valid_ = false;
   sampled_ = false;
   previous_gate_ = false;
   quantised_valid_ = false;
-  num_active_ = 0;
   output_ = 0.0;
   raw_output_ = 0.0;
 }
 
 void FoxUnit::set_learning(bool enabled) {
-  catch_up_all();
+  sync_weights();
   clear_traces();
   learning_ = enabled;
 }

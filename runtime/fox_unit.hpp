@@ -8,9 +8,11 @@
 //   unit.learn(e, g);                  // train with e, then advance the eligibilities by dt
 //
 // Neither call allocates, and a step's cost does not depend on n_w (nor on t_max / dt): only
-// the n_a weights addressed now are touched; the others' training is accumulated lazily.
+// the n_a weights addressed now are touched, held in n_a contiguous slots; the others' training
+// is accumulated lazily and applied when they are addressed again.
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
@@ -58,6 +60,8 @@ class FoxUnit final : public Learner {
  public:
   // Throws std::invalid_argument on a bad configuration, naming the unit.
   FoxUnit(std::string name, FoxConfig config);
+  FoxUnit(const FoxUnit&) = delete;  // the slots point into the unit's own storage
+  FoxUnit& operator=(const FoxUnit&) = delete;
 
   // Step k, first call. The CMAC recall x = sum of the addressed weights at `inputs` (one value
   // per configured input), clamped to [output_min, output_max]. With sample_and_hold, the value
@@ -86,12 +90,12 @@ class FoxUnit final : public Learner {
   bool learning() const { return learning_; }
   double unlimited_output() const { return raw_output_; }  // the sum before clamping
   double alpha1() const { return alpha1_; }
-  // The weights addressed by the last sample (deduplicated) and how many association units
-  // address each.
-  std::span<const std::uint32_t> active_weights() const { return {active_.data(), num_active_}; }
-  std::span<const int> active_multiplicity() const { return {multiplicity_.data(), num_active_}; }
+  // The weights addressed by the last sample (deduplicated, in the order of the association
+  // units that first address them) and how many association units address each.
+  std::span<const std::uint32_t> active_weights() const { return {active_.data(), list_active()}; }
+  std::span<const int> active_multiplicity() const { return {multiplicity_.data(), list_active()}; }
   // The number of weights whose eligibility is still traced.
-  std::size_t num_traced() const { return traced_.size(); }
+  std::size_t num_traced() const { return traces_.size(); }
   // Eligibility xi of a weight at the current step (O(1); zero when not traced).
   double eligibility(std::uint32_t weight) const;
 
@@ -100,21 +104,45 @@ class FoxUnit final : public Learner {
   static constexpr double drop_threshold = 1e-6;
 
  private:
-  // A weight's eligibility and the lazy-training bookkeeping (docs/fox.md, "Implementation"):
-  // `step` is the step its state is valid at, `p`/`q` the accumulators' values then.
+  // A traced weight's eligibility and lazy-training bookkeeping (docs/fox.md, "Implementation"):
+  // `step` is the step its state is valid at, `p`/`q` the accumulators' values then. While the
+  // weight is addressed (owner >= 0) its state lives in that association unit's slot instead.
   struct Trace {
     EligibilityState state;
     double p = 0.0;
     double q = 0.0;
+    double inverse = 1.0;  // c^-(step - B)
     std::int64_t step = 0;
-    std::int32_t slot = -1;  // position in traced_, or -1 when not traced
+    std::uint32_t weight = 0;
+    std::int32_t owner = -1;  // the association unit whose slot holds the weight, or -1
+  };
+  // A bucket of the open-addressed index from a weight to its trace (trace < 0: empty).
+  struct TraceBucket {
+    std::uint32_t weight;
+    std::int32_t trace;
   };
 
-  void address(const double* inputs);
-  void catch_up(std::uint32_t weight);
-  void catch_up_all();
-  void rebase();
-  void clear_traces();
+  // The step's helpers bind within the library (hidden): in a shared library, calls between
+  // them would otherwise go through the PLT and could not be inlined.
+  [[gnu::visibility("hidden")]] void address(const double* inputs);
+  [[gnu::visibility("hidden")]] std::uint32_t rehash(int unit) const;
+  [[gnu::visibility("hidden")]] void look_ahead(std::size_t input);
+  [[gnu::visibility("hidden")]] void attach(int unit, std::uint32_t weight);
+  [[gnu::visibility("hidden")]] void detach(int unit);
+  [[gnu::visibility("hidden")]] void take(int unit, std::uint32_t weight);
+  [[gnu::visibility("hidden")]] void release(int unit);
+  [[gnu::visibility("hidden")]] void move_slot(int from, int to);
+  [[gnu::visibility("hidden")]] void clear_slot(int unit);
+  [[gnu::visibility("hidden")]] void catch_up(Trace& trace);
+  [[gnu::visibility("hidden")]] void sync_weights();
+  [[gnu::visibility("hidden")]] void load_slots();
+  [[gnu::visibility("hidden")]] double slot_sum() const;
+  [[gnu::visibility("hidden")]] void rebase();
+  [[gnu::visibility("hidden")]] void clear_traces();
+  [[gnu::visibility("hidden")]] std::int32_t find_trace(std::uint32_t weight) const;
+  [[gnu::visibility("hidden")]] void add_trace(int unit);
+  [[gnu::visibility("hidden")]] void index_traces(std::size_t num_buckets);
+  std::size_t list_active() const;
 
   std::string name_;
   FoxConfig config_;
@@ -123,9 +151,38 @@ class FoxUnit final : public Learner {
   double alpha1_;
   bool learning_ = true;
 
+  std::size_t num_inputs_;  // n_y and n_a, kept apart so that hot loops need not reload them
+  int num_units_;
   std::vector<double> weights_;
-  std::vector<Trace> traces_;          // per weight
-  std::vector<std::uint32_t> traced_;  // weights with a live trace
+  // True when weights_ holds every addressed weight's current value (after weights()); the
+  // slots then reload from it before the next step, so that weights written into the span count.
+  bool weights_synced_ = true;
+
+  // The addressed weights, one slot per association unit, structure of arrays: the lowest unit
+  // addressing a weight holds it (its value, eligibility and multiplicity, kept eagerly); the
+  // others point to that unit and keep multiplicity 0, so that every step is a loop over n_a
+  // contiguous slots (rounded up to an even number) and touches nothing else.
+  std::vector<std::uint32_t> addressed_;  // the weight each unit addresses
+  std::vector<int> owner_;                // the unit holding that weight's slot, -1: none yet
+  std::size_t num_slots_;
+  std::vector<double> slot_storage_;  // the four arrays below, one after the other
+  double* slot_weight_;
+  double* slot_xi_;
+  double* slot_stage_;
+  double* slot_multiplicity_;             // 0 in a slot that holds no weight
+  std::vector<std::int32_t> slot_trace_;  // the held weight's position in traces_, or -1
+  int num_untraced_slots_ = 0;            // slots holding a weight without a trace
+  std::vector<int> untraced_units_;       // units that took one since the last drive (n_a at most)
+  double slot_sum_ = 0.0;                 // sum of multiplicity * weight after the last learn()
+  bool sum_valid_ = false;                // no slot changed since
+
+  // The traced weights (non-negligible eligibility), compact: O(traced) memory in use, not
+  // O(n_w), and an open-addressed index from weight to trace (a power of two of buckets, at
+  // most half full). Capacity for n_w traces is reserved at construction.
+  std::vector<Trace> traces_;
+  std::vector<TraceBucket> trace_index_;
+  int trace_index_shift_ = 0;  // 64 - log2(trace_index_.size())
+  std::size_t min_trace_buckets_ = 0;
 
   // Lazy training: at step k, P = sum_{m<k} r_m c^(m-B), Q = sum_{m<k} r_m (m-B) c^(m-B) over
   // the training signals r_m since the base step B; rebased every rebase_period_ steps.
@@ -134,20 +191,30 @@ class FoxUnit final : public Learner {
   std::int64_t rebase_period_ = 1;
   double p_ = 0.0;
   double q_ = 0.0;
-  std::vector<double> c_pow_;      // c^n, n = 0..rebase_period_
-  std::vector<double> c_pow_inv_;  // c^-n
+  std::vector<double> c_pow_;          // c^n, n = 0..rebase_period_, read at n = k - B
+  std::vector<double> c_pow_inverse_;  // c^-n
+  double c_pow(std::int64_t n) const { return std::exp(-static_cast<double>(n) * filter_.h()); }
 
   // The current step's addressing and output.
   std::vector<int> quantised_;
   bool quantised_valid_ = false;
-  std::vector<int> cells_;                // p_ij of the current step, [i * n_y + j]
-  std::vector<std::uint8_t> dirty_;       // per association unit: its cell changed this step
-  std::vector<std::uint32_t> addressed_;  // n_a, one per association unit
-  std::vector<std::int32_t> buckets_;     // deduplication: open addressing, a power of two >= 2 n_a
-  int bucket_shift_ = 0;                  // 64 - log2(buckets_.size())
-  std::vector<std::uint32_t> active_;     // deduplicated: the first num_active_ entries
-  std::vector<int> multiplicity_;         // how many association units address each
-  std::size_t num_active_ = 0;
+  std::vector<int> cells_;    // p_ij of the current step, [i * n_y + j]
+  std::vector<int> changed_;  // the units whose cell changed this step
+  std::vector<std::uint8_t> is_changed_;
+  // Per input, a guess of the next quantum's change (in the direction the input last moved): the
+  // unit whose cell would change and the weight it would address, hashed one change ahead so
+  // that the memory of that weight and its trace is prefetched before it is needed, and the hash
+  // is not repeated when the guess comes true.
+  struct Lookahead {
+    int unit = -1;  // -1: no guess (the edge of the range)
+    std::uint32_t weight = 0;
+    bool trace_pending = false;  // the trace's position is still to be looked up and prefetched
+  };
+  std::vector<Lookahead> lookahead_;
+  std::vector<int> lookahead_cells_;           // [j * n_y + j']: the guessed unit's cells
+  std::vector<int> direction_;                 // per input: +1 or -1, the sign of its last change
+  mutable std::vector<std::uint32_t> active_;  // active_weights(), filled on demand
+  mutable std::vector<int> multiplicity_;
   bool sampled_ = false;
   bool previous_gate_ = false;
   double output_ = 0.0;

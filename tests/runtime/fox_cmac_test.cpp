@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 #include <algorithm>
+#include <cmath>
 #include <set>
 #include <stdexcept>
 #include <vector>
@@ -81,6 +82,72 @@ TEST(CmacAddressing, NearbyInputsShareWeightsAndFarOnesDoNot) {
   EXPECT_EQ(shared({0.3025, 0.5025}, {0.3025 + 5 * step, 0.5025}), 15u);
   EXPECT_EQ(shared({0.3025, 0.5025}, {0.3025 + 20 * step, 0.5025 + 20 * step}), 0u);
   EXPECT_EQ(shared({0.1, 0.1}, {0.9, 0.8}), 0u);
+}
+
+// The documented addressing, written out plainly: floor() quantisation, splitmix64 draws for the
+// permutations and the hash seed, the hash with `% n_w` (docs/fox.md, "Addressing").
+struct ReferenceAddressing {
+  std::vector<FoxInput> inputs;
+  int na;
+  std::uint64_t nw, hash_seed;
+  std::vector<std::vector<int>> d;  // [j][i]
+
+  ReferenceAddressing(std::vector<FoxInput> in, int n_a, std::uint64_t n_w, std::uint64_t seed)
+      : inputs(std::move(in)), na(n_a), nw(n_w), d(inputs.size()) {
+    std::uint64_t state = seed;
+    auto next = [&] { return splitmix64_mix(state += 0x9e3779b97f4a7c15ULL); };
+    for (auto& dj : d) {
+      for (int i = 0; i < na; ++i) dj.push_back(i);
+      for (int i = na - 1; i > 0; --i) std::swap(dj[i], dj[next() % (i + 1)]);
+    }
+    hash_seed = next();
+  }
+  int quantise(std::size_t j, double y) const {
+    const FoxInput& in = inputs[j];
+    const double r = std::floor(in.resolution * (y - in.min) / (in.max - in.min));
+    if (!(r >= 0.0)) return 0;
+    if (r >= in.resolution) return in.resolution - 1;
+    return static_cast<int>(r);
+  }
+  std::uint64_t index(int i, const std::vector<int>& q) const {
+    std::uint64_t h = splitmix64_mix(hash_seed ^ static_cast<std::uint64_t>(i));
+    for (std::size_t j = 0; j < q.size(); ++j) {
+      const int p = (q[j] + d[j][i]) / na;
+      h = splitmix64_mix(h ^ (static_cast<std::uint64_t>(p) + 0x9e3779b97f4a7c15ULL * (j + 1)));
+    }
+    return h % nw;
+  }
+};
+
+// The addressing (quantisation without floor(), the hash's remainder without a division) is
+// the documented one exactly, for table sizes from 1 to 2^32 - 1 and inputs over, at the edges
+// of and between the quantisation steps.
+TEST(CmacAddressing, EqualsTheDocumentedAddressing) {
+  const std::vector<FoxInput> inputs{{-1.0, 1.0, 120}, {0.0, 1.0, 80}, {-0.21, 0.21, 7}};
+  for (std::uint64_t nw : {1ull, 2ull, 3ull, 1000ull, 100003ull, 1ull << 31, (1ull << 32) - 1}) {
+    const CmacAddressing cmac(inputs, 20, nw, 11);
+    const ReferenceAddressing reference(inputs, 20, nw, 11);
+    std::uint64_t lcg = 5;
+    for (int k = 0; k < 2000; ++k) {
+      std::vector<int> q(inputs.size());
+      for (std::size_t j = 0; j < inputs.size(); ++j) {
+        lcg = lcg * 6364136223846793005ULL + 1442695040888963407ULL;
+        const double u = static_cast<double>(lcg >> 11) / 9007199254740992.0;  // [0, 1)
+        const FoxInput& in = inputs[j];
+        // Uniform over 1.2 times the range, or exactly on a step boundary.
+        const double y =
+            k % 3 == 0 ? in.min + (in.max - in.min) * std::floor(u * in.resolution) / in.resolution
+                       : in.min + (in.max - in.min) * (1.2 * u - 0.1);
+        q[j] = cmac.quantise(j, y);
+        ASSERT_EQ(q[j], reference.quantise(j, y)) << "input " << j << ", y = " << y;
+      }
+      std::vector<std::uint32_t> indices(20);
+      cmac.weight_indices(q.data(), indices.data());
+      for (int i = 0; i < 20; ++i) ASSERT_EQ(indices[i], reference.index(i, q)) << "n_w = " << nw;
+    }
+    EXPECT_EQ(cmac.quantise(0, std::nan("")), 0);
+    EXPECT_EQ(cmac.quantise(0, -0.0 - 1.0), 0);
+  }
 }
 
 // Injected displacements that are not permutations are refused.

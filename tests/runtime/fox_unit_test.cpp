@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 #include <deque>
+#include <limits>
 #include <vector>
 
 #include "tests/runtime/allocation_counter.hpp"
@@ -122,6 +123,72 @@ TEST(FoxUnit, LazyTrainingEqualsEagerEquations) {
   config.output_min = -0.05;
   config.output_max = 0.05;
   EXPECT_LT(max_difference_from_eager(config), 1e-6);
+  config.output_min = -std::numeric_limits<double>::infinity();
+  config.output_max = std::numeric_limits<double>::infinity();
+  config.num_weights = 40;  // most inputs address some weight twice or more
+  EXPECT_LT(max_difference_from_eager(config), 1e-6);
+  config.num_association_units = 7;  // an odd number of slots
+  config.num_weights = 3000;
+  EXPECT_LT(max_difference_from_eager(config), 1e-6);
+}
+
+// The addressed weights, kept up to date from the association units whose cell changed (and
+// the weights guessed one quantum ahead), are those of CmacAddressing::weight_indices,
+// deduplicated in the units' order with their multiplicities: for slow and fast inputs, jumps,
+// the edges of the range and a small table where units collide.
+TEST(FoxUnit, IncrementalAddressingEqualsWeightIndices) {
+  for (std::size_t nw : {std::size_t{30}, std::size_t{100000}}) {
+    FoxConfig config;
+    config.inputs = {{-1, 1, 120}, {0, 1, 80}, {-2, 2, 33}};
+    config.num_weights = nw;
+    config.alpha2 = 0.01;
+    FoxUnit unit("f", config);
+    const CmacAddressing& cmac = unit.addressing();
+    for (int k = 0; k < 20000; ++k) {
+      const double t = k * 0.001;
+      double y[3] = {1.1 * std::sin(3.0 * t), 0.5 + 0.6 * std::cos(0.4 * t),
+                     2.5 * std::sin(40 * t)};
+      if (k % 1000 == 999) y[1] = 1.0 - y[1];  // a jump
+      unit.output(y);
+      unit.learn(0.1, k % 50 < 30);
+      if (k % 1500 == 0) unit.begin_iteration();
+      int q[3];
+      for (std::size_t j = 0; j < 3; ++j) q[j] = cmac.quantise(j, y[j]);
+      std::vector<std::uint32_t> indices(config.num_association_units);
+      cmac.weight_indices(q, indices.data());
+      std::vector<std::uint32_t> expected;
+      std::vector<int> multiplicity;
+      for (std::uint32_t w : indices) {
+        const auto at = std::find(expected.begin(), expected.end(), w);
+        if (at == expected.end()) {
+          expected.push_back(w);
+          multiplicity.push_back(1);
+        } else {
+          ++multiplicity[at - expected.begin()];
+        }
+      }
+      if (k % 1500 == 0) continue;  // begin_iteration cleared them
+      ASSERT_TRUE(std::equal(expected.begin(), expected.end(), unit.active_weights().begin(),
+                             unit.active_weights().end()))
+          << "step " << k << ", n_w = " << nw;
+      ASSERT_TRUE(std::equal(multiplicity.begin(), multiplicity.end(),
+                             unit.active_multiplicity().begin(), unit.active_multiplicity().end()))
+          << "step " << k << ", n_w = " << nw;
+    }
+  }
+}
+
+// Weights written through weights() count: the addressed ones are read again before the next
+// step, also mid-iteration, as checkpoint loading may do.
+TEST(FoxUnit, WeightsWrittenThroughTheSpanAreUsed) {
+  FoxUnit unit("f", one_input(0.1, 0.0));
+  const double y = 0.5;
+  for (int k = 0; k < 50; ++k) unit.output(&y), unit.learn(1.0, true);
+  const auto weights = unit.weights();
+  std::fill(weights.begin(), weights.end(), 0.25);
+  EXPECT_DOUBLE_EQ(unit.output(&y), 20 * 0.25);
+  unit.learn(0.0, false);  // no error, no output limiting: r = 0, the weights stay
+  EXPECT_DOUBLE_EQ(unit.output(&y), 20 * 0.25);
 }
 
 // A first-order plant with delay, x' = (u(t - L) + d - x) / tau, under a constant disturbance
