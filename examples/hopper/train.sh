@@ -44,7 +44,7 @@ set datafile separator ","
 set grid
 set output "$out/${name/summary/durations}.png"
 set xlabel "iteration"
-set ylabel "time before falling (s)"
+set ylabel "iteration duration (s)"
 set title "examples/hopper: FOX learning k1 and k4 (an iteration ends at a fall or after 3 laps)"
 plot "$out/$name.csv" using 1:2 with linespoints lw 2 pt 7 title "duration", \
      "" using 1:(\$4 * 20) with impulses lw 4 title "laps x 20"
