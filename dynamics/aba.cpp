@@ -5,129 +5,152 @@
 #include <Eigen/LU>
 
 #include "dynamics/argument_check.hpp"
+#include "dynamics/kinematics.hpp"
 
 namespace dyson::dynamics {
 namespace {
 
 // D^{-1} for ABA's joint-space inertia D = S^T IA S (symmetric positive definite for a valid
 // model). 1 and 3 DOF use Eigen's closed forms; for 6 (a floating base) Eigen's inverse() runs its
-// blocked LU, so this inverts a Cholesky factor D = L L^T in fixed-size loops: D^-1 = L^-T L^-1.
+// blocked LU, so this inverts a Cholesky factor D = L L^T in fixed-size loops: D^-1 = L^-T L^-1,
+// dividing only by the six diagonal entries (once each: a division costs a dozen products).
 template <int N>
 Eigen::Matrix<double, N, N> inverse_joint_inertia(const Eigen::Matrix<double, N, N>& D) {
   if constexpr (N <= 4) {
     return D.inverse();
   } else {
     Eigen::Matrix<double, N, N> L = Eigen::Matrix<double, N, N>::Zero();
+    Eigen::Matrix<double, N, 1> inverse_diagonal;  // 1 / L(j, j)
     for (int j = 0; j < N; ++j) {
       double d = D(j, j);
       for (int k = 0; k < j; ++k) d -= L(j, k) * L(j, k);
       L(j, j) = std::sqrt(d);
+      inverse_diagonal[j] = 1.0 / L(j, j);
       for (int i = j + 1; i < N; ++i) {
         double s = D(i, j);
         for (int k = 0; k < j; ++k) s -= L(i, k) * L(j, k);
-        L(i, j) = s / L(j, j);
+        L(i, j) = s * inverse_diagonal[j];
       }
     }
     Eigen::Matrix<double, N, N> Linv = Eigen::Matrix<double, N, N>::Zero();  // lower triangular
     for (int j = 0; j < N; ++j) {
-      Linv(j, j) = 1.0 / L(j, j);
+      Linv(j, j) = inverse_diagonal[j];
       for (int i = j + 1; i < N; ++i) {
         double s = 0.0;
         for (int k = j; k < i; ++k) s -= L(i, k) * Linv(k, j);
-        Linv(i, j) = s / L(i, i);
+        Linv(i, j) = s * inverse_diagonal[i];
       }
     }
     return Linv.transpose() * Linv;
   }
 }
 
-// The three loops of RBDA table 7.1. With q == nullptr the joint transforms and body velocities
-// are taken from data.Xup and data.v (forward_kinematics(q, v) already ran at this state).
+// Body i's rigid inertia in world coordinates: the COM c = R c_i + p and I_c = R I_c,i R^T (R and
+// p from oMi); ten numbers where X^T I X would change 36.
+SpatialInertia world_inertia(const SpatialInertia& body, const Pose& oMi) {
+  const Eigen::Matrix3d& R = oMi.rotation;
+  SpatialInertia world{body.mass, oMi.act(body.com), Eigen::Matrix3d()};
+  Eigen::Matrix3d RI;
+  RI.noalias() = R * body.inertia_com;
+  world.inertia_com.noalias() = RI * R.transpose();
+  return world;
+}
+
+// Its 6x6 matrix at the world origin (RBDA eq. 2.63, with m cx cx^T = m (|c|^2 1 - c c^T)).
+void inertia_matrix(const SpatialInertia& I, Matrix6d& out) {
+  const Eigen::Vector3d mc = I.mass * I.com;
+  auto I_O = out.topLeftCorner<3, 3>();
+  I_O.noalias() = I.inertia_com - mc * I.com.transpose();
+  I_O.diagonal().array() += mc.dot(I.com);
+  out.topRightCorner<3, 3>() << 0.0, -mc.z(), mc.y(), mc.z(), 0.0, -mc.x(), -mc.y(), mc.x(), 0.0;
+  out.bottomLeftCorner<3, 3>() = out.topRightCorner<3, 3>().transpose();
+  out.bottomRightCorner<3, 3>() = I.mass * Eigen::Matrix3d::Identity();
+}
+
+// The momentum I v from the ten numbers (not from the matrix just stored, which would stall):
+// linear m (v_O + w x c), angular I_c w + c x linear.
+Force momentum(const SpatialInertia& I, const Motion& v) {
+  const Eigen::Vector3d w = v.head<3>();
+  const Eigen::Vector3d linear = I.mass * (v.tail<3>() + w.cross(I.com));
+  return make_motion(I.inertia_com * w + I.com.cross(linear), linear);
+}
+
+// The three loops of RBDA table 7.1, on the poses, world motion subspaces and velocities that
+// world_kinematics(q, v) left in data.
+//
+// Every spatial quantity is in world coordinates at the world origin (as in Pinocchio's aba,
+// WORLD convention), not in body coordinates as in table 7.1. The book's body coordinates need
+// a congruence X^T Ia X (about 200 multiplications) to hand each articulated inertia to the
+// parent; in one frame for all bodies it is added as it is. Each body instead turns its rigid
+// inertia into the world (R I_c R^T and its COM) and its S (oX_i S_i, kinematics.cpp), and,
+// since S_i moves with body i, c = v_i x vJ is the same expression in world coordinates
+// (d(oS)/dt = v_i x oS).
 void articulated_body_passes(const Model& model, Data& data,
-                             const Eigen::Ref<const Eigen::VectorXd>* q,
                              const Eigen::Ref<const Eigen::VectorXd>& v,
                              const Eigen::Ref<const Eigen::VectorXd>& tau) {
   const int n = model.num_bodies();
   // The book's names for Data's workspace, so the loops read like table 7.1.
-  auto& Xup = data.Xup;
-  auto& S = data.S;  // constant per joint, filled by Data's constructor
-  auto& vel = data.v;
-  auto& c = data.c;
-  auto& acc = data.a;
-  auto& IA = data.IA;
-  auto& pA = data.pA;
-  auto& U = data.U;
+  auto& S = data.oS;
+  auto& vel = data.ov;
+  auto& c = data.oc;
+  auto& acc = data.oa;
+  auto& IA = data.oIA;
+  auto& pA = data.opA;
+  auto& U = data.oU;
   auto& Dinv = data.Dinv;
   auto& u = data.u;
   auto& qdd = data.qdd;
 
   // Each per-body step is compiled for the joint's size NV (1, 3 or 6) with fixed-size blocks:
-  // S_i = S[i].leftCols<NV>() is 6 x NV, D_i is NV x NV (a scalar for a hinge). Where S_i is a
-  // block of the identity from row k = data.S_offset[i] (data.hpp), S_i x is x placed at rows
-  // k.., S_i^T y is y.segment<NV>(k) and IA S_i is IA.middleCols<NV>(k): no multiplication by S.
+  // S_i = S[i].leftCols<NV>() is 6 x NV, D_i is NV x NV (a scalar for a hinge).
 
-  // Pass 1, outward: joint transforms, velocities, velocity-product accelerations and rigid-body
-  // bias forces (RBDA table 7.1, first loop).
+  // Pass 1, outward: velocity-product accelerations, rigid-body inertias and bias forces (RBDA
+  // table 7.1, first loop; Xup, S and v came from world_kinematics).
   for (int i = 0; i < n; ++i) {
     const Body& body = model.bodies[i];
     const Joint& joint = body.joint;
     const int p = body.parent;
-    const int k = data.S_offset[i];
+    const Pose& oMi = data.oMi[i];
     with_fixed_nv(joint.nv, [&](auto NV) {
-      const auto qd_i = v.segment<NV>(joint.v_index);
-      Motion vJ = Motion::Zero();
-      if (k >= 0)
-        vJ.segment<NV>(k) = qd_i;
-      else
-        vJ.noalias() = S[i].leftCols<NV>() * qd_i;
-      if (q) {
-        Xup[i] = joint_transform(joint, *q, body.X_tree);
-        vel[i] = p < 0 ? vJ : Motion(Xup[i].apply_motion(vel[p]) + vJ);
-      }
+      const Motion vJ = S[i].leftCols<NV>() * v.segment<NV>(joint.v_index);
       if (p < 0)
         c[i].setZero();  // cJ = 0 and the world does not move
       else
         c[i] = cross_motion(vel[i], vJ);  // c = cJ + v x vJ with cJ = 0
     });
-    IA[i] = body.I;
-    pA[i] = cross_force(vel[i], body.I * vel[i]) - data.f_ext[i];  // table 7.1
+    const SpatialInertia I_i = world_inertia(body.inertia, oMi);
+    inertia_matrix(I_i, IA[i]);
+    pA[i] = cross_force(vel[i], momentum(I_i, vel[i]));  // pA = v x* I v - f_ext (table 7.1)
+    const Force& f_ext = data.f_ext[i];
+    if (!(f_ext.array() == 0.0).all()) pA[i] -= oMi.act_force(f_ext);  // most bodies have none
   }
 
   // Pass 2, inward: articulated-body inertias and bias forces (table 7.1, second loop).
   for (int i = n - 1; i >= 0; --i) {
     const Joint& joint = model.bodies[i].joint;
     const int p = model.bodies[i].parent;
-    const int k = data.S_offset[i];
     with_fixed_nv(joint.nv, [&](auto NV) {
       using JointBlock = Eigen::Matrix<double, NV, NV>;
+      const auto S_i = S[i].leftCols<NV>();
       auto U_i = U[i].leftCols<NV>();
-      JointBlock D_i;
-      Eigen::Matrix<double, NV, 1> u_i = tau.segment<NV>(joint.v_index);
-      if (k >= 0) {
-        U_i = IA[i].middleCols<NV>(k);         // U = IA S
-        D_i = U_i.template middleRows<NV>(k);  // D = S^T U
-        u_i -= pA[i].segment<NV>(k);           // u = tau - S^T pA
-      } else {
-        const auto S_i = S[i].leftCols<NV>();
-        U_i.noalias() = IA[i] * S_i;
-        D_i.noalias() = S_i.transpose() * U_i;
-        u_i.noalias() -= S_i.transpose() * pA[i];
-      }
+      U_i.noalias() = IA[i] * S_i;                   // U = IA S
+      const JointBlock D_i = S_i.transpose() * U_i;  // D = S^T U
+      const Eigen::Matrix<double, NV, 1> u_i =
+          tau.segment<NV>(joint.v_index) - S_i.transpose() * pA[i];  // u = tau - S^T pA
       const JointBlock Dinv_i = inverse_joint_inertia<NV>(D_i);
       data.D[i].topLeftCorner<NV, NV>() = D_i;
       Dinv[i].topLeftCorner<NV, NV>() = Dinv_i;
       u[i].head<NV>() = u_i;
       if (p >= 0) {
-        // Ia = IA - U D^-1 U^T, pa = pA + Ia c + U D^-1 u (table 7.1),
-        // expressed in the parent's coordinates and added to its IA and pA.
+        // Ia = IA - U D^-1 U^T, pa = pA + Ia c + U D^-1 u (table 7.1), added to the parent's
+        // IA and pA as they are (one frame for all bodies).
+        // Ia c is formed as IA c - U D^-1 (U^T c), so that Ia is never stored.
         const Eigen::Matrix<double, 6, NV> UDinv = U_i * Dinv_i;
-        Matrix6d Ia = IA[i];
-        Ia.noalias() -= UDinv * U_i.transpose();
-        Force pa = pA[i];
-        pa.noalias() += Ia * c[i];
-        pa.noalias() += UDinv * u_i;
-        IA[p] += Xup[i].transpose_transform_inertia(Ia);
-        pA[p] += Xup[i].transpose_apply_force(pa);
+        IA[p] += IA[i];
+        IA[p].noalias() -= UDinv * U_i.transpose();
+        pA[p] += pA[i];
+        pA[p].noalias() += IA[i] * c[i];
+        pA[p].noalias() += UDinv * (u_i - U_i.transpose() * c[i]);
       }
     });
   }
@@ -138,17 +161,13 @@ void articulated_body_passes(const Model& model, Data& data,
   for (int i = 0; i < n; ++i) {
     const Joint& joint = model.bodies[i].joint;
     const int p = model.bodies[i].parent;
-    const int k = data.S_offset[i];
-    acc[i] = Xup[i].apply_motion(p < 0 ? a_world : acc[p]) + c[i];  // a' = Xup a_p + c
+    acc[i] = (p < 0 ? a_world : acc[p]) + c[i];  // a' = a_p + c (Xup = 1 in one frame)
     with_fixed_nv(joint.nv, [&](auto NV) {
       auto qdd_i = qdd.segment<NV>(joint.v_index);
       // qdd = D^-1 (u - U^T a'), a = a' + S qdd
       qdd_i.noalias() = Dinv[i].topLeftCorner<NV, NV>() *
                         (u[i].head<NV>() - U[i].leftCols<NV>().transpose() * acc[i]);
-      if (k >= 0)
-        acc[i].segment<NV>(k) += qdd_i;
-      else
-        acc[i].noalias() += S[i].leftCols<NV>() * qdd_i;
+      acc[i].noalias() += S[i].leftCols<NV>() * qdd_i;
     });
   }
 }
@@ -160,7 +179,8 @@ void aba(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>
   check_size("aba", "q", q.size(), model.nq);
   check_size("aba", "v", v.size(), model.nv);
   check_size("aba", "tau", tau.size(), model.nv);
-  articulated_body_passes(model, data, &q, v, tau);
+  world_kinematics(model, data, q, v);  // oMi, S and v_i = v_p + S qd (RBDA table 7.1)
+  articulated_body_passes(model, data, v, tau);
 }
 
 void aba_after_kinematics(const Model& model, Data& data,
@@ -168,7 +188,7 @@ void aba_after_kinematics(const Model& model, Data& data,
                           const Eigen::Ref<const Eigen::VectorXd>& tau) {
   check_size("aba_after_kinematics", "v", v.size(), model.nv);
   check_size("aba_after_kinematics", "tau", tau.size(), model.nv);
-  articulated_body_passes(model, data, nullptr, v, tau);
+  articulated_body_passes(model, data, v, tau);
 }
 
 }  // namespace dyson::dynamics

@@ -1,15 +1,17 @@
 #include "dynamics/crba.hpp"
 
 #include "dynamics/argument_check.hpp"
-#include "dynamics/kinematics.hpp"
 
 namespace dyson::dynamics {
 
 void crba(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q) {
   check_size("crba", "q", q.size(), model.nq);
-  forward_kinematics(model, data, q);  // Xup and S
   const int n = model.num_bodies();
-  for (int i = 0; i < n; ++i) data.Ic[i] = model.bodies[i].I;
+  for (int i = 0; i < n; ++i) {
+    const Body& body = model.bodies[i];
+    data.Xup[i] = joint_transform(body.joint, q, body.X_tree);  // S is constant (Data)
+    data.Ic[i] = body.I;
+  }
 
   // Table 6.2: visit bodies leaf-first, so that Ic_i is complete when body i is reached.
   for (int i = n - 1; i >= 0; --i) {

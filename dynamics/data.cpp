@@ -8,12 +8,15 @@ Data::Data(const Model& model)
       S_offset(model.bodies.size(), -1),
       oMi(model.bodies.size()),
       v(model.bodies.size(), Motion::Zero()),
-      c(model.bodies.size(), Motion::Zero()),
+      oS(model.bodies.size()),
+      ov(model.bodies.size(), Motion::Zero()),
       a(model.bodies.size(), Motion::Zero()),
       f_ext(model.bodies.size(), Force::Zero()),
-      IA(model.bodies.size(), Matrix6d::Zero()),
-      pA(model.bodies.size(), Force::Zero()),
-      U(model.bodies.size()),
+      oc(model.bodies.size(), Motion::Zero()),
+      oa(model.bodies.size(), Motion::Zero()),
+      oIA(model.bodies.size(), Matrix6d::Zero()),
+      opA(model.bodies.size(), Force::Zero()),
+      oU(model.bodies.size()),
       D(model.bodies.size()),
       Dinv(model.bodies.size()),
       u(model.bodies.size()),
@@ -31,7 +34,8 @@ Data::Data(const Model& model)
       block.middleRows(row, nv).setIdentity();
       if (S[i] == block) S_offset[i] = row;
     }
-    U[i].setZero(6, nv);
+    oS[i].setZero(6, nv);
+    oU[i].setZero(6, nv);
     F[i].setZero(6, nv);
     D[i].setZero(nv, nv);
     Dinv[i].setZero(nv, nv);

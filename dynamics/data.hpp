@@ -22,7 +22,7 @@ struct Data {
   explicit Data(const Model& model);
 
   // Kinematics (forward_kinematics, and the first pass of every algorithm).
-  AlignedVector<SpatialTransform> Xup;  // body_X_parent = XJ * X_tree (RBDA sec. 4.2)
+  AlignedVector<SpatialTransform> Xup;  // body_X_parent = XJ * X_tree (RBDA sec. 4.2): rnea, crba
   AlignedVector<JointSubspace> S;       // motion subspace, body coordinates (constant: set here)
   // Where S_i is a block of the identity, S = [0; 1; 0] from row S_offset[i] (a hinge or slider
   // along a coordinate axis, a ball joint, a floating base), that row, else -1 (a skew axis).
@@ -30,8 +30,10 @@ struct Data {
   std::vector<int> S_offset;
   AlignedVector<Pose> oMi;  // world-from-body pose
   AlignedVector<Motion> v;  // body spatial velocity, body coordinates
-  AlignedVector<Motion> c;  // velocity-product acceleration c = cJ + v x vJ (table 7.1)
-  AlignedVector<Motion> a;  // body spatial acceleration (includes -gravity)
+  // The same kinematics in WORLD coordinates at the world origin (the `o` prefix), as ABA uses it.
+  AlignedVector<JointSubspace> oS;  // motion subspace, oX_i S_i
+  AlignedVector<Motion> ov;         // body spatial velocity
+  AlignedVector<Motion> a;          // body spatial acceleration (includes -gravity): rnea
 
   // Input: the external spatial force acting ON each body, in that body's coordinates at its
   // origin ([moment; force]). Zero after construction; aba() and rnea() read it, crba() does not.
@@ -39,11 +41,14 @@ struct Data {
   // caller clears it (setZero per entry) when the forces change.
   AlignedVector<Force> f_ext;
 
-  // ABA (RBDA table 7.1).
-  AlignedVector<Matrix6d> IA;       // articulated-body inertia
-  AlignedVector<Force> pA;          // articulated-body bias force
-  AlignedVector<JointSubspace> U;   // IA S
-  AlignedVector<JointMatrix> D;     // S^T U
+  // ABA (RBDA table 7.1), in world coordinates too (Pinocchio's oYaba): there a child's IA and
+  // pA add to its parent's as they are, with no X^T IA X per joint.
+  AlignedVector<Motion> oc;         // velocity-product acceleration c = cJ + v x vJ
+  AlignedVector<Motion> oa;         // body spatial acceleration (includes -gravity)
+  AlignedVector<Matrix6d> oIA;      // articulated-body inertia
+  AlignedVector<Force> opA;         // articulated-body bias force
+  AlignedVector<JointSubspace> oU;  // IA S
+  AlignedVector<JointMatrix> D;     // S^T U (joint space: the same in any coordinates)
   AlignedVector<JointMatrix> Dinv;  // D^{-1}
   AlignedVector<JointVector> u;     // tau - S^T pA
 

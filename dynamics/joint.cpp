@@ -155,6 +155,34 @@ SpatialTransform joint_transform(const Joint& joint, const Eigen::Ref<const Eige
   return joint_transform(joint, q) * X_tree;
 }
 
+void apply_joint_motion(const Joint& joint, const Eigen::Ref<const Eigen::VectorXd>& q, Pose& M) {
+  const int at = joint.q_index;
+  switch (joint.type) {
+    case JointType::revolute: {
+      // The child frame is the joint frame rotated by +q about the axis: M.rotation * R(q).
+      const int k = coordinate_axis(joint.axis);
+      if (k < 0) {
+        M.rotation = M.rotation * axis_angle_rotation(joint.axis, q[at]);
+      } else {  // R_k(q) turns columns a and b (the other two axes in cyclic order)
+        const double s = std::sin(q[at]), c = std::cos(q[at]);
+        const int a = (k + 1) % 3, b = (k + 2) % 3;
+        const Eigen::Vector3d col_a = M.rotation.col(a), col_b = M.rotation.col(b);
+        M.rotation.col(a) = c * col_a + s * col_b;
+        M.rotation.col(b) = c * col_b - s * col_a;
+      }
+      return;
+    }
+    case JointType::prismatic: M.translation += M.rotation * (joint.axis * q[at]); return;
+    case JointType::spherical:
+      M.rotation = M.rotation * read_quaternion(q, at).toRotationMatrix();
+      return;
+    case JointType::floating:
+      M.translation += M.rotation * q.segment<3>(at);
+      M.rotation = M.rotation * read_quaternion(q, at + 3).toRotationMatrix();
+      return;
+  }
+}
+
 void motion_subspace(const Joint& joint, JointSubspace& S) {
   S.setZero(6, joint.nv);
   switch (joint.type) {

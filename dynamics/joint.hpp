@@ -105,6 +105,10 @@ SpatialTransform joint_transform(const Joint& joint, const Eigen::Ref<const Eige
 // r.
 SpatialTransform joint_transform(const Joint& joint, const Eigen::Ref<const Eigen::VectorXd>& q,
                                  const SpatialTransform& X_tree);
+// M = M * jointframe_M_child(q): moves the pose of the joint frame (world-from-jointframe, say)
+// to the child's by the joint's own motion, the pose form of XJ(q)^-1 (table 4.1). A hinge about
+// a coordinate axis turns two columns of M.rotation (12 multiplications, not 27).
+void apply_joint_motion(const Joint& joint, const Eigen::Ref<const Eigen::VectorXd>& q, Pose& M);
 // S in child coordinates; S is resized to 6 x nv (within its fixed maximum, no allocation).
 void motion_subspace(const Joint& joint, JointSubspace& S);
 

@@ -10,23 +10,42 @@
 
 namespace dyson::dynamics {
 
-// Fills data.Xup and data.oMi from q (size nq). (data.S is constant, set by Data's constructor.)
+// Fills data.oMi from q (size nq).
 void forward_kinematics(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q);
-// Also fills data.v (body coordinates: v_i = Xup_i v_parent + S_i qd_i, RBDA table 5.1) from v
-// (size nv).
+// Also fills, from v (size nv), data.v (body coordinates, RBDA table 5.1's v_i) and the world-
+// coordinate data.oS (each joint's motion subspace oX_i S_i) and data.ov (v_i at the world
+// origin, ov_i = ov_parent + oS_i qd_i), which aba_after_kinematics() reuses.
 void forward_kinematics(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q,
                         const Eigen::Ref<const Eigen::VectorXd>& v);
 
 // The same for the listed bodies only: `bodies` is in increasing order and holds every listed
 // body's parent (a set closed under ancestors, such as ContactModel::kinematic_bodies()). The
-// other bodies' Xup, oMi and v are left as they were. Allocates nothing.
+// other bodies' entries are left as they were. Allocates nothing.
 void forward_kinematics(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q,
                         const Eigen::Ref<const Eigen::VectorXd>& v, const std::vector<int>& bodies);
 
+// forward_kinematics(q, v) without the body-coordinate data.v: oMi, oS and ov only, which is all
+// that aba_after_kinematics(), point_velocity() and the contact forces read (the step's path).
+void world_kinematics(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q,
+                      const Eigen::Ref<const Eigen::VectorXd>& v);
+void world_kinematics(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q,
+                      const Eigen::Ref<const Eigen::VectorXd>& v, const std::vector<int>& bodies);
+
 // World position of a point given in body coordinates. Needs forward_kinematics(q) first.
-Eigen::Vector3d point_position(const Data& data, int body, const Eigen::Vector3d& point_in_body);
-// World-frame linear velocity of a point fixed in a body. Needs forward_kinematics(q, v) first.
-Eigen::Vector3d point_velocity(const Data& data, int body, const Eigen::Vector3d& point_in_body);
+inline Eigen::Vector3d point_position(const Data& data, int body,
+                                      const Eigen::Vector3d& point_in_body) {
+  return data.oMi[body].act(point_in_body);
+}
+// World-frame linear velocity of a point fixed in a body. Needs forward_kinematics(q, v) or
+// world_kinematics(q, v) first.
+inline Eigen::Vector3d point_velocity(const Data& data, int body,
+                                      const Eigen::Vector3d& point_in_body) {
+  // ov's linear part is the velocity of the body point at the world origin; shift it to the
+  // point's world position x (v_x = v_O + w x x).
+  const Motion& ov = data.ov[body];
+  const Eigen::Vector3d w = ov.head<3>();
+  return ov.tail<3>() + w.cross(point_position(data, body, point_in_body));
+}
 
 // The spatial force on `body`, in its coordinates at its origin (the form Data::f_ext takes), of a
 // world-frame linear force `force_world` applied at the world point `point_world` (which moves with
@@ -35,7 +54,13 @@ Eigen::Vector3d point_velocity(const Data& data, int body, const Eigen::Vector3d
 Force world_force_at_point(const Data& data, int body, const Eigen::Vector3d& point_world,
                            const Eigen::Vector3d& force_world);
 // The same for a point given in body coordinates (a contact point, say).
-Force world_force_at_body_point(const Data& data, int body, const Eigen::Vector3d& point_in_body,
-                                const Eigen::Vector3d& force_world);
+inline Force world_force_at_body_point(const Data& data, int body,
+                                       const Eigen::Vector3d& point_in_body,
+                                       const Eigen::Vector3d& force_world) {
+  const Eigen::Vector3d force_body = data.oMi[body].rotation.transpose() * force_world;
+  Force f;
+  f << point_in_body.cross(force_body), force_body;
+  return f;
+}
 
 }  // namespace dyson::dynamics

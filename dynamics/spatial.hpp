@@ -131,7 +131,23 @@ struct Pose {
   static Pose from_transform(const SpatialTransform& X_body_parent) {
     return {X_body_parent.E.transpose(), X_body_parent.r};
   }
+  // world_X_body m: a motion in body coordinates at the body origin, expressed in world
+  // coordinates at the world origin (RBDA sec. 2.8 with E = rotation^T, r = -translation in body
+  // coordinates): [R w; R v + p x R w].
+  Motion act_motion(const Motion& m) const;
+  // world_X_body^* f: the same for a force: [R n + p x R f; R f].
+  Force act_force(const Force& f) const;
 };
+
+inline Motion Pose::act_motion(const Motion& m) const {
+  const Eigen::Vector3d w = rotation * m.head<3>();
+  return make_motion(w, rotation * m.tail<3>() + translation.cross(w));
+}
+
+inline Force Pose::act_force(const Force& f) const {
+  const Eigen::Vector3d lin = rotation * f.tail<3>();
+  return make_motion(rotation * f.head<3>() + translation.cross(lin), lin);
+}
 
 // Composition: (oMp * pMi) == oMi.
 inline Pose operator*(const Pose& a, const Pose& b) {

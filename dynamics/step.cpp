@@ -33,8 +33,8 @@ void reset_contacts(const MultibodySystem& system, StepWorkspace& workspace,
 void commit_contacts(const MultibodySystem& system, StepWorkspace& workspace,
                      MultibodyState& state) {
   // Only the contact bodies' kinematics are read: the next evaluation recomputes the rest.
-  forward_kinematics(system.model, workspace.data, state.q, state.v,
-                     system.contacts.kinematic_bodies());
+  world_kinematics(system.model, workspace.data, state.q, state.v,
+                   system.contacts.kinematic_bodies());
   system.contacts.update(system.terrain, workspace.data, state.contact);
 }
 
@@ -45,7 +45,7 @@ void accelerations(const MultibodySystem& system, StepWorkspace& workspace,
   const Model& model = system.model;
   check_size("accelerations", "tau_actuator", tau_actuator.size(), model.nv);
   Data& data = workspace.data;
-  forward_kinematics(model, data, q, v);  // checks q and v
+  world_kinematics(model, data, q, v);  // checks q and v; all that follows reads
   system.contacts.compute(system.terrain, data, contact, workspace.contact);
   for (int i = 0; i < model.num_bodies(); ++i) data.f_ext[i] = workspace.contact.body_forces[i];
   workspace.tau = tau_actuator;

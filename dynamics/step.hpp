@@ -43,7 +43,9 @@ struct MultibodyState {
 
 // All scratch of a step; after step() (or accelerations()), `contact` and `data` describe the last
 // evaluation and `tau` holds the total joint effort (actuators + passive), except that step()'s
-// commit leaves the end state's kinematics in data for ContactModel::kinematic_bodies().
+// commit leaves the end state's kinematics in data for ContactModel::kinematic_bodies(). The
+// kinematics are world_kinematics()' (oMi, oS, ov): the body-coordinate data.v is not computed on
+// this path (call forward_kinematics(q, v) for it).
 struct StepWorkspace {
   explicit StepWorkspace(const MultibodySystem& system);
   Data data;
@@ -57,7 +59,7 @@ struct StepWorkspace {
 MultibodyState make_state(const MultibodySystem& system, StepWorkspace& workspace);
 
 // Commits the contact state at (state.q, state.v) as the end of a step (step() does this itself):
-// anchors kept, set, dragged or cleared. Runs forward kinematics on the contact bodies and their
+// anchors kept, set, dragged or cleared. Runs world_kinematics() on the contact bodies and their
 // ancestors only (ContactModel::kinematic_bodies()). Allocates nothing.
 void commit_contacts(const MultibodySystem& system, StepWorkspace& workspace,
                      MultibodyState& state);
