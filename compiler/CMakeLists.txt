@@ -28,6 +28,7 @@ add_library(dyson_compiler STATIC
   ir/module.cpp
   ir/print.cpp
   passes/lower.cpp
+  passes/lower_call.cpp
   passes/lower_expression.cpp
   passes/lower_fox.cpp
   passes/lower_machine.cpp

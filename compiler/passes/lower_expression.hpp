@@ -25,6 +25,9 @@ class PlantBinding;  // lower_plant.hpp
 bool converts_implicitly(ir::Type from, ir::Type to);
 // "'name' is int, but this is real; ..." with the explicit conversion to write instead.
 std::string conversion_message(const std::string& name, ir::Type to, ir::Type from);
+// Peels the one-operand wrappers that each precedence level of the grammar adds: the operand an
+// expression of one operand is, or nullptr.
+const ast::Operand* innermost(const ast::Expression& e);
 
 struct PendingDefinition {
   const ast::Expression* value;
@@ -66,6 +69,7 @@ class Scope {
 
  private:
   friend class ExpressionLowering;
+  friend class CallLowering;  // lower_call.cpp
   ir::Type signal_type(int signal);
 
   const SourceFile& file_;
