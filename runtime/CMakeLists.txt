@@ -7,6 +7,7 @@ add_library(dyson_runtime SHARED
   checkpoint.cpp
   cvode_integrator.cpp
   fox_cmac.cpp
+  fox_trace_table.cpp
   fox_unit.cpp
   integrator.cpp
   name_suggestions.cpp

@@ -11,11 +11,6 @@
 namespace dyson::runtime {
 namespace {
 
-// Rebase the lazy accumulators before c^(k-B) falls below this: their differences then lose at
-// most 4 of double's 16 digits.
-constexpr double rebase_decay = 1e-4;
-constexpr std::int64_t max_rebase_period = 4096;
-
 // Slots for n_a association units: an even number, for the two-lane sums (the last one, when
 // n_a is odd, never holds a weight).
 std::size_t num_slots(int num_association_units) {
@@ -140,6 +135,7 @@ FoxUnit::FoxUnit(std::string name, FoxConfig config)
       slot_stage_(slot_xi_ + num_slots_),
       slot_multiplicity_(slot_stage_ + num_slots_),
       slot_trace_(num_slots(config_.num_association_units), -1),
+      traces_(filter_, config_.dt, config_.num_weights),
       quantised_(config_.inputs.size(), 0),
       cells_(config_.inputs.size() * config_.num_association_units, 0),
       changed_(config_.num_association_units),
@@ -150,21 +146,6 @@ FoxUnit::FoxUnit(std::string name, FoxConfig config)
       active_(config_.num_association_units),
       multiplicity_(config_.num_association_units) {
   untraced_units_.reserve(config_.num_association_units);
-  // Room for every weight's trace, so that no step allocates; only the traces in use are touched.
-  traces_.reserve(config_.num_weights);
-  std::size_t max_buckets = 16;
-  while (max_buckets < 2 * config_.num_weights) max_buckets *= 2;
-  trace_index_.reserve(max_buckets);
-  min_trace_buckets_ = std::min<std::size_t>(max_buckets, 1024);
-  index_traces(min_trace_buckets_);
-  rebase_period_ = std::clamp<std::int64_t>(
-      static_cast<std::int64_t>(std::log(1.0 / rebase_decay) / filter_.h()), 1, max_rebase_period);
-  c_pow_.resize(rebase_period_ + 1);
-  c_pow_inverse_.resize(rebase_period_ + 1);
-  for (std::int64_t n = 0; n <= rebase_period_; ++n) {
-    c_pow_[n] = c_pow(n);
-    c_pow_inverse_[n] = 1.0 / c_pow_[n];
-  }
 }
 
 void FoxUnit::address(const double* inputs) {
@@ -190,7 +171,7 @@ void FoxUnit::address(const double* inputs) {
     Lookahead& guess = lookahead_[j];
     if (!guess.trace_pending) continue;
     guess.trace_pending = false;
-    const std::int32_t t = find_trace(guess.weight);
+    const std::int32_t t = traces_.find(guess.weight);
     if (t >= 0) prefetch(&traces_[t]);
   }
   // Only the association units whose cell p_ij changed are re-hashed. With d_ij a permutation
@@ -279,7 +260,7 @@ void FoxUnit::look_ahead(std::size_t j) {
   // What the change will touch: the weight it addresses and its index bucket (its trace next
   // step, once the bucket is in), and the weight and trace it leaves.
   prefetch(&weights_[guess.weight]);
-  prefetch(&trace_index_[(guess.weight * golden_gamma) >> trace_index_shift_]);
+  traces_.prefetch_bucket(guess.weight);
   if (owner_[i] == i) {
     prefetch(&weights_[addressed_[i]]);
     if (slot_trace_[i] >= 0) prefetch(&traces_[slot_trace_[i]]);
@@ -336,10 +317,10 @@ void FoxUnit::detach(int unit) {
 
 void FoxUnit::take(int unit, std::uint32_t weight) {
   // A weight becomes addressed: its trace, if it has one, catches up with the training it missed.
-  const std::int32_t t = find_trace(weight);
+  const std::int32_t t = traces_.find(weight);
   if (t >= 0) {
     Trace& trace = traces_[t];
-    catch_up(trace);
+    traces_.catch_up(trace, weights_.data());
     trace.owner = unit;
     slot_xi_[unit] = trace.state.xi;
     slot_stage_[unit] = trace.state.stage;
@@ -361,13 +342,7 @@ void FoxUnit::release(int unit) {
   weights_[addressed_[unit]] = slot_weight_[unit];
   const std::int32_t t = slot_trace_[unit];
   if (t >= 0) {
-    Trace& trace = traces_[t];
-    trace.state = {slot_stage_[unit], slot_xi_[unit]};
-    trace.step = step_;
-    trace.p = p_;
-    trace.q = q_;
-    trace.inverse = c_pow_inverse_[step_ - base_];
-    trace.owner = -1;
+    traces_.release(t, {slot_stage_[unit], slot_xi_[unit]});
   } else {
     --num_untraced_slots_;
   }
@@ -461,43 +436,14 @@ void FoxUnit::learn(double error, bool gate) {
 
   // The accumulators after this step: every traced weight not addressed now gets r's share
   // lazily from them (catch_up).
-  const std::int64_t offset = step_ - base_;
-  // Read in order, a line in 8 steps.
-  prefetch(&c_pow_[std::min(offset + 16, rebase_period_)]);
-  prefetch(&c_pow_inverse_[std::min(offset + 16, rebase_period_)]);
-  p_ += r * c_pow_[offset];
-  q_ += r * static_cast<double>(offset) * c_pow_[offset];
-  ++step_;
-  if (step_ - base_ >= rebase_period_) rebase();
-}
-
-void FoxUnit::catch_up(Trace& t) {
-  if (t.step == step_) return;
-  // Steps t.step .. step_-1 passed without this weight being addressed: its eligibility decayed
-  // freely, xi_m = c^(m-s) (xi_s + (m-s) h stage_s), and it was trained with sum r_m xi_m dt.
-  const std::int64_t n = step_ - t.step;
-  const std::int64_t offset = t.step - base_;
-  const double dp = p_ - t.p;
-  const double dq = q_ - t.q;
-  // c^-(s-B) was kept with the trace and c^(k-B) is the table's current entry: the table is not
-  // read at the trace's scattered steps.
-  const double inverse = t.inverse;
-  const double s0 = dp * inverse;                                       // sum r_m c^(m-s)
-  const double s1 = (dq - static_cast<double>(offset) * dp) * inverse;  // sum r_m (m-s) c^(m-s)
-  weights_[t.weight] += config_.dt * (t.state.xi * s0 + filter_.h() * t.state.stage * s1);
-  filter_.decay(t.state, n, c_pow_[step_ - base_] * inverse);  // c^n = c^(k-B) c^-(s-B)
-  t.step = step_;
-  t.p = p_;
-  t.q = q_;
-  t.inverse = c_pow_inverse_[step_ - base_];
+  if (traces_.end_step(r)) rebase();
 }
 
 void FoxUnit::sync_weights() {
   if (weights_synced_) return;
   for (int i = 0; i < static_cast<int>(owner_.size()); ++i)
     if (owner_[i] == i) weights_[addressed_[i]] = slot_weight_[i];
-  for (Trace& t : traces_)
-    if (t.owner < 0) catch_up(t);
+  traces_.catch_up_all(weights_.data());
   weights_synced_ = true;
 }
 
@@ -517,47 +463,13 @@ double FoxUnit::slot_sum() const {
 }
 
 void FoxUnit::rebase() {
-  // Bring every trace to this step, drop the negligible ones, and restart the accumulators.
-  std::size_t kept = 0;
-  constexpr std::size_t ahead = 8;  // the weights of traces soon caught up, scattered over n_w
-  for (std::size_t k = 0; k < std::min(ahead, traces_.size()); ++k)
-    prefetch(&weights_[traces_[k].weight]);
-  for (std::size_t k = 0; k < traces_.size(); ++k) {
-    if (k + ahead < traces_.size()) prefetch(&weights_[traces_[k + ahead].weight]);
-    Trace t = traces_[k];
-    const int unit = t.owner;
-    if (unit < 0) {
-      catch_up(t);
-    } else {
-      t.state = {slot_stage_[unit], slot_xi_[unit]};
-    }
-    if (std::abs(t.state.xi) < drop_threshold && std::abs(t.state.stage) < drop_threshold) {
-      if (unit >= 0) {
-        slot_xi_[unit] = 0.0;
-        slot_stage_[unit] = 0.0;
-        slot_trace_[unit] = -1;
-        ++num_untraced_slots_;
-      }
-      continue;
-    }
-    t.p = 0.0;
-    t.q = 0.0;
-    t.inverse = 1.0;
-    if (unit >= 0) slot_trace_[unit] = static_cast<std::int32_t>(kept);
-    traces_[kept++] = t;
-  }
-  traces_.resize(kept);
-  std::size_t num_buckets = min_trace_buckets_;
-  while (num_buckets < 4 * kept && num_buckets < trace_index_.capacity()) num_buckets *= 2;
-  index_traces(num_buckets);
-  base_ = step_;
-  p_ = 0.0;
-  q_ = 0.0;
+  // Every trace brought to this step, the negligible ones dropped, also from the slots.
+  num_untraced_slots_ +=
+      traces_.rebase(weights_.data(), {slot_xi_, slot_stage_, slot_trace_.data()});
 }
 
 void FoxUnit::clear_traces() {
   traces_.clear();
-  index_traces(min_trace_buckets_);
   num_untraced_slots_ = 0;
   for (int i = 0; i < static_cast<int>(owner_.size()); ++i) {
     slot_xi_[i] = 0.0;
@@ -565,49 +477,11 @@ void FoxUnit::clear_traces() {
     slot_trace_[i] = -1;
     if (owner_[i] == i) ++num_untraced_slots_;
   }
-  step_ = 0;
-  base_ = 0;
-  p_ = 0.0;
-  q_ = 0.0;
-}
-
-std::int32_t FoxUnit::find_trace(std::uint32_t weight) const {
-  const std::size_t mask = trace_index_.size() - 1;
-  for (std::size_t b = (weight * golden_gamma) >> trace_index_shift_;; b = (b + 1) & mask) {
-    const TraceBucket& bucket = trace_index_[b];
-    if (bucket.trace < 0) return -1;
-    if (bucket.weight == weight) return bucket.trace;
-  }
 }
 
 void FoxUnit::add_trace(int unit) {
-  // Within the capacity reserved at construction: at most n_w traces, 2 n_w buckets.
-  if (2 * (traces_.size() + 1) > trace_index_.size()) {
-    index_traces(2 * trace_index_.size());
-  }
-  const auto t = static_cast<std::int32_t>(traces_.size());
-  Trace trace;
-  trace.weight = addressed_[unit];
-  trace.owner = unit;
-  traces_.push_back(trace);
-  const std::size_t mask = trace_index_.size() - 1;
-  std::size_t b = (trace.weight * golden_gamma) >> trace_index_shift_;
-  while (trace_index_[b].trace >= 0) b = (b + 1) & mask;
-  trace_index_[b] = {trace.weight, t};
-  slot_trace_[unit] = t;
+  slot_trace_[unit] = traces_.add(addressed_[unit], unit);
   --num_untraced_slots_;
-}
-
-void FoxUnit::index_traces(std::size_t num_buckets) {
-  trace_index_.assign(num_buckets, TraceBucket{0, -1});
-  trace_index_shift_ = 64;
-  for (std::size_t n = num_buckets; n > 1; n /= 2) --trace_index_shift_;
-  const std::size_t mask = num_buckets - 1;
-  for (std::size_t k = 0; k < traces_.size(); ++k) {
-    std::size_t b = (traces_[k].weight * golden_gamma) >> trace_index_shift_;
-    while (trace_index_[b].trace >= 0) b = (b + 1) & mask;
-    trace_index_[b] = {traces_[k].weight, static_cast<std::int32_t>(k)};
-  }
 }
 
 std::size_t FoxUnit::list_active() const {
@@ -622,13 +496,11 @@ std::size_t FoxUnit::list_active() const {
 
 double FoxUnit::eligibility(std::uint32_t weight) const {
   if (weight >= weights_.size()) throw std::out_of_range("FOX: weight index out of range");
-  const std::int32_t t = find_trace(weight);
+  const std::int32_t t = traces_.find(weight);
   if (t < 0) return 0.0;
   const Trace& trace = traces_[t];
   if (trace.owner >= 0) return slot_xi_[trace.owner];
-  EligibilityState state = trace.state;
-  filter_.decay(state, step_ - trace.step, c_pow_[step_ - trace.step]);
-  return state.xi;
+  return traces_.decayed(trace).xi;
 }
 
 std::span<double> FoxUnit::weights() {

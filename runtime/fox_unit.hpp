@@ -24,6 +24,7 @@
 
 #include "runtime/fox_cmac.hpp"
 #include "runtime/fox_eligibility.hpp"
+#include "runtime/fox_trace_table.hpp"
 #include "runtime/learner.hpp"
 
 namespace dyson::runtime {
@@ -101,26 +102,10 @@ class FoxUnit final : public Learner {
 
   // A trace is dropped once its eligibility and first stage fall below this, relative to the
   // eligibility of a weight held active under an open gate (1).
-  static constexpr double drop_threshold = 1e-6;
+  static constexpr double drop_threshold = FoxTraceTable::drop_threshold;
 
  private:
-  // A traced weight's eligibility and lazy-training bookkeeping (docs/fox.md, "Implementation"):
-  // `step` is the step its state is valid at, `p`/`q` the accumulators' values then. While the
-  // weight is addressed (owner >= 0) its state lives in that association unit's slot instead.
-  struct Trace {
-    EligibilityState state;
-    double p = 0.0;
-    double q = 0.0;
-    double inverse = 1.0;  // c^-(step - B)
-    std::int64_t step = 0;
-    std::uint32_t weight = 0;
-    std::int32_t owner = -1;  // the association unit whose slot holds the weight, or -1
-  };
-  // A bucket of the open-addressed index from a weight to its trace (trace < 0: empty).
-  struct TraceBucket {
-    std::uint32_t weight;
-    std::int32_t trace;
-  };
+  using Trace = FoxTraceTable::Trace;
 
   // The step's helpers bind within the library (hidden): in a shared library, calls between
   // them would otherwise go through the PLT and could not be inlined.
@@ -133,15 +118,12 @@ class FoxUnit final : public Learner {
   [[gnu::visibility("hidden")]] void release(int unit);
   [[gnu::visibility("hidden")]] void move_slot(int from, int to);
   [[gnu::visibility("hidden")]] void clear_slot(int unit);
-  [[gnu::visibility("hidden")]] void catch_up(Trace& trace);
   [[gnu::visibility("hidden")]] void sync_weights();
   [[gnu::visibility("hidden")]] void load_slots();
   [[gnu::visibility("hidden")]] double slot_sum() const;
   [[gnu::visibility("hidden")]] void rebase();
   [[gnu::visibility("hidden")]] void clear_traces();
-  [[gnu::visibility("hidden")]] std::int32_t find_trace(std::uint32_t weight) const;
   [[gnu::visibility("hidden")]] void add_trace(int unit);
-  [[gnu::visibility("hidden")]] void index_traces(std::size_t num_buckets);
   std::size_t list_active() const;
 
   std::string name_;
@@ -176,24 +158,8 @@ class FoxUnit final : public Learner {
   double slot_sum_ = 0.0;                 // sum of multiplicity * weight after the last learn()
   bool sum_valid_ = false;                // no slot changed since
 
-  // The traced weights (non-negligible eligibility), compact: O(traced) memory in use, not
-  // O(n_w), and an open-addressed index from weight to trace (a power of two of buckets, at
-  // most half full). Capacity for n_w traces is reserved at construction.
-  std::vector<Trace> traces_;
-  std::vector<TraceBucket> trace_index_;
-  int trace_index_shift_ = 0;  // 64 - log2(trace_index_.size())
-  std::size_t min_trace_buckets_ = 0;
-
-  // Lazy training: at step k, P = sum_{m<k} r_m c^(m-B), Q = sum_{m<k} r_m (m-B) c^(m-B) over
-  // the training signals r_m since the base step B; rebased every rebase_period_ steps.
-  std::int64_t step_ = 0;
-  std::int64_t base_ = 0;
-  std::int64_t rebase_period_ = 1;
-  double p_ = 0.0;
-  double q_ = 0.0;
-  std::vector<double> c_pow_;          // c^n, n = 0..rebase_period_, read at n = k - B
-  std::vector<double> c_pow_inverse_;  // c^-n
-  double c_pow(std::int64_t n) const { return std::exp(-static_cast<double>(n) * filter_.h()); }
+  // The traced weights (non-negligible eligibility) and their lazy training.
+  FoxTraceTable traces_;
 
   // The current step's addressing and output.
   std::vector<int> quantised_;
