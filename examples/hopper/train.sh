@@ -8,17 +8,18 @@
 #   durations.png  the iteration-duration curve (as figure 7.12 draws the biped's)
 #   path.png       the last iteration's path seen from above, against the square
 #   speed.png      the last iteration's hop-by-hop speed against the desired speed
-# With --no-learning it runs the ablation instead (ablation.csv, ablation_trace.csv): the same
+# With --no-learning it runs the ablation instead (ablation.csv, ablation_trace.csv and
+# ablation_*.png): the same
 # controller whose FOX units keep their zero weights. Any further arguments go to `dyson run`
 # (e.g. --set learn.seed=3).
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 out="$root/results/hopper"
 mkdir -p "$out"
-name=summary trace=trace iterations=20
+name=summary trace=trace iterations=20 pictures=""
 extra=()
 if [ "${1:-}" = "--no-learning" ]; then
-  name=ablation trace=ablation_trace iterations=1
+  name=ablation trace=ablation_trace iterations=1 pictures=ablation_
   extra=(--no-learning)
   shift
 fi
@@ -42,13 +43,13 @@ gnuplot <<GNUPLOT
 set terminal pngcairo size 900,500 noenhanced
 set datafile separator ","
 set grid
-set output "$out/${name/summary/durations}.png"
+set output "$out/${pictures}durations.png"
 set xlabel "iteration"
 set ylabel "iteration duration (s)"
 set title "examples/hopper: FOX learning k1 and k4 (an iteration ends at a fall or after 3 laps)"
 plot "$out/$name.csv" using 1:2 with linespoints lw 2 pt 7 title "duration", \
      "" using 1:(\$4 * 20) with impulses lw 4 title "laps x 20"
-set output "$out/${name/summary/path}.png"
+set output "$out/${pictures}path.png"
 set size ratio -1
 set xlabel "x (m)"
 set ylabel "y (m)"
@@ -66,11 +67,11 @@ e
 set size noratio
 unset object 1
 set key inside top right
-set output "$out/${name/summary/speed}.png"
+set output "$out/${pictures}speed.png"
 set xlabel "time (s)"
 set ylabel "speed (m/s)"
 set title "examples/hopper: hop-by-hop speed of iteration $last against the desired speed"
 plot "$out/last_iteration.csv" using $ct:$cv with steps lw 2 title "speed at lift-off", \
      "" using $ct:$cd with steps dt 2 lw 2 title "desired speed at lift-off"
 GNUPLOT
-echo "plots: $out/${name/summary/durations}.png, ${name/summary/path}.png, ${name/summary/speed}.png"
+echo "plots: $out/${pictures}durations.png, ${pictures}path.png, ${pictures}speed.png"
