@@ -1,7 +1,16 @@
 // Generated code against a hand-written C++ twin of the same controller (issue 4): the step of
 // bench/step_controller.dnd (six LLJC channels with comparators and lags) as `dyson emit` writes
-// it, called through runtime::Network, and the same arithmetic written by hand. The baseline is
-// the twin in the same run; the figure is the ratio generated / hand-written.
+// it, and the same arithmetic written by hand, measured in the same run.
+//
+// The goal's figure is BM_GeneratedNetwork / BM_HandWrittenNetwork. The runtime drives every
+// network through the `runtime::Network` seam: per stage one virtual `evaluate()` and one virtual
+// `derivatives()`, with the state vector the runtime owns (its size known only at run time). A fair
+// twin is therefore a hand-written `Network` driven by the same loop, so that both sides pay the
+// same seam and the same integration and the ratio measures the generated code alone. The twin
+// does what one would write by hand: locals, compile-time constants, dx/dt computed in
+// `evaluate()` and copied out by `derivatives()`, only `total` exposed as a signal.
+// BM_HandWrittenTwin is the same arithmetic with no seam at all (one inlined, fused loop over a
+// fixed-size array): BM_GeneratedNetwork / BM_HandWrittenTwin shows what the seam itself costs.
 #include "runtime/network.hpp"
 
 #include <benchmark/benchmark.h>
@@ -9,7 +18,10 @@
 #include <cmath>
 #include <memory>
 #include <numbers>
+#include <span>
 #include <stdexcept>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 namespace {
@@ -48,10 +60,52 @@ class Twin {
   double dx_[18] = {};
 };
 
-// The generated network, stepped the same way (explicit Euler, so both do the same work).
-class Generated {
+// The hand-written twin behind the runtime's seam: the Twin's arithmetic, split into evaluate() and
+// derivatives() as the runtime calls them.
+class TwinNetwork final : public dyson::runtime::Network {
  public:
-  Generated() : network_(dyson_make_network()) {
+  const char* name() const override { return "TwinNetwork"; }
+  void bind_parameters(dyson::runtime::ParameterSource&) override {}
+  std::size_t num_states() const override { return 18; }
+  void initial_state(double* x) const override {
+    for (int i = 0; i < 18; ++i) x[i] = 0;
+  }
+  std::span<const char* const> state_names() const override { return {}; }
+  const dyson::runtime::PlantDescription* plant() const override { return nullptr; }
+  void initial_plant_state(double*, double*) const override {}
+  void evaluate(double t, const double* x, dyson::runtime::PlantIO&) override {
+    double sum = 0;
+    for (int c = 0; c < 6; ++c) {
+      const double q = x[3 * c], v = x[3 * c + 1], lagged = x[3 * c + 2];
+      const double ref = 0.3 * std::sin(2 * std::numbers::pi * 0.75 * t + 0.5 * c);
+      const bool far = std::fabs(ref - q) > 0.05;
+      const double force = 1000 * (ref - q) - 100 * v;
+      const double torque = far ? force : 0.8 * force;
+      dx_[3 * c] = v;
+      dx_[3 * c + 1] = lagged;
+      dx_[3 * c + 2] = (torque - lagged) / 0.01;
+      sum += q;
+    }
+    total_ = sum;
+  }
+  void derivatives(double* dxdt) const override {
+    for (int i = 0; i < 18; ++i) dxdt[i] = dx_[i];
+  }
+  std::span<const dyson::runtime::SignalInfo> signals() const override { return signals_; }
+
+ private:
+  double dx_[18] = {};
+  double total_ = 0;
+  dyson::runtime::SignalInfo signals_[1] = {
+      {"total", dyson::runtime::SignalType::real, &total_, "generated_step_bench.cpp"}};
+};
+
+// A network stepped as the runtime steps it: evaluate(), derivatives(), then explicit Euler over
+// the state vector (Euler, so the integration costs little next to the network).
+class Stepped {
+ public:
+  explicit Stepped(std::unique_ptr<dyson::runtime::Network> network)
+      : network_(std::move(network)) {
     Defaults defaults;
     network_->bind_parameters(defaults);
     network_->reset();
@@ -61,7 +115,7 @@ class Generated {
     for (const auto& s : network_->signals()) {
       if (std::string_view(s.name) == "total") total_ = static_cast<const double*>(s.value);
     }
-    if (!total_) throw std::logic_error("the generated network has no signal 'total'");
+    if (!total_) throw std::logic_error("the network has no signal 'total'");
   }
   void step(double t) {
     network_->evaluate(t, x_.data(), io_);
@@ -78,6 +132,20 @@ class Generated {
   const double* total_ = nullptr;
 };
 
+void BM_Stepped(benchmark::State& state, std::unique_ptr<dyson::runtime::Network> (*make)()) {
+  Stepped stepped(make());
+  double t = 0;
+  for (auto _ : state) {
+    stepped.step(t);
+    t += kDt;
+    benchmark::DoNotOptimize(stepped);
+  }
+}
+
+std::unique_ptr<dyson::runtime::Network> make_twin_network() {
+  return std::make_unique<TwinNetwork>();
+}
+
 void BM_HandWrittenTwin(benchmark::State& state) {
   Twin twin;
   double t = 0;
@@ -89,33 +157,30 @@ void BM_HandWrittenTwin(benchmark::State& state) {
 }
 BENCHMARK(BM_HandWrittenTwin);
 
-void BM_GeneratedNetwork(benchmark::State& state) {
-  Generated generated;
-  double t = 0;
-  for (auto _ : state) {
-    generated.step(t);
-    t += kDt;
-    benchmark::DoNotOptimize(generated);
-  }
-}
-BENCHMARK(BM_GeneratedNetwork);
+BENCHMARK_CAPTURE(BM_Stepped, HandWrittenNetwork, make_twin_network)->Name("BM_HandWrittenNetwork");
+BENCHMARK_CAPTURE(BM_Stepped, GeneratedNetwork, dyson_make_network)->Name("BM_GeneratedNetwork");
 
-// Both compute the same: the sum of the joint positions after 2,000 steps agrees.
+// All three compute the same: the sum of the joint positions after 2,000 steps agrees.
 void BM_SameResult(benchmark::State& state) {
   for (auto _ : state) {
     Twin twin;
-    Generated generated;
+    Stepped twin_network(make_twin_network());
+    Stepped generated(dyson_make_network());
     double before_last = 0;
     for (int k = 0; k < 2000; ++k) {
       before_last = twin.total();
       twin.step(k * kDt);
+      twin_network.step(k * kDt);
       generated.step(k * kDt);
     }
     const double difference = std::fabs(generated.total_before_last_step() - before_last);
-    if (difference > 1e-9 * (1 + std::fabs(before_last))) {
-      state.SkipWithError("the generated network and its twin disagree");
+    const double twin_difference = std::fabs(twin_network.total_before_last_step() - before_last);
+    if (difference > 1e-9 * (1 + std::fabs(before_last)) ||
+        twin_difference > 1e-9 * (1 + std::fabs(before_last))) {
+      state.SkipWithError("the generated network and its twins disagree");
     }
     state.counters["difference"] = difference;
+    state.counters["twin_difference"] = twin_difference;
   }
 }
 BENCHMARK(BM_SameResult)->Iterations(1);
