@@ -21,6 +21,9 @@ add_custom_command(
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
   COMMENT "dyson emit bench/step_controller.dnd")
 target_sources(generated_step_bench PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/step_controller_generated.cpp)
+# Compiled as `dyson build` compiles generated code.
+set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/step_controller_generated.cpp PROPERTIES
+  COMPILE_OPTIONS "${DYSON_GENERATED_CODE_FLAGS}")
 if(TARGET dynamics_bench)
   target_sources(dynamics_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/dynamics/mujoco_model.cpp)
   target_link_libraries(dynamics_bench PRIVATE dyson_mujoco)

@@ -91,10 +91,13 @@ void BM_GppOnGenerated(benchmark::State& state) {
   std::size_t lines = 0;
   for (char ch : c.cpp) lines += ch == '\n';
   for (auto _ : state) {
-    const int status = dyson::compiler::run_process(
-        {dyson::compiler::kCxxCompiler, "-std=c++20", "-O2", "-w", "-c",
-         "-I" + std::string(dyson::compiler::kSourceRoot), source.string(), "-o",
-         (fs::temp_directory_path() / "dyson_bench_generated.o").string()});
+    // As `dyson build` compiles it (compiler/CMakeLists.txt: the generated-code flags).
+    std::vector<std::string> command{dyson::compiler::kCxxCompiler, "-std=c++20"};
+    for (const char* flag : dyson::compiler::kGeneratedCodeFlags) command.emplace_back(flag);
+    command.insert(command.end(),
+                   {"-w", "-c", "-I" + std::string(dyson::compiler::kSourceRoot), source.string(),
+                    "-o", (fs::temp_directory_path() / "dyson_bench_generated.o").string()});
+    const int status = dyson::compiler::run_process(command);
     if (status != 0) state.SkipWithError("g++ failed on the generated code");
   }
   state.counters["lines"] = static_cast<double>(lines);

@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <iterator>
 #include <vector>
 
 namespace dyson::compiler {
@@ -45,20 +46,20 @@ std::string file_stamp(const fs::path& p) {
 
 std::vector<std::string> compile_command(const fs::path& source, const fs::path& output) {
   const char* cxx = std::getenv("DYSON_CXX");
-  std::vector<std::string> cmd{cxx && *cxx ? cxx : kCxxCompiler,
-                               "-std=c++20",
-                               "-O2",
-                               "-w",  // generated code is Dyson's responsibility, not the user's
-                               "-I" + std::string(kSourceRoot),
-                               source.string(),
-                               "-o",
-                               output.string(),
-                               kSimulatorMainLibrary,
-                               kRuntimeLibrary,
-                               kDynamicsLibrary,
-                               "-lfmt",
-                               "-Wl,-rpath," + fs::path(kRuntimeLibrary).parent_path().string() +
-                                   ":" + fs::path(kDynamicsLibrary).parent_path().string()};
+  const bool other_compiler = cxx && *cxx;
+  std::vector<std::string> cmd{other_compiler ? cxx : kCxxCompiler, "-std=c++20"};
+  // The tuned flags are for the configured compiler; another one gets plain -O2.
+  if (other_compiler) {
+    cmd.emplace_back("-O2");
+  } else {
+    cmd.insert(cmd.end(), std::begin(kGeneratedCodeFlags), std::end(kGeneratedCodeFlags));
+  }
+  cmd.insert(cmd.end(),
+             {"-w",  // generated code is Dyson's responsibility, not the user's
+              "-I" + std::string(kSourceRoot), source.string(), "-o", output.string(),
+              kSimulatorMainLibrary, kRuntimeLibrary, kDynamicsLibrary, "-lfmt",
+              "-Wl,-rpath," + fs::path(kRuntimeLibrary).parent_path().string() + ":" +
+                  fs::path(kDynamicsLibrary).parent_path().string()});
   return cmd;
 }
 
