@@ -1,5 +1,7 @@
 #include "dynamics/terrain.hpp"
 
+#include "dynamics/json_position.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -198,21 +200,6 @@ class TerrainReader {
   std::string_view source_;
 };
 
-// "line:col" of a byte offset (nlohmann reports the byte after the error).
-std::string line_col(std::string_view text, std::size_t byte) {
-  byte = std::min(byte, text.size());
-  std::size_t line = 1, col = 1;
-  for (std::size_t i = 0; i + 1 < byte; ++i) {
-    if (text[i] == '\n') {
-      ++line;
-      col = 1;
-    } else {
-      ++col;
-    }
-  }
-  return std::to_string(line) + ":" + std::to_string(col);
-}
-
 }  // namespace
 
 Terrain load_terrain(std::string_view json_text, std::string_view source_name) {
@@ -220,7 +207,7 @@ Terrain load_terrain(std::string_view json_text, std::string_view source_name) {
   try {
     document = json::parse(json_text.begin(), json_text.end());
   } catch (const json::parse_error& e) {
-    throw TerrainError(std::string(source_name) + ":" + line_col(json_text, e.byte) +
+    throw TerrainError(std::string(source_name) + ":" + json_line_col(json_text, e.byte) +
                        ": error: " + e.what());
   }
   const TerrainReader r(source_name);

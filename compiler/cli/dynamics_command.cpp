@@ -11,6 +11,7 @@
 #include "dynamics/configuration.hpp"
 #include "dynamics/contact.hpp"
 #include "dynamics/data.hpp"
+#include "dynamics/json_position.hpp"
 #include "dynamics/model_error.hpp"
 #include "dynamics/step.hpp"
 #include "dynamics/terrain.hpp"
@@ -34,20 +35,6 @@ std::string read_file(const std::string& path) {
   std::ostringstream text;
   text << in.rdbuf();
   return text.str();
-}
-
-// 1-based line and column of byte offset `byte` (nlohmann counts the offending byte as read).
-std::string line_col(const std::string& text, std::size_t byte) {
-  std::size_t line = 1, col = 1;
-  for (std::size_t i = 0; i + 1 < byte && i < text.size(); ++i) {
-    if (text[i] == '\n') {
-      ++line;
-      col = 1;
-    } else {
-      ++col;
-    }
-  }
-  return std::to_string(line) + ":" + std::to_string(col);
 }
 
 // state[key] as a vector of `size` numbers, or `fallback` when the key is absent.
@@ -90,7 +77,7 @@ State read_state(const std::string& file, const dyn::Model& model) {
     // keep the part after the position.
     std::string what = e.what();
     const auto colon = what.find(": ", what.find("parse error"));
-    throw CommandError(file + ":" + line_col(text, e.byte) + ": error: malformed JSON" +
+    throw CommandError(file + ":" + dyn::json_line_col(text, e.byte) + ": error: malformed JSON" +
                        (colon == std::string::npos ? "" : what.substr(colon)));
   }
   if (!state.is_object())
