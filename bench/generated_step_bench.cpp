@@ -34,19 +34,22 @@ class Defaults final : public dyson::runtime::ParameterSource {
 };
 
 // The controller as one would write it by hand: per channel q, v and the lagged torque.
+// One channel's arithmetic, shared by both hand-written twins: dx/dt of (q, v, lagged).
+inline void channel_derivatives(double t, int c, const double* x, double* dx) {
+  const double q = x[3 * c], v = x[3 * c + 1], lagged = x[3 * c + 2];
+  const double ref = 0.3 * std::sin(2 * std::numbers::pi * 0.75 * t + 0.5 * c);
+  const bool far = std::fabs(ref - q) > 0.05;
+  const double force = 1000 * (ref - q) - 100 * v;
+  const double torque = far ? force : 0.8 * force;
+  dx[3 * c] = v;
+  dx[3 * c + 1] = lagged;
+  dx[3 * c + 2] = (torque - lagged) / 0.01;
+}
+
 class Twin {
  public:
   void step(double t) {
-    for (int c = 0; c < 6; ++c) {
-      const double q = x_[3 * c], v = x_[3 * c + 1], lagged = x_[3 * c + 2];
-      const double ref = 0.3 * std::sin(2 * std::numbers::pi * 0.75 * t + 0.5 * c);
-      const bool far = std::fabs(ref - q) > 0.05;
-      const double force = 1000 * (ref - q) - 100 * v;
-      const double torque = far ? force : 0.8 * force;
-      dx_[3 * c] = v;
-      dx_[3 * c + 1] = lagged;
-      dx_[3 * c + 2] = (torque - lagged) / 0.01;
-    }
+    for (int c = 0; c < 6; ++c) channel_derivatives(t, c, x_, dx_);
     for (int i = 0; i < 18; ++i) x_[i] += kDt * dx_[i];
   }
   double total() const {
@@ -76,15 +79,8 @@ class TwinNetwork final : public dyson::runtime::Network {
   void evaluate(double t, const double* x, dyson::runtime::PlantIO&) override {
     double sum = 0;
     for (int c = 0; c < 6; ++c) {
-      const double q = x[3 * c], v = x[3 * c + 1], lagged = x[3 * c + 2];
-      const double ref = 0.3 * std::sin(2 * std::numbers::pi * 0.75 * t + 0.5 * c);
-      const bool far = std::fabs(ref - q) > 0.05;
-      const double force = 1000 * (ref - q) - 100 * v;
-      const double torque = far ? force : 0.8 * force;
-      dx_[3 * c] = v;
-      dx_[3 * c + 1] = lagged;
-      dx_[3 * c + 2] = (torque - lagged) / 0.01;
-      sum += q;
+      channel_derivatives(t, c, x, dx_);
+      sum += x[3 * c];
     }
     total_ = sum;
   }
