@@ -100,7 +100,7 @@ void save_checkpoint(const std::string& path, Network& network, const TrainingPr
   out.u32(checkpoint_format_version);
   out.text(network.name());
   out.u64(progress.iterations_completed);
-  out.u64(progress.time_limit_streak);
+  out.u64(progress.unfailed_streak);
   out.f64(progress.best_duration);
   const std::span<Learner* const> learners = network.learners();
   out.u32(static_cast<std::uint32_t>(learners.size()));
@@ -188,7 +188,7 @@ TrainingProgress load_checkpoint(const std::string& path, Network& network) {
   }
   TrainingProgress progress;
   progress.iterations_completed = in_body.u64();
-  progress.time_limit_streak = in_body.u64();
+  progress.unfailed_streak = in_body.u64();
   progress.best_duration = in_body.f64();
   const std::span<Learner* const> learners = network.learners();
   const std::uint32_t count = in_body.u32();

@@ -32,7 +32,7 @@ inline constexpr std::uint32_t checkpoint_format_version = 1;
 // Where a training run stands after its last completed iteration.
 struct TrainingProgress {
   std::uint64_t iterations_completed = 0;
-  std::uint64_t time_limit_streak = 0;  // consecutive iterations, up to the last, that did not fail
+  std::uint64_t unfailed_streak = 0;  // consecutive iterations, up to the last, that did not fail
   double best_duration = 0.0;           // the longest iteration so far, simulated seconds
 
   bool operator==(const TrainingProgress&) const = default;

@@ -231,7 +231,7 @@ TrainingResult run_training(Network& network, Simulator& simulator, const RunOpt
   for (auto iteration = static_cast<std::int64_t>(state.iterations_completed) + 1;
        iteration <= options.iterations; ++iteration) {
     if (options.stop_after_successes > 0 &&
-        state.time_limit_streak >= static_cast<std::uint64_t>(options.stop_after_successes)) {
+        state.unfailed_streak >= static_cast<std::uint64_t>(options.stop_after_successes)) {
       break;
     }
     if (trace != nullptr) trace->set_iteration(iteration);
@@ -246,7 +246,7 @@ TrainingResult run_training(Network& network, Simulator& simulator, const RunOpt
     result.simulated_seconds += duration;
     if (result.last.failed) ++result.failures;
     state.iterations_completed = static_cast<std::uint64_t>(iteration);
-    state.time_limit_streak = result.last.failed ? 0 : state.time_limit_streak + 1;
+    state.unfailed_streak = result.last.failed ? 0 : state.unfailed_streak + 1;
     state.best_duration = std::max(state.best_duration, duration);
 
     if (summary) {
