@@ -6,8 +6,10 @@
 //  * Step: dyson's step() (kinematics, contact forces, joint limits and friction, ABA,
 //    semi-implicit Euler) against mj_step (Euler, contacts disabled) with the same penalty ground
 //    contact applied in mjcb_passive: normal spring-damper N = max(0, k_n d - d_n v_n) and, with
-//    table 7.1's k_p = 0, a planar damper -d_p v_t capped at mu_s N. Each iteration restarts from
-//    the same standing state in both engines.
+//    table 7.1's k_p = 0, a planar damper -d_p v_t capped at mu_s N. Both engines run runs of
+//    kStepsPerRun consecutive steps from the same standing state (a simulation's steady state:
+//    dyson's commit at a step's end computes the kinematics its next step starts from), the
+//    restart's cost included in the time per step.
 // The ratios dyson/MuJoCo (of CPU time per call) are printed after the table.
 #include <mujoco/mujoco.h>
 
@@ -144,6 +146,9 @@ void BM_MujocoForwardDynamics(benchmark::State& state, Robot robot) {
   }
 }
 
+// Steps between restarts from the standing state: 0.1 s, in which neither robot moves far.
+constexpr int kStepsPerRun = 100;
+
 void BM_DysonStep(benchmark::State& state, Robot robot) {
   Bench& b = bench(robot);
   const Terrain terrain;
@@ -156,10 +161,13 @@ void BM_DysonStep(benchmark::State& state, Robot robot) {
   commit_contacts(system, workspace, start);
   MultibodyState s = start;
   const Eigen::VectorXd tau = Eigen::VectorXd::Zero(b.model.nv);
+  int steps = 0;
   for (auto _ : state) {
-    s.q = start.q;  // same-size copies: no allocation
-    s.v = start.v;
-    s.contact.points = start.contact.points;
+    if (steps++ % kStepsPerRun == 0) {
+      s.q = start.q;  // same-size copies: no allocation
+      s.v = start.v;
+      s.contact.points = start.contact.points;
+    }
     step(system, workspace, s, tau, 1e-3, IntegratorKind::semi_implicit_euler);
     benchmark::DoNotOptimize(s.q.data());
     benchmark::ClobberMemory();
@@ -182,9 +190,12 @@ void BM_MujocoStep(benchmark::State& state, Robot robot) {
   mjcb_passive = penalty_contact;
   b.mujoco.set_state(b.q, Eigen::VectorXd::Zero(b.model.nv), Eigen::VectorXd::Zero(b.model.nv));
   std::vector<double> qpos(d->qpos, d->qpos + m->nq), qvel(d->qvel, d->qvel + m->nv);
+  int steps = 0;
   for (auto _ : state) {
-    mju_copy(d->qpos, qpos.data(), m->nq);
-    mju_copy(d->qvel, qvel.data(), m->nv);
+    if (steps++ % kStepsPerRun == 0) {
+      mju_copy(d->qpos, qpos.data(), m->nq);
+      mju_copy(d->qvel, qvel.data(), m->nv);
+    }
     mj_step(m, d);
     benchmark::DoNotOptimize(d->qpos);
     benchmark::ClobberMemory();

@@ -10,37 +10,70 @@
 namespace dyson::dynamics {
 namespace {
 
-// The spring-damper forces of one point against its anchor, before the friction limit.
-struct PointForces {
-  SurfaceContact surface;
-  Eigen::Vector3d position, velocity;
-  double normal_force = 0.0;                          // N, clamped at zero
-  Eigen::Vector3d stretch = Eigen::Vector3d::Zero();  // e_t, tangential (point - anchor)
-  Eigen::Vector3d trial = Eigen::Vector3d::Zero();    // -k_p e_t - d_p v_t
+// Where one point is: position and surface; its velocity only when it is inside (the forces need
+// it then, and most points of a walking robot are in the air).
+void locate_point(const Terrain& terrain, const Data& data, const ContactPoint& spec,
+                  ContactOutput::Point& out) {
+  out.position = point_position(data, spec.body, spec.point);
+  const SurfaceContact surface = terrain.contact(out.position);
+  out.depth = surface.depth;
+  out.normal = surface.normal;
+  out.surface_point = surface.surface_point;
+  out.in_contact = surface.depth > 0.0;
+  out.velocity =
+      out.in_contact ? point_velocity(data, spec.body, spec.point) : Eigen::Vector3d::Zero();
+}
+
+// The spring-damper forces of one point inside the terrain against `anchor`, before the friction
+// limit.
+struct SpringDampers {
+  double normal_force = 0.0;  // N, clamped at zero
+  Eigen::Vector3d stretch;    // e_t, tangential (point - anchor)
+  Eigen::Vector3d trial;      // -k_p e_t - d_p v_t
 };
 
-// The point's position and surface; its velocity only when it is inside (the forces need it
-// then, and most points of a walking robot are in the air).
-PointForces point_forces(const Terrain& terrain, const Data& data, const ContactPoint& spec) {
-  PointForces f;
-  f.position = point_position(data, spec.body, spec.point);
-  f.surface = terrain.contact(f.position);
-  f.velocity =
-      f.surface.depth > 0.0 ? point_velocity(data, spec.body, spec.point) : Eigen::Vector3d::Zero();
+SpringDampers spring_dampers(const ContactParameters& p, const Eigen::Vector3d& anchor,
+                             const ContactOutput::Point& at) {
+  SpringDampers f;
+  const Eigen::Vector3d& n = at.normal;
+  const double normal_velocity = n.dot(at.velocity);
+  f.normal_force =
+      std::max(0.0, p.normal_stiffness * at.depth - p.normal_damping * normal_velocity);
+  const Eigen::Vector3d offset = at.position - anchor;
+  f.stretch = offset - n * n.dot(offset);
+  const Eigen::Vector3d planar_velocity = at.velocity - n * normal_velocity;
+  f.trial = -p.planar_stiffness * f.stretch - p.planar_damping * planar_velocity;
   return f;
 }
 
-// Fills the normal force, stretch and trial planar force for a point inside the terrain, against
-// `anchor`.
-void spring_dampers(const ContactParameters& p, const Eigen::Vector3d& anchor, PointForces& f) {
-  const Eigen::Vector3d& n = f.surface.normal;
-  const double normal_velocity = n.dot(f.velocity);
-  f.normal_force =
-      std::max(0.0, p.normal_stiffness * f.surface.depth - p.normal_damping * normal_velocity);
-  const Eigen::Vector3d offset = f.position - anchor;
-  f.stretch = offset - n * n.dot(offset);
-  const Eigen::Vector3d planar_velocity = f.velocity - n * normal_velocity;
-  f.trial = -p.planar_stiffness * f.stretch - p.planar_damping * planar_velocity;
+// The commit of one located point: anchors set, dragged or cleared, stick/slip switched.
+void commit_point(const ContactParameters& p, const ContactOutput::Point& at,
+                  ContactState::Point& s) {
+  if (!at.in_contact) {
+    s = ContactState::Point{};  // lift-off clears the anchor
+    return;
+  }
+  if (!s.in_contact) {  // first contact: anchor at the point's projection on the surface
+    s.in_contact = true;
+    s.sliding = false;
+    s.anchor = at.surface_point;
+  }
+  const SpringDampers f = spring_dampers(p, s.anchor, at);
+  const double trial = f.trial.norm();
+  if (!s.sliding && trial > p.static_friction * f.normal_force)
+    s.sliding = true;
+  else if (s.sliding && trial < p.kinetic_friction * f.normal_force)
+    s.sliding = false;
+  if (s.sliding) {
+    // Drag the anchor so that the spring alone carries the kinetic limit, k_p |e_t| = mu_k N.
+    const double limit = p.kinetic_friction * f.normal_force;
+    const double stretch = f.stretch.norm();
+    if (p.planar_stiffness <= 0.0) {
+      s.anchor = at.surface_point;
+    } else if (p.planar_stiffness * stretch > limit) {
+      s.anchor = at.surface_point - f.stretch * (limit / (p.planar_stiffness * stretch));
+    }
+  }
 }
 
 }  // namespace
@@ -90,17 +123,24 @@ ContactOutput ContactModel::make_output() const {
 
 void ContactModel::compute(const Terrain& terrain, const Data& data, const ContactState& state,
                            ContactOutput& output) const {
+  locate(terrain, data, output);
+  forces(data, state, output);
+}
+
+void ContactModel::locate(const Terrain& terrain, const Data& data, ContactOutput& output) const {
+  for (std::size_t i = 0; i < points_.size(); ++i)
+    locate_point(terrain, data, points_[i], output.points[i]);
+}
+
+void ContactModel::forces(const Data& data, const ContactState& state,
+                          ContactOutput& output) const {
   for (Force& f : output.body_forces) f.setZero();
   for (std::size_t i = 0; i < points_.size(); ++i) {
     const ContactPoint& spec = points_[i];
     const ContactState::Point& committed = state.points[i];
     ContactOutput::Point& out = output.points[i];
-    PointForces f = point_forces(terrain, data, spec);
-    out.position = f.position;
-    out.depth = f.surface.depth;
-    out.normal = f.surface.normal;
-    if (!(f.surface.depth > 0.0)) {
-      out.in_contact = out.sliding = false;
+    if (!out.in_contact) {
+      out.sliding = false;
       out.normal_force = 0.0;
       out.planar_force.setZero();
       continue;
@@ -108,50 +148,30 @@ void ContactModel::compute(const Terrain& terrain, const Data& data, const Conta
     // A point that entered the terrain within this step has no committed anchor: its surface
     // projection stands in (see the header).
     const bool anchored = committed.in_contact;
-    spring_dampers(parameters_, anchored ? committed.anchor : f.surface.surface_point, f);
+    const SpringDampers f =
+        spring_dampers(parameters_, anchored ? committed.anchor : out.surface_point, out);
     const bool sliding = anchored && committed.sliding;
     const double limit =
         (sliding ? parameters_.kinetic_friction : parameters_.static_friction) * f.normal_force;
     const double trial = f.trial.norm();
-    out.in_contact = true;
     out.sliding = sliding;
     out.normal_force = f.normal_force;
     out.planar_force = trial > limit ? Eigen::Vector3d(f.trial * (limit / trial)) : f.trial;
-    const Eigen::Vector3d force = f.normal_force * f.surface.normal + out.planar_force;
+    const Eigen::Vector3d force = f.normal_force * out.normal + out.planar_force;
     output.body_forces[spec.body] += world_force_at_body_point(data, spec.body, spec.point, force);
   }
 }
 
+void ContactModel::update(const ContactOutput& located, ContactState& state) const {
+  for (std::size_t i = 0; i < points_.size(); ++i)
+    commit_point(parameters_, located.points[i], state.points[i]);
+}
+
 void ContactModel::update(const Terrain& terrain, const Data& data, ContactState& state) const {
-  const ContactParameters& p = parameters_;
   for (std::size_t i = 0; i < points_.size(); ++i) {
-    ContactState::Point& s = state.points[i];
-    PointForces f = point_forces(terrain, data, points_[i]);
-    if (!(f.surface.depth > 0.0)) {
-      s = ContactState::Point{};  // lift-off clears the anchor
-      continue;
-    }
-    if (!s.in_contact) {  // first contact: anchor at the point's projection on the surface
-      s.in_contact = true;
-      s.sliding = false;
-      s.anchor = f.surface.surface_point;
-    }
-    spring_dampers(p, s.anchor, f);
-    const double trial = f.trial.norm();
-    if (!s.sliding && trial > p.static_friction * f.normal_force)
-      s.sliding = true;
-    else if (s.sliding && trial < p.kinetic_friction * f.normal_force)
-      s.sliding = false;
-    if (s.sliding) {
-      // Drag the anchor so that the spring alone carries the kinetic limit, k_p |e_t| = mu_k N.
-      const double limit = p.kinetic_friction * f.normal_force;
-      const double stretch = f.stretch.norm();
-      if (p.planar_stiffness <= 0.0) {
-        s.anchor = f.surface.surface_point;
-      } else if (p.planar_stiffness * stretch > limit) {
-        s.anchor = f.surface.surface_point - f.stretch * (limit / (p.planar_stiffness * stretch));
-      }
-    }
+    ContactOutput::Point at;
+    locate_point(terrain, data, points_[i], at);
+    commit_point(parameters_, at, state.points[i]);
   }
 }
 

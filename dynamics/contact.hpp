@@ -51,13 +51,17 @@ struct ContactState {
 // applies to the bodies.
 struct ContactOutput {
   struct Point {
-    bool in_contact = false;    // inside the terrain now
-    bool sliding = false;       // committed state is sliding (and the point is in contact)
-    double depth = 0.0;         // m, > 0 inside
-    double normal_force = 0.0;  // N >= 0
+    // Where the point is (ContactModel::locate(): a function of the kinematics alone).
+    bool in_contact = false;  // inside the terrain now
+    double depth = 0.0;       // m, > 0 inside
     Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
+    Eigen::Vector3d position = Eigen::Vector3d::Zero();       // world
+    Eigen::Vector3d surface_point = Eigen::Vector3d::Zero();  // its projection on the surface
+    Eigen::Vector3d velocity = Eigen::Vector3d::Zero();       // world; zero when not inside
+    // The forces on it (ContactModel::forces(): also a function of the committed state).
+    bool sliding = false;       // committed state is sliding (and the point is in contact)
+    double normal_force = 0.0;  // N >= 0
     Eigen::Vector3d planar_force = Eigen::Vector3d::Zero();  // world, in the tangent plane
-    Eigen::Vector3d position = Eigen::Vector3d::Zero();      // world
   };
   std::vector<Point> points;
   AlignedVector<Force> body_forces;  // f_ext per body: the spatial force ON the body, body coords
@@ -84,14 +88,23 @@ class ContactModel {
   ContactState make_state() const;
   ContactOutput make_output() const;
 
-  // Contact forces at the current kinematics under the committed state. Needs
-  // forward_kinematics(q, v). Fills every entry of `output`; output.body_forces is what goes into
-  // Data::f_ext. Allocates nothing.
+  // Contact forces at the current kinematics under the committed state: locate(), then
+  // forces(). Needs forward_kinematics(q, v) or world_kinematics(q, v). Fills every entry of
+  // `output`; output.body_forces is what goes into Data::f_ext. Allocates nothing.
   void compute(const Terrain& terrain, const Data& data, const ContactState& state,
                ContactOutput& output) const;
-  // Commits a step: sets, drags and clears anchors and switches stick/slip from the kinematics at
-  // the step's end (needs forward_kinematics(q, v) there). From a cleared state it initialises
-  // the anchors of the points already inside. Allocates nothing.
+  // The two halves of compute(), so that a caller holding the located points of the current
+  // kinematics (the step's commit did it at the same q, v) skips the first:
+  //  * locate(): each point's position, terrain depth, normal, surface point and velocity;
+  //  * forces(): from those and the committed state, the forces and output.body_forces (reads
+  //    data.oMi to turn them into body forces).
+  void locate(const Terrain& terrain, const Data& data, ContactOutput& output) const;
+  void forces(const Data& data, const ContactState& state, ContactOutput& output) const;
+  // Commits a step: sets, drags and clears anchors and switches stick/slip from the points
+  // located at the step's end (locate() there). From a cleared state it initialises the anchors
+  // of the points already inside. Allocates nothing.
+  void update(const ContactOutput& located, ContactState& state) const;
+  // The same, locating the points itself (needs forward_kinematics(q, v) at the step's end).
   void update(const Terrain& terrain, const Data& data, ContactState& state) const;
 
  private:

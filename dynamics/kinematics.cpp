@@ -108,6 +108,10 @@ void forward_kinematics(const Model& model, Data& data, const Eigen::Ref<const E
   }
 }
 
+void body_velocities(const Model& model, Data& data) {
+  for (int i = 0; i < model.num_bodies(); ++i) body_velocity(data, i);
+}
+
 void world_kinematics(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q,
                       const Eigen::Ref<const Eigen::VectorXd>& v) {
   check_size("world_kinematics", "q", q.size(), model.nq);

@@ -31,6 +31,9 @@ void world_kinematics(const Model& model, Data& data, const Eigen::Ref<const Eig
 void world_kinematics(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q,
                       const Eigen::Ref<const Eigen::VectorXd>& v, const std::vector<int>& bodies);
 
+// data.v (body coordinates) from the oMi and ov that world_kinematics() left: what
+// forward_kinematics(q, v) adds to it, bit for bit.
+void body_velocities(const Model& model, Data& data);
 // World position of a point given in body coordinates. Needs forward_kinematics(q) first.
 inline Eigen::Vector3d point_position(const Data& data, int body,
                                       const Eigen::Vector3d& point_in_body) {

@@ -10,6 +10,7 @@ namespace dyson::dynamics {
 StepWorkspace::StepWorkspace(const MultibodySystem& system)
     : data(system.model),
       contact(system.contacts.make_output()),
+      kinematics(system.model.nq, system.model.nv),
       tau(Eigen::VectorXd::Zero(system.model.nv)),
       x(Eigen::VectorXd::Zero(system.model.nq + system.model.nv)),
       x_stage(x),
@@ -30,12 +31,27 @@ void reset_contacts(const MultibodySystem& system, StepWorkspace& workspace,
   commit_contacts(system, workspace, state);
 }
 
+void update_kinematics(const MultibodySystem& system, StepWorkspace& workspace,
+                       const Eigen::Ref<const Eigen::VectorXd>& q,
+                       const Eigen::Ref<const Eigen::VectorXd>& v) {
+  if (workspace.kinematics.holds(q, v)) return;
+  world_kinematics(system.model, workspace.data, q, v);  // checks the sizes of q and v
+  system.contacts.locate(system.terrain, workspace.data, workspace.contact);
+  workspace.kinematics.remember(q, v);
+}
+
 void commit_contacts(const MultibodySystem& system, StepWorkspace& workspace,
                      MultibodyState& state) {
-  // Only the contact bodies' kinematics are read: the next evaluation recomputes the rest.
-  world_kinematics(system.model, workspace.data, state.q, state.v,
-                   system.contacts.kinematic_bodies());
-  system.contacts.update(system.terrain, workspace.data, state.contact);
+  commit_contacts(system, workspace, state.q, state.v, state.contact);
+}
+
+void commit_contacts(const MultibodySystem& system, StepWorkspace& workspace,
+                     const Eigen::Ref<const Eigen::VectorXd>& q,
+                     const Eigen::Ref<const Eigen::VectorXd>& v, ContactState& contact) {
+  // All bodies, not only the contact bodies: the next step's first evaluation is at this (q, v)
+  // and reuses them.
+  update_kinematics(system, workspace, q, v);
+  system.contacts.update(workspace.contact, contact);
 }
 
 void accelerations(const MultibodySystem& system, StepWorkspace& workspace,
@@ -45,8 +61,8 @@ void accelerations(const MultibodySystem& system, StepWorkspace& workspace,
   const Model& model = system.model;
   check_size("accelerations", "tau_actuator", tau_actuator.size(), model.nv);
   Data& data = workspace.data;
-  world_kinematics(model, data, q, v);  // checks q and v; all that follows reads
-  system.contacts.compute(system.terrain, data, contact, workspace.contact);
+  update_kinematics(system, workspace, q, v);  // all that follows reads them
+  system.contacts.forces(data, contact, workspace.contact);
   for (int i = 0; i < model.num_bodies(); ++i) data.f_ext[i] = workspace.contact.body_forces[i];
   workspace.tau = tau_actuator;
   add_joint_passive_forces(model, q, v, workspace.tau, system.joint_forces);

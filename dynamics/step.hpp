@@ -16,6 +16,7 @@
 #include "dynamics/contact.hpp"
 #include "dynamics/data.hpp"
 #include "dynamics/joint_forces.hpp"
+#include "dynamics/kinematics_cache.hpp"
 #include "dynamics/model.hpp"
 #include "dynamics/terrain.hpp"
 
@@ -43,26 +44,42 @@ struct MultibodyState {
 
 // All scratch of a step; after step() (or accelerations()), `contact` and `data` describe the last
 // evaluation and `tau` holds the total joint effort (actuators + passive), except that step()'s
-// commit leaves the end state's kinematics in data for ContactModel::kinematic_bodies(). The
-// kinematics are world_kinematics()' (oMi, oS, ov): the body-coordinate data.v is not computed on
-// this path (call forward_kinematics(q, v) for it).
+// commit leaves the end state's kinematics and located contact points in them. The kinematics
+// are world_kinematics()' (oMi, oS, ov): the body-coordinate data.v is not computed on this path
+// (call body_velocities() or forward_kinematics(q, v) for it).
+//
+// `kinematics` says at which (q, v) data's world kinematics and contact.points' locations are:
+// accelerations() and commit_contacts() skip both when it holds their (q, v), so a step costs one
+// kinematics pass, not two. Whoever writes `data`'s kinematics otherwise must call
+// kinematics.forget() (or compute them with update_kinematics()).
 struct StepWorkspace {
   explicit StepWorkspace(const MultibodySystem& system);
   Data data;
   ContactOutput contact;
+  KinematicsCache kinematics;
   Eigen::VectorXd tau;                    // nv
   Eigen::VectorXd x, x_stage, dx_sum, k;  // nq + nv: RK4's state, stage and sums
 };
+
+// World kinematics (oMi, oS, ov) and the contact points located at (q, v), into workspace.data
+// and workspace.contact, unless workspace.kinematics holds them already. Checks the sizes.
+void update_kinematics(const MultibodySystem& system, StepWorkspace& workspace,
+                       const Eigen::Ref<const Eigen::VectorXd>& q,
+                       const Eigen::Ref<const Eigen::VectorXd>& v);
 
 // q neutral, v zero, t = 0, and a cleared contact state (no anchors): set q and v, then
 // commit_contacts() (from a cleared state it anchors the points already inside).
 MultibodyState make_state(const MultibodySystem& system, StepWorkspace& workspace);
 
 // Commits the contact state at (state.q, state.v) as the end of a step (step() does this itself):
-// anchors kept, set, dragged or cleared. Runs world_kinematics() on the contact bodies and their
-// ancestors only (ContactModel::kinematic_bodies()). Allocates nothing.
+// anchors kept, set, dragged or cleared. Leaves the kinematics at (q, v) in the workspace (see
+// update_kinematics()) for the next step's first evaluation. Allocates nothing.
 void commit_contacts(const MultibodySystem& system, StepWorkspace& workspace,
                      MultibodyState& state);
+// The same for a contact state and (q, v) held elsewhere (the runtime's plant).
+void commit_contacts(const MultibodySystem& system, StepWorkspace& workspace,
+                     const Eigen::Ref<const Eigen::VectorXd>& q,
+                     const Eigen::Ref<const Eigen::VectorXd>& v, ContactState& contact);
 // After setting q, v by hand (a jump, not a step): clears the contact state, then anchors the
 // points already inside where they are (sticking). Allocates nothing.
 void reset_contacts(const MultibodySystem& system, StepWorkspace& workspace, MultibodyState& state);

@@ -34,7 +34,6 @@ class RigidBodyPlant final : public PlantModel {
         workspace_(system_),
         contact_state_(contacts_.make_state()),
         sensors_(model_, contacts_, {plant.measurements, plant.num_measurements}, plant.name),
-        sensor_contacts_(contacts_.make_output()),
         joint_names_(model_.joint_names.begin(), model_.joint_names.end()) {}
 
   std::size_t num_positions() const override { return static_cast<std::size_t>(model_.nq); }
@@ -69,13 +68,15 @@ class RigidBodyPlant final : public PlantModel {
 
   void measure(const double* q, const double* v, double* out) override {
     if (sensors_.size() == 0) return;
-    dynamics::forward_kinematics(model_, workspace_.data,
-                                 Eigen::Map<const Eigen::VectorXd>(q, model_.nq),
-                                 Eigen::Map<const Eigen::VectorXd>(v, model_.nv));
+    const Eigen::Map<const Eigen::VectorXd> q_map(q, model_.nq), v_map(v, model_.nv);
+    // The kinematics are shared with forward_dynamics() at the same stage and with end_step()
+    // (the workspace's KinematicsCache): one pass per (q, v).
+    dynamics::update_kinematics(system_, workspace_, q_map, v_map);
+    dynamics::body_velocities(model_, workspace_.data);
     if (sensors_.needs_contacts()) {
-      contacts_.compute(terrain_, workspace_.data, contact_state_, sensor_contacts_);
+      contacts_.forces(workspace_.data, contact_state_, workspace_.contact);
     }
-    sensors_.measure(model_, terrain_, workspace_.data, sensor_contacts_, q, out);
+    sensors_.measure(model_, terrain_, workspace_.data, workspace_.contact, q, out);
   }
 
   void reset_discrete_state(const double* q, const double* v) override {
@@ -84,10 +85,8 @@ class RigidBodyPlant final : public PlantModel {
   }
 
   void end_step(const double* q, const double* v) override {
-    dynamics::forward_kinematics(model_, workspace_.data,
-                                 Eigen::Map<const Eigen::VectorXd>(q, model_.nq),
-                                 Eigen::Map<const Eigen::VectorXd>(v, model_.nv));
-    contacts_.update(terrain_, workspace_.data, contact_state_);
+    dynamics::commit_contacts(system_, workspace_, Eigen::Map<const Eigen::VectorXd>(q, model_.nq),
+                              Eigen::Map<const Eigen::VectorXd>(v, model_.nv), contact_state_);
   }
 
  private:
@@ -103,7 +102,6 @@ class RigidBodyPlant final : public PlantModel {
   dynamics::StepWorkspace workspace_;
   dynamics::ContactState contact_state_;
   const PlantSensors sensors_;
-  dynamics::ContactOutput sensor_contacts_;  // contact forces at the measured state
   std::vector<std::string> joint_names_;
 };
 
