@@ -111,5 +111,43 @@ TEST(Step, Rk4KeepsQuaternionsUnit) {
   EXPECT_NEAR(state.q.segment<4>(3).norm(), 1.0, 1e-14);
 }
 
+// The kinematics a step's commit leaves for the next step are reused (KinematicsCache); with the
+// cache emptied before every step, a bouncing, tumbling body with contacts follows the same
+// trajectory bit for bit, under both integrators. A stale reuse would change it at once.
+TEST(Step, ReusedKinematicsGiveTheSameTrajectoryBitForBit) {
+  Model model;
+  BodySpec spec;
+  spec.body_name = "body";
+  spec.joint_name = "base";
+  spec.type = JointType::floating;
+  spec.inertia.mass = 2.0;
+  spec.inertia.com = Eigen::Vector3d(0.05, 0.0, 0.0);
+  spec.inertia.inertia_com = Eigen::Vector3d(0.1, 0.2, 0.3).asDiagonal();
+  add_body(model, spec);
+  model.contact_points.push_back({"a", 0, Eigen::Vector3d(0.2, 0.0, -0.3)});
+  model.contact_points.push_back({"b", 0, Eigen::Vector3d(-0.2, 0.1, -0.3)});
+  const Terrain terrain;
+  const ContactModel contacts(model, terrain.ground);
+  const MultibodySystem system{model, terrain, contacts, {}};
+  for (const IntegratorKind method : {IntegratorKind::semi_implicit_euler, IntegratorKind::rk4}) {
+    StepWorkspace reused(system), fresh(system);
+    MultibodyState a = make_state(system, reused);
+    a.q[2] = 0.35;
+    a.v << 2.0, -1.0, 0.5, 0.4, 0.0, -0.3;
+    reset_contacts(system, reused, a);
+    MultibodyState b = a;
+    int touching = 0;
+    for (int k = 0; k < 2000; ++k) {
+      step(system, reused, a, Eigen::VectorXd::Zero(6), 1e-3, method);
+      fresh.kinematics.forget();
+      step(system, fresh, b, Eigen::VectorXd::Zero(6), 1e-3, method);
+      touching += a.contact.points[0].in_contact || a.contact.points[1].in_contact;
+      ASSERT_EQ(a.q, b.q) << "step " << k;
+      ASSERT_EQ(a.v, b.v) << "step " << k;
+    }
+    EXPECT_GT(touching, 100);  // the contacts were exercised
+  }
+}
+
 }  // namespace
 }  // namespace dyson::dynamics
