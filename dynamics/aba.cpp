@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include <Eigen/Cholesky>
 #include <Eigen/LU>
 
 #include "dynamics/argument_check.hpp"
@@ -43,6 +44,11 @@ Eigen::Matrix<double, N, N> inverse_joint_inertia(const Eigen::Matrix<double, N,
     }
     return Linv.transpose() * Linv;
   }
+}
+
+// A floating base at the root of the tree: ABA solves its 6 x 6 articulated inertia directly.
+bool is_floating_root(const Model& model, int i) {
+  return model.bodies[i].parent < 0 && model.bodies[i].joint.type == JointType::floating;
 }
 
 // Body i's rigid inertia in world coordinates: the COM c = R c_i + p and I_c = R I_c,i R^T (R and
@@ -129,6 +135,7 @@ void articulated_body_passes(const Model& model, Data& data,
   for (int i = n - 1; i >= 0; --i) {
     const Joint& joint = model.bodies[i].joint;
     const int p = model.bodies[i].parent;
+    if (is_floating_root(model, i)) continue;  // solved directly in pass 3
     with_fixed_nv(joint.nv, [&](auto NV) {
       using JointBlock = Eigen::Matrix<double, NV, NV>;
       const auto S_i = S[i].leftCols<NV>();
@@ -161,6 +168,17 @@ void articulated_body_passes(const Model& model, Data& data,
   for (int i = 0; i < n; ++i) {
     const Joint& joint = model.bodies[i].joint;
     const int p = model.bodies[i].parent;
+    if (is_floating_root(model, i)) {
+      // A floating base's S is oX_i, invertible, and nothing lies above it: S^T (IA a + pA) = tau
+      // gives a = IA^-1 (oX_i^-T tau - pA) and qdd = S^-1 (a - a_world) (RBDA sec. 9.3's
+      // floating-base ABA) in one 6x6 Cholesky solve, without forming U, D, D^-1 (about 900
+      // multiplications for a 6-DOF joint).
+      const Pose& oMi = data.oMi[i];
+      const Force f = oMi.act_force(tau.segment<6>(joint.v_index)) - pA[i];
+      acc[i] = IA[i].llt().solve(f);
+      qdd.segment<6>(joint.v_index) = oMi.inverse_act_motion(acc[i] - a_world);
+      continue;
+    }
     acc[i] = (p < 0 ? a_world : acc[p]) + c[i];  // a' = a_p + c (Xup = 1 in one frame)
     with_fixed_nv(joint.nv, [&](auto NV) {
       auto qdd_i = qdd.segment<NV>(joint.v_index);

@@ -42,7 +42,8 @@ struct Data {
   AlignedVector<Force> f_ext;
 
   // ABA (RBDA table 7.1), in world coordinates too (Pinocchio's oYaba): there a child's IA and
-  // pA add to its parent's as they are, with no X^T IA X per joint.
+  // pA add to its parent's as they are, with no X^T IA X per joint. A floating base at the root
+  // is solved from its IA directly: its oU, D, Dinv and u are left as they were.
   AlignedVector<Motion> oc;         // velocity-product acceleration c = cJ + v x vJ
   AlignedVector<Motion> oa;         // body spatial acceleration (includes -gravity)
   AlignedVector<Matrix6d> oIA;      // articulated-body inertia

@@ -137,6 +137,8 @@ struct Pose {
   Motion act_motion(const Motion& m) const;
   // world_X_body^* f: the same for a force: [R n + p x R f; R f].
   Force act_force(const Force& f) const;
+  // body_X_world m, the inverse of act_motion(): [R^T w; R^T (v - p x w)].
+  Motion inverse_act_motion(const Motion& m) const;
 };
 
 inline Motion Pose::act_motion(const Motion& m) const {
@@ -147,6 +149,12 @@ inline Motion Pose::act_motion(const Motion& m) const {
 inline Force Pose::act_force(const Force& f) const {
   const Eigen::Vector3d lin = rotation * f.tail<3>();
   return make_motion(rotation * f.head<3>() + translation.cross(lin), lin);
+}
+
+inline Motion Pose::inverse_act_motion(const Motion& m) const {
+  const Eigen::Vector3d w = m.head<3>();
+  return make_motion(rotation.transpose() * w,
+                     rotation.transpose() * (m.tail<3>() - translation.cross(w)));
 }
 
 // Composition: (oMp * pMi) == oMi.

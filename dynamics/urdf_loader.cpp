@@ -314,11 +314,16 @@ class UrdfConverter {
     const Eigen::VectorXd neutral_q = neutral_configuration(model_);
     const Eigen::VectorXd zero_v = Eigen::VectorXd::Zero(model_.nv);
     aba(model_, data, neutral_q, zero_v, zero_v);
+    // D_i from the articulated inertias ABA left (data.D is not formed for a floating root).
+    std::vector<JointMatrix> D(data.oIA.size());
     double scale = 1.0;
-    for (const JointMatrix& D : data.D) scale = std::max(scale, D.cwiseAbs().maxCoeff());
+    for (int i = 0; i < model_.num_bodies(); ++i) {
+      D[i] = data.oS[i].transpose() * data.oIA[i] * data.oS[i];
+      scale = std::max(scale, D[i].cwiseAbs().maxCoeff());
+    }
     for (int i = 0; i < model_.num_bodies(); ++i) {
       const double min_eigenvalue =
-          Eigen::SelfAdjointEigenSolver<JointMatrix>(data.D[i], Eigen::EigenvaluesOnly)
+          Eigen::SelfAdjointEigenSolver<JointMatrix>(D[i], Eigen::EigenvaluesOnly)
               .eigenvalues()
               .minCoeff();
       if (!(min_eigenvalue > 1e-12 * scale))
