@@ -2,7 +2,6 @@
 
 #include <cmath>
 
-#include <Eigen/Cholesky>
 #include <Eigen/LU>
 
 #include "dynamics/argument_check.hpp"
@@ -11,28 +10,28 @@
 namespace dyson::dynamics {
 namespace {
 
-// D^{-1} for ABA's joint-space inertia D = S^T IA S (symmetric positive definite for a valid
-// model). 1 and 3 DOF use Eigen's closed forms; for 6 (a floating base) Eigen's inverse() runs its
-// blocked LU, so this inverts a Cholesky factor D = L L^T in fixed-size loops: D^-1 = L^-T L^-1,
-// dividing only by the six diagonal entries (once each: a division costs a dozen products).
+// The Cholesky factor A = L L^T of a symmetric positive definite N x N matrix, in fixed-size
+// loops (Eigen's LLT and inverse() run dynamic loops at these sizes, several times slower),
+// with 1 / L(j, j) kept so that each diagonal entry is divided by once (a division costs a
+// dozen products).
 template <int N>
-Eigen::Matrix<double, N, N> inverse_joint_inertia(const Eigen::Matrix<double, N, N>& D) {
-  if constexpr (N <= 4) {
-    return D.inverse();
-  } else {
-    Eigen::Matrix<double, N, N> L = Eigen::Matrix<double, N, N>::Zero();
-    Eigen::Matrix<double, N, 1> inverse_diagonal;  // 1 / L(j, j)
+struct Cholesky {
+  explicit Cholesky(const Eigen::Matrix<double, N, N>& A) {
+    L.setZero();
     for (int j = 0; j < N; ++j) {
-      double d = D(j, j);
+      double d = A(j, j);
       for (int k = 0; k < j; ++k) d -= L(j, k) * L(j, k);
       L(j, j) = std::sqrt(d);
       inverse_diagonal[j] = 1.0 / L(j, j);
       for (int i = j + 1; i < N; ++i) {
-        double s = D(i, j);
+        double s = A(i, j);
         for (int k = 0; k < j; ++k) s -= L(i, k) * L(j, k);
         L(i, j) = s * inverse_diagonal[j];
       }
     }
+  }
+  // A^-1 = L^-T L^-1.
+  Eigen::Matrix<double, N, N> inverse() const {
     Eigen::Matrix<double, N, N> Linv = Eigen::Matrix<double, N, N>::Zero();  // lower triangular
     for (int j = 0; j < N; ++j) {
       Linv(j, j) = inverse_diagonal[j];
@@ -43,6 +42,34 @@ Eigen::Matrix<double, N, N> inverse_joint_inertia(const Eigen::Matrix<double, N,
       }
     }
     return Linv.transpose() * Linv;
+  }
+  // A^-1 b: L y = b forward, then L^T x = y backward.
+  Eigen::Matrix<double, N, 1> solve(const Eigen::Matrix<double, N, 1>& b) const {
+    Eigen::Matrix<double, N, 1> x;
+    for (int i = 0; i < N; ++i) {
+      double s = b[i];
+      for (int k = 0; k < i; ++k) s -= L(i, k) * x[k];
+      x[i] = s * inverse_diagonal[i];
+    }
+    for (int i = N - 1; i >= 0; --i) {
+      double s = x[i];
+      for (int k = i + 1; k < N; ++k) s -= L(k, i) * x[k];
+      x[i] = s * inverse_diagonal[i];
+    }
+    return x;
+  }
+  Eigen::Matrix<double, N, N> L;
+  Eigen::Matrix<double, N, 1> inverse_diagonal;
+};
+
+// D^{-1} for ABA's joint-space inertia D = S^T IA S (symmetric positive definite for a valid
+// model): Eigen's closed forms for 1 and 3 DOF, the Cholesky factor's for 6.
+template <int N>
+Eigen::Matrix<double, N, N> inverse_joint_inertia(const Eigen::Matrix<double, N, N>& D) {
+  if constexpr (N <= 4) {
+    return D.inverse();
+  } else {
+    return Cholesky<N>(D).inverse();
   }
 }
 
@@ -175,7 +202,7 @@ void articulated_body_passes(const Model& model, Data& data,
       // multiplications for a 6-DOF joint).
       const Pose& oMi = data.oMi[i];
       const Force f = oMi.act_force(tau.segment<6>(joint.v_index)) - pA[i];
-      acc[i] = IA[i].llt().solve(f);
+      acc[i] = Cholesky<6>(IA[i]).solve(f);
       qdd.segment<6>(joint.v_index) = oMi.inverse_act_motion(acc[i] - a_world);
       continue;
     }

@@ -32,27 +32,32 @@ void write_quaternion_rate(const Eigen::Ref<const Eigen::VectorXd>& q, int at,
 }
 
 // exp of the rotation vector phi as a unit quaternion (cos |phi|/2, sin(|phi|/2) phi/|phi|).
-Eigen::Quaterniond quaternion_exp(const Eigen::Vector3d& phi) {
-  const double theta = phi.norm();
-  // sin(theta/2)/theta by its Taylor series near 0 (error < 1e-17 for theta < 1e-4).
-  const double k = theta < 1e-4 ? 0.5 - theta * theta / 48.0 : std::sin(0.5 * theta) / theta;
-  return Eigen::Quaterniond(std::cos(0.5 * theta), k * phi.x(), k * phi.y(), k * phi.z());
-}
-
-// The left Jacobian V of SO(3) at phi: the SE(3) exponential of a body twist (phi, u) translates by
-// V u (Murray, Li and Sastry, eq. 2.36; Barfoot's J).
-Eigen::Matrix3d so3_left_jacobian(const Eigen::Vector3d& phi) {
-  const double theta = phi.norm();
-  double a, b;  // V = 1 + a phi^ + b phi^2
-  if (theta < 1e-4) {
-    a = 0.5 - theta * theta / 24.0;
-    b = 1.0 / 6.0 - theta * theta / 120.0;
-  } else {
-    a = (1.0 - std::cos(theta)) / (theta * theta);
-    b = (theta - std::sin(theta)) / (theta * theta * theta);
+// The SO(3) exponential of a rotation vector phi as a unit quaternion, and the coefficients of its
+// left Jacobian V = 1 + a phi^ + b phi^2: the SE(3) exponential of a body twist (phi, u)
+// translates by V u (Murray, Li and Sastry, eq. 2.36; Barfoot's J). One sine and cosine of
+// theta / 2 serve both: 1 - cos theta = 2 s^2 (no cancellation) and sin theta = 2 s c.
+struct So3Exp {
+  Eigen::Quaterniond rotation;
+  double a, b;
+  // V u without forming V.
+  Eigen::Vector3d left_jacobian_times(const Eigen::Vector3d& phi, const Eigen::Vector3d& u) const {
+    const Eigen::Vector3d phi_u = phi.cross(u);
+    return u + a * phi_u + b * phi.cross(phi_u);
   }
-  const Eigen::Matrix3d px = skew(phi);
-  return Eigen::Matrix3d::Identity() + a * px + b * px * px;
+};
+
+So3Exp so3_exp(const Eigen::Vector3d& phi) {
+  const double theta = phi.norm();
+  if (theta < 1e-4) {  // Taylor series (errors below 1e-17)
+    const double t2 = theta * theta;
+    const double k = 0.5 - t2 / 48.0;  // sin(theta/2) / theta
+    return {Eigen::Quaterniond(1.0 - t2 / 8.0, k * phi.x(), k * phi.y(), k * phi.z()),
+            0.5 - t2 / 24.0, 1.0 / 6.0 - t2 / 120.0};
+  }
+  const double s = std::sin(0.5 * theta), c = std::cos(0.5 * theta);
+  const double k = s / theta;
+  return {Eigen::Quaterniond(c, k * phi.x(), k * phi.y(), k * phi.z()), 2.0 * k * k,
+          (theta - 2.0 * s * c) / (theta * theta * theta)};
 }
 
 // 0, 1 or 2 when a unit axis is exactly that coordinate axis, else -1.
@@ -218,16 +223,17 @@ void joint_integrate(const Joint& joint, const Eigen::Ref<const Eigen::VectorXd>
     case JointType::prismatic: q_out[iq] = q[iq] + dt * v[iv]; break;
     case JointType::spherical: {
       const Eigen::Vector3d phi = dt * v.segment<3>(iv);
-      write_quaternion((read_quaternion(q, iq) * quaternion_exp(phi)).normalized(), q_out, iq);
+      write_quaternion((read_quaternion(q, iq) * so3_exp(phi).rotation).normalized(), q_out, iq);
       break;
     }
     case JointType::floating: {
       // SE(3) exp of the constant body twist: R' = R exp(phi), p' = p + R V(phi) (v_linear dt).
       const Eigen::Vector3d phi = dt * v.segment<3>(iv);
       const Eigen::Quaterniond Q = read_quaternion(q, iq + 3);
-      const Eigen::Vector3d step = so3_left_jacobian(phi) * (dt * v.segment<3>(iv + 3));
+      const So3Exp exp = so3_exp(phi);
+      const Eigen::Vector3d step = exp.left_jacobian_times(phi, dt * v.segment<3>(iv + 3));
       q_out.segment<3>(iq) = q.segment<3>(iq) + Q * step;
-      write_quaternion((Q * quaternion_exp(phi)).normalized(), q_out, iq + 3);
+      write_quaternion((Q * exp.rotation).normalized(), q_out, iq + 3);
       break;
     }
   }
