@@ -1,7 +1,11 @@
-// Issue 6's learning bound: the hopping monoped of examples/hopper, trained from zero FOX weights
-// with the default (fixed) seed, first hops three laps of the square course over the ramp
-// without falling within 20 iterations; with learning off the same controller falls before it
-// finishes the first lap. (Other seeds: docs/hopper.md.)
+// Issue 6's learning bound: the hopping monoped of examples/hopper, trained from zero FOX weights,
+// first hops three laps of the square course over the ramp without falling within 20
+// iterations; with learning off the same controller falls before it finishes the first lap.
+//
+// The hopping is chaotic: a rounding-level change to the physics changes which iteration
+// succeeds, and for some seeds whether one does. So the bound is checked over kSeeds fixed
+// seeds (each drawing the CMACs' tables), as a rate: a single seed's pass or fail would say more
+// about the build's rounding than about the learning. docs/hopper.md has the measured rates.
 #include <gtest/gtest.h>
 
 #include <sstream>
@@ -38,7 +42,7 @@ std::vector<Iteration> iterations_of(const std::filesystem::path& summary) {
 }
 
 std::vector<Iteration> train(WorkDirectory& work, const std::string& summary, int iterations,
-                             bool learning) {
+                             bool learning, int seed = 1) {
   std::vector<std::string> args{"--dt",
                                 "0.001",
                                 "--iterations",
@@ -59,21 +63,34 @@ std::vector<Iteration> train(WorkDirectory& work, const std::string& summary, in
                                 "x",
                                 "--quiet"};
   if (!learning) args.push_back("--no-learning");
+  args.insert(args.end(), {"--set", "learn.seed=" + std::to_string(seed)});
   const auto run = work.run("examples/hopper/hopper.dnd", args);
   EXPECT_EQ(run.exit_code, 0) << run.stderr_text;
   return iterations_of(work.file(summary));
 }
 
-// The untrained hopper falls within seconds; within 20 iterations one does three laps.
-TEST(Hopper, LearnsThreeLapsWithinTwentyIterations) {
-  WorkDirectory work;
-  const auto rows = train(work, "summary.csv", 20, true);
-  ASSERT_FALSE(rows.empty());
-  EXPECT_EQ(rows.front().end, "failed");
-  EXPECT_LT(rows.front().duration, 10.0) << "the untrained controller should fall at once";
-  EXPECT_EQ(rows.back().end, "succeeded") << "no iteration of 20 did three laps";
-  EXPECT_EQ(rows.back().laps, 3.0);
-  for (std::size_t i = 0; i + 1 < rows.size(); ++i) EXPECT_EQ(rows[i].end, "failed");
+// The untrained hopper falls within seconds; for at least kMinSuccesses of kSeeds seeds, one of
+// the first 20 iterations does three laps (and training stops there).
+TEST(Hopper, LearnsThreeLapsWithinTwentyIterationsForMostSeeds) {
+  constexpr int kSeeds = 12, kMinSuccesses = 7;
+  int successes = 0;
+  std::string record;
+  for (int seed = 1; seed <= kSeeds; ++seed) {
+    WorkDirectory work;
+    const auto rows = train(work, "summary.csv", 20, true, seed);
+    ASSERT_FALSE(rows.empty());
+    EXPECT_EQ(rows.front().end, "failed");
+    EXPECT_LT(rows.front().duration, 10.0) << "the untrained controller should fall at once";
+    for (std::size_t i = 0; i + 1 < rows.size(); ++i) EXPECT_EQ(rows[i].end, "failed");
+    const bool learned = rows.back().end == "succeeded";
+    if (learned) {
+      EXPECT_EQ(rows.back().laps, 3.0);
+      ++successes;
+    }
+    record += " " + std::to_string(seed) + ":" + (learned ? std::to_string(rows.size()) : "-");
+  }
+  RecordProperty("first_success_by_seed", record);
+  EXPECT_GE(successes, kMinSuccesses) << "first iteration with three laps, by seed:" << record;
 }
 
 // The ablation: with learning off (k1 = k4 = 0) it falls before finishing the first lap.
