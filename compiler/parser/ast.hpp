@@ -146,7 +146,11 @@ struct EntryAction : x3::position_tagged {
   std::vector<Equation> assignments;
 };
 
-using StateItem = x3::variant<Transition, EntryAction, Equation>;
+struct Machine;
+
+// A state's contents: its transitions, entry action and equations, and machines nested in it
+// (hierarchical machines: they run while the state is active).
+using StateItem = x3::variant<Transition, EntryAction, Equation, x3::forward_ast<Machine>>;
 
 struct MachineState : x3::position_tagged {
   Identifier name;

@@ -342,7 +342,7 @@ const x3::rule<fox_settings_class, std::vector<ast::Argument>> fox_settings = "F
 const x3::rule<fox_class, ast::Fox> fox = "a FOX unit";
 const x3::rule<fox_end_class> fox_end = "'inputs', 'gate', 'error', 'hold' or '}'";
 const x3::rule<state_end_class> state_end =
-    "an equation, a transition ('-> state when ...'), 'entry { ... }' or '}'";
+    "an equation, a transition ('-> state when ...'), 'entry { ... }', a nested 'machine' or '}'";
 const x3::rule<module_class, ast::Module> module = "a module";
 const x3::rule<import_class, ast::Import> import = "an import";
 const x3::rule<constant_class, ast::Constant> constant = "a constant";
@@ -378,7 +378,7 @@ const auto transition_def = lit("->") > identifier > transition_kind > expressio
 // `entry` is a keyword only before '{', so a machine member may still be named entry.
 const auto entry_end_def = lit('}');
 const auto entry_action_def = (keyword_string("entry") >> '{') > *equation > entry_end;
-const auto state_item_def = transition | entry_action | equation;
+const auto state_item_def = transition | entry_action | machine | equation;
 const auto state_end_def = lit('}');
 const auto machine_state_def = keyword("state") > identifier > '{' > *state_item > state_end;
 const auto machine_end_def = lit('}');

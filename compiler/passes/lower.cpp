@@ -162,7 +162,11 @@ void ModuleLowering::declare() {
   for (const auto& statement : syntax_.body) {
     if (const auto* d = boost::get<ast::Declaration>(&statement)) declare_signal(*d);
     if (const auto* m = boost::get<ast::Machine>(&statement)) {
-      if (claim_name(m->name, "machine")) declare_machine(file_, *m, module_, scope_, diagnostics_);
+      for (const auto& level : machine_hierarchy(*m)) {
+        if (claim_name(level.syntax->name, "machine")) {
+          declare_machine(file_, *level.syntax, module_, scope_, diagnostics_);
+        }
+      }
     }
     if (const auto* f = boost::get<ast::Fox>(&statement)) {
       if (claim_name(f->name, "FOX unit")) declare_fox(file_, *f, module_, scope_);
@@ -228,8 +232,12 @@ void ModuleLowering::define() {
   }
   for (const auto& statement : syntax_.body) {
     if (const auto* m = boost::get<ast::Machine>(&statement)) {
-      if (scope_.member_blocks.count(m->name.name)) {
-        define_machine(file_, *m, module_, scope_, diagnostics_);
+      for (const auto& level : machine_hierarchy(*m)) {
+        const bool parent_declared =
+            !level.parent.machine || scope_.member_blocks.count(level.parent.machine->name.name);
+        if (parent_declared && scope_.member_blocks.count(level.syntax->name.name)) {
+          define_machine(file_, *level.syntax, module_, scope_, diagnostics_, level.parent);
+        }
       }
     }
     if (const auto* f = boost::get<ast::Fox>(&statement)) {

@@ -41,7 +41,25 @@ std::vector<std::string_view> state_names(const ast::Machine& syntax) {
   return names;
 }
 
+void collect_hierarchy(const ast::Machine& machine, MachineParent parent,
+                       std::vector<MachineInHierarchy>& out) {
+  out.push_back({&machine, parent});
+  for (std::size_t i = 0; i < machine.states.size(); ++i) {
+    for (const auto& item : machine.states[i].items) {
+      if (const auto* nested = boost::get<x3::forward_ast<ast::Machine>>(&item)) {
+        collect_hierarchy(nested->get(), {&machine, static_cast<int>(i)}, out);
+      }
+    }
+  }
+}
+
 }  // namespace
+
+std::vector<MachineInHierarchy> machine_hierarchy(const ast::Machine& top) {
+  std::vector<MachineInHierarchy> out;
+  collect_hierarchy(top, {}, out);
+  return out;
+}
 
 void declare_machine(const SourceFile& file, const ast::Machine& syntax, ir::Module& module,
                      Scope& scope, Diagnostics& diagnostics) {
@@ -99,8 +117,9 @@ namespace {
 class MachineDefinition {
  public:
   MachineDefinition(const SourceFile& file, const ast::Machine& syntax, ir::Module& module,
-                    Scope& scope, Diagnostics& diagnostics)
-      : file_(file),
+                    Scope& scope, Diagnostics& diagnostics, const MachineParent& parent)
+      : parent_(parent),
+        file_(file),
         syntax_(syntax),
         module_(module),
         scope_(scope),
@@ -123,6 +142,7 @@ class MachineDefinition {
       scope_.local_names[m.name.name] = member(m.name.name);
     }
     scope_.active_machine = name_;
+    if (parent_.machine) define_parent_conditions();
     define_state(initial);
     define_transitions();
     for (const auto& m : syntax_.members) {
@@ -155,8 +175,29 @@ class MachineDefinition {
     return taken;
   }
 
+  // A nested machine's conditions, from its parent's signals: `running_` while the parent is in
+  // the state, `restart_` at the boundary where the parent enters it.
+  void define_parent_conditions() {
+    const std::string& parent = parent_.machine->name.name;
+    const auto& state = parent_.machine->states[static_cast<std::size_t>(parent_.state)];
+    const int in_state = module_.find_signal(parent + "." + state.name.name);
+    const int next = module_.find_signal(parent + ".next");
+    if (in_state < 0 || next < 0) return;  // the parent's declaration failed (reported)
+    running_ = signal_ref(module_, in_state, where_);
+    restart_ = ir::binary(Op::logical_and,
+                          ir::binary(Op::equal, signal_ref(module_, next, where_),
+                                     number(static_cast<double>(parent_.state)), where_),
+                          ir::unary(Op::logical_not, running_, where_), where_);
+  }
+
+  // `changes` (the active state changes at this boundary), or a restart by the parent.
+  ExprPtr or_restart(ExprPtr changes) const {
+    return restart_ ? ir::binary(Op::logical_or, std::move(changes), restart_, where_) : changes;
+  }
+
   // The active state's index, its entry time, and the signals that read them.
   void define_state(int initial) {
+    initial_ = initial;
     const auto time = ir::reference({RefKind::time, 0, 0}, Type::real, where_);
     const int active = static_cast<int>(module_.discrete_states.size());
     module_.discrete_states.push_back({name_ + ".active", Type::real, number(initial),
@@ -166,7 +207,8 @@ class MachineDefinition {
     const int entered = static_cast<int>(module_.discrete_states.size());
     module_.discrete_states.push_back(
         {name_ + ".entered", Type::real, number(0), time,
-         ir::binary(Op::not_equal, signal_ref(module_, member("next"), where_), active_, where_),
+         or_restart(ir::binary(Op::not_equal, signal_ref(module_, member("next"), where_), active_,
+                               where_)),
          where_});
     const ExprPtr entered_ref = ir::reference({RefKind::discrete, entered, 0}, Type::real, where_);
     scope_.set_definition(member("state"), active_, where_);
@@ -219,6 +261,9 @@ class MachineDefinition {
       }
       next = ir::select(in_state_[i], choice, next, where_);
     }
+    // Nested: transitions only while the parent is in its state; the parent's entry restarts it.
+    if (running_) next = ir::select(running_, next, active_, where_);
+    if (restart_) next = ir::select(restart_, number(static_cast<double>(initial_)), next, where_);
     scope_.set_definition(member("next"), next, where_);
   }
 
@@ -244,10 +289,10 @@ class MachineDefinition {
     const auto started = ir::reference({RefKind::started, 0, 0}, Type::boolean, where_);
     scope_.set_definition(
         s,
-        ir::binary(
+        or_restart(ir::binary(
             Op::logical_or,
             ir::binary(Op::not_equal, signal_ref(module_, member("next"), where_), active_, where_),
-            ir::unary(Op::logical_not, started, where_), where_),
+            ir::unary(Op::logical_not, started, where_), where_)),
         where_);
     entering_ = signal_ref(module_, s, where_);
     return entering_;
@@ -393,6 +438,9 @@ class MachineDefinition {
     }
   }
 
+  const MachineParent parent_;
+  ExprPtr running_, restart_;  // nested machines only
+  int initial_ = 0;
   const SourceFile& file_;
   const ast::Machine& syntax_;
   ir::Module& module_;
@@ -408,8 +456,8 @@ class MachineDefinition {
 }  // namespace
 
 void define_machine(const SourceFile& file, const ast::Machine& syntax, ir::Module& module,
-                    Scope& scope, Diagnostics& diagnostics) {
-  MachineDefinition(file, syntax, module, scope, diagnostics).run();
+                    Scope& scope, Diagnostics& diagnostics, const MachineParent& parent) {
+  MachineDefinition(file, syntax, module, scope, diagnostics, parent).run();
 }
 
 }  // namespace dyson::compiler::passes

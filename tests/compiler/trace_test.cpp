@@ -135,6 +135,54 @@ TEST(Trace, StateMachineTransitionTimes) {
   }
 }
 
+// A machine nested in a state (tests/compiler/trace/nested_machine.dnd): it alternates every
+// 0.1 s while its parent is in that state, holds its state while the parent is elsewhere, and
+// restarts at its initial state, entry action included, whenever the parent enters the state:
+// also when it is already in its initial state then (on_for = 0.25).
+TEST(Trace, NestedMachineRunsOnlyInItsParentsState) {
+  struct Expected {
+    double time, mode, blink, entries;
+  };
+  const auto check = [](const std::string& on_for, const std::vector<Expected>& expected,
+                        double restart_time) {
+    dyson::test_support::WorkDirectory work;
+    const auto file = work.file("nested.csv");
+    const auto run = work.run(
+        "tests/compiler/trace/nested_machine.dnd",
+        {"--until", "1", "--dt", "0.001", "--set", "on_for=" + on_for, "--trace", file.string()});
+    ASSERT_EQ(run.exit_code, 0) << run.stderr_text;
+    const auto trace = dyson::test_support::read_trace(file);
+    const auto time = trace.column("time"), mode = trace.column("mode_state");
+    const auto blink = trace.column("blink_state"), entries = trace.column("entries");
+    const auto since = trace.column("blink_since");
+    for (const Expected& e : expected) {
+      const auto row = static_cast<std::size_t>(std::lround(e.time / 0.001));
+      ASSERT_LT(row, time.size());
+      EXPECT_EQ(mode[row], e.mode) << "on_for " << on_for << ", t = " << time[row];
+      EXPECT_EQ(blink[row], e.blink) << "on_for " << on_for << ", t = " << time[row];
+      EXPECT_EQ(entries[row], e.entries) << "on_for " << on_for << ", t = " << time[row];
+    }
+    // Restarted: its time in state counts from the parent's entry (a row shows the value before
+    // that boundary's update, hence one step).
+    const auto row = static_cast<std::size_t>(std::lround((restart_time + 0.05) / 0.001));
+    EXPECT_NEAR(since[row], 0.05, 1.5e-3) << "on_for " << on_for;
+  };
+  // mode: on 0-0.35, off 0.35-0.55, on 0.55-0.9. blink: lit, dark, lit, dark (held while off),
+  // then lit again at 0.55.
+  check("0.35",
+        {{0.05, 0, 0, 1},
+         {0.15, 0, 1, 1},
+         {0.25, 0, 0, 2},
+         {0.33, 0, 1, 2},
+         {0.45, 1, 1, 2},
+         {0.60, 0, 0, 3},
+         {0.70, 0, 1, 3},
+         {0.80, 0, 0, 4}},
+        0.55);
+  // mode leaves while blink is lit (0.2-0.25); on re-entry at 0.45 blink restarts at lit anyway.
+  check("0.25", {{0.30, 1, 0, 2}, {0.40, 1, 0, 2}, {0.50, 0, 0, 3}, {0.58, 0, 1, 3}}, 0.45);
+}
+
 }  // namespace
 
 namespace {
