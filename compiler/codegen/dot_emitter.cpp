@@ -90,7 +90,9 @@ class DotEmitter {
         paths.insert(path.substr(0, dot + 1));
       }
     }
+    assign_machine_members(by_instance);
     for (int i : by_instance[""]) node(i, "  ");
+    emit_machines("", "", "  ");
     emit_clusters("", paths, by_instance, "  ");
     if (network_.plant) {
       out_ << "  plant [shape=box3d, style=filled, fillcolor=\"#e3f1df\", label=\"plant "
@@ -113,8 +115,67 @@ class DotEmitter {
            << indent << "  label=\"" << escape(path.substr(0, path.size() - 1)) << ": "
            << escape(module) << "\"; style=rounded; color=\"#999999\";\n";
       for (int i : members) node(i, indent + "  ");
+      emit_machines(path, "", indent + "  ");
       emit_clusters(path, paths, by_instance, indent + "  ");
       out_ << indent << "}\n";
+    }
+  }
+
+  // A machine's signals ("leg.gain", "leg.next") are drawn in its cluster, not its instance's.
+  void assign_machine_members(std::map<std::string, std::vector<int>>& by_instance) {
+    for (std::size_t k = 0; k < network_.machines.size(); ++k) {
+      const auto& m = network_.machines[k];
+      auto& members = by_instance[m.instance];
+      const std::string prefix = m.instance + m.diagram.name + ".";
+      std::vector<int> kept;
+      for (int i : members) {
+        if (network_.signals[static_cast<std::size_t>(i)].name.rfind(prefix, 0) == 0) {
+          machine_members_[k].push_back(i);
+        } else {
+          kept.push_back(i);
+        }
+      }
+      members = std::move(kept);
+    }
+  }
+
+  // The state diagrams of the machines of instance `path` whose parent machine is `parent`
+  // (nested machines inside their parent's cluster): states as ellipses, the initial one doubled
+  // and pointed at, transitions labelled with their guards.
+  void emit_machines(const std::string& path, const std::string& parent,
+                     const std::string& indent) {
+    for (std::size_t k = 0; k < network_.machines.size(); ++k) {
+      const auto& m = network_.machines[k];
+      if (m.instance != path || m.diagram.parent != parent) continue;
+      const std::string id = "m" + std::to_string(k) + "_";
+      out_ << indent << "subgraph \"cluster_" << escape(path + m.diagram.name) << "\" {\n"
+           << indent << "  label=\"machine " << escape(m.diagram.name)
+           << "\"; style=\"rounded,dashed\"; color=\"#c58b00\";\n";
+      out_ << indent << "  " << id << "start [shape=point, width=0.08];\n";
+      for (std::size_t j = 0; j < m.diagram.states.size(); ++j) {
+        out_ << indent << "  " << id << j << " [shape=ellipse, style=filled, "
+             << "fillcolor=\"#fff3d6\", label=\"" << escape(m.diagram.states[j]) << "\""
+             << (static_cast<int>(j) == m.diagram.initial ? ", peripheries=2" : "") << "];\n";
+      }
+      for (int i : machine_members_[k]) node(i, indent + "  ");
+      emit_machines(path, m.diagram.name, indent + "  ");
+      out_ << indent << "}\n";
+      machine_edges_ << "  " << id << "start -> " << id << m.diagram.initial
+                     << " [color=\"#c58b00\"];\n";
+      for (const auto& t : m.diagram.transitions) {
+        machine_edges_ << "  " << id << t.from << " -> " << id << t.to << " [label=\""
+                       << escape(shorten(t.label, 32))
+                       << "\", fontsize=8, color=\"#c58b00\", fontcolor=\"#8a6100\"];\n";
+      }
+      if (!m.diagram.parent.empty()) {  // where a nested machine runs: its parent's state
+        for (std::size_t p = 0; p < network_.machines.size(); ++p) {
+          const auto& q = network_.machines[p];
+          if (q.instance != path || q.diagram.name != m.diagram.parent) continue;
+          machine_edges_ << "  m" << p << "_" << m.diagram.parent_state << " -> " << id
+                         << "start [style=dotted, arrowhead=none, color=\"#c58b00\", "
+                            "label=\"runs in\", fontsize=8];\n";
+        }
+      }
     }
   }
 
@@ -144,6 +205,7 @@ class DotEmitter {
       }
       if (reads_plant_.count(to)) out_ << "  plant -> s" << to << " [color=\"#3c8d2f\"];\n";
     }
+    out_ << machine_edges_.str();
     if (network_.plant) {
       for (const auto& a : network_.actuators) {
         std::set<int> from;
@@ -163,6 +225,8 @@ class DotEmitter {
   std::map<int, int> integrator_of_;
   std::map<int, std::set<int>> discrete_of_;
   std::set<int> reads_plant_;
+  std::map<std::size_t, std::vector<int>> machine_members_;  // per network_.machines entry
+  std::ostringstream machine_edges_;
 };
 
 }  // namespace

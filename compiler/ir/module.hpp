@@ -70,6 +70,21 @@ struct FoxBlock {
   SourceLocation location;
 };
 
+// A state machine as `dyson graph` draws it: its states and transitions, labelled with their
+// guards as written (the logic itself is in the module's signals and discrete states).
+struct MachineDiagram {
+  std::string name;                 // "leg": its signals are "leg.state", "leg.gain", ...
+  std::vector<std::string> states;  // in declaration order (the indices of `leg.state`)
+  int initial = 0;
+  struct Transition {
+    int from = 0, to = 0;
+    std::string label;  // "when touchdown", "after 0.3 s"
+  };
+  std::vector<Transition> transitions;  // per state, in the order they are tried
+  std::string parent;                   // nested: the machine and the state it lives in
+  int parent_state = -1;
+};
+
 struct Module;
 
 struct Instance {
@@ -137,6 +152,7 @@ struct Module {
   std::vector<Instance> instances;
   std::unique_ptr<Plant> plant;  // systems only
   std::vector<Actuator> actuators;
+  std::vector<MachineDiagram> machines;
 
   int find_signal(std::string_view n) const;
   int find_parameter(std::string_view n) const;

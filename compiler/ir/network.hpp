@@ -48,6 +48,12 @@ using FlatFox = FoxBlock;
 
 using FlatActuator = Actuator;
 
+// A machine's diagram in an instance: its signals are prefixed by `instance` ("hip." + "leg.").
+struct FlatMachine {
+  MachineDiagram diagram;
+  std::string instance;  // "" (the system), "hold.", "a.b."
+};
+
 struct Network {
   std::string name;
   SourceLocation location;
@@ -60,6 +66,7 @@ struct Network {
   // Per plant joint, per initial_settings(kind): the flat parameter that holds it.
   std::vector<std::vector<int>> plant_initial;
   std::vector<FlatActuator> actuators;
+  std::vector<FlatMachine> machines;  // for the graph only
   std::vector<int> evaluation_order;  // signal indices; set by passes/schedule
 };
 

@@ -44,6 +44,7 @@ class Elaboration {
       network_.states.push_back(
           {frame.prefix + s.name, nullptr, nullptr, nullptr, nullptr, s.location});
     }
+    for (const auto& machine : m.machines) network_.machines.push_back({machine, frame.prefix});
     frame.first_fox = static_cast<int>(network_.foxes.size());
     for (const auto& f : m.foxes) {
       ir::FlatFox flat;

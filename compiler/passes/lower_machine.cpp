@@ -2,6 +2,9 @@
 
 #include "runtime/name_suggestions.hpp"
 
+#include <algorithm>
+#include <cctype>
+
 namespace dyson::compiler::passes {
 
 namespace {
@@ -142,6 +145,7 @@ class MachineDefinition {
       scope_.local_names[m.name.name] = member(m.name.name);
     }
     scope_.active_machine = name_;
+    record_diagram(initial);
     if (parent_.machine) define_parent_conditions();
     define_state(initial);
     define_transitions();
@@ -173,6 +177,40 @@ class MachineDefinition {
                                      module_.name + "; rename one of them");
     }
     return taken;
+  }
+
+  // The states and transitions for `dyson graph`, guards as written (up to the ';').
+  void record_diagram(int initial) {
+    ir::MachineDiagram diagram;
+    diagram.name = name_;
+    diagram.initial = initial;
+    if (parent_.machine) {
+      diagram.parent = parent_.machine->name.name;
+      diagram.parent_state = parent_.state;
+    }
+    const std::string& text = file_.text();
+    for (std::size_t i = 0; i < syntax_.states.size(); ++i) {
+      diagram.states.push_back(syntax_.states[i].name.name);
+      for (const auto& item : syntax_.states[i].items) {
+        const auto* t = boost::get<ast::Transition>(&item);
+        if (!t) continue;
+        const int target = find_state(syntax_, t->target.name);
+        if (target < 0) continue;  // reported by define_transitions()
+        const auto begin = static_cast<std::size_t>(std::max(t->condition.id_first, 0));
+        const std::size_t end = std::min(text.find(';', begin), text.size());
+        std::string guard;
+        for (std::size_t k = begin; k < end; ++k) {  // whitespace runs become one space
+          const bool space = std::isspace(static_cast<unsigned char>(text[k])) != 0;
+          if (!space)
+            guard += text[k];
+          else if (!guard.empty() && guard.back() != ' ')
+            guard += ' ';
+        }
+        while (!guard.empty() && guard.back() == ' ') guard.pop_back();
+        diagram.transitions.push_back({static_cast<int>(i), target, t->kind + " " + guard});
+      }
+    }
+    module_.machines.push_back(std::move(diagram));
   }
 
   // A nested machine's conditions, from its parent's signals: `running_` while the parent is in

@@ -49,4 +49,27 @@ TEST(DotEmitter, IntegratorsShowTheirDerivative) {
   EXPECT_NE(dot.find("label=\"d/dt\""), std::string::npos) << dot;
 }
 
+// A state machine is drawn as a state diagram in its own cluster: its states (the initial one
+// doubled and pointed at), its transitions labelled with their guards as written, its signals;
+// a nested machine inside its parent's cluster, tied to the state it runs in.
+TEST(DotEmitter, MachinesAreStateDiagrams) {
+  const std::string dot = graph_of("tests/compiler/golden/nested_machine.dnd");
+  const auto gait = dot.find("subgraph \"cluster_gait\"");
+  const auto stride = dot.find("subgraph \"cluster_stride\"");
+  ASSERT_NE(gait, std::string::npos) << dot;
+  ASSERT_NE(stride, std::string::npos) << dot;
+  EXPECT_LT(gait, stride);
+  EXPECT_NE(dot.find("m0_0 [shape=ellipse, style=filled, fillcolor=\"#fff3d6\", label=\"stand\", "
+                     "peripheries=2]"),
+            std::string::npos)
+      << dot;
+  EXPECT_NE(dot.find("m0_start -> m0_0"), std::string::npos) << dot;
+  EXPECT_NE(dot.find("m0_0 -> m0_1 [label=\"when time > level\""), std::string::npos) << dot;
+  EXPECT_NE(dot.find("m0_1 -> m0_0 [label=\"after 2 s\""), std::string::npos) << dot;
+  EXPECT_NE(dot.find("m1_1 -> m1_0 [label=\"after 0.4 s\""), std::string::npos) << dot;
+  EXPECT_NE(dot.find("m0_1 -> m1_start [style=dotted"), std::string::npos) << dot;
+  // The machine's signals sit in its cluster: stride.swing after the stride cluster opens.
+  EXPECT_GT(dot.find("stride.swing\\n="), stride) << dot;
+}
+
 }  // namespace
