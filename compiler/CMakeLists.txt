@@ -52,6 +52,8 @@ add_library(dyson_compiler STATIC
   codegen/cpp_names.cpp
   codegen/cpp_expression.cpp
   codegen/cpp_emitter.cpp
+  codegen/cpp_fields.cpp
+  codegen/cpp_sections.cpp
   codegen/dot_emitter.cpp
   driver/compilation.cpp
   driver/process.cpp
