@@ -1,15 +1,19 @@
 // The compiler's speed (issue 4): DND to C++ for generated networks of 2,200, 7,300 and 22,000
 // blocks (flat signals), to show the growth is linear (the ns/block counter should stay flat),
-// and g++ -O2 on the 22,000-block output, against Faust's anchors (0.30 s for 2,200 nodes,
-// 10.8 s for 22,000; g++ 50 s on its 28,000-line output). The baseline in the same run is the
-// smallest size: compare the `s_per_block` counters (seconds per block) across the three sizes.
+// and `dyson build` (g++ -O2 and the link) of the 22,000-block output, against Faust's anchors
+// (0.30 s for 2,200 nodes, 10.8 s for 22,000; g++ 50 s on its 28,000-line output). The baseline in
+// the same run is the smallest size: compare the `s_per_block` counters (seconds per block) across
+// the three sizes.
+#include "compiler/codegen/cpp_sections.hpp"
 #include "compiler/driver/compilation.hpp"
 #include "compiler/driver/process.hpp"
+#include "compiler/driver/simulator_build.hpp"
 #include "compiler/toolchain_paths.hpp"
 
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -82,8 +86,27 @@ void BM_DndToCpp(benchmark::State& state) {
 }
 BENCHMARK(BM_DndToCpp)->Arg(2200)->Arg(7300)->Arg(22000)->Unit(benchmark::kMillisecond);
 
-// g++ -O2 on the generated C++ of the 22,000-block network (one compile, wall time).
-void BM_GppOnGenerated(benchmark::State& state) {
+// `dyson build` of the 22,000-block network, wall time: exactly what it runs (its sections
+// compiled in parallel, one per core, with the generated-code flags, then the link), into a fresh
+// cache each time. This is the goal's figure.
+void BM_DysonBuild(benchmark::State& state) {
+  const fs::path file = make_network(static_cast<int>(state.range(0)));
+  const Compiled c = compile(file);
+  const fs::path cache = fs::temp_directory_path() / "dyson_bench_cache";
+  setenv("DYSON_CACHE_DIR", cache.c_str(), 1);
+  for (auto _ : state) {
+    fs::remove_all(cache);
+    const auto build = dyson::compiler::build_simulator(c.cpp, "chain");
+    if (build.reused) state.SkipWithError("the build was not fresh");
+  }
+  fs::remove_all(cache);
+  state.counters["sections"] = static_cast<double>(dyson::compiler::codegen::section_count(c.cpp));
+}
+BENCHMARK(BM_DysonBuild)->Arg(22000)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+
+// For comparison, one g++ -c of the whole generated file as a single translation unit (the file
+// compiled without DYSON_SECTION defines everything), with the same flags, wall time.
+void BM_GppOnGeneratedOneUnit(benchmark::State& state) {
   const fs::path file = make_network(static_cast<int>(state.range(0)));
   const Compiled c = compile(file);
   const fs::path source = fs::temp_directory_path() / "dyson_bench_generated.cpp";
@@ -91,7 +114,6 @@ void BM_GppOnGenerated(benchmark::State& state) {
   std::size_t lines = 0;
   for (char ch : c.cpp) lines += ch == '\n';
   for (auto _ : state) {
-    // As `dyson build` compiles it (compiler/CMakeLists.txt: the generated-code flags).
     std::vector<std::string> command{dyson::compiler::kCxxCompiler, "-std=c++20"};
     for (const char* flag : dyson::compiler::kGeneratedCodeFlags) command.emplace_back(flag);
     command.insert(command.end(),
@@ -102,7 +124,11 @@ void BM_GppOnGenerated(benchmark::State& state) {
   }
   state.counters["lines"] = static_cast<double>(lines);
 }
-BENCHMARK(BM_GppOnGenerated)->Arg(22000)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+BENCHMARK(BM_GppOnGeneratedOneUnit)
+    ->Arg(22000)
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime();
 
 }  // namespace
 

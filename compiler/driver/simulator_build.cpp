@@ -1,5 +1,6 @@
 #include "compiler/driver/simulator_build.hpp"
 
+#include "compiler/codegen/cpp_sections.hpp"
 #include "compiler/driver/process.hpp"
 #include "compiler/toolchain_paths.hpp"
 #include "compiler/version.hpp"
@@ -11,6 +12,7 @@
 #include <cstring>
 #include <fstream>
 #include <iterator>
+#include <thread>
 #include <vector>
 
 namespace dyson::compiler {
@@ -44,7 +46,8 @@ std::string file_stamp(const fs::path& p) {
          std::to_string(time.time_since_epoch().count());
 }
 
-std::vector<std::string> compile_command(const fs::path& source, const fs::path& output) {
+// The compiler and the flags it compiles generated code with.
+std::vector<std::string> compiler_and_flags() {
   const char* cxx = std::getenv("DYSON_CXX");
   const bool other_compiler = cxx && *cxx;
   std::vector<std::string> cmd{other_compiler ? cxx : kCxxCompiler, "-std=c++20"};
@@ -54,13 +57,47 @@ std::vector<std::string> compile_command(const fs::path& source, const fs::path&
   } else {
     cmd.insert(cmd.end(), std::begin(kGeneratedCodeFlags), std::end(kGeneratedCodeFlags));
   }
-  cmd.insert(cmd.end(),
-             {"-w",  // generated code is Dyson's responsibility, not the user's
-              "-I" + std::string(kSourceRoot), source.string(), "-o", output.string(),
-              kSimulatorMainLibrary, kRuntimeLibrary, kDynamicsLibrary, "-lfmt",
-              "-Wl,-rpath," + fs::path(kRuntimeLibrary).parent_path().string() + ":" +
-                  fs::path(kDynamicsLibrary).parent_path().string()});
+  cmd.insert(cmd.end(), {"-w",  // generated code is Dyson's responsibility, not the user's
+                         "-I" + std::string(kSourceRoot)});
   return cmd;
+}
+
+std::vector<std::string> libraries() {
+  return {kSimulatorMainLibrary, kRuntimeLibrary, kDynamicsLibrary, "-lfmt",
+          "-Wl,-rpath," + fs::path(kRuntimeLibrary).parent_path().string() + ":" +
+              fs::path(kDynamicsLibrary).parent_path().string()};
+}
+
+// The commands that build the simulator `output` from the generated C++ in `source`, in order:
+// with one section, one compile-and-link; with several, a compile per section (to objects
+// "section<k><object_suffix>" beside `output`, to be run in parallel), then the link.
+std::vector<std::vector<std::string>> build_commands(const fs::path& source, std::size_t sections,
+                                                     const fs::path& output,
+                                                     const std::string& object_suffix) {
+  std::vector<std::vector<std::string>> commands;
+  if (sections <= 1) {
+    auto cmd = compiler_and_flags();
+    cmd.insert(cmd.end(), {source.string(), "-o", output.string()});
+    const auto libs = libraries();
+    cmd.insert(cmd.end(), libs.begin(), libs.end());
+    commands.push_back(std::move(cmd));
+    return commands;
+  }
+  const char* cxx = std::getenv("DYSON_CXX");
+  std::vector<std::string> link{cxx && *cxx ? cxx : kCxxCompiler};
+  for (std::size_t k = 0; k < sections; ++k) {
+    const fs::path object = output.parent_path() / ("section" + std::to_string(k) + object_suffix);
+    auto cmd = compiler_and_flags();
+    cmd.insert(cmd.end(), {"-DDYSON_SECTION=" + std::to_string(k), "-c", source.string(), "-o",
+                           object.string()});
+    commands.push_back(std::move(cmd));
+    link.push_back(object.string());
+  }
+  link.insert(link.end(), {"-o", output.string()});
+  const auto libs = libraries();
+  link.insert(link.end(), libs.begin(), libs.end());
+  commands.push_back(std::move(link));
+  return commands;
 }
 
 }  // namespace
@@ -79,8 +116,9 @@ SimulatorBuild build_simulator(const std::string& cpp, const std::string& system
   // The key covers everything the executable depends on: the code, the command, the libraries.
   std::string key_text = cpp;
   // (append, not operator+: g++ 12 reports a false -Wrestrict on the latter at -O3)
-  for (const auto& word : compile_command("network.cpp", "simulator")) {
-    key_text.append("\n").append(word);
+  const std::size_t sections = codegen::section_count(cpp);
+  for (const auto& command : build_commands("network.cpp", sections, "simulator", ".o")) {
+    for (const auto& word : command) key_text.append("\n").append(word);
   }
   for (const char* lib : {kSimulatorMainLibrary, kRuntimeLibrary, kDynamicsLibrary}) {
     key_text.append("\n").append(file_stamp(lib));
@@ -106,11 +144,20 @@ SimulatorBuild build_simulator(const std::string& cpp, const std::string& system
   // Compile to a private name and rename: a concurrent or interrupted build never leaves a
   // half-written executable where the cache would find it.
   const fs::path partial = entry / (system_name + ".partial." + std::to_string(getpid()));
+  const std::string suffix = ".partial." + std::to_string(getpid()) + ".o";
+  const auto commands = build_commands(source, sections, partial, suffix);
   int status = 0;
   try {
-    status = run_process(compile_command(source, partial));
+    // The sections compile in parallel, one per core; then the link, which needs them all.
+    const std::vector<std::vector<std::string>> compiles(commands.begin(), commands.end() - 1);
+    const auto cores = static_cast<std::size_t>(std::thread::hardware_concurrency());
+    for (int s : run_processes(compiles, cores)) status = status != 0 ? status : s;
+    if (status == 0) status = run_process(commands.back());
   } catch (const ProcessError& e) {
     throw BuildError(std::string("cannot run the C++ compiler: ") + e.what());
+  }
+  for (std::size_t k = 0; sections > 1 && k < sections; ++k) {
+    fs::remove(entry / ("section" + std::to_string(k) + suffix), ec);
   }
   if (status != 0) {
     fs::remove(partial, ec);

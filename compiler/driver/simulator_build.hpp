@@ -1,6 +1,7 @@
 // Turns generated C++ into a simulator executable with the system C++ compiler, linked against
-// the runtime and dynamics libraries. Builds are cached by content: the same generated code
-// against the same libraries is compiled once.
+// the runtime and dynamics libraries; a large network's sections (codegen/cpp_sections.hpp) are
+// compiled in parallel, one per core, then linked. Builds are cached by content: the same
+// generated code against the same libraries is compiled once.
 #pragma once
 
 #include <filesystem>
