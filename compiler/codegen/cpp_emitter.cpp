@@ -52,14 +52,11 @@ class Emitter {
     header(sections.size() > 1);
     out_ << field_structs(network_, names_, field_structs_);
     class_definition();
-    if (sections.size() == 1) {
-      for (const auto& d : sections[0]) out_ << d;
-    } else {
-      for (std::size_t k = 0; k < sections.size(); ++k) {
-        out_ << section_begin(k);
-        for (const auto& d : sections[k]) out_ << d;
-        out_ << section_end(k);
-      }
+    for (std::size_t k = 0; k < sections.size(); ++k) {
+      const std::size_t end = k + 1 < sections.size() ? sections[k + 1] : definitions_.size();
+      if (sections.size() > 1) out_ << section_begin(k);
+      for (std::size_t i = sections[k]; i < end; ++i) out_ << definitions_[i].text;
+      if (sections.size() > 1) out_ << section_end(k);
     }
     factory(sections.size() > 1);
     return out_.str();

@@ -11,23 +11,20 @@ constexpr std::string_view kBegin = "#if !defined(DYSON_SECTION) || DYSON_SECTIO
 
 }  // namespace
 
-std::vector<std::vector<std::string>> plan_sections(const std::vector<Definition>& definitions,
-                                                    double section_cost) {
+std::vector<std::size_t> plan_sections(const std::vector<Definition>& definitions,
+                                       double section_cost) {
   double total = 0;
   for (const auto& d : definitions) total += d.cost;
   const auto sections = std::max<std::size_t>(1, static_cast<std::size_t>(total / section_cost));
-  std::vector<std::vector<std::string>> plan(sections);
+  std::vector<std::size_t> first{0};
   double done = 0;
-  std::size_t k = 0;
-  for (const auto& d : definitions) {
-    plan[k].push_back(d.text);
-    done += d.cost;
-    if (k + 1 < sections &&
-        done * static_cast<double>(sections) >= total * static_cast<double>(k + 1)) {
-      ++k;
+  for (std::size_t i = 0; i + 1 < definitions.size() && first.size() < sections; ++i) {
+    done += definitions[i].cost;
+    if (done * static_cast<double>(sections) >= total * static_cast<double>(first.size())) {
+      first.push_back(i + 1);
     }
   }
-  return plan;
+  return first;
 }
 
 std::string section_begin(std::size_t k) {

@@ -25,8 +25,9 @@ inline constexpr double kSectionCost = 16000;
 
 // Groups whole definitions, in order, into sections of at least `section_cost` each (one section
 // when they cost less than two), cutting where the running cost passes each section's share.
-std::vector<std::vector<std::string>> plan_sections(const std::vector<Definition>& definitions,
-                                                    double section_cost = kSectionCost);
+// Returns the index of each section's first definition (the first is 0).
+std::vector<std::size_t> plan_sections(const std::vector<Definition>& definitions,
+                                       double section_cost = kSectionCost);
 
 // The lines that open and close section k.
 std::string section_begin(std::size_t k);

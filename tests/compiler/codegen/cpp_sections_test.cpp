@@ -26,12 +26,12 @@ using dyson::compiler::codegen::section_end;
 // Cuts fall where the running cost passes each section's share, never inside a definition.
 TEST(CppSections, PlanCutsAtEachShare) {
   const std::vector<Definition> defs{{"a", 10}, {"b", 10}, {"c", 10}, {"d", 10}, {"e", 20}};
-  const auto plan = plan_sections(defs, 30);  // 60 in all: two sections of about 30
-  ASSERT_EQ(plan.size(), 2u);
-  EXPECT_EQ(plan[0], (std::vector<std::string>{"a", "b", "c"}));
-  EXPECT_EQ(plan[1], (std::vector<std::string>{"d", "e"}));
+  // 60 in all: two sections of about 30, the second from "d".
+  EXPECT_EQ(plan_sections(defs, 30), (std::vector<std::size_t>{0, 3}));
+  // 60 in all: three sections of about 20.
+  EXPECT_EQ(plan_sections(defs, 20), (std::vector<std::size_t>{0, 2, 4}));
   // Less than two sections' worth stays one section.
-  EXPECT_EQ(plan_sections(defs, 31).size(), 1u);
+  EXPECT_EQ(plan_sections(defs, 31), (std::vector<std::size_t>{0}));
 }
 
 // dyson build reads the number of sections from the lines that open them.
