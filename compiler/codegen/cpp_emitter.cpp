@@ -109,7 +109,9 @@ class Emitter {
   void class_definition() {
     const std::string& cls = names_.class_name();
     out_ << "class " << cls << " final : public dyson::runtime::Network";
-    for (const auto& base : field_structs_) out_ << ", " << base;
+    // Several bases: one a line.
+    const char* comma = field_structs_.size() > 1 ? ",\n    " : ", ";
+    for (const auto& base : field_structs_) out_ << comma << base;
     out_ << " {\n"
          << " public:\n"
          << "  " << cls << "();\n"
@@ -168,8 +170,10 @@ class Emitter {
   void constructor() {
     const std::string& cls = names_.class_name();
     out_ << cls << "::" << cls << "()";
+    const char* comma = field_structs_.size() > 1 ? ",\n      " : ", ";
     for (std::size_t k = 0; k < field_structs_.size(); ++k) {
-      out_ << (k == 0 ? " : " : ", ") << field_structs_[k] << "()";
+      out_ << (k == 0 ? (field_structs_.size() > 1 ? "\n    : " : " : ") : comma)
+           << field_structs_[k] << "()";
     }
     out_ << " {\n";
     if (!network_.signals.empty()) {
