@@ -76,24 +76,27 @@ class Emitter {
          << (sectioned ? "namespace dyson_generated {\n\n" : "namespace {\n\n")
          << "using dyson::runtime::SignalInfo;\n"
          << "using dyson::runtime::SignalType;\n\n";
+    // In a sectioned file the constants are inline variables: one object in every section, as the
+    // class's inline plant() (defined in every section) returns kPlant's address.
+    const std::string constant = sectioned ? "inline constexpr " : "constexpr ";
     if (network_.plant) {
       const ir::Plant& plant = *network_.plant;
       out_ << "// The plant's model, " << plant.model_display_path
            << ", embedded so that the simulator stands alone.\n"
-           << "constexpr char kPlantModel[] = " << raw_string(plant.model_text) << ";\n\n";
+           << constant << "char kPlantModel[] = " << raw_string(plant.model_text) << ";\n\n";
       if (!plant.terrain_text.empty()) {
         out_ << "// Its world, " << plant.terrain_display_path << ".\n"
-             << "constexpr char kTerrain[] = " << raw_string(plant.terrain_text) << ";\n\n";
+             << constant << "char kTerrain[] = " << raw_string(plant.terrain_text) << ";\n\n";
       }
       if (!plant.measurements.empty()) {
         out_ << "// The measured sensors read below as io_.measurements[i], in this order.\n"
-             << "constexpr dyson::runtime::MeasurementRequest kMeasurements[] = {\n";
+             << constant << "dyson::runtime::MeasurementRequest kMeasurements[] = {\n";
         for (const auto& m : plant.measurements) {
           out_ << "    {" << quoted(m.target) << ", " << quoted(m.quantity) << "},\n";
         }
         out_ << "};\n\n";
       }
-      out_ << "constexpr dyson::runtime::PlantDescription kPlant{" << quoted(plant.name) << ", "
+      out_ << constant << "dyson::runtime::PlantDescription kPlant{" << quoted(plant.name) << ", "
            << quoted(plant.model_display_path) << ", kPlantModel, " << plant.num_positions << ", "
            << plant.num_velocities << ", "
            << (plant.measurements.empty()
