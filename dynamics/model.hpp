@@ -30,7 +30,8 @@ struct Body {
 // How the URDF root link is attached to the world.
 enum class BaseType { fixed, floating };
 
-// A point on a body that can touch the terrain (the URDF extension's <dyson:contact>).
+// A named point on a body: one that can touch the terrain (the URDF extension's
+// <dyson:contact>), or a probe that senses the terrain under it (<dyson:probe>).
 struct ContactPoint {
   std::string name;
   int body = 0;                                     // body index
@@ -44,6 +45,7 @@ struct Model {
   int nv = 0;
   BaseType base = BaseType::fixed;
   std::vector<ContactPoint> contact_points;  // in declaration order
+  std::vector<ContactPoint> probes;          // terrain probes (sensors only), in order
   // One entry per movable joint, in joint-index order (== body order).
   std::vector<std::string> joint_names;
   std::vector<int> joint_q_index;

@@ -41,11 +41,13 @@ class ExtensionParser {
       else if (local == "friction")
         friction(*e);
       else if (local == "contact")
-        contact(*e);
+        result_.contacts.push_back(body_point(*e, "contact"));
+      else if (local == "probe")
+        result_.probes.push_back(body_point(*e, "probe"));
       else
         fail(e->GetLineNum(), std::string("<") + e->Name() +
                                   ">: unknown element (known: base, joint, limit, friction, "
-                                  "contact)");
+                                  "contact, probe)");
     }
     return std::move(result_);
   }
@@ -200,11 +202,13 @@ class ExtensionParser {
     result_.frictions.push_back(friction);
   }
 
-  void contact(const XMLElement& e) {
+  // A named point on a link: a contact point or a terrain probe (one name space for both, as
+  // DND reads both as `plant.<name>.<quantity>`).
+  UrdfExtension::Contact body_point(const XMLElement& e, const char* what) {
     check_attributes(e, "name link xyz");
     UrdfExtension::Contact contact;
     contact.name = required(e, "name");
-    claim(contact_names_, e, contact.name, "contact");
+    claim(point_names_, e, contact.name, what);
     contact.link = required(e, "link");
     if (const char* xyz = e.Attribute("xyz")) {
       const std::string text = xyz;
@@ -221,13 +225,13 @@ class ExtensionParser {
       if (count != 3) fail_at(e, "attribute 'xyz' must have 3 numbers: '" + text + "'");
     }
     contact.line = e.GetLineNum();
-    result_.contacts.push_back(contact);
+    return contact;
   }
 
   std::string source_;
   std::string prefix_;
   UrdfExtension result_;
-  std::set<std::string> ball_joint_names_, limit_names_, friction_names_, contact_names_;
+  std::set<std::string> ball_joint_names_, limit_names_, friction_names_, point_names_;
 };
 
 }  // namespace

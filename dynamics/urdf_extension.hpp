@@ -35,7 +35,7 @@ struct UrdfExtension {
     std::optional<double> viscous, coulomb;
     int line = 0;
   };
-  struct Contact {  // <dyson:contact name link xyz/>
+  struct Contact {  // <dyson:contact name link xyz/>, and <dyson:probe name link xyz/>
     std::string name, link;
     Eigen::Vector3d xyz = Eigen::Vector3d::Zero();  // link coordinates
     int line = 0;
@@ -47,13 +47,14 @@ struct UrdfExtension {
   std::vector<Limit> limits;
   std::vector<Friction> frictions;
   std::vector<Contact> contacts;
+  std::vector<Contact> probes;  // points that sense the terrain under them, never touching it
 };
 
 // Reads the extension elements of `urdf_text`. Syntax errors (an undeclared or unknown-version
 // namespace, an unknown element or attribute in the namespace, an element not directly inside
 // <robot>, a missing or malformed attribute, a negative coefficient, a repeated element for the
-// same joint or contact name) throw ModelError "<source>:<line>: error: <dyson:element>: what".
-// Names are not checked against the robot here.
+// same joint, contact or probe name) throw ModelError "<source>:<line>: error: <dyson:element>:
+// what". Names are not checked against the robot here.
 UrdfExtension parse_urdf_extension(std::string_view urdf_text, std::string_view source_name);
 
 }  // namespace dyson::dynamics

@@ -129,6 +129,10 @@ class UrdfConverter {
       if (!urdf_model.getLink(contact.link))
         fail_extension(contact.line, "dyson:contact",
                        "contact '" + contact.name + "': no link named '" + contact.link + "'");
+    for (const auto& probe : extension_.probes)
+      if (!urdf_model.getLink(probe.link))
+        fail_extension(probe.line, "dyson:probe",
+                       "probe '" + probe.name + "': no link named '" + probe.link + "'");
   }
 
   // The URDF <limit lower upper> of a revolute or prismatic joint, when it bounds anything
@@ -186,14 +190,23 @@ class UrdfConverter {
   // its body's frame at link_frames_).
   void add_contact_points() {
     for (const auto& contact : extension_.contacts) {
-      const auto& [body, X_link_body] = link_frames_.at(contact.link);
-      if (body < 0)
-        fail_extension(contact.line, "dyson:contact",
-                       "contact '" + contact.name + "': link '" + contact.link +
-                           "' is welded to the world, so it cannot touch the terrain");
       model_.contact_points.push_back(
-          {contact.name, body, X_link_body.E.transpose() * contact.xyz + X_link_body.r});
+          body_point(contact, "contact", "so it cannot touch the terrain"));
     }
+    for (const auto& probe : extension_.probes) {
+      model_.probes.push_back(body_point(probe, "probe", "so it does not move over the terrain"));
+    }
+  }
+
+  // A contact point or probe (`what`) in its body's coordinates; `why` a welded link is refused.
+  ContactPoint body_point(const UrdfExtension::Contact& spec, const std::string& what,
+                          const std::string& why) const {
+    const auto& [body, X_link_body] = link_frames_.at(spec.link);
+    if (body < 0)
+      fail_extension(
+          spec.line, ("dyson:" + what).c_str(),
+          what + " '" + spec.name + "': link '" + spec.link + "' is welded to the world, " + why);
+    return {spec.name, body, X_link_body.E.transpose() * spec.xyz + X_link_body.r};
   }
 
   static SpatialTransform to_transform(const urdf::Pose& pose) {

@@ -46,6 +46,17 @@ constexpr std::array kTable{
                     "rotation vector y of the joint, rad"},
     MeasurementInfo{M::joint_angle_z, On::spherical_joint, "angle_z", false,
                     "rotation vector z of the joint, rad"},
+    MeasurementInfo{M::probe_x, On::probe, "x", false, "position x of the probe, world, m"},
+    MeasurementInfo{M::probe_y, On::probe, "y", false, "position y of the probe, world, m"},
+    MeasurementInfo{M::probe_z, On::probe, "z", false, "position z of the probe, world, m"},
+    MeasurementInfo{M::probe_height, On::probe, "height", false,
+                    "height of the probe above the terrain under it, m"},
+    MeasurementInfo{M::probe_slope_x, On::probe, "slope_x", false,
+                    "terrain ascent angle along world x under the probe, rad"},
+    MeasurementInfo{M::probe_slope_y, On::probe, "slope_y", false,
+                    "terrain ascent angle along world y under the probe, rad"},
+    MeasurementInfo{M::probe_slope_forward, On::probe, "slope_forward", false,
+                    "terrain ascent angle under the probe along its link's heading, rad"},
 };
 
 constexpr bool in_enum_order() {

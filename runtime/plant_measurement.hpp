@@ -13,9 +13,10 @@
 
 namespace dyson::runtime {
 
-// What a measurement is taken on: a link (a body of the model), a named contact point, or a
-// spherical (ball) joint.
-enum class MeasuredOn : std::uint8_t { link, contact_point, spherical_joint };
+// What a measurement is taken on: a link (a body of the model), a named contact point, a
+// spherical (ball) joint, or a terrain probe (the URDF extension's <dyson:probe>: a named point
+// on a link that senses the ground under it, such as the thesis' "slope just in front").
+enum class MeasuredOn : std::uint8_t { link, contact_point, spherical_joint, probe };
 
 enum class Measurement : std::uint8_t {
   // A link's frame origin and orientation, world coordinates.
@@ -48,6 +49,15 @@ enum class Measurement : std::uint8_t {
   joint_angle_x,
   joint_angle_y,
   joint_angle_z,
+  // A terrain probe: the point's world position and the terrain under it (slope_forward along
+  // the heading of its link).
+  probe_x,
+  probe_y,
+  probe_z,
+  probe_height,
+  probe_slope_x,
+  probe_slope_y,
+  probe_slope_forward,
 };
 
 struct MeasurementInfo {

@@ -42,6 +42,22 @@ Eigen::Vector3d rotation_vector(const double* wxyz) {
   return xyz * (2.0 * std::atan2(s, w) / s);
 }
 
+// The terrain at the world point p of a link whose orientation is world_R_link, by `k`: 0 the
+// height of p above the terrain, 1 and 2 the ascent angle along world x and y, 3 along the
+// heading (yaw) of the link's x axis. Links and probes list these four in this order.
+double terrain_under(int k, const dynamics::Terrain& terrain, const Eigen::Vector3d& p,
+                     const Eigen::Matrix3d& world_R_link) {
+  switch (k) {
+    case 0: return p.z() - terrain.height(p.x(), p.y());
+    case 1: return terrain.slope_along(p.x(), p.y(), Eigen::Vector2d::UnitX());
+    case 2: return terrain.slope_along(p.x(), p.y(), Eigen::Vector2d::UnitY());
+    default: {
+      const double yaw = std::atan2(world_R_link(1, 0), world_R_link(0, 0));
+      return terrain.slope_along(p.x(), p.y(), {std::cos(yaw), std::sin(yaw)});
+    }
+  }
+}
+
 }  // namespace
 
 PlantSensors::PlantSensors(const dynamics::Model& model, const dynamics::ContactModel& contacts,
@@ -78,11 +94,19 @@ PlantSensors::PlantSensors(const dynamics::Model& model, const dynamics::Contact
         found = true;
       }
     }
+    for (std::size_t p = 0; !found && p < model.probes.size(); ++p) {
+      if (model.probes[p].name != target) continue;
+      if (const auto* m = find_measurement(MeasuredOn::probe, request.quantity)) {
+        sensor = {m->id, static_cast<int>(p), 0, 0};
+        found = true;
+      }
+    }
     if (!found) {
-      throw RunError(fmt::format(
-          "plant '{}': the model has no link, contact point or ball joint '{}' with a sensor "
-          "'{}'; rebuild the simulator from its DND file",
-          plant_name, target, request.quantity));
+      throw RunError(
+          fmt::format("plant '{}': the model has no link, contact point, ball joint or probe '{}' "
+                      "with a sensor "
+                      "'{}'; rebuild the simulator from its DND file",
+                      plant_name, target, request.quantity));
     }
     needs_contacts_ |= is_contact_measurement(sensor.what);
     sensors_.push_back(sensor);
@@ -96,7 +120,13 @@ void PlantSensors::measure(const dynamics::Model& model, const dynamics::Terrain
     const Sensor& s = sensors_[k];
     const auto b = static_cast<std::size_t>(s.index);
     double value = 0.0;
-    if (s.what >= Measurement::link_x && s.what <= Measurement::link_slope_forward) {
+    if (s.what >= Measurement::probe_x) {
+      const dynamics::ContactPoint& probe = model.probes[b];
+      const dynamics::Pose& pose = data.oMi[static_cast<std::size_t>(probe.body)];
+      const Eigen::Vector3d p = pose.act(probe.point);
+      const int which = static_cast<int>(s.what) - static_cast<int>(Measurement::probe_x);
+      value = which < 3 ? p[which] : terrain_under(which - 3, terrain, p, pose.rotation);
+    } else if (s.what >= Measurement::link_x && s.what <= Measurement::link_slope_forward) {
       const dynamics::Pose& pose = data.oMi[b];
       const Eigen::Vector3d& p = pose.translation;
       const Eigen::Matrix3d& R = pose.rotation;  // world_R_link
@@ -122,18 +152,10 @@ void PlantSensors::measure(const dynamics::Model& model, const dynamics::Terrain
           value = w[static_cast<int>(s.what) - static_cast<int>(Measurement::link_wx)];
           break;
         }
-        case Measurement::link_height: value = p.z() - terrain.height(p.x(), p.y()); break;
-        case Measurement::link_slope_x:
-          value = terrain.slope_along(p.x(), p.y(), Eigen::Vector2d::UnitX());
+        default:  // height, slope_x, slope_y, slope_forward
+          value = terrain_under(
+              static_cast<int>(s.what) - static_cast<int>(Measurement::link_height), terrain, p, R);
           break;
-        case Measurement::link_slope_y:
-          value = terrain.slope_along(p.x(), p.y(), Eigen::Vector2d::UnitY());
-          break;
-        default: {  // slope_forward: along the heading of the link's x axis (its yaw)
-          const double yaw = std::atan2(R(1, 0), R(0, 0));
-          value = terrain.slope_along(p.x(), p.y(), {std::cos(yaw), std::sin(yaw)});
-          break;
-        }
       }
     } else if (s.what >= Measurement::link_contact && s.what <= Measurement::link_fz) {
       Eigen::Vector3d force = Eigen::Vector3d::Zero();

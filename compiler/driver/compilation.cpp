@@ -186,6 +186,7 @@ std::optional<passes::PlantModelInfo> load_plant_model(const fs::path& path, std
     }
     info.links = model.body_names;
     for (const auto& c : model.contact_points) info.contact_points.push_back(c.name);
+    for (const auto& p : model.probes) info.probes.push_back(p.name);
     return info;
   } catch (const dynamics::ModelError& e) {
     error = e.what();

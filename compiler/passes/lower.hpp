@@ -33,6 +33,7 @@ struct PlantModelInfo {
   std::vector<Joint> joints;                // every movable joint, in model order
   std::vector<std::string> links;           // the model's bodies (fixed joints merged)
   std::vector<std::string> contact_points;  // the URDF extension's <dyson:contact> names
+  std::vector<std::string> probes;          // its <dyson:probe> names
 };
 // Loads a model file; on failure returns nullopt and sets `error`.
 using PlantModelLoader =

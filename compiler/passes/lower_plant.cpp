@@ -126,14 +126,22 @@ bool PlantBinding::is_contact_point(std::string_view name) const {
   return false;
 }
 
+bool PlantBinding::is_probe(std::string_view name) const {
+  for (const auto& p : info_.probes) {
+    if (p == name) return true;
+  }
+  return false;
+}
+
 void PlantBinding::unknown(const ast::Identifier& name) {
   std::vector<std::string_view> names;
   for (const auto& j : plant_->joints) names.push_back(j.name);
   for (const auto& l : info_.links) names.push_back(l);
   for (const auto& c : info_.contact_points) names.push_back(c);
+  for (const auto& p : info_.probes) names.push_back(p);
   diagnostics_.error(at(name), "the plant model '" + plant_->model_display_path +
-                                   "' has no joint, link or contact point '" + name.name + "'" +
-                                   runtime::did_you_mean(name.name, names));
+                                   "' has no joint, link, contact point or probe '" + name.name +
+                                   "'" + runtime::did_you_mean(name.name, names));
 }
 
 ir::ExprPtr PlantBinding::measured(const std::string& target, const runtime::MeasurementInfo& info,
@@ -155,7 +163,8 @@ ir::ExprPtr PlantBinding::read(const ast::Path& path, SourceLocation where) {
   const int j = find_joint(name.name);
   const bool link = is_link(name.name);
   const bool point = is_contact_point(name.name);
-  if (j < 0 && !link && !point) {
+  const bool probe = is_probe(name.name);
+  if (j < 0 && !link && !point && !probe) {
     unknown(name);
     return nullptr;
   }
@@ -198,6 +207,12 @@ ir::ExprPtr PlantBinding::read(const ast::Path& path, SourceLocation where) {
     }
     for (auto& q : measured_quantities(runtime::MeasuredOn::contact_point)) offered.push_back(q);
   }
+  if (probe) {
+    if (const auto* m = find_measurement(runtime::MeasuredOn::probe, quantity)) {
+      return measured(name.name, *m, where);
+    }
+    for (auto& q : measured_quantities(runtime::MeasuredOn::probe)) offered.push_back(q);
+  }
   const std::string what = head + "." + name.name;
   if (quantity.empty()) {
     diagnostics_.error(
@@ -217,7 +232,7 @@ std::optional<PlantBinding::ActuatorTarget> PlantBinding::actuator(const ast::Pa
   const std::string& quantity = path.parts[2].name;
   const int j = find_joint(name);
   if (j < 0) {
-    if (is_link(name) || is_contact_point(name)) {
+    if (is_link(name) || is_contact_point(name) || is_probe(name)) {
       diagnostics_.error(at(path), "'" + head + "." + name + "." + quantity +
                                        "' cannot be driven: only joints have actuators");
     } else {

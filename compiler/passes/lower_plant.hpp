@@ -55,6 +55,7 @@ class PlantBinding {
   int find_joint(std::string_view name) const;
   bool is_link(std::string_view name) const;
   bool is_contact_point(std::string_view name) const;
+  bool is_probe(std::string_view name) const;
   // Reports an unknown name with suggestions.
   void unknown(const ast::Identifier& name);
   ir::ExprPtr measured(const std::string& target, const runtime::MeasurementInfo& info,

@@ -311,6 +311,47 @@ TEST(Trace, PlantSensorsOfAFallingHopper) {
   EXPECT_GT(checked, 100u);
 }
 
+// A terrain probe (<dyson:probe>, tests/compiler/trace/probe_sled.urdf) 0.5 m ahead of a body
+// reads the ground in front of it, not under the body: facing +x at x = 1.8 it sees the ramp's
+// up-slope (atan(0.2 / 2)) while the body stands on the flat; turned round (yaw pi) at x = 3.2 it
+// is at x = 2.7, where the same slope descends along its heading.
+TEST(Trace, TerrainProbeReadsTheGroundAhead) {
+  const double slope = std::atan(0.1), g = 9.81;
+  struct Case {
+    std::vector<std::string> settings;
+    double body_slope, x, height_at_0, forward;
+  };
+  const std::vector<Case> cases{
+      {{}, 0.0, 2.3, 1.0 - 0.1 * 0.3, slope},
+      {{"--set", "sled.body.x0=3.2", "--set", "sled.body.yaw0=3.141592653589793"},
+       -slope,
+       2.7,
+       1.0 - 0.1 * 0.7,
+       -slope}};
+  for (const Case& c : cases) {
+    WorkDirectory work;
+    const auto file = work.file("probe.csv");
+    std::vector<std::string> args{"--until", "0.05", "--dt", "0.001", "--trace", file.string()};
+    args.insert(args.end(), c.settings.begin(), c.settings.end());
+    const auto run = work.run("tests/compiler/trace/probe_sled.dnd", args);
+    ASSERT_EQ(run.exit_code, 0) << run.stderr_text;
+    const auto trace = read_trace(file);
+    const auto time = trace.column("time"), x = trace.column("ahead_x");
+    const auto z = trace.column("ahead_z"), height = trace.column("ahead_height");
+    ASSERT_GT(time.size(), 40u);
+    for (std::size_t i = 0; i < time.size(); ++i) {
+      const double t = time[i];
+      EXPECT_NEAR(trace.column("body_slope")[i], c.body_slope, 1e-12) << "t = " << t;
+      EXPECT_NEAR(x[i], c.x, 1e-9) << "t = " << t;
+      EXPECT_NEAR(z[i], 1.0 - 0.5 * g * t * t, 1e-9) << "t = " << t;  // it falls freely
+      EXPECT_NEAR(height[i], c.height_at_0 - 0.5 * g * t * t, 1e-9) << "t = " << t;
+      EXPECT_NEAR(trace.column("ahead_slope")[i], c.forward, 1e-12) << "t = " << t;
+      EXPECT_NEAR(trace.column("ahead_slope_x")[i], slope, 1e-12) << "t = " << t;
+      EXPECT_NEAR(trace.column("ahead_slope_y")[i], 0.0, 1e-12) << "t = " << t;
+    }
+  }
+}
+
 }  // namespace
 
 namespace {

@@ -166,6 +166,21 @@ TEST(UrdfExtension, ContactPointsInBodyCoordinates) {
                            Eigen::Vector3d(0, -0.05, 1.0 - 1.03), 1e-15));
 }
 
+// A terrain probe is a named point like a contact point, in body coordinates, and does not
+// become a contact point.
+TEST(UrdfExtension, ProbesInBodyCoordinates) {
+  const Model model = load_urdf(
+      robot(std::string(kFull) + "<dyson:probe name='ahead' link='foot_plate' xyz='0.3 0 0'/>"),
+      "hopper.urdf");
+  ASSERT_EQ(model.probes.size(), 1u);
+  EXPECT_EQ(model.contact_points.size(), 2u);
+  const ContactPoint& ahead = model.probes[0];
+  EXPECT_EQ(ahead.name, "ahead");
+  EXPECT_EQ(ahead.body, model.find_body("shank"));
+  // Plate frame in the shank: origin (0, 0, -0.4), yaw 90 degrees: (x, y, z) -> (-y, x, z).
+  EXPECT_TRUE(vectors_near(ahead.point, Eigen::Vector3d(0, 0.3, -0.4), 1e-15));
+}
+
 // The namespace may be bound to any prefix.
 TEST(UrdfExtension, AnyPrefix) {
   const Model model = load_urdf(robot("<d:base type='floating'/>", "d"), "hopper.urdf");
@@ -200,6 +215,9 @@ TEST(UrdfExtension, Errors) {
       {robot("<dyson:contact name='c' link='toe'/><dyson:contact name='c' link='thigh'/>"),
        "repeated for contact 'c'"},
       {robot("<dyson:contact name='c' link='toe' xyz='1 two 3'/>"), "'xyz' is not a finite"},
+      {robot("<dyson:probe name='p' link='toe' xyz='1 2'/>"), "must have 3 numbers"},
+      {robot("<dyson:contact name='c' link='toe'/><dyson:probe name='c' link='thigh'/>"),
+       "<dyson:probe>: repeated for probe 'c'"},
       {"<robot name='r' xmlns:dyson='urn:dyson:urdf:2'><link name='a'/></robot>",
        "unsupported Dyson URDF extension version 'urn:dyson:urdf:2'"},
       {"<robot name='r'><dyson:base type='floating'/><link name='a'/></robot>",
@@ -223,6 +241,8 @@ TEST(UrdfExtension, Errors) {
       {robot("<dyson:friction joint='nope' viscous='1'/>"), "no joint named 'nope'"},
       {robot("<dyson:contact name='c' link='nope'/>"), "contact 'c': no link named 'nope'"},
       {robot("<dyson:contact name='c' link='torso'/>"), "link 'torso' is welded to the world"},
+      {robot("<dyson:probe name='p' link='nope'/>"), "probe 'p': no link named 'nope'"},
+      {robot("<dyson:probe name='p' link='torso'/>"), "link 'torso' is welded to the world"},
   };
   for (const auto& c : cases) {
     try {
