@@ -29,10 +29,10 @@ void check(bool ok, const std::string& message) {
 CmacAddressing::CmacAddressing(std::vector<FoxInput> inputs, int num_association_units,
                                std::size_t num_weights, std::uint64_t seed,
                                std::vector<std::vector<int>> displacements)
-    : inputs_(std::move(inputs)),
-      num_inputs_(inputs_.size()),
+    : num_inputs_(inputs.size()),
       num_association_units_(num_association_units),
-      num_weights_(num_weights) {
+      num_weights_(num_weights),
+      inputs_(std::move(inputs)) {
   check(!inputs_.empty() && inputs_.size() <= max_inputs, "a unit needs 1 to 16 inputs");
   check(num_association_units_ >= 1, "n_a must be at least 1");
   check(num_weights_ >= 1 && num_weights_ < (std::uint64_t{1} << 32), "n_w must be in 1..2^32-1");
@@ -66,12 +66,30 @@ CmacAddressing::CmacAddressing(std::vector<FoxInput> inputs, int num_association
       for (std::size_t i = na() - 1; i > 0; --i) std::swap(d[i], d[rng.below(i + 1)]);
     }
   }
+  for (std::size_t j = 0; j < inputs_.size(); ++j) {
+    const FoxInput& in = inputs_[j];
+    Quantiser& quantiser = quantisers_[j];
+    quantiser.min = in.min;
+    quantiser.scale = in.resolution;
+    quantiser.inverse_range = 1.0 / (in.max - in.min);
+    quantiser.top = quantiser.scale + quantiser.scale * 0x1p-46;
+    quantiser.resolution = in.resolution;
+    quantiser.divide = !std::isnormal(quantiser.inverse_range);
+  }
   hash_seed_ = rng.next();
   modulo_multiplier_ = ~uint128{0} / num_weights_ + 1;
   units_by_displacement_.resize(displacements_.size());
   for (std::size_t j = 0; j < inputs_.size(); ++j)
     for (int i = 0; i < num_association_units_; ++i)
       units_by_displacement_[j * na() + displacement(i, j)] = i;
+}
+
+int CmacAddressing::quantise_by_division(std::size_t j, double a) const {
+  const FoxInput& in = inputs_[j];
+  const double r = a / (in.max - in.min);  // the definition's r = res_j (y_j - min_j) / range
+  if (!(r >= 0.0)) return 0;
+  if (r >= in.resolution) return in.resolution - 1;
+  return static_cast<int>(r);
 }
 
 void CmacAddressing::cell(int i, const int* q, int* p) const {

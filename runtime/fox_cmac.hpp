@@ -4,6 +4,7 @@
 // input; nearby inputs share most of them (local generalisation).
 #pragma once
 
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -52,15 +53,31 @@ class CmacAddressing {
     return units_by_displacement_[j * na() + d];
   }
 
+  // res_j.
+  int resolution(std::size_t j) const { return quantisers_[j].resolution; }
+
   // q_j = floor(res_j (y_j - min_j) / (max_j - min_j)) after clipping y_j to [min_j, max_j],
   // and res_j - 1 at the top; a NaN input quantises to 0. Inline, as weight_index: a FOX unit
   // calls them every step.
   int quantise(std::size_t j, double y) const {
-    const FoxInput& in = inputs_[j];
-    const double r = in.resolution * (y - in.min) / (in.max - in.min);
+    // The quotient r is taken as a product with the reciprocal, r' = a (1 / range), which is
+    // within 3 ulps of the division's r; unless an integer lies within 2^-48 r' of r', r and r'
+    // have the same floor and the same place against 0 and res_j, so q_j is the division's
+    // exactly. Otherwise (about once in 10^12 inputs) the division decides.
+    const Quantiser& in = quantisers_[j];
+    const double a = in.scale * (y - in.min);
+    if (in.divide) return quantise_by_division(j, a);
+    const double r = a * in.inverse_range;
     if (!(r >= 0.0)) return 0;  // below the range (floor(r) < 0 exactly when r < 0), or NaN
-    if (r >= in.resolution) return in.resolution - 1;
-    return static_cast<int>(r);  // truncation is floor for r >= 0
+    if (r < in.scale) {
+      const int q = static_cast<int>(r);  // truncation is floor for r >= 0
+      // Both differences are exact (Sterbenz), or for q = 0, above is rounded, monotonically.
+      const double margin = r * 0x1p-48, below = r - q, above = (q + 1) - r;
+      if (below >= margin && above > margin) return q;
+    } else if (r >= in.top) {
+      return in.resolution - 1;
+    }
+    return quantise_by_division(j, a);
   }
   // p_ij = floor((q_j + d_ij) / n_a) for every input j of association unit i.
   void cell(int i, const int* q, int* p) const;
@@ -78,6 +95,18 @@ class CmacAddressing {
   void weight_indices(const int* q, std::uint32_t* indices) const;
 
  private:
+  // Input j's quantisation, in the order quantise() reads it.
+  struct Quantiser {
+    double min;
+    double scale;          // res_j
+    double inverse_range;  // 1 / (max_j - min_j)
+    double top;            // res_j (1 + 2^-46): r' at or above it puts r above res_j
+    int resolution;
+    bool divide;  // 1 / (max_j - min_j) is not a normal number: always divide
+  };
+  // floor(a / (max_j - min_j)) within 0..res_j - 1 (a NaN quotient: 0), by the division.
+  int quantise_by_division(std::size_t j, double a) const;
+
   std::size_t na() const { return static_cast<std::size_t>(num_association_units_); }
   // h mod n_w without a division, exactly (Lemire, Kaser & Kurz, "Faster remainder by direct
   // computation", 2019: with M = floor((2^128 - 1) / n_w) + 1, h mod n_w is the high 64 bits of
@@ -91,14 +120,16 @@ class CmacAddressing {
   }
   __extension__ typedef unsigned __int128 uint128;  // GCC and Clang
 
-  std::vector<FoxInput> inputs_;
-  std::size_t num_inputs_;  // inputs_.size(), kept apart so that hot loops need not reload it
+  // What a step reads first, in the object itself (the first n_y quantisers are in use).
+  std::size_t num_inputs_;
   int num_association_units_;
   std::size_t num_weights_;
   std::uint64_t hash_seed_;
   uint128 modulo_multiplier_ = 0;
+  std::array<Quantiser, max_inputs> quantisers_;
   std::vector<int> displacements_;          // [j * n_a + i]
   std::vector<int> units_by_displacement_;  // [j * n_a + d]: the i with d_ij = d
+  std::vector<FoxInput> inputs_;
 };
 
 }  // namespace dyson::runtime

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <set>
 #include <stdexcept>
 #include <vector>
@@ -43,6 +44,36 @@ TEST(CmacAddressing, QuantisationClipsToTheRange) {
   EXPECT_EQ(cmac.quantise(0, 2.0), 79);
   EXPECT_EQ(cmac.quantise(0, 7.0), 79);
   EXPECT_EQ(cmac.quantise(0, 0.0), 40);
+}
+
+// quantise() multiplies by the reciprocal of the range where that gives the division's floor
+// exactly: it equals the definition's floor(res (y - min) / (max - min)) at and around every
+// step boundary (a few ulps either side), at the ends, outside the range and for awkward ranges.
+TEST(CmacAddressing, QuantisationEqualsTheDivisionAtEveryBoundary) {
+  const std::vector<FoxInput> inputs = {
+      {-1.0, 1.0, 120},    {0.0, 1.0, 80},   {-0.3, 0.7, 200},
+      {0.1, 0.2, 3},       {-3.7, 11.3, 97}, {1e-300, 2e-300, 50},
+      {-1e300, 1e300, 64}, {0.0, 1.0, 1},    {-5e-324, 5e-324, 7}};
+  const CmacAddressing cmac(inputs, 5, 1000, 1);
+  auto by_division = [](const FoxInput& in, double y) {
+    const double r = in.resolution * (y - in.min) / (in.max - in.min);
+    if (!(r >= 0.0)) return 0;
+    if (r >= in.resolution) return in.resolution - 1;
+    return static_cast<int>(r);
+  };
+  for (std::size_t j = 0; j < inputs.size(); ++j) {
+    const FoxInput& in = inputs[j];
+    const double range = in.max - in.min;
+    for (int k = -1; k <= in.resolution + 1; ++k) {
+      double y = in.min + k * (range / in.resolution);
+      for (int n = 0; n < 8; ++n) y = std::nextafter(y, -1e308);
+      for (int n = 0; n < 17; ++n, y = std::nextafter(y, 1e308))
+        ASSERT_EQ(cmac.quantise(j, y), by_division(in, y)) << "input " << j << ", y = " << y;
+    }
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    for (double y : {in.min, in.max, -inf, inf, std::nan(""), -0.0, 1e308, -1e308})
+      EXPECT_EQ(cmac.quantise(j, y), by_division(in, y)) << "input " << j << ", y = " << y;
+  }
 }
 
 // Drawn displacements are a permutation of 0..n_a-1 per input, and the seed fixes them.
