@@ -159,19 +159,9 @@ class FoxTraceTable {
   void index_traces(std::size_t num_buckets);  // also when add() needs more buckets
   double c_pow(std::int64_t n) const { return std::exp(-static_cast<double>(n) * filter_.h()); }
 
-  EligibilityFilter filter_;  // the unit's
-  double dt_;
-
-  // The traced weights (non-negligible eligibility), compact: O(traced) memory in use, not
-  // O(n_w), and an open-addressed index from weight to trace (a power of two of buckets, at
-  // most half full). Capacity for n_w traces is reserved at construction.
-  std::vector<Trace> traces_;
-  std::vector<Bucket> index_;
-  int index_shift_ = 0;  // 64 - log2(index_.size())
-  std::size_t min_buckets_ = 0;
-
   // Lazy training: at step k, P = sum_{m<k} r_m c^(m-B), Q = sum_{m<k} r_m (m-B) c^(m-B) over
-  // the training signals r_m since the base step B; rebased every rebase_period_ steps.
+  // the training signals r_m since the base step B; rebased every rebase_period_ steps. First,
+  // with the index, as what every step reads (end_step).
   std::int64_t step_ = 0;
   std::int64_t base_ = 0;
   std::int64_t rebase_period_ = 1;
@@ -179,6 +169,17 @@ class FoxTraceTable {
   double q_ = 0.0;
   std::vector<double> c_pow_;          // c^n, n = 0..rebase_period_, read at n = k - B
   std::vector<double> c_pow_inverse_;  // c^-n
+
+  // The traced weights (non-negligible eligibility), compact: O(traced) memory in use, not
+  // O(n_w), and an open-addressed index from weight to trace (a power of two of buckets, at
+  // most half full). Capacity for n_w traces is reserved at construction.
+  std::vector<Bucket> index_;
+  int index_shift_ = 0;  // 64 - log2(index_.size())
+  std::vector<Trace> traces_;
+  std::size_t min_buckets_ = 0;
+
+  EligibilityFilter filter_;  // the unit's
+  double dt_;
 };
 
 }  // namespace dyson::runtime

@@ -1,5 +1,6 @@
 #include "runtime/fox_unit.hpp"
 
+#include "runtime/fox_slot_loop.hpp"
 #include "runtime/run_error.hpp"
 
 #include <algorithm>
@@ -15,72 +16,6 @@ namespace {
 // n_a is odd, never holds a weight).
 std::size_t num_slots(int num_association_units) {
   return static_cast<std::size_t>(num_association_units + 1) / 2 * 2;
-}
-
-// Two doubles operated on together (GCC's and Clang's generic vectors: SSE2 on x86-64, plain
-// pairs of operations elsewhere); each lane's arithmetic is the scalar one.
-typedef double Pair __attribute__((vector_size(16)));
-inline Pair splat(double x) {
-  return Pair{x, x};
-}
-inline Pair load(const double* p) {
-  Pair v;
-  std::memcpy(&v, p, sizeof v);
-  return v;
-}
-inline void store(double* p, Pair v) {
-  std::memcpy(p, &v, sizeof v);
-}
-
-// The slots' arrays, and one step's coefficients for them.
-struct Slots {
-  double* weight;
-  double* xi;
-  double* stage;
-  const double* multiplicity;
-  std::size_t size;  // even
-};
-struct SlotStep {
-  double shrink, dt, rate, drive, c, hc, gain_xi, gain_stage;
-};
-
-// One step of the slots, two at a time: w -= alpha1 overshoot m dt (overshoot learning,
-// immediate), w += dt r xi (learning and output limiting, xi at t_k), then the filter's advance
-// with the drive m u (fox_eligibility.hpp's equations, term by term); returns the sum of m w in
-// slot_sum()'s order. A slot holding no weight has multiplicity and state 0 and stays 0, so no
-// slot is tested. The cases are instantiated apart so that terms that are exactly zero (no
-// overshoot: the output is not clamped; no drive: the gate is closed) are not computed.
-template <bool Overshoot, bool Driven, bool SecondOrder>
-double train(const Slots& s, const SlotStep& k) {
-  const Pair shrink = splat(k.shrink), dt = splat(k.dt), rate = splat(k.rate), u = splat(k.drive);
-  const Pair c = splat(k.c), hc = splat(k.hc), gain_xi = splat(k.gain_xi);
-  const Pair gain_stage = splat(k.gain_stage);
-  Pair sum = splat(0.0);
-  for (std::size_t i = 0; i < s.size; i += 2) {
-    const Pair m = load(s.multiplicity + i);
-    Pair w = load(s.weight + i), xi = load(s.xi + i), stage = load(s.stage + i);
-    if constexpr (Overshoot) w -= shrink * m * dt;
-    w += rate * xi;
-    if constexpr (Driven) {
-      const Pair um = m * u;
-      if constexpr (SecondOrder) {
-        xi = c * xi + hc * stage + gain_xi * um;
-        stage = c * stage + gain_stage * um;
-      } else {
-        xi = c * xi + gain_xi * um;
-      }
-    } else if constexpr (SecondOrder) {
-      xi = c * xi + hc * stage;
-      stage = c * stage;
-    } else {
-      xi = c * xi;
-    }
-    store(s.weight + i, w);
-    store(s.xi + i, xi);
-    if constexpr (SecondOrder) store(s.stage + i, stage);
-    sum += m * w;
-  }
-  return sum[0] + sum[1];
 }
 
 // A hint that the line at p is about to be used (GCC and Clang).
@@ -120,32 +55,40 @@ FoxConfig checked(const std::string& name, FoxConfig config) {
 FoxUnit::FoxUnit(std::string name, FoxConfig config)
     : name_(std::move(name)),
       config_(checked(name_, std::move(config))),
+      sample_and_hold_(config_.sample_and_hold),
+      gate_error_(config_.gating == FoxGating::error),
+      rising_edge_(config_.gate_trigger == FoxGateTrigger::rising_edge),
+      second_order_(config_.profile == EligibilityProfile::second_order),
+      num_units_(config_.num_association_units),
+      num_inputs_(config_.inputs.size()),
+      output_min_(config_.output_min),
+      output_max_(config_.output_max),
+      dt_(config_.dt),
+      alpha2_(config_.alpha2),
+      beta_(config_.beta),
+      alpha1_(config_.alpha1.value_or(0.01 * config_.alpha2)),
+      traces_(EligibilityFilter(config_.profile, config_.time_constant, config_.dt), config_.dt,
+              config_.num_weights),
       addressing_(make_addressing(name_, config_)),
       filter_(config_.profile, config_.time_constant, config_.dt),
-      alpha1_(config_.alpha1.value_or(0.01 * config_.alpha2)),
-      num_inputs_(config_.inputs.size()),
-      num_units_(config_.num_association_units),
       weights_(config_.num_weights, 0.0),
       addressed_(config_.num_association_units, 0),
       owner_(config_.num_association_units, -1),
       num_slots_(num_slots(config_.num_association_units)),
       slot_storage_(4 * num_slots_, 0.0),
-      slot_weight_(slot_storage_.data()),
-      slot_xi_(slot_weight_ + num_slots_),
-      slot_stage_(slot_xi_ + num_slots_),
-      slot_multiplicity_(slot_stage_ + num_slots_),
-      slot_trace_(num_slots(config_.num_association_units), -1),
-      traces_(filter_, config_.dt, config_.num_weights),
-      quantised_(config_.inputs.size(), 0),
+      slot_trace_(num_slots_, -1),
       cells_(config_.inputs.size() * config_.num_association_units, 0),
       changed_(config_.num_association_units),
       is_changed_(config_.num_association_units, 0),
-      lookahead_(config_.inputs.size()),
       lookahead_cells_(config_.inputs.size() * config_.inputs.size(), 0),
-      direction_(config_.inputs.size(), 1),
       active_(config_.num_association_units),
       multiplicity_(config_.num_association_units) {
   untraced_units_.reserve(config_.num_association_units);
+  double* storage = slot_storage_.data();
+  slots_ = {storage, storage + num_slots_, storage + 2 * num_slots_, storage + 3 * num_slots_,
+            num_slots_};
+  slot_filter_ = {dt_, filter_.c(), filter_.h() * filter_.c(), filter_.drive_gain_xi(),
+                  1.0 - filter_.c()};
 }
 
 void FoxUnit::address(const double* inputs) {
@@ -153,12 +96,14 @@ void FoxUnit::address(const double* inputs) {
   const int na = num_units_;
   if (!quantised_valid_) {  // the first call of an iteration: every unit, from scratch
     quantised_valid_ = true;
-    for (std::size_t j = 0; j < ny; ++j) quantised_[j] = addressing_.quantise(j, inputs[j]);
+    int quantised[CmacAddressing::max_inputs];
+    for (std::size_t j = 0; j < ny; ++j)
+      quantised[j] = inputs_[j].q = addressing_.quantise(j, inputs[j]);
     for (int i = 0; i < na; ++i)
       if (owner_[i] >= 0) detach(i);
     for (int i = 0; i < na; ++i) {
       int* cell = &cells_[static_cast<std::size_t>(i) * ny];
-      addressing_.cell(i, quantised_.data(), cell);
+      addressing_.cell(i, quantised, cell);
       attach(i, addressing_.weight_index(i, cell));
     }
     for (std::size_t j = 0; j < ny; ++j) look_ahead(j);
@@ -168,10 +113,10 @@ void FoxUnit::address(const double* inputs) {
   // The guesses made at earlier steps: their index buckets have arrived, so their traces can be
   // found and prefetched in turn.
   for (std::size_t j = 0; j < ny; ++j) {
-    Lookahead& guess = lookahead_[j];
-    if (!guess.trace_pending) continue;
-    guess.trace_pending = false;
-    const std::int32_t t = traces_.find(guess.weight);
+    InputStep& input = inputs_[j];
+    if (!input.trace_pending) continue;
+    input.trace_pending = false;
+    const std::int32_t t = traces_.find(input.guess_weight);
     if (t >= 0) prefetch(&traces_[t]);
   }
   // Only the association units whose cell p_ij changed are re-hashed. With d_ij a permutation
@@ -185,11 +130,12 @@ void FoxUnit::address(const double* inputs) {
   std::uint32_t moved_inputs = 0;  // bit j: q_j changed
   for (std::size_t j = 0; j < ny; ++j) {
     const int q = addressing_.quantise(j, inputs[j]);
-    const int previous = quantised_[j];
+    InputStep& input = inputs_[j];
+    const int previous = input.q;
     if (q == previous) continue;
-    quantised_[j] = q;
+    input.q = q;
     moved_inputs |= 1u << j;
-    direction_[j] = q > previous ? 1 : -1;
+    input.direction = q > previous ? 1 : -1;
     const int lo = std::min(q, previous), hi = std::max(q, previous);
     if (hi - lo >= na) {
       for (int i = 0; i < na; ++i) {
@@ -217,7 +163,7 @@ void FoxUnit::address(const double* inputs) {
   }
   // New guesses for the inputs that moved, and for those whose guessed unit moved.
   for (std::size_t j = 0; j < ny; ++j) {
-    const int guessed = lookahead_[j].unit;
+    const int guessed = inputs_[j].guess_unit;
     if ((moved_inputs >> j & 1u) || (guessed >= 0 && is_changed_[guessed])) look_ahead(j);
   }
   for (std::size_t k = 0; k < num_changed; ++k) is_changed_[changed_[k]] = 0;
@@ -228,11 +174,11 @@ std::uint32_t FoxUnit::rehash(int unit) const {
   const std::size_t ny = num_inputs_;
   const int* cell = &cells_[static_cast<std::size_t>(unit) * ny];
   for (std::size_t j = 0; j < ny; ++j) {
-    if (lookahead_[j].unit != unit) continue;
+    if (inputs_[j].guess_unit != unit) continue;
     const int* guessed = &lookahead_cells_[j * ny];
     bool same = true;
     for (std::size_t jj = 0; jj < ny; ++jj) same &= cell[jj] == guessed[jj];
-    if (same) return lookahead_[j].weight;
+    if (same) return inputs_[j].guess_weight;
   }
   return addressing_.weight_index(unit, cell);
 }
@@ -242,10 +188,10 @@ void FoxUnit::look_ahead(std::size_t j) {
   // q + s + d_ij (s = 1) or q + d_ij (s = -1) is a multiple of n_a.
   const std::size_t ny = num_inputs_;
   const int na = num_units_;
-  Lookahead& guess = lookahead_[j];
-  const int q = quantised_[j], next = q + direction_[j];
-  if (next < 0 || next >= config_.inputs[j].resolution) {
-    guess.unit = -1;
+  InputStep& input = inputs_[j];
+  const int q = input.q, next = q + input.direction;
+  if (next < 0 || next >= addressing_.resolution(j)) {
+    input.guess_unit = -1;
     return;
   }
   const int v = std::max(q, next);
@@ -254,13 +200,13 @@ void FoxUnit::look_ahead(std::size_t j) {
   int* cell = &lookahead_cells_[j * ny];
   std::copy_n(&cells_[static_cast<std::size_t>(i) * ny], ny, cell);
   cell[j] = (next + d) / na;
-  guess.unit = i;
-  guess.weight = addressing_.weight_index(i, cell);
-  guess.trace_pending = true;
+  input.guess_unit = i;
+  input.guess_weight = addressing_.weight_index(i, cell);
+  input.trace_pending = true;
   // What the change will touch: the weight it addresses and its index bucket (its trace next
   // step, once the bucket is in), and the weight and trace it leaves.
-  prefetch(&weights_[guess.weight]);
-  traces_.prefetch_bucket(guess.weight);
+  prefetch(&weights_[input.guess_weight]);
+  traces_.prefetch_bucket(input.guess_weight);
   if (owner_[i] == i) {
     prefetch(&weights_[addressed_[i]]);
     if (slot_trace_[i] >= 0) prefetch(&traces_[slot_trace_[i]]);
@@ -283,11 +229,11 @@ void FoxUnit::attach(int unit, std::uint32_t weight) {
   }
   if (holder < unit) {
     owner_[unit] = holder;
-    slot_multiplicity_[holder] += 1.0;
+    slots_.multiplicity[holder] += 1.0;
     return;
   }
   move_slot(holder, unit);
-  slot_multiplicity_[unit] += 1.0;
+  slots_.multiplicity[unit] += 1.0;
   for (int j = 0; j < na; ++j)
     if (owner_[j] == holder) owner_[j] = unit;
   owner_[unit] = unit;
@@ -297,7 +243,7 @@ void FoxUnit::detach(int unit) {
   const int holder = owner_[unit];
   owner_[unit] = -1;
   if (holder != unit) {
-    slot_multiplicity_[holder] -= 1.0;
+    slots_.multiplicity[holder] -= 1.0;
     return;
   }
   // The unit held the weight: the next unit addressing it takes the slot over, if any.
@@ -308,7 +254,7 @@ void FoxUnit::detach(int unit) {
     if (next < 0) {
       next = j;
       move_slot(unit, next);
-      slot_multiplicity_[next] -= 1.0;
+      slots_.multiplicity[next] -= 1.0;
     }
     owner_[j] = next;
   }
@@ -322,27 +268,27 @@ void FoxUnit::take(int unit, std::uint32_t weight) {
     Trace& trace = traces_[t];
     traces_.catch_up(trace, weights_.data());
     trace.owner = unit;
-    slot_xi_[unit] = trace.state.xi;
-    slot_stage_[unit] = trace.state.stage;
+    slots_.xi[unit] = trace.state.xi;
+    slots_.stage[unit] = trace.state.stage;
   } else {
-    slot_xi_[unit] = 0.0;
-    slot_stage_[unit] = 0.0;
+    slots_.xi[unit] = 0.0;
+    slots_.stage[unit] = 0.0;
     ++num_untraced_slots_;
     if (untraced_units_.size() < untraced_units_.capacity()) untraced_units_.push_back(unit);
   }
   slot_trace_[unit] = t;
-  slot_weight_[unit] = weights_[weight];
-  slot_multiplicity_[unit] = 1.0;
+  slots_.weight[unit] = weights_[weight];
+  slots_.multiplicity[unit] = 1.0;
   owner_[unit] = unit;
 }
 
 void FoxUnit::release(int unit) {
   // A weight is no longer addressed: its value goes back to the table, its eligibility to its
   // trace, valid at this step with the accumulators' values now.
-  weights_[addressed_[unit]] = slot_weight_[unit];
+  weights_[addressed_[unit]] = slots_.weight[unit];
   const std::int32_t t = slot_trace_[unit];
   if (t >= 0) {
-    traces_.release(t, {slot_stage_[unit], slot_xi_[unit]});
+    traces_.release(t, {slots_.stage[unit], slots_.xi[unit]});
   } else {
     --num_untraced_slots_;
   }
@@ -350,32 +296,32 @@ void FoxUnit::release(int unit) {
 }
 
 void FoxUnit::move_slot(int from, int to) {
-  slot_weight_[to] = slot_weight_[from];
-  slot_xi_[to] = slot_xi_[from];
-  slot_stage_[to] = slot_stage_[from];
-  slot_multiplicity_[to] = slot_multiplicity_[from];
+  slots_.weight[to] = slots_.weight[from];
+  slots_.xi[to] = slots_.xi[from];
+  slots_.stage[to] = slots_.stage[from];
+  slots_.multiplicity[to] = slots_.multiplicity[from];
   slot_trace_[to] = slot_trace_[from];
   if (slot_trace_[to] >= 0) traces_[slot_trace_[to]].owner = to;
   clear_slot(from);
 }
 
 void FoxUnit::clear_slot(int unit) {
-  slot_weight_[unit] = 0.0;
-  slot_xi_[unit] = 0.0;
-  slot_stage_[unit] = 0.0;
-  slot_multiplicity_[unit] = 0.0;
+  slots_.weight[unit] = 0.0;
+  slots_.xi[unit] = 0.0;
+  slots_.stage[unit] = 0.0;
+  slots_.multiplicity[unit] = 0.0;
   slot_trace_[unit] = -1;
 }
 
 double FoxUnit::output(const double* inputs, bool sample) {
-  if (config_.sample_and_hold && sampled_ && !sample) return output_;
+  if (sample_and_hold_ && sampled_ && !sample) return output_;
   if (weights_synced_) load_slots();
   address(inputs);
   // The sum of the addressed weights, each counted with its multiplicity: learn() computed it
   // already, unless a slot changed since.
   const double x = sum_valid_ ? slot_sum_ : slot_sum();
   raw_output_ = x;
-  output_ = std::clamp(x, config_.output_min, config_.output_max);
+  output_ = std::clamp(x, output_min_, output_max_);
   sampled_ = true;
   return output_;
 }
@@ -385,44 +331,22 @@ void FoxUnit::learn(double error, bool gate) {
   if (weights_synced_) load_slots();
   // The gate g(t): 1 while true, or a unit impulse (1/dt for one step) at a rising edge.
   double g = 0.0;
-  if (config_.gate_trigger == FoxGateTrigger::level)
+  if (!rising_edge_)
     g = gate ? 1.0 : 0.0;
   else
-    g = gate && !previous_gate_ ? 1.0 / config_.dt : 0.0;
+    g = gate && !previous_gate_ ? 1.0 / dt_ : 0.0;
   previous_gate_ = gate;
-  const bool gate_error = config_.gating == FoxGating::error;
-  const double drive = gate_error ? 1.0 : g;
+  const double drive = gate_error_ ? 1.0 : g;
   // The training signal r = gamma (alpha2 e - beta x): learning plus output limiting.
-  const double r = (gate_error ? g : 1.0) * (config_.alpha2 * error - config_.beta * output_);
+  const double r = (gate_error_ ? g : 1.0) * (alpha2_ * error - beta_ * output_);
   const double overshoot = raw_output_ - output_;  // nonzero only while the output is clamped
-  const double dt = config_.dt;
 
   // The addressed weights, in their slots: trained with xi at t_k, then their eligibilities
   // advanced with this step's drive, and the next output's sum taken on the way (output()
   // reuses it unless a slot changes in between).
-  SlotStep k;
-  k.shrink = alpha1_ * overshoot;
-  k.dt = dt;
-  k.rate = dt * r;
-  k.drive = drive;
-  k.c = filter_.c();
-  k.hc = filter_.h() * filter_.c();
-  k.gain_xi = filter_.drive_gain_xi();
-  k.gain_stage = 1.0 - filter_.c();
-  Slots slots{slot_weight_, slot_xi_, slot_stage_, slot_multiplicity_, num_slots_};
-  const bool overshooting = k.shrink != 0.0, driven = drive != 0.0;
-  if (filter_.second_order()) {
-    if (overshooting)
-      slot_sum_ = driven ? train<true, true, true>(slots, k) : train<true, false, true>(slots, k);
-    else
-      slot_sum_ = driven ? train<false, true, true>(slots, k) : train<false, false, true>(slots, k);
-  } else {
-    if (overshooting)
-      slot_sum_ = driven ? train<true, true, false>(slots, k) : train<true, false, false>(slots, k);
-    else
-      slot_sum_ =
-          driven ? train<false, true, false>(slots, k) : train<false, false, false>(slots, k);
-  }
+  const double shrink = alpha1_ * overshoot;
+  slot_sum_ = train_slots_(slots_, slot_filter_, shrink, dt_ * r, drive,
+                           {shrink != 0.0, drive != 0.0, second_order_});
   sum_valid_ = true;
   // A weight driven for the first time since its trace was dropped is traced from now on: those
   // taken since the last drive, and, should a slot have moved meanwhile, a search for the rest.
@@ -442,38 +366,34 @@ void FoxUnit::learn(double error, bool gate) {
 void FoxUnit::sync_weights() {
   if (weights_synced_) return;
   for (int i = 0; i < static_cast<int>(owner_.size()); ++i)
-    if (owner_[i] == i) weights_[addressed_[i]] = slot_weight_[i];
+    if (owner_[i] == i) weights_[addressed_[i]] = slots_.weight[i];
   traces_.catch_up_all(weights_.data());
   weights_synced_ = true;
 }
 
 void FoxUnit::load_slots() {
   for (int i = 0; i < static_cast<int>(owner_.size()); ++i)
-    if (owner_[i] == i) slot_weight_[i] = weights_[addressed_[i]];
+    if (owner_[i] == i) slots_.weight[i] = weights_[addressed_[i]];
   weights_synced_ = false;
   sum_valid_ = false;
 }
 
 double FoxUnit::slot_sum() const {
-  // Two lanes, even and odd slots, then their sum: the order learn() sums in.
-  Pair sum = splat(0.0);
-  for (std::size_t i = 0; i < num_slots_; i += 2)
-    sum += load(&slot_multiplicity_[i]) * load(&slot_weight_[i]);
-  return sum[0] + sum[1];
+  return sum_slots(slots_);
 }
 
 void FoxUnit::rebase() {
   // Every trace brought to this step, the negligible ones dropped, also from the slots.
   num_untraced_slots_ +=
-      traces_.rebase(weights_.data(), {slot_xi_, slot_stage_, slot_trace_.data()});
+      traces_.rebase(weights_.data(), {slots_.xi, slots_.stage, slot_trace_.data()});
 }
 
 void FoxUnit::clear_traces() {
   traces_.clear();
   num_untraced_slots_ = 0;
   for (int i = 0; i < static_cast<int>(owner_.size()); ++i) {
-    slot_xi_[i] = 0.0;
-    slot_stage_[i] = 0.0;
+    slots_.xi[i] = 0.0;
+    slots_.stage[i] = 0.0;
     slot_trace_[i] = -1;
     if (owner_[i] == i) ++num_untraced_slots_;
   }
@@ -489,7 +409,7 @@ std::size_t FoxUnit::list_active() const {
   for (int i = 0; i < static_cast<int>(owner_.size()); ++i) {
     if (owner_[i] != i) continue;
     active_[n] = addressed_[i];
-    multiplicity_[n++] = static_cast<int>(slot_multiplicity_[i]);
+    multiplicity_[n++] = static_cast<int>(slots_.multiplicity[i]);
   }
   return n;
 }
@@ -499,7 +419,7 @@ double FoxUnit::eligibility(std::uint32_t weight) const {
   const std::int32_t t = traces_.find(weight);
   if (t < 0) return 0.0;
   const Trace& trace = traces_[t];
-  if (trace.owner >= 0) return slot_xi_[trace.owner];
+  if (trace.owner >= 0) return slots_.xi[trace.owner];
   return traces_.decayed(trace).xi;
 }
 

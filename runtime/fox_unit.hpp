@@ -12,6 +12,7 @@
 // is accumulated lazily and applied when they are addressed again.
 #pragma once
 
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -24,6 +25,7 @@
 
 #include "runtime/fox_cmac.hpp"
 #include "runtime/fox_eligibility.hpp"
+#include "runtime/fox_slots.hpp"
 #include "runtime/fox_trace_table.hpp"
 #include "runtime/learner.hpp"
 
@@ -128,63 +130,66 @@ class FoxUnit final : public Learner {
 
   std::string name_;
   FoxConfig config_;
-  CmacAddressing addressing_;
-  EligibilityFilter filter_;
-  double alpha1_;
-  bool learning_ = true;
 
-  std::size_t num_inputs_;  // n_y and n_a, kept apart so that hot loops need not reload them
-  int num_units_;
-  std::vector<double> weights_;
+  // Hot: what every step reads, together from a cache line's start (the configuration's numbers
+  // copied in), so that the 18 units of the biped step out of L1 (docs/fox.md, "Speed").
+  alignas(64) bool learning_ = true;
   // True when weights_ holds every addressed weight's current value (after weights()); the
   // slots then reload from it before the next step, so that weights written into the span count.
   bool weights_synced_ = true;
+  bool sum_valid_ = false;  // slot_sum_ is the sum of the slots as they are
+  bool quantised_valid_ = false;
+  bool sampled_ = false;
+  bool previous_gate_ = false;
+  bool sample_and_hold_;
+  bool gate_error_;   // FoxGating::error
+  bool rising_edge_;  // FoxGateTrigger::rising_edge
+  bool second_order_;
+  int num_units_;               // n_a
+  std::size_t num_inputs_;      // n_y
+  int num_untraced_slots_ = 0;  // slots holding a weight without a trace
+  double output_ = 0.0;
+  double raw_output_ = 0.0;
+  double slot_sum_ = 0.0;  // sum of multiplicity * weight after the last learn()
+  double output_min_, output_max_, dt_, alpha2_, beta_, alpha1_;
+  // The addressed weights, one slot per association unit, structure of arrays (slot_storage_):
+  // the lowest unit addressing a weight holds it (its value, eligibility and multiplicity, kept
+  // eagerly); the others point to that unit and keep multiplicity 0, so that every step is a
+  // loop over n_a contiguous slots (rounded up to an even number) and touches nothing else.
+  Slots slots_;
+  SlotFilter slot_filter_;                  // the slots' step's constant coefficients
+  SlotKernel train_slots_ = slot_kernel();  // the slots' step, for this CPU
+  std::vector<int> untraced_units_;  // units that took one since the last drive (n_a at most)
+  // Per input, its quantum and a guess of the next quantum's change (in the direction the input
+  // last moved): the unit whose cell would change and the weight it would address, hashed one
+  // change ahead so that the memory of that weight and its trace is prefetched before it is
+  // needed, and the hash is not repeated when the guess comes true.
+  struct InputStep {
+    int q = 0;
+    int direction = 1;    // +1 or -1, the sign of the last change
+    int guess_unit = -1;  // -1: no guess (the edge of the range)
+    std::uint32_t guess_weight = 0;
+    bool trace_pending = false;  // the guess's trace is still to be looked up and prefetched
+  };
+  std::array<InputStep, CmacAddressing::max_inputs> inputs_;  // the first n_y in use
+  // The traced weights (non-negligible eligibility) and their lazy training.
+  FoxTraceTable traces_;
+  CmacAddressing addressing_;
 
-  // The addressed weights, one slot per association unit, structure of arrays: the lowest unit
-  // addressing a weight holds it (its value, eligibility and multiplicity, kept eagerly); the
-  // others point to that unit and keep multiplicity 0, so that every step is a loop over n_a
-  // contiguous slots (rounded up to an even number) and touches nothing else.
+  // Touched when the addressed weights change, or less often.
+  EligibilityFilter filter_;
+  std::vector<double> weights_;
   std::vector<std::uint32_t> addressed_;  // the weight each unit addresses
   std::vector<int> owner_;                // the unit holding that weight's slot, -1: none yet
   std::size_t num_slots_;
-  std::vector<double> slot_storage_;  // the four arrays below, one after the other
-  double* slot_weight_;
-  double* slot_xi_;
-  double* slot_stage_;
-  double* slot_multiplicity_;             // 0 in a slot that holds no weight
+  std::vector<double> slot_storage_;      // slots_' four arrays, one after the other
   std::vector<std::int32_t> slot_trace_;  // the held weight's position in traces_, or -1
-  int num_untraced_slots_ = 0;            // slots holding a weight without a trace
-  std::vector<int> untraced_units_;       // units that took one since the last drive (n_a at most)
-  double slot_sum_ = 0.0;                 // sum of multiplicity * weight after the last learn()
-  bool sum_valid_ = false;                // no slot changed since
-
-  // The traced weights (non-negligible eligibility) and their lazy training.
-  FoxTraceTable traces_;
-
-  // The current step's addressing and output.
-  std::vector<int> quantised_;
-  bool quantised_valid_ = false;
-  std::vector<int> cells_;    // p_ij of the current step, [i * n_y + j]
-  std::vector<int> changed_;  // the units whose cell changed this step
+  std::vector<int> cells_;                // p_ij of the current step, [i * n_y + j]
+  std::vector<int> changed_;              // the units whose cell changed this step
   std::vector<std::uint8_t> is_changed_;
-  // Per input, a guess of the next quantum's change (in the direction the input last moved): the
-  // unit whose cell would change and the weight it would address, hashed one change ahead so
-  // that the memory of that weight and its trace is prefetched before it is needed, and the hash
-  // is not repeated when the guess comes true.
-  struct Lookahead {
-    int unit = -1;  // -1: no guess (the edge of the range)
-    std::uint32_t weight = 0;
-    bool trace_pending = false;  // the trace's position is still to be looked up and prefetched
-  };
-  std::vector<Lookahead> lookahead_;
   std::vector<int> lookahead_cells_;           // [j * n_y + j']: the guessed unit's cells
-  std::vector<int> direction_;                 // per input: +1 or -1, the sign of its last change
   mutable std::vector<std::uint32_t> active_;  // active_weights(), filled on demand
   mutable std::vector<int> multiplicity_;
-  bool sampled_ = false;
-  bool previous_gate_ = false;
-  double output_ = 0.0;
-  double raw_output_ = 0.0;
 };
 
 // For generated code: builds a unit, reporting a bad configuration (a DND setting or a --set

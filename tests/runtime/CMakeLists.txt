@@ -10,6 +10,7 @@ add_executable(runtime_tests
   cvode_integrator_test.cpp
   fox_cmac_test.cpp
   fox_eligibility_test.cpp
+  fox_slots_test.cpp
   fox_trace_table_test.cpp
   fox_unit_test.cpp
   integrator_test.cpp
