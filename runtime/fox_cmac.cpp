@@ -72,7 +72,6 @@ CmacAddressing::CmacAddressing(std::vector<FoxInput> inputs, int num_association
     quantiser.min = in.min;
     quantiser.scale = in.resolution;
     quantiser.inverse_range = 1.0 / (in.max - in.min);
-    quantiser.top = quantiser.scale + quantiser.scale * 0x1p-46;
     quantiser.resolution = in.resolution;
     quantiser.divide = !std::isnormal(quantiser.inverse_range);
   }

@@ -74,7 +74,7 @@ class CmacAddressing {
       // Both differences are exact (Sterbenz), or for q = 0, above is rounded, monotonically.
       const double margin = r * 0x1p-48, below = r - q, above = (q + 1) - r;
       if (below >= margin && above > margin) return q;
-    } else if (r >= in.top) {
+    } else if (r >= in.scale + in.scale * 0x1p-46) {  // then r is above res_j
       return in.resolution - 1;
     }
     return quantise_by_division(j, a);
@@ -95,12 +95,11 @@ class CmacAddressing {
   void weight_indices(const int* q, std::uint32_t* indices) const;
 
  private:
-  // Input j's quantisation, in the order quantise() reads it.
+  // Input j's quantisation, in the order quantise() reads it: two inputs a cache line.
   struct Quantiser {
     double min;
     double scale;          // res_j
     double inverse_range;  // 1 / (max_j - min_j)
-    double top;            // res_j (1 + 2^-46): r' at or above it puts r above res_j
     int resolution;
     bool divide;  // 1 / (max_j - min_j) is not a normal number: always divide
   };
@@ -120,13 +119,13 @@ class CmacAddressing {
   }
   __extension__ typedef unsigned __int128 uint128;  // GCC and Clang
 
-  // What a step reads first, in the object itself (the first n_y quantisers are in use).
+  // What every step reads (quantise), first and in the object itself; the first n_y in use.
+  alignas(64) std::array<Quantiser, max_inputs> quantisers_;
   std::size_t num_inputs_;
   int num_association_units_;
   std::size_t num_weights_;
   std::uint64_t hash_seed_;
   uint128 modulo_multiplier_ = 0;
-  std::array<Quantiser, max_inputs> quantisers_;
   std::vector<int> displacements_;          // [j * n_a + i]
   std::vector<int> units_by_displacement_;  // [j * n_a + d]: the i with d_ij = d
   std::vector<FoxInput> inputs_;

@@ -21,11 +21,10 @@ FoxTraceTable::FoxTraceTable(const EligibilityFilter& filter, double dt, std::si
   index_traces(min_buckets_);
   rebase_period_ = std::clamp<std::int64_t>(
       static_cast<std::int64_t>(std::log(1.0 / rebase_decay) / filter_.h()), 1, max_rebase_period);
-  c_pow_.resize(rebase_period_ + 1);
-  c_pow_inverse_.resize(rebase_period_ + 1);
+  powers_.resize(rebase_period_ + 1);
   for (std::int64_t n = 0; n <= rebase_period_; ++n) {
-    c_pow_[n] = c_pow(n);
-    c_pow_inverse_[n] = 1.0 / c_pow_[n];
+    powers_[n].c_n = c_pow(n);
+    powers_[n].inverse = 1.0 / powers_[n].c_n;
   }
 }
 

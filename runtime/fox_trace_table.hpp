@@ -100,11 +100,11 @@ class FoxTraceTable {
     const double s0 = dp * inverse;                                       // sum r_m c^(m-s)
     const double s1 = (dq - static_cast<double>(offset) * dp) * inverse;  // sum r_m (m-s) c^(m-s)
     weights[t.weight] += dt_ * (t.state.xi * s0 + filter_.h() * t.state.stage * s1);
-    filter_.decay(t.state, n, c_pow_[step_ - base_] * inverse);  // c^n = c^(k-B) c^-(s-B)
+    filter_.decay(t.state, n, powers_[step_ - base_].c_n * inverse);  // c^n = c^(k-B) c^-(s-B)
     t.step = step_;
     t.p = p_;
     t.q = q_;
-    t.inverse = c_pow_inverse_[step_ - base_];
+    t.inverse = powers_[step_ - base_].inverse;
   }
 
   // A weight is no longer addressed: its eligibility goes back to its trace, valid at this step
@@ -115,7 +115,7 @@ class FoxTraceTable {
     trace.step = step_;
     trace.p = p_;
     trace.q = q_;
-    trace.inverse = c_pow_inverse_[step_ - base_];
+    trace.inverse = powers_[step_ - base_].inverse;
     trace.owner = -1;
   }
 
@@ -125,10 +125,10 @@ class FoxTraceTable {
   bool end_step(double r) {
     const std::int64_t offset = step_ - base_;
     // Read in order, a line in 8 steps.
-    __builtin_prefetch(&c_pow_[std::min(offset + 16, rebase_period_)]);
-    __builtin_prefetch(&c_pow_inverse_[std::min(offset + 16, rebase_period_)]);
-    p_ += r * c_pow_[offset];
-    q_ += r * static_cast<double>(offset) * c_pow_[offset];
+    __builtin_prefetch(&powers_[std::min(offset + 8, rebase_period_)]);
+    const double c_n = powers_[offset].c_n;
+    p_ += r * c_n;
+    q_ += r * static_cast<double>(offset) * c_n;
     ++step_;
     return step_ - base_ >= rebase_period_;
   }
@@ -145,7 +145,7 @@ class FoxTraceTable {
   // A trace's state at the current step, without its training (inspection).
   EligibilityState decayed(const Trace& t) const {
     EligibilityState state = t.state;
-    filter_.decay(state, step_ - t.step, c_pow_[step_ - t.step]);
+    filter_.decay(state, step_ - t.step, powers_[step_ - t.step].c_n);
     return state;
   }
 
@@ -161,14 +161,18 @@ class FoxTraceTable {
 
   // Lazy training: at step k, P = sum_{m<k} r_m c^(m-B), Q = sum_{m<k} r_m (m-B) c^(m-B) over
   // the training signals r_m since the base step B; rebased every rebase_period_ steps. First,
-  // with the index, as what every step reads (end_step).
-  std::int64_t step_ = 0;
+  // in one cache line, as what every step reads (end_step).
+  alignas(64) std::int64_t step_ = 0;
   std::int64_t base_ = 0;
   std::int64_t rebase_period_ = 1;
   double p_ = 0.0;
   double q_ = 0.0;
-  std::vector<double> c_pow_;          // c^n, n = 0..rebase_period_, read at n = k - B
-  std::vector<double> c_pow_inverse_;  // c^-n
+  // c^n and c^-n, n = 0..rebase_period_, read at n = k - B, together: one stream of lines.
+  struct Power {
+    double c_n;
+    double inverse;
+  };
+  std::vector<Power> powers_;
 
   // The traced weights (non-negligible eligibility), compact: O(traced) memory in use, not
   // O(n_w), and an open-addressed index from weight to trace (a power of two of buckets, at

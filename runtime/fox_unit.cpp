@@ -60,7 +60,7 @@ FoxUnit::FoxUnit(std::string name, FoxConfig config)
       rising_edge_(config_.gate_trigger == FoxGateTrigger::rising_edge),
       second_order_(config_.profile == EligibilityProfile::second_order),
       num_units_(config_.num_association_units),
-      num_inputs_(config_.inputs.size()),
+      num_inputs_(static_cast<std::uint32_t>(config_.inputs.size())),
       output_min_(config_.output_min),
       output_max_(config_.output_max),
       dt_(config_.dt),
@@ -79,11 +79,11 @@ FoxUnit::FoxUnit(std::string name, FoxConfig config)
       slot_trace_(num_slots_, -1),
       cells_(config_.inputs.size() * config_.num_association_units, 0),
       changed_(config_.num_association_units),
+      untraced_units_(config_.num_association_units),
       is_changed_(config_.num_association_units, 0),
       lookahead_cells_(config_.inputs.size() * config_.inputs.size(), 0),
       active_(config_.num_association_units),
       multiplicity_(config_.num_association_units) {
-  untraced_units_.reserve(config_.num_association_units);
   double* storage = slot_storage_.data();
   slots_ = {storage, storage + num_slots_, storage + 2 * num_slots_, storage + 3 * num_slots_,
             num_slots_};
@@ -135,7 +135,7 @@ void FoxUnit::address(const double* inputs) {
     if (q == previous) continue;
     input.q = q;
     moved_inputs |= 1u << j;
-    input.direction = q > previous ? 1 : -1;
+    input.direction = static_cast<std::int8_t>(q > previous ? 1 : -1);
     const int lo = std::min(q, previous), hi = std::max(q, previous);
     if (hi - lo >= na) {
       for (int i = 0; i < na; ++i) {
@@ -274,7 +274,7 @@ void FoxUnit::take(int unit, std::uint32_t weight) {
     slots_.xi[unit] = 0.0;
     slots_.stage[unit] = 0.0;
     ++num_untraced_slots_;
-    if (untraced_units_.size() < untraced_units_.capacity()) untraced_units_.push_back(unit);
+    if (num_untraced_units_ < num_units_) untraced_units_[num_untraced_units_++] = unit;
   }
   slot_trace_[unit] = t;
   slots_.weight[unit] = weights_[weight];
@@ -351,12 +351,14 @@ void FoxUnit::learn(double error, bool gate) {
   // A weight driven for the first time since its trace was dropped is traced from now on: those
   // taken since the last drive, and, should a slot have moved meanwhile, a search for the rest.
   if (num_untraced_slots_ > 0 && drive != 0.0) {
-    for (int i : untraced_units_)
+    for (int k = 0; k < num_untraced_units_; ++k) {
+      const int i = untraced_units_[k];
       if (owner_[i] == i && slot_trace_[i] < 0) add_trace(i);
+    }
     for (int i = 0; num_untraced_slots_ > 0 && i < num_units_; ++i)
       if (owner_[i] == i && slot_trace_[i] < 0) add_trace(i);
   }
-  if (drive != 0.0) untraced_units_.clear();
+  if (drive != 0.0) num_untraced_units_ = 0;
 
   // The accumulators after this step: every traced weight not addressed now gets r's share
   // lazily from them (catch_up).

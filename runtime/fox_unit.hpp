@@ -146,8 +146,9 @@ class FoxUnit final : public Learner {
   bool rising_edge_;  // FoxGateTrigger::rising_edge
   bool second_order_;
   int num_units_;               // n_a
-  std::size_t num_inputs_;      // n_y
+  std::uint32_t num_inputs_;    // n_y
   int num_untraced_slots_ = 0;  // slots holding a weight without a trace
+  int num_untraced_units_ = 0;  // in untraced_units_
   double output_ = 0.0;
   double raw_output_ = 0.0;
   double slot_sum_ = 0.0;  // sum of multiplicity * weight after the last learn()
@@ -159,19 +160,18 @@ class FoxUnit final : public Learner {
   Slots slots_;
   SlotFilter slot_filter_;                  // the slots' step's constant coefficients
   SlotKernel train_slots_ = slot_kernel();  // the slots' step, for this CPU
-  std::vector<int> untraced_units_;  // units that took one since the last drive (n_a at most)
   // Per input, its quantum and a guess of the next quantum's change (in the direction the input
   // last moved): the unit whose cell would change and the weight it would address, hashed one
   // change ahead so that the memory of that weight and its trace is prefetched before it is
-  // needed, and the hash is not repeated when the guess comes true.
+  // needed, and the hash is not repeated when the guess comes true. Four inputs a cache line.
   struct InputStep {
     int q = 0;
-    int direction = 1;    // +1 or -1, the sign of the last change
     int guess_unit = -1;  // -1: no guess (the edge of the range)
     std::uint32_t guess_weight = 0;
+    std::int8_t direction = 1;   // +1 or -1, the sign of the last change
     bool trace_pending = false;  // the guess's trace is still to be looked up and prefetched
   };
-  std::array<InputStep, CmacAddressing::max_inputs> inputs_;  // the first n_y in use
+  alignas(64) std::array<InputStep, CmacAddressing::max_inputs> inputs_;  // the first n_y in use
   // The traced weights (non-negligible eligibility) and their lazy training.
   FoxTraceTable traces_;
   CmacAddressing addressing_;
@@ -186,6 +186,7 @@ class FoxUnit final : public Learner {
   std::vector<std::int32_t> slot_trace_;  // the held weight's position in traces_, or -1
   std::vector<int> cells_;                // p_ij of the current step, [i * n_y + j]
   std::vector<int> changed_;              // the units whose cell changed this step
+  std::vector<int> untraced_units_;       // units that took an untraced weight since the last drive
   std::vector<std::uint8_t> is_changed_;
   std::vector<int> lookahead_cells_;           // [j * n_y + j']: the guessed unit's cells
   mutable std::vector<std::uint32_t> active_;  // active_weights(), filled on demand
