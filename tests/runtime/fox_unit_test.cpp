@@ -134,48 +134,53 @@ TEST(FoxUnit, LazyTrainingEqualsEagerEquations) {
 
 // The addressed weights, kept up to date from the association units whose cell changed (and
 // the weights guessed one quantum ahead), are those of CmacAddressing::weight_indices,
-// deduplicated in the units' order with their multiplicities: for slow and fast inputs, jumps,
-// the edges of the range and a small table where units collide.
+// deduplicated in the units' order with their multiplicities: for slow and fast inputs (moves
+// of several quanta a step), jumps, the edges of the range, n_a of 20, 7 and 1, and a small
+// table where units collide.
 TEST(FoxUnit, IncrementalAddressingEqualsWeightIndices) {
-  for (std::size_t nw : {std::size_t{30}, std::size_t{100000}}) {
-    FoxConfig config;
-    config.inputs = {{-1, 1, 120}, {0, 1, 80}, {-2, 2, 33}};
-    config.num_weights = nw;
-    config.alpha2 = 0.01;
-    FoxUnit unit("f", config);
-    const CmacAddressing& cmac = unit.addressing();
-    for (int k = 0; k < 20000; ++k) {
-      const double t = k * 0.001;
-      double y[3] = {1.1 * std::sin(3.0 * t), 0.5 + 0.6 * std::cos(0.4 * t),
-                     2.5 * std::sin(40 * t)};
-      if (k % 1000 == 999) y[1] = 1.0 - y[1];  // a jump
-      unit.output(y);
-      unit.learn(0.1, k % 50 < 30);
-      if (k % 1500 == 0) unit.begin_iteration();
-      int q[3];
-      for (std::size_t j = 0; j < 3; ++j) q[j] = cmac.quantise(j, y[j]);
-      std::vector<std::uint32_t> indices(config.num_association_units);
-      cmac.weight_indices(q, indices.data());
-      std::vector<std::uint32_t> expected;
-      std::vector<int> multiplicity;
-      for (std::uint32_t w : indices) {
-        const auto at = std::find(expected.begin(), expected.end(), w);
-        if (at == expected.end()) {
-          expected.push_back(w);
-          multiplicity.push_back(1);
-        } else {
-          ++multiplicity[at - expected.begin()];
+  for (int na : {20, 7, 1})
+    for (std::size_t nw : {std::size_t{30}, std::size_t{100000}}) {
+      FoxConfig config;
+      config.inputs = {{-1, 1, 120}, {0, 1, 80}, {-2, 2, 33}, {-1, 1, 200}};
+      config.num_association_units = na;
+      config.num_weights = nw;
+      config.alpha2 = 0.01;
+      FoxUnit unit("f", config);
+      const CmacAddressing& cmac = unit.addressing();
+      for (int k = 0; k < 20000; ++k) {
+        const double t = k * 0.001;
+        // The last input moves up to 3 quanta a step, both ways.
+        double y[4] = {1.1 * std::sin(3.0 * t), 0.5 + 0.6 * std::cos(0.4 * t),
+                       2.5 * std::sin(40 * t), 1.2 * std::sin(25 * t)};
+        if (k % 1000 == 999) y[1] = 1.0 - y[1];  // a jump
+        unit.output(y);
+        unit.learn(0.1, k % 50 < 30);
+        if (k % 1500 == 0) unit.begin_iteration();
+        int q[4];
+        for (std::size_t j = 0; j < 4; ++j) q[j] = cmac.quantise(j, y[j]);
+        std::vector<std::uint32_t> indices(config.num_association_units);
+        cmac.weight_indices(q, indices.data());
+        std::vector<std::uint32_t> expected;
+        std::vector<int> multiplicity;
+        for (std::uint32_t w : indices) {
+          const auto at = std::find(expected.begin(), expected.end(), w);
+          if (at == expected.end()) {
+            expected.push_back(w);
+            multiplicity.push_back(1);
+          } else {
+            ++multiplicity[at - expected.begin()];
+          }
         }
+        if (k % 1500 == 0) continue;  // begin_iteration cleared them
+        ASSERT_TRUE(std::equal(expected.begin(), expected.end(), unit.active_weights().begin(),
+                               unit.active_weights().end()))
+            << "step " << k << ", n_a = " << na << ", n_w = " << nw;
+        ASSERT_TRUE(std::equal(multiplicity.begin(), multiplicity.end(),
+                               unit.active_multiplicity().begin(),
+                               unit.active_multiplicity().end()))
+            << "step " << k << ", n_a = " << na << ", n_w = " << nw;
       }
-      if (k % 1500 == 0) continue;  // begin_iteration cleared them
-      ASSERT_TRUE(std::equal(expected.begin(), expected.end(), unit.active_weights().begin(),
-                             unit.active_weights().end()))
-          << "step " << k << ", n_w = " << nw;
-      ASSERT_TRUE(std::equal(multiplicity.begin(), multiplicity.end(),
-                             unit.active_multiplicity().begin(), unit.active_multiplicity().end()))
-          << "step " << k << ", n_w = " << nw;
     }
-  }
 }
 
 // Weights written through weights() count: the addressed ones are read again before the next
