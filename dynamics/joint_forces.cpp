@@ -36,8 +36,11 @@ void add_joint_passive_forces(const Model& model, const Eigen::Ref<const Eigen::
     throw std::invalid_argument("add_joint_passive_forces: coulomb_velocity_scale must be > 0");
   }
   for (Eigen::Index k = 0; k < model.nv; ++k) {
-    tau[k] += -model.joint_damping[k] * v[k] +
-              coulomb_friction_force(model.joint_friction[k], v[k], options.coulomb_velocity_scale);
+    // Most coordinates (a floating base's, an unbraked ball joint's) have neither: skip the tanh.
+    const double damping = model.joint_damping[k], friction = model.joint_friction[k];
+    if (damping == 0.0 && friction == 0.0) continue;
+    tau[k] +=
+        -damping * v[k] + coulomb_friction_force(friction, v[k], options.coulomb_velocity_scale);
   }
   for (const Body& body : model.bodies) {
     const Joint& joint = body.joint;
