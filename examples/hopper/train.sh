@@ -53,7 +53,7 @@ set output "$out/${pictures}path.png"
 set size ratio -1
 set xlabel "x (m)"
 set ylabel "y (m)"
-set title "examples/hopper: iteration $last from above (grey: the ramp, up 1.5-2.7 m, top, down 3.5-4.7 m)"
+set title "hopper, iteration $last, from above (grey: the ramp; up 1.5-2.7 m, down 3.5-4.7 m)"
 set object 1 rect from 1.5,-1.2 to 4.7,1.2 fc rgb "#dddddd" behind
 set key outside right
 plot "$out/last_iteration.csv" using $cx:$cy with lines lw 2 title "body", \
