@@ -44,6 +44,7 @@ add_library(dyson_compiler STATIC
   passes/lower.cpp
   passes/lower_call.cpp
   passes/lower_expression.cpp
+  passes/lower_vector.cpp
   passes/lower_fox.cpp
   passes/lower_machine.cpp
   passes/lower_plant.cpp

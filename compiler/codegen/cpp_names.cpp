@@ -31,8 +31,11 @@ const std::set<std::string, std::less<>>& reserved() {
 std::string CppNames::mangle(const std::string& dnd_name) {
   std::string out;
   for (char c : dnd_name) {
-    if (c == '.') {
+    // A vector's element `v[2]` is `v__2`: DND names cannot contain "__" or start with a digit.
+    if (c == '.' || c == '[') {
       out += "__";
+    } else if (c == ']') {
+      continue;
     } else {
       out += c;
     }

@@ -29,6 +29,20 @@ int Module::find_parameter(std::string_view n) const {
   return -1;
 }
 
+const VectorSignal* Module::find_vector(std::string_view n) const {
+  for (const auto& v : vectors) {
+    if (v.name == n) return &v;
+  }
+  return nullptr;
+}
+
+const VectorSignal* Module::vector_of(int signal) const {
+  for (const auto& v : vectors) {
+    if (signal >= v.first && signal < v.first + v.size) return &v;
+  }
+  return nullptr;
+}
+
 std::vector<int> Module::inputs() const {
   std::vector<int> result;
   for (std::size_t i = 0; i < signals.size(); ++i) {

@@ -85,6 +85,16 @@ struct MachineDiagram {
   int parent_state = -1;
 };
 
+// A vector signal `v: real[N]`, scalarised by passes/lower into the N consecutive signals
+// `v[0]` ... `v[N-1]` from `first`: the record lets expressions and other modules' instances
+// resolve the vector by its name.
+struct VectorSignal {
+  std::string name;
+  int first = 0;
+  int size = 0;
+  SignalKind kind = SignalKind::local;
+};
+
 struct Module;
 
 struct Instance {
@@ -146,6 +156,7 @@ struct Module {
   double rate_period = 0;  // s; > 0: `rate`, its discrete blocks step at that period
   std::vector<Parameter> parameters;
   std::vector<Signal> signals;
+  std::vector<VectorSignal> vectors;
   std::vector<State> states;
   std::vector<DiscreteState> discrete_states;
   std::vector<FoxBlock> foxes;
@@ -156,7 +167,9 @@ struct Module {
 
   int find_signal(std::string_view n) const;
   int find_parameter(std::string_view n) const;
-  std::vector<int> inputs() const;  // signal indices, in declaration order
+  const VectorSignal* find_vector(std::string_view n) const;
+  const VectorSignal* vector_of(int signal) const;  // the vector a signal is an element of
+  std::vector<int> inputs() const;                  // signal indices, in declaration order
 };
 
 // A file-level `const`: a named constant expression (of constants), visible in every module.

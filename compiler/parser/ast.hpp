@@ -36,15 +36,21 @@ struct StringLiteral : x3::position_tagged {
   std::string text;
 };
 
+// v[2], inst.y[0]: one element of a vector signal (the index is a whole-number literal).
+struct Index : x3::position_tagged {
+  Path target;
+  unsigned index = 0;
+};
+
 struct Call;
 struct Unary;
 struct Conditional;
 struct Expression;
 struct VectorLiteral;
 
-using Operand = x3::variant<Number, Boolean, x3::forward_ast<Call>, Path, x3::forward_ast<Unary>,
-                            x3::forward_ast<Conditional>, x3::forward_ast<Expression>,
-                            x3::forward_ast<VectorLiteral>>;
+using Operand = x3::variant<Number, Boolean, x3::forward_ast<Call>, Index, Path,
+                            x3::forward_ast<Unary>, x3::forward_ast<Conditional>,
+                            x3::forward_ast<Expression>, x3::forward_ast<VectorLiteral>>;
 
 // One `op operand` link of a left-associative chain at one precedence level.
 struct Operation : x3::position_tagged {
@@ -66,7 +72,7 @@ struct Conditional : x3::position_tagged {
   Expression condition, if_true, if_false;
 };
 
-// [a, b, c]: so far only the breakpoints and values of lookup().
+// [a, b, c]: a vector's items, or the breakpoints and values of lookup().
 struct VectorLiteral : x3::position_tagged {
   std::vector<Expression> items;
 };
@@ -82,8 +88,10 @@ struct Call : x3::position_tagged {
   std::vector<Argument> arguments;
 };
 
+// real, bool, int; with a size (real[3]) a fixed-size vector.
 struct TypeName : x3::position_tagged {
   std::string name;
+  unsigned size = 0;  // 0: a scalar
 };
 
 struct Parameter : x3::position_tagged {
@@ -102,6 +110,7 @@ struct Declaration : x3::position_tagged {
 
 struct Equation : x3::position_tagged {
   Path target;
+  boost::optional<unsigned> index;  // `v[1] = ...`: refused by lowering (define the whole vector)
   Expression value;
 };
 

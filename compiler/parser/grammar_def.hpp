@@ -159,13 +159,24 @@ const auto add_part = [](auto& ctx) {
 };
 const auto path_def = identifier[add_part] >> *('.' > identifier[add_part]);
 
+// A whole number in brackets: a vector's size (`real[3]`) or an element's index (`v[0]`).
+struct element_count_class;
+const x3::rule<element_count_class, unsigned> element_count = "a whole number";
+const auto element_count_def = lexeme[x3::uint_ >> !(alnum | '_' | '.')];
+
 struct type_name_class : annotate_position {};
 const x3::rule<type_name_class, ast::TypeName> type_name = "a type (real, bool or int)";
 const auto set_type = [](auto& ctx) {
-  x3::_val(ctx).name = x3::_attr(ctx).name;
-  x3::_val(ctx).id_first = x3::_attr(ctx).id_first;
+  const ast::Identifier& name = boost::fusion::at_c<0>(x3::_attr(ctx));
+  x3::_val(ctx).name = name.name;
+  x3::_val(ctx).size = boost::fusion::at_c<1>(x3::_attr(ctx)).value_or(0u);
+  x3::_val(ctx).id_first = name.id_first;
 };
-const auto type_name_def = identifier[set_type];
+const auto type_name_def = (identifier >> -('[' > element_count > ']'))[set_type];
+
+struct index_class : annotate_position {};
+const x3::rule<index_class, ast::Index> index = "an element ('v[0]')";
+const auto index_def = (path >> '[') > element_count > ']';
 
 // ---------------------------------------------------------------------------------------------
 // Expressions, lowest precedence first: if-then-else, or, and, not, comparison, + -, * / %,
@@ -245,8 +256,10 @@ const auto declaring_keyword =
     lexeme[(lit("module") | "system" | "input" | "output" | "signal" | "instance" | "plant" |
             "import" | "machine" | "fox" | "const") >>
            !(alnum | '_')];
-const auto primary_def = number | boolean | conditional | call | path | ('(' > expression > ')') |
-                         vector_literal | (&declaring_keyword > not_a_name);
+// An element (`v[0]`) is tried before a plain name.
+const auto primary_def = number | boolean | conditional | call | index | path |
+                         ('(' > expression > ')') | vector_literal |
+                         (&declaring_keyword > not_a_name);
 const auto set_vector = [](auto& ctx) {
   x3::_val(ctx).items = x3::_attr(ctx);
   x3::_val(ctx).id_first = offset_of(ctx);
@@ -363,7 +376,7 @@ const auto parameters_def =
 const auto declaration_def = (keyword_string("input") | keyword_string("output") |
                               keyword_string("signal")) > identifier > -(':' > type_name) >
                              -('=' > expression) > statement_end;
-const auto equation_def = path > '=' > expression > statement_end;
+const auto equation_def = path > -('[' > element_count > ']') > '=' > expression > statement_end;
 const auto connections_def = '(' > arguments > ')';
 const auto instance_def = keyword("instance") > identifier > '=' > identifier > connections >
                           -connections > statement_end;
@@ -406,7 +419,7 @@ const auto item_def = import | constant | module;
 const auto file_def = *item > file_end;
 
 BOOST_SPIRIT_DEFINE(comment, identifier, not_a_name, time_unit, number, boolean, string_literal,
-                    path, type_name)
+                    path, element_count, type_name, index)
 BOOST_SPIRIT_DEFINE(expression, or_operation, and_expression, and_operation, not_expression,
                     not_operation, comparison, comparison_operation, additive, additive_operation,
                     multiplicative, multiplicative_operation, unary, negation, power,

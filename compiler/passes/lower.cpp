@@ -4,9 +4,12 @@
 #include "compiler/passes/lower_fox.hpp"
 #include "compiler/passes/lower_machine.hpp"
 #include "compiler/passes/lower_plant.hpp"
+#include "compiler/passes/lower_vector.hpp"
 #include "runtime/name_suggestions.hpp"
 
+#include <algorithm>
 #include <map>
+#include <utility>
 
 namespace dyson::compiler::passes {
 
@@ -96,7 +99,7 @@ void ModuleLowering::declare_parameter(const ast::Parameter& p) {
   param.name = p.name.name;
   param.location = at(p.name);
   if (p.type) {
-    auto t = parse_type(file_, *p.type, diagnostics_);
+    auto t = parse_type(file_, *p.type, diagnostics_, "parameters");
     if (!t) return;
     param.type = *t;
   }
@@ -151,7 +154,18 @@ void ModuleLowering::declare_signal(const ast::Declaration& d) {
                                   "connects it");
     return;
   }
-  module_.signals.push_back(std::move(s));
+  const int size = d.type ? static_cast<int>(d.type->size) : 0;
+  if (size == 0) {
+    module_.signals.push_back(std::move(s));
+    return;
+  }
+  // Scalarised: the elements are signals of their own, `v[0]` ... `v[N-1]`.
+  module_.vectors.push_back({s.name, static_cast<int>(module_.signals.size()), size, s.kind});
+  for (int k = 0; k < size; ++k) {
+    ir::Signal element = s;
+    element.name = s.name + "[" + std::to_string(k) + "]";
+    module_.signals.push_back(std::move(element));
+  }
 }
 
 void ModuleLowering::declare() {
@@ -223,7 +237,20 @@ void ModuleLowering::define() {
       if (d->value && index >= 0 && scope_.definitions.count(index) == 0) {
         scope_.definitions.emplace(index, PendingDefinition{&*d->value, at(*d)});
       }
+      const ir::VectorSignal* vector = module_.find_vector(d->name.name);
+      if (d->value && vector && scope_.definitions.count(vector->first) == 0) {
+        for (int k = 0; k < vector->size; ++k) {
+          scope_.definitions.emplace(vector->first + k, PendingDefinition{&*d->value, at(*d), k});
+        }
+      }
     } else if (const auto* e = boost::get<ast::Equation>(&statement)) {
+      if (e->index) {
+        diagnostics_.error(at(*e), "an equation cannot define one element ('" +
+                                       e->target.parts[0].name + "[" + std::to_string(*e->index) +
+                                       "] = ...') yet; define the whole vector, e.g. '" +
+                                       e->target.parts[0].name + " = [a, b, c];'");
+        continue;
+      }
       lower_equation(e->target, e->value, at(*e));
     }
   }
@@ -262,6 +289,25 @@ void ModuleLowering::lower_equation(const ast::Path& target, const ast::Expressi
   const auto& parts = target.parts;
   const std::string& head = parts[0].name;
   if (parts.size() == 1) {
+    if (const ir::VectorSignal* vector = module_.find_vector(head)) {
+      if (vector->kind == SignalKind::input) {
+        diagnostics_.error(at(target), "cannot define input '" + head +
+                                           "': inputs are driven by the instance that uses " +
+                                           module_.name);
+        return;
+      }
+      const auto [it, inserted] =
+          scope_.definitions.emplace(vector->first, PendingDefinition{&value, loc, 0});
+      if (!inserted) {
+        diagnostics_.error(loc, "signal '" + head + "' is driven twice");
+        diagnostics_.note(it->second.location, "it is first driven here");
+        return;
+      }
+      for (int k = 1; k < vector->size; ++k) {
+        scope_.definitions.emplace(vector->first + k, PendingDefinition{&value, loc, k});
+      }
+      return;
+    }
     const int index = module_.find_signal(head);
     if (index < 0) {
       if (module_.find_parameter(head) >= 0) {
@@ -317,11 +363,13 @@ void ModuleLowering::lower_equation(const ast::Path& target, const ast::Expressi
 void ModuleLowering::check_completeness() {
   for (std::size_t i = 0; i < module_.signals.size(); ++i) {
     const auto& s = module_.signals[i];
+    const ir::VectorSignal* vector = module_.vector_of(static_cast<int>(i));
+    if (vector && vector->first != static_cast<int>(i)) continue;  // reported once, by name
     if (s.kind != SignalKind::input && !s.definition &&
         scope_.definitions.count(static_cast<int>(i)) == 0) {
       diagnostics_.error(s.location,
                          std::string(s.kind == SignalKind::output ? "output" : "signal") + " '" +
-                             s.name + "' is never defined");
+                             (vector ? vector->name : s.name) + "' is never defined");
     }
   }
   // After an error, what is unread is more likely its consequence than a second mistake.
@@ -357,11 +405,19 @@ void ModuleLowering::warn_unused() {
     mark(f.gate);
     mark(f.hold);
   }
+  // A vector is read when any of its elements is.
+  for (const auto& v : module_.vectors) {
+    const auto first = read.begin() + v.first;
+    std::fill(first, first + v.size, std::any_of(first, first + v.size, [](bool b) { return b; }));
+  }
   for (std::size_t i = 0; i < module_.signals.size(); ++i) {
     const auto& s = module_.signals[i];
     if (read[i] || s.kind == SignalKind::output || s.name.find('.') != std::string::npos) continue;
+    const ir::VectorSignal* vector = module_.vector_of(static_cast<int>(i));
+    if (vector && vector->first != static_cast<int>(i)) continue;
     diagnostics_.warning(s.location, std::string(s.kind == SignalKind::input ? "input" : "signal") +
-                                         " '" + s.name + "' is never read");
+                                         " '" + (vector ? vector->name : s.name) +
+                                         "' is never read");
   }
 }
 
@@ -446,55 +502,85 @@ void ModuleLowering::connect_instance(ir::Instance& inst, const ast::Instance& s
     }
   }
 
-  // Inputs: by name or by position; every input must be connected.
-  const std::vector<int> input_signals = target->inputs();
+  // Inputs: by name or by position (a vector input is one port); every input must be connected.
+  struct Port {
+    std::string name;
+    int first = 0;
+    int size = 0;  // 0: a scalar
+  };
+  std::vector<Port> ports;
+  for (int s : target->inputs()) {
+    const ir::VectorSignal* vector = target->vector_of(s);
+    if (!vector) {
+      ports.push_back({target->signals[static_cast<std::size_t>(s)].name, s, 0});
+    } else if (vector->first == s) {
+      ports.push_back({vector->name, s, vector->size});
+    }
+  }
+  std::vector<bool> connected(ports.size(), false);
   for (std::size_t i = 0; i < inputs.size(); ++i) {
     const auto& a = inputs[i];
-    int signal = -1;
+    std::size_t port = i;
     if (a.name) {
-      signal = target->find_signal(a.name->name);
-      if (signal < 0 ||
-          target->signals[static_cast<std::size_t>(signal)].kind != SignalKind::input) {
+      const auto it = std::find_if(ports.begin(), ports.end(),
+                                   [&](const Port& p) { return p.name == a.name->name; });
+      if (it == ports.end()) {
         std::vector<std::string_view> names;
-        for (int s : input_signals)
-          names.push_back(target->signals[static_cast<std::size_t>(s)].name);
+        for (const auto& p : ports) names.push_back(p.name);
         diagnostics_.error(at(*a.name), target->name + " has no input '" + a.name->name + "'" +
                                             runtime::did_you_mean(a.name->name, names));
         continue;
       }
-    } else if (i < input_signals.size()) {
-      signal = input_signals[i];
-    } else {
-      diagnostics_.error(at(a), target->name + " has " + std::to_string(input_signals.size()) +
+      port = static_cast<std::size_t>(it - ports.begin());
+    } else if (i >= ports.size()) {
+      diagnostics_.error(at(a), target->name + " has " + std::to_string(ports.size()) +
                                     " inputs, but " + std::to_string(inputs.size()) +
                                     " are connected");
       break;
     }
-    auto& slot = inst.inputs[static_cast<std::size_t>(signal)];
-    if (slot) {
-      diagnostics_.error(at(a), "input '" + target->signals[static_cast<std::size_t>(signal)].name +
-                                    "' of " + what + " is connected twice");
+    const Port& p = ports[port];
+    if (connected[port]) {
+      diagnostics_.error(at(a), "input '" + p.name + "' of " + what + " is connected twice");
       continue;
     }
-    auto value = scope_.lower_signal_expression(a.value, -1);
-    if (value) {
+    if (p.size > 0) {
+      const int size = expression_size(scope_, a.value);
+      if (size < 0) continue;
+      if (size > 0 && size != p.size) {
+        diagnostics_.error(located(file_, a.value),
+                           "input '" + p.name + "' of " + what + " is a vector of " +
+                               std::to_string(p.size) + ", but a vector of " +
+                               std::to_string(size) + " is connected");
+        continue;
+      }
+    }
+    // A vector port is connected element by element (a scalar is broadcast). As before vectors,
+    // a connection with an error leaves its port unconnected.
+    bool complete = true;
+    for (int k = 0; k < std::max(p.size, 1) && complete; ++k) {
+      const int signal = p.first + k;
+      const int saved = std::exchange(scope_.element, p.size > 0 ? k : -1);
+      auto value = scope_.lower_signal_expression(a.value, -1);
+      scope_.element = saved;
+      complete = value != nullptr;
+      if (!value) break;
       const Type expected = target->signals[static_cast<std::size_t>(signal)].type;
       if (!converts_implicitly(value->type, expected)) {
         diagnostics_.error(located(file_, a.value),
-                           "input '" + target->signals[static_cast<std::size_t>(signal)].name +
-                               "' of " + what + " is " + std::string(ir::type_name(expected)) +
-                               ", but " + (value->type == Type::real ? "a real" : "an int") +
-                               " is connected");
-        continue;
+                           "input '" + p.name + "' of " + what + " is " +
+                               std::string(ir::type_name(expected)) + ", but " +
+                               (value->type == Type::real ? "a real" : "an int") + " is connected");
+        complete = false;
+        break;
       }
-      slot = value;
+      inst.inputs[static_cast<std::size_t>(signal)] = value;
     }
+    connected[port] = complete;
   }
-  for (int s : input_signals) {
-    if (!inst.inputs[static_cast<std::size_t>(s)]) {
-      diagnostics_.error(inst.location, "input '" +
-                                            target->signals[static_cast<std::size_t>(s)].name +
-                                            "' of " + what + " is not connected");
+  for (std::size_t i = 0; i < ports.size(); ++i) {
+    if (!connected[i]) {
+      diagnostics_.error(inst.location,
+                         "input '" + ports[i].name + "' of " + what + " is not connected");
     }
   }
 }
@@ -581,7 +667,7 @@ ir::Program lower(const std::vector<ParsedFile>& files, const PlantLoaders& load
       ir::ExprPtr value = scope.lower_constant(c->value, 0);
       if (!value) continue;
       if (c->type) {
-        const auto t = parse_type(*f.source, *c->type, diagnostics);
+        const auto t = parse_type(*f.source, *c->type, diagnostics, "constants");
         if (t && !converts_implicitly(value->type, *t)) {
           diagnostics.error(where, "constant '" + c->name.name + "' is " +
                                        std::string(ir::type_name(*t)) + ", but its value is " +

@@ -1,5 +1,6 @@
 #include "compiler/passes/lower_call.hpp"
 
+#include "compiler/passes/lower_vector.hpp"
 #include "runtime/name_suggestions.hpp"
 
 #include <algorithm>
@@ -55,12 +56,13 @@ class CallLowering {
     const std::string& name = c.function.name;
     if (name == "der") return derivative(c);
     if (name == "lookup") return lookup(c);
+    if (name == "sum" || name == "dot" || name == "norm") return reduction(c);
     if (const auto* b = find_block(name)) return block(c, *b, -1);
     const auto* builtin = find_function(name);
     if (!builtin) {
-      std::vector<std::string_view> names{"integrate", "der",     "lookup", "pre",
-                                          "rising",    "falling", "edge",   "hold",
-                                          "since",     "pulse",   "gate"};
+      std::vector<std::string_view> names{"integrate", "der",  "lookup", "pre",   "rising",
+                                          "falling",   "edge", "hold",   "since", "pulse",
+                                          "gate",      "sum",  "dot",    "norm"};
       for (const auto& f : kFunctions) names.push_back(f.name);
       diagnostics().error(at(c.function),
                           "unknown function '" + name + "'" + runtime::did_you_mean(name, names));
@@ -320,6 +322,56 @@ class CallLowering {
       it->second = rate->ref.index;
     }
     return ir::reference({RefKind::signal, it->second, 0}, Type::real, at(c));
+  }
+
+  // sum(v), dot(a, b), norm(v): a scalar from vectors. The arguments are lowered once per
+  // element (so blocks in them are instantiated per element) and combined left to right.
+  ExprPtr reduction(const ast::Call& c) {
+    const std::string& name = c.function.name;
+    const std::size_t arity = name == "dot" ? 2 : 1;
+    if (c.arguments.size() != arity) {
+      diagnostics().error(at(c.function), name + "() takes " + std::to_string(arity) + " argument" +
+                                              (arity == 1 ? "" : "s") + ", but " +
+                                              std::to_string(c.arguments.size()) + " are given");
+      return nullptr;
+    }
+    int size = 0;
+    for (const auto& a : c.arguments) {
+      if (a.name) {
+        diagnostics().error(at(*a.name), name + "() takes no named arguments");
+        return nullptr;
+      }
+      const int n = expression_size(scope_, a.value);
+      if (n < 0) return nullptr;
+      if (n > 0 && size > 0 && n != size) {
+        diagnostics().error(at(c.function), "dot() of vectors of different sizes, " +
+                                                std::to_string(size) + " and " + std::to_string(n));
+        return nullptr;
+      }
+      size = std::max(size, n);
+    }
+    const SourceLocation where = at(c.function);
+    ExprPtr total;
+    // A scalar argument is one term, in the element context around the call.
+    for (int k = 0; k < std::max(size, 1); ++k) {
+      const int saved = std::exchange(scope_.element, size > 0 ? k : scope_.element);
+      std::vector<ExprPtr> terms;
+      for (const auto& a : c.arguments) terms.push_back(expression(a.value));
+      scope_.element = saved;
+      for (const auto& t : terms) {
+        if (!t) return nullptr;
+      }
+      if (name != "sum" && terms[0]->type == Type::boolean) {
+        diagnostics().error(at(c.arguments[0]), name + "() needs numbers, not bools");
+        return nullptr;
+      }
+      ExprPtr term = name == "sum"   ? terms[0]
+                     : name == "dot" ? ir::binary(Op::multiply, terms[0], terms[1], where)
+                                     : ir::binary(Op::multiply, terms[0], terms[0], where);
+      total = total ? ir::binary(Op::add, total, term, where) : term;
+    }
+    if (name == "norm") return ir::call(ir::Function::sqrt, {total}, where);
+    return total;
   }
 
   // The value of a constant expression of numbers (no parameters), or nullopt.

@@ -2,6 +2,7 @@
 
 #include "compiler/passes/lower_call.hpp"
 #include "compiler/passes/lower_plant.hpp"
+#include "compiler/passes/lower_vector.hpp"
 #include "runtime/name_suggestions.hpp"
 
 #include <algorithm>
@@ -23,7 +24,13 @@ SourceLocation located(const SourceFile& file, const x3::position_tagged& node) 
 }
 
 std::optional<Type> parse_type(const SourceFile& file, const ast::TypeName& name,
-                               Diagnostics& diagnostics) {
+                               Diagnostics& diagnostics, const char* what) {
+  if (name.size > 0 && what) {
+    diagnostics.error(located(file, name), std::string("vector types are not supported for ") +
+                                               what + " yet; only inputs, outputs and signals " +
+                                               "can be vectors ('signal v: real[3];')");
+    return std::nullopt;
+  }
   if (name.name == "real") return Type::real;
   if (name.name == "bool") return Type::boolean;
   if (name.name == "int") return Type::integer;
@@ -149,11 +156,48 @@ class ExpressionLowering {
   }
   ExprPtr node(const x3::forward_ast<ast::Expression>& e) { return expression(e.get()); }
 
+  // In element context k a vector literal is its item k; elsewhere a scalar is needed.
   ExprPtr node(const x3::forward_ast<ast::VectorLiteral>& v) {
-    diagnostics().error(at(v.get()),
-                        "a vector can only be an argument of lookup() so far "
-                        "(vector signals are designed: docs/language.md)");
-    return nullptr;
+    const auto& items = v.get().items;
+    const int k = scope_.element;
+    if (k < 0) {
+      diagnostics().error(
+          at(v.get()),
+          "a vector where a scalar is needed: a vector literal can define a "
+          "vector signal ('signal v: real[" +
+              std::to_string(items.size()) +
+              "] = [...];'), or be an argument of lookup(), sum(), dot() or norm()");
+      return nullptr;
+    }
+    if (static_cast<std::size_t>(k) >= items.size()) {
+      diagnostics().error(at(v.get()), "this vector has " + std::to_string(items.size()) +
+                                           " items, but element " + std::to_string(k) +
+                                           " is needed");
+      return nullptr;
+    }
+    return expression(items[static_cast<std::size_t>(k)]);
+  }
+
+  // v[k], inst.y[k]: one element, whatever the element context.
+  ExprPtr node(const ast::Index& index) {
+    const SourceLocation where = at(index);
+    const std::string written = spelled(index.target);
+    const auto vector = find_vector(index.target);
+    if (!vector.vector) {
+      diagnostics().error(where, "'" + written + "' is not a vector, so it has no element [" +
+                                     std::to_string(index.index) + "]");
+      return nullptr;
+    }
+    if (index.index >= static_cast<unsigned>(vector.vector->size)) {
+      const std::string last = std::to_string(vector.vector->size - 1);
+      diagnostics().error(where, "index " + std::to_string(index.index) + " is out of range: '" +
+                                     written + "' has " + std::to_string(vector.vector->size) +
+                                     " elements, " + written + "[0] to " + written + "[" + last +
+                                     "]");
+      return nullptr;
+    }
+    if (constant_mode()) return not_constant(where, written);
+    return element(vector, static_cast<int>(index.index), where);
   }
 
   ExprPtr node(const x3::forward_ast<ast::Unary>& u_ast) {
@@ -185,10 +229,73 @@ class ExpressionLowering {
     return lower_call(scope_, c.get(), target_, parameter_limit_);
   }
 
+  // A vector of this module (instance < 0) or an output vector of one of its instances.
+  struct VectorName {
+    const ir::VectorSignal* vector = nullptr;
+    int instance = -1;
+  };
+  VectorName find_vector(const ast::Path& p) const {
+    const ir::Module& m = scope_.module_;
+    const std::string& head = p.parts[0].name;
+    if (p.parts.size() == 1) {
+      if (scope_.local_names.count(head)) return {};
+      return {m.find_vector(head), -1};
+    }
+    if (p.parts.size() == 2 && !scope_.member_blocks.count(head)) {
+      if (const int inst = scope_.find_instance(head); inst >= 0) {
+        const ir::Module& target = *m.instances[static_cast<std::size_t>(inst)].module;
+        const ir::VectorSignal* v = target.find_vector(p.parts[1].name);
+        if (v && v->kind == SignalKind::output) return {v, inst};
+      }
+    }
+    return {};
+  }
+
+  static std::string spelled(const ast::Path& p) {
+    std::string out = p.parts[0].name;
+    for (std::size_t i = 1; i < p.parts.size(); ++i) out += "." + p.parts[i].name;
+    return out;
+  }
+
+  ExprPtr element(const VectorName& v, int k, SourceLocation where) {
+    const int signal = v.vector->first + k;
+    if (v.instance < 0) {
+      return ir::reference({RefKind::signal, signal, 0}, scope_.signal_type(signal), where);
+    }
+    const ir::Module& target =
+        *scope_.module_.instances[static_cast<std::size_t>(v.instance)].module;
+    return ir::reference({RefKind::instance_output, v.instance, signal},
+                         target.signals[static_cast<std::size_t>(signal)].type, where);
+  }
+
   ExprPtr node(const ast::Path& p) {
     const SourceLocation where = at(p);
     const std::string& head = p.parts[0].name;
     ir::Module& m = scope_.module_;
+    if (const auto vector = find_vector(p); vector.vector) {
+      const std::string written = spelled(p);
+      if (constant_mode()) return not_constant(where, written);
+      const int k = scope_.element;
+      if (k < 0) {
+        const ir::Module& owner =
+            vector.instance < 0 ? m
+                                : *m.instances[static_cast<std::size_t>(vector.instance)].module;
+        const Type type = owner.signals[static_cast<std::size_t>(vector.vector->first)].type;
+        diagnostics().error(
+            where, "'" + written + "' is a vector (" + std::string(ir::type_name(type)) + "[" +
+                       std::to_string(vector.vector->size) +
+                       "]) where a scalar is needed; take one element ('" + written +
+                       "[0]') or reduce it ('sum(" + written + ")', 'norm(" + written + ")')");
+        return nullptr;
+      }
+      if (k >= vector.vector->size) {
+        diagnostics().error(where, "'" + written + "' has " + std::to_string(vector.vector->size) +
+                                       " elements, but element " + std::to_string(k) +
+                                       " is needed");
+        return nullptr;
+      }
+      return element(vector, k, where);
+    }
     if (p.parts.size() == 1) {
       if (head == "pi") return ir::constant(std::numbers::pi, Type::real, where);
       if (const auto local = scope_.local_names.find(head); local != scope_.local_names.end()) {
@@ -316,17 +423,30 @@ void Scope::define(int signal) {
   const auto it = definitions.find(signal);
   if (it == definitions.end()) return;
   in_progress_.insert(signal);
-  // A module signal's definition does not see the locals of a machine being lowered.
+  // A module signal's definition does not see the locals of a machine being lowered, and is
+  // lowered in its own element context.
   auto locals = std::exchange(local_names, {});
   auto machine = std::exchange(active_machine, {});
-  ExpressionLowering lowering(*this, signal, -1);
-  ExprPtr value = lowering.definition(*it->second.value);
+  const int outer_element = std::exchange(element, it->second.element);
+  ExprPtr value;
+  if (check_size(signal, it->second)) {
+    ExpressionLowering lowering(*this, signal, -1);
+    value = lowering.definition(*it->second.value);
+  }
   local_names = std::move(locals);
   active_machine = std::move(machine);
+  element = outer_element;
   in_progress_.erase(signal);
   done_.insert(signal);
+  // A vector's elements share one definition: its first error is reported once, not per element.
+  const ir::VectorSignal* vector = module_.vector_of(signal);
+  if (vector && !value) vector_sizes_ok_[vector->first] = false;
   if (!value) return;
   ir::Signal& s = module_.signals[static_cast<std::size_t>(signal)];
+  if (vector && (s.type == Type::boolean ? value->type != Type::boolean
+                                         : !converts_implicitly(value->type, s.type))) {
+    vector_sizes_ok_[vector->first] = false;
+  }
   if (untyped.count(signal)) {
     s.type = value->type;
   } else if (s.type == Type::boolean && value->type != Type::boolean) {
@@ -343,6 +463,46 @@ void Scope::define(int signal) {
   }
   s.definition = value;
   s.definition_location = it->second.location;
+}
+
+// A scalar signal needs a scalar definition; a vector one a vector of its size, or a scalar
+// (broadcast). A vector is checked once, when its first element is lowered.
+bool Scope::check_size(int signal, const PendingDefinition& pending) {
+  const ir::VectorSignal* vector = module_.vector_of(signal);
+  if (vector) {
+    if (const auto known = vector_sizes_ok_.find(vector->first); known != vector_sizes_ok_.end()) {
+      return known->second;
+    }
+  }
+  const int size = expression_size(*this, *pending.value);
+  bool ok = size >= 0;
+  const ir::Signal& s = module_.signals[static_cast<std::size_t>(signal)];
+  const std::string type(ir::type_name(s.type));
+  if (ok && !vector && size > 0) {
+    ok = false;
+    if (untyped.count(signal)) {
+      diagnostics_.error(pending.location, "signal '" + s.name + "' is defined by a vector of " +
+                                               std::to_string(size) +
+                                               ": a vector signal needs its type written, e.g. "
+                                               "'signal " +
+                                               s.name + ": real[" + std::to_string(size) +
+                                               "] = ...;'");
+    } else {
+      diagnostics_.error(pending.location, "'" + s.name + "' is " + type +
+                                               ", but its definition is a vector of " +
+                                               std::to_string(size) +
+                                               "; take one element ('v[0]') or reduce it "
+                                               "('sum(v)', 'norm(v)')");
+    }
+  }
+  if (ok && vector && size > 0 && size != vector->size) {
+    ok = false;
+    diagnostics_.error(pending.location,
+                       "'" + vector->name + "' is " + type + "[" + std::to_string(vector->size) +
+                           "], but its definition is a vector of " + std::to_string(size));
+  }
+  if (vector) vector_sizes_ok_[vector->first] = ok;
+  return ok;
 }
 
 Type Scope::signal_type(int signal) {

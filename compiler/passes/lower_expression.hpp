@@ -16,8 +16,10 @@ namespace dyson::compiler::passes {
 namespace x3 = boost::spirit::x3;
 
 SourceLocation located(const SourceFile& file, const x3::position_tagged& node);
+// The element type of `name`; a vector type (`real[3]`) is refused unless `vector_allowed`
+// (inputs, outputs and signals: `what` names the others in the message).
 std::optional<ir::Type> parse_type(const SourceFile& file, const ast::TypeName& name,
-                                   Diagnostics& diagnostics);
+                                   Diagnostics& diagnostics, const char* what = nullptr);
 
 class PlantBinding;  // lower_plant.hpp
 // Whether a value of type `from` may stand where `to` is declared: bool and int count as reals,
@@ -32,6 +34,7 @@ const ast::Operand* innermost(const ast::Expression& e);
 struct PendingDefinition {
   const ast::Expression* value;
   SourceLocation location;  // the equation
+  int element = -1;         // >= 0: the signal is element `element` of a vector defined by value
 };
 
 class Scope {
@@ -53,6 +56,9 @@ class Scope {
   std::set<std::string, std::less<>> private_members;
   std::map<std::string, int, std::less<>> local_names;
   std::string active_machine;
+  // The element being lowered (>= 0) while a vector's definition is lowered once per element:
+  // a vector name then means that element, a vector literal that item (docs/language.md).
+  int element = -1;
 
   // Sets a signal's definition directly (blocks built from several pieces, like machines).
   void set_definition(int signal, ir::ExprPtr value, SourceLocation where);
@@ -69,13 +75,17 @@ class Scope {
 
  private:
   friend class ExpressionLowering;
-  friend class CallLowering;  // lower_call.cpp
+  friend class CallLowering;   // lower_call.cpp
+  friend class SizeInference;  // lower_vector.cpp
   ir::Type signal_type(int signal);
 
   const SourceFile& file_;
   ir::Module& module_;
   Diagnostics& diagnostics_;
+  bool check_size(int signal, const PendingDefinition& pending);
+
   std::set<int> in_progress_;
+  std::map<int, bool> vector_sizes_ok_;  // per vector (its first signal): its definition's size
   std::set<int> done_;
   std::map<int, int> derivative_signals_;  // continuous state -> its `x.der` signal
   int hidden_blocks_ = 0;

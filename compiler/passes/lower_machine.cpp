@@ -85,7 +85,7 @@ void declare_machine(const SourceFile& file, const ast::Machine& syntax, ir::Mod
                                                         " " + member.name.name + ": real;'");
       continue;
     }
-    auto type = parse_type(file, *member.type, diagnostics);
+    auto type = parse_type(file, *member.type, diagnostics, "machine members");
     if (!type) continue;
     if (member.name.name == "time" || member.name.name == "pi") {
       diagnostics.error(located(file, member.name),
@@ -454,6 +454,11 @@ class MachineDefinition {
   void check_targets() {
     auto check = [&](const ast::Equation& e, const char* how) {
       const auto& parts = e.target.parts;
+      if (e.index) {
+        diagnostics_.error(at(e.target), "machine members are scalars: '" + parts[0].name + "[" +
+                                             std::to_string(*e.index) + "]' cannot be assigned");
+        return;
+      }
       bool is_member = false;
       for (const auto& m : syntax_.members) {
         is_member |= m.kind != "input" && parts.size() == 1 && parts[0].name == m.name.name;
