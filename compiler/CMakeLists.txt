@@ -46,6 +46,7 @@ add_library(dyson_compiler STATIC
   passes/lower_expression.cpp
   passes/lower_vector.cpp
   passes/lower_fox.cpp
+  passes/lower_instance.cpp
   passes/lower_machine.cpp
   passes/lower_plant.cpp
   passes/elaborate.cpp

@@ -1,0 +1,153 @@
+#include "compiler/passes/lower_instance.hpp"
+
+#include "compiler/passes/lower_vector.hpp"
+#include "runtime/name_suggestions.hpp"
+
+#include <algorithm>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace dyson::compiler::passes {
+
+using ir::SignalKind;
+using ir::Type;
+
+void connect_instance(const SourceFile& file, Scope& scope, const ir::Module& parent,
+                      ir::Instance& inst, const ast::Instance& syntax, Diagnostics& diagnostics) {
+  auto at = [&](const x3::position_tagged& node) { return located(file, node); };
+  const ir::Module* target = inst.module;
+  inst.parameters.resize(target->parameters.size());
+  inst.inputs.resize(target->signals.size());
+  const std::vector<ast::Argument>& parameters =
+      syntax.second ? syntax.first : std::vector<ast::Argument>{};
+  const std::vector<ast::Argument>& inputs = syntax.second ? *syntax.second : syntax.first;
+  const std::string what = inst.name + " (" + target->name + ")";
+
+  // Parameters: by name or by position; missing ones take the module's default.
+  for (std::size_t i = 0; i < parameters.size(); ++i) {
+    const auto& a = parameters[i];
+    int index = static_cast<int>(i);
+    if (a.name) {
+      index = target->find_parameter(a.name->name);
+      if (index < 0) {
+        std::vector<std::string_view> names;
+        for (const auto& p : target->parameters) names.push_back(p.name);
+        diagnostics.error(at(*a.name), target->name + " has no parameter '" + a.name->name + "'" +
+                                           runtime::did_you_mean(a.name->name, names));
+        continue;
+      }
+    } else if (index >= static_cast<int>(target->parameters.size())) {
+      diagnostics.error(at(a), target->name + " takes " +
+                                   std::to_string(target->parameters.size()) + " parameters, but " +
+                                   std::to_string(parameters.size()) + " are given");
+      break;
+    }
+    auto& slot = inst.parameters[static_cast<std::size_t>(index)];
+    if (slot) {
+      diagnostics.error(at(a), "parameter '" +
+                                   target->parameters[static_cast<std::size_t>(index)].name +
+                                   "' of " + what + " is given twice");
+      continue;
+    }
+    slot = scope.lower_constant(a.value, static_cast<int>(parent.parameters.size()));
+    const auto& param = target->parameters[static_cast<std::size_t>(index)];
+    if (slot && !converts_implicitly(slot->type, param.type)) {
+      diagnostics.error(located(file, a.value),
+                        "parameter '" + param.name + "' of " + what + " is " +
+                            std::string(ir::type_name(param.type)) + ", but this is " +
+                            std::string(ir::type_name(slot->type)));
+      slot = ir::constant(0, param.type, slot->location);  // reported; not missing either
+    }
+  }
+  for (std::size_t i = 0; i < target->parameters.size(); ++i) {
+    if (!inst.parameters[i] && !target->parameters[i].default_value) {
+      diagnostics.error(inst.location, "instance " + what + " needs parameter '" +
+                                           target->parameters[i].name + "' (it has no default)");
+    }
+  }
+
+  // Inputs: by name or by position (a vector input is one port); every input must be connected.
+  struct Port {
+    std::string name;
+    int first = 0;
+    int size = 0;  // 0: a scalar
+  };
+  std::vector<Port> ports;
+  for (int s : target->inputs()) {
+    const ir::VectorSignal* vector = target->vector_of(s);
+    if (!vector) {
+      ports.push_back({target->signals[static_cast<std::size_t>(s)].name, s, 0});
+    } else if (vector->first == s) {
+      ports.push_back({vector->name, s, vector->size});
+    }
+  }
+  std::vector<bool> connected(ports.size(), false);
+  for (std::size_t i = 0; i < inputs.size(); ++i) {
+    const auto& a = inputs[i];
+    std::size_t port = i;
+    if (a.name) {
+      const auto it = std::find_if(ports.begin(), ports.end(),
+                                   [&](const Port& p) { return p.name == a.name->name; });
+      if (it == ports.end()) {
+        std::vector<std::string_view> names;
+        for (const auto& p : ports) names.push_back(p.name);
+        diagnostics.error(at(*a.name), target->name + " has no input '" + a.name->name + "'" +
+                                           runtime::did_you_mean(a.name->name, names));
+        continue;
+      }
+      port = static_cast<std::size_t>(it - ports.begin());
+    } else if (i >= ports.size()) {
+      diagnostics.error(at(a), target->name + " has " + std::to_string(ports.size()) +
+                                   " inputs, but " + std::to_string(inputs.size()) +
+                                   " are connected");
+      break;
+    }
+    const Port& p = ports[port];
+    if (connected[port]) {
+      diagnostics.error(at(a), "input '" + p.name + "' of " + what + " is connected twice");
+      continue;
+    }
+    if (p.size > 0) {
+      const int size = expression_size(scope, a.value);
+      if (size < 0) continue;
+      if (size > 0 && size != p.size) {
+        diagnostics.error(located(file, a.value), "input '" + p.name + "' of " + what +
+                                                      " is a vector of " + std::to_string(p.size) +
+                                                      ", but a vector of " + std::to_string(size) +
+                                                      " is connected");
+        continue;
+      }
+    }
+    // A vector port is connected element by element (a scalar is broadcast). As before vectors,
+    // a connection with an error leaves its port unconnected.
+    bool complete = true;
+    for (int k = 0; k < std::max(p.size, 1) && complete; ++k) {
+      const int signal = p.first + k;
+      const int saved = std::exchange(scope.element, p.size > 0 ? k : -1);
+      auto value = scope.lower_signal_expression(a.value, -1);
+      scope.element = saved;
+      complete = value != nullptr;
+      if (!value) break;
+      const Type expected = target->signals[static_cast<std::size_t>(signal)].type;
+      if (!converts_implicitly(value->type, expected)) {
+        diagnostics.error(located(file, a.value),
+                          "input '" + p.name + "' of " + what + " is " +
+                              std::string(ir::type_name(expected)) + ", but " +
+                              (value->type == Type::real ? "a real" : "an int") + " is connected");
+        complete = false;
+        break;
+      }
+      inst.inputs[static_cast<std::size_t>(signal)] = value;
+    }
+    connected[port] = complete;
+  }
+  for (std::size_t i = 0; i < ports.size(); ++i) {
+    if (!connected[i]) {
+      diagnostics.error(inst.location,
+                        "input '" + ports[i].name + "' of " + what + " is not connected");
+    }
+  }
+}
+
+}  // namespace dyson::compiler::passes
