@@ -527,3 +527,48 @@ TEST(Trace, LookupTableInterpolatesAndClamps) {
 }
 
 }  // namespace
+
+namespace {
+
+using dyson::test_support::read_trace;
+using dyson::test_support::WorkDirectory;
+
+// Vector signals are scalarised element by element: a 2-D oscillator written with vectors
+// follows cos/sin per element, its reductions keep |p| = 1 and p.q = 0, and vector instance
+// ports connect positionally and by name (a scalar broadcast to a vector port).
+TEST(Trace, VectorOscillatorFollowsCosineAndSine) {
+  WorkDirectory work;
+  const auto trace_file = work.file("vectors.csv");
+  const auto run = work.run("tests/compiler/trace/vector_oscillator.dnd",
+                            {"--until", "5", "--dt", "0.001", "--trace", trace_file.string()});
+  ASSERT_EQ(run.exit_code, 0) << run.stderr_text;
+  const auto trace = read_trace(trace_file);
+  const auto time = trace.column("time");
+  const auto p0 = trace.column("p[0]"), p1 = trace.column("p[1]");
+  const auto q0 = trace.column("q[0]"), q1 = trace.column("q[1]");
+  const auto radius = trace.column("radius"), pq = trace.column("pq");
+  const auto energy = trace.column("energy"), total = trace.column("total");
+  const auto ahead0 = trace.column("ahead[0]"), ahead1 = trace.column("ahead[1]");
+  const auto y1 = trace.column("y1"), twice0 = trace.column("twice[0]");
+  const auto n_y0 = trace.column("n.y[0]"), n_y1 = trace.column("n.y[1]");
+  ASSERT_EQ(time.size(), 5001u);
+  for (std::size_t i = 0; i < time.size(); ++i) {
+    const double t = time[i], c = std::cos(t), s = std::sin(t);
+    ASSERT_NEAR(p0[i], c, 1e-9) << "t = " << t;
+    ASSERT_NEAR(p1[i], s, 1e-9) << "t = " << t;
+    ASSERT_NEAR(q0[i], -s, 1e-9) << "t = " << t;
+    ASSERT_NEAR(q1[i], c, 1e-9) << "t = " << t;
+    ASSERT_NEAR(radius[i], 1.0, 1e-9) << "t = " << t;
+    ASSERT_NEAR(pq[i], 0.0, 1e-9) << "t = " << t;
+    ASSERT_NEAR(energy[i], 2.0, 1e-9) << "t = " << t;
+    ASSERT_NEAR(total[i], c + s, 1e-9) << "t = " << t;
+    ASSERT_EQ(ahead0[i], p0[i] > 0 ? 1.0 : 0.0) << "t = " << t;
+    ASSERT_EQ(ahead1[i], p1[i] > 0.5 ? 1.0 : 0.0) << "t = " << t;
+    ASSERT_NEAR(y1[i], 2 * q1[i] + 1, 1e-12) << "t = " << t;
+    ASSERT_NEAR(twice0[i], 2 * q0[i], 1e-12) << "t = " << t;
+    ASSERT_EQ(n_y0[i], 3.0);
+    ASSERT_EQ(n_y1[i], 3.0);
+  }
+}
+
+}  // namespace
