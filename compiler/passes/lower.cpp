@@ -2,10 +2,12 @@
 
 #include "compiler/passes/lower_expression.hpp"
 #include "compiler/passes/lower_fox.hpp"
+#include "compiler/passes/lower_instance.hpp"
 #include "compiler/passes/lower_machine.hpp"
 #include "compiler/passes/lower_plant.hpp"
 #include "runtime/name_suggestions.hpp"
 
+#include <algorithm>
 #include <map>
 
 namespace dyson::compiler::passes {
@@ -44,7 +46,6 @@ class ModuleLowering {
   void declare_rate(const ast::Number& rate);
   void declare_signal(const ast::Declaration& d);
   void declare_instance(const ast::Instance& syntax);
-  void connect_instance(ir::Instance& inst, const ast::Instance& syntax);
   void lower_plant(const ast::Plant& syntax);
   void lower_equation(const ast::Path& target, const ast::Expression& value, SourceLocation loc);
   void check_completeness();
@@ -96,7 +97,7 @@ void ModuleLowering::declare_parameter(const ast::Parameter& p) {
   param.name = p.name.name;
   param.location = at(p.name);
   if (p.type) {
-    auto t = parse_type(file_, *p.type, diagnostics_);
+    auto t = parse_type(file_, *p.type, diagnostics_, "parameters");
     if (!t) return;
     param.type = *t;
   }
@@ -151,7 +152,18 @@ void ModuleLowering::declare_signal(const ast::Declaration& d) {
                                   "connects it");
     return;
   }
-  module_.signals.push_back(std::move(s));
+  const int size = d.type ? static_cast<int>(d.type->size) : 0;
+  if (size == 0) {
+    module_.signals.push_back(std::move(s));
+    return;
+  }
+  // Scalarised: the elements are signals of their own, `v[0]` ... `v[N-1]`.
+  module_.vectors.push_back({s.name, static_cast<int>(module_.signals.size()), size, s.kind});
+  for (int k = 0; k < size; ++k) {
+    ir::Signal element = s;
+    element.name = s.name + "[" + std::to_string(k) + "]";
+    module_.signals.push_back(std::move(element));
+  }
 }
 
 void ModuleLowering::declare() {
@@ -223,12 +235,26 @@ void ModuleLowering::define() {
       if (d->value && index >= 0 && scope_.definitions.count(index) == 0) {
         scope_.definitions.emplace(index, PendingDefinition{&*d->value, at(*d)});
       }
+      const ir::VectorSignal* vector = module_.find_vector(d->name.name);
+      if (d->value && vector && scope_.definitions.count(vector->first) == 0) {
+        for (int k = 0; k < vector->size; ++k) {
+          scope_.definitions.emplace(vector->first + k, PendingDefinition{&*d->value, at(*d), k});
+        }
+      }
     } else if (const auto* e = boost::get<ast::Equation>(&statement)) {
+      if (e->index) {
+        diagnostics_.error(at(*e), "an equation cannot define one element ('" +
+                                       e->target.parts[0].name + "[" + std::to_string(*e->index) +
+                                       "] = ...') yet; define the whole vector, e.g. '" +
+                                       e->target.parts[0].name + " = [a, b, c];'");
+        continue;
+      }
       lower_equation(e->target, e->value, at(*e));
     }
   }
   for (std::size_t i = 0; i < instance_syntax.size(); ++i) {
-    connect_instance(module_.instances[i], *instance_syntax[i]);
+    connect_instance(file_, scope_, module_, module_.instances[i], *instance_syntax[i],
+                     diagnostics_);
   }
   for (const auto& statement : syntax_.body) {
     if (const auto* m = boost::get<ast::Machine>(&statement)) {
@@ -262,6 +288,25 @@ void ModuleLowering::lower_equation(const ast::Path& target, const ast::Expressi
   const auto& parts = target.parts;
   const std::string& head = parts[0].name;
   if (parts.size() == 1) {
+    if (const ir::VectorSignal* vector = module_.find_vector(head)) {
+      if (vector->kind == SignalKind::input) {
+        diagnostics_.error(at(target), "cannot define input '" + head +
+                                           "': inputs are driven by the instance that uses " +
+                                           module_.name);
+        return;
+      }
+      const auto [it, inserted] =
+          scope_.definitions.emplace(vector->first, PendingDefinition{&value, loc, 0});
+      if (!inserted) {
+        diagnostics_.error(loc, "signal '" + head + "' is driven twice");
+        diagnostics_.note(it->second.location, "it is first driven here");
+        return;
+      }
+      for (int k = 1; k < vector->size; ++k) {
+        scope_.definitions.emplace(vector->first + k, PendingDefinition{&value, loc, k});
+      }
+      return;
+    }
     const int index = module_.find_signal(head);
     if (index < 0) {
       if (module_.find_parameter(head) >= 0) {
@@ -317,11 +362,13 @@ void ModuleLowering::lower_equation(const ast::Path& target, const ast::Expressi
 void ModuleLowering::check_completeness() {
   for (std::size_t i = 0; i < module_.signals.size(); ++i) {
     const auto& s = module_.signals[i];
+    const ir::VectorSignal* vector = module_.vector_of(static_cast<int>(i));
+    if (vector && vector->first != static_cast<int>(i)) continue;  // reported once, by name
     if (s.kind != SignalKind::input && !s.definition &&
         scope_.definitions.count(static_cast<int>(i)) == 0) {
       diagnostics_.error(s.location,
                          std::string(s.kind == SignalKind::output ? "output" : "signal") + " '" +
-                             s.name + "' is never defined");
+                             (vector ? vector->name : s.name) + "' is never defined");
     }
   }
   // After an error, what is unread is more likely its consequence than a second mistake.
@@ -357,11 +404,19 @@ void ModuleLowering::warn_unused() {
     mark(f.gate);
     mark(f.hold);
   }
+  // A vector is read when any of its elements is.
+  for (const auto& v : module_.vectors) {
+    const auto first = read.begin() + v.first;
+    std::fill(first, first + v.size, std::any_of(first, first + v.size, [](bool b) { return b; }));
+  }
   for (std::size_t i = 0; i < module_.signals.size(); ++i) {
     const auto& s = module_.signals[i];
     if (read[i] || s.kind == SignalKind::output || s.name.find('.') != std::string::npos) continue;
+    const ir::VectorSignal* vector = module_.vector_of(static_cast<int>(i));
+    if (vector && vector->first != static_cast<int>(i)) continue;
     diagnostics_.warning(s.location, std::string(s.kind == SignalKind::input ? "input" : "signal") +
-                                         " '" + s.name + "' is never read");
+                                         " '" + (vector ? vector->name : s.name) +
+                                         "' is never read");
   }
 }
 
@@ -392,111 +447,6 @@ void ModuleLowering::declare_instance(const ast::Instance& syntax) {
   inst.module = target;
   inst.location = at(syntax.name);
   module_.instances.push_back(std::move(inst));
-}
-
-void ModuleLowering::connect_instance(ir::Instance& inst, const ast::Instance& syntax) {
-  const ir::Module* target = inst.module;
-  inst.parameters.resize(target->parameters.size());
-  inst.inputs.resize(target->signals.size());
-  const std::vector<ast::Argument>& parameters =
-      syntax.second ? syntax.first : std::vector<ast::Argument>{};
-  const std::vector<ast::Argument>& inputs = syntax.second ? *syntax.second : syntax.first;
-  const std::string what = inst.name + " (" + target->name + ")";
-
-  // Parameters: by name or by position; missing ones take the module's default.
-  for (std::size_t i = 0; i < parameters.size(); ++i) {
-    const auto& a = parameters[i];
-    int index = static_cast<int>(i);
-    if (a.name) {
-      index = target->find_parameter(a.name->name);
-      if (index < 0) {
-        std::vector<std::string_view> names;
-        for (const auto& p : target->parameters) names.push_back(p.name);
-        diagnostics_.error(at(*a.name), target->name + " has no parameter '" + a.name->name + "'" +
-                                            runtime::did_you_mean(a.name->name, names));
-        continue;
-      }
-    } else if (index >= static_cast<int>(target->parameters.size())) {
-      diagnostics_.error(
-          at(a), target->name + " takes " + std::to_string(target->parameters.size()) +
-                     " parameters, but " + std::to_string(parameters.size()) + " are given");
-      break;
-    }
-    auto& slot = inst.parameters[static_cast<std::size_t>(index)];
-    if (slot) {
-      diagnostics_.error(at(a), "parameter '" +
-                                    target->parameters[static_cast<std::size_t>(index)].name +
-                                    "' of " + what + " is given twice");
-      continue;
-    }
-    slot = scope_.lower_constant(a.value, static_cast<int>(module_.parameters.size()));
-    const auto& param = target->parameters[static_cast<std::size_t>(index)];
-    if (slot && !converts_implicitly(slot->type, param.type)) {
-      diagnostics_.error(located(file_, a.value),
-                         "parameter '" + param.name + "' of " + what + " is " +
-                             std::string(ir::type_name(param.type)) + ", but this is " +
-                             std::string(ir::type_name(slot->type)));
-      slot = ir::constant(0, param.type, slot->location);  // reported; not missing either
-    }
-  }
-  for (std::size_t i = 0; i < target->parameters.size(); ++i) {
-    if (!inst.parameters[i] && !target->parameters[i].default_value) {
-      diagnostics_.error(inst.location, "instance " + what + " needs parameter '" +
-                                            target->parameters[i].name + "' (it has no default)");
-    }
-  }
-
-  // Inputs: by name or by position; every input must be connected.
-  const std::vector<int> input_signals = target->inputs();
-  for (std::size_t i = 0; i < inputs.size(); ++i) {
-    const auto& a = inputs[i];
-    int signal = -1;
-    if (a.name) {
-      signal = target->find_signal(a.name->name);
-      if (signal < 0 ||
-          target->signals[static_cast<std::size_t>(signal)].kind != SignalKind::input) {
-        std::vector<std::string_view> names;
-        for (int s : input_signals)
-          names.push_back(target->signals[static_cast<std::size_t>(s)].name);
-        diagnostics_.error(at(*a.name), target->name + " has no input '" + a.name->name + "'" +
-                                            runtime::did_you_mean(a.name->name, names));
-        continue;
-      }
-    } else if (i < input_signals.size()) {
-      signal = input_signals[i];
-    } else {
-      diagnostics_.error(at(a), target->name + " has " + std::to_string(input_signals.size()) +
-                                    " inputs, but " + std::to_string(inputs.size()) +
-                                    " are connected");
-      break;
-    }
-    auto& slot = inst.inputs[static_cast<std::size_t>(signal)];
-    if (slot) {
-      diagnostics_.error(at(a), "input '" + target->signals[static_cast<std::size_t>(signal)].name +
-                                    "' of " + what + " is connected twice");
-      continue;
-    }
-    auto value = scope_.lower_signal_expression(a.value, -1);
-    if (value) {
-      const Type expected = target->signals[static_cast<std::size_t>(signal)].type;
-      if (!converts_implicitly(value->type, expected)) {
-        diagnostics_.error(located(file_, a.value),
-                           "input '" + target->signals[static_cast<std::size_t>(signal)].name +
-                               "' of " + what + " is " + std::string(ir::type_name(expected)) +
-                               ", but " + (value->type == Type::real ? "a real" : "an int") +
-                               " is connected");
-        continue;
-      }
-      slot = value;
-    }
-  }
-  for (int s : input_signals) {
-    if (!inst.inputs[static_cast<std::size_t>(s)]) {
-      diagnostics_.error(inst.location, "input '" +
-                                            target->signals[static_cast<std::size_t>(s)].name +
-                                            "' of " + what + " is not connected");
-    }
-  }
 }
 
 void ModuleLowering::lower_plant(const ast::Plant& syntax) {
@@ -581,7 +531,7 @@ ir::Program lower(const std::vector<ParsedFile>& files, const PlantLoaders& load
       ir::ExprPtr value = scope.lower_constant(c->value, 0);
       if (!value) continue;
       if (c->type) {
-        const auto t = parse_type(*f.source, *c->type, diagnostics);
+        const auto t = parse_type(*f.source, *c->type, diagnostics, "constants");
         if (t && !converts_implicitly(value->type, *t)) {
           diagnostics.error(where, "constant '" + c->name.name + "' is " +
                                        std::string(ir::type_name(*t)) + ", but its value is " +
