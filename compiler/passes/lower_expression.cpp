@@ -523,10 +523,14 @@ ExprPtr Scope::lower_constant(const ast::Expression& e, int parameter_limit) {
 }
 
 int Scope::find_instance(std::string_view name) const {
-  for (std::size_t i = 0; i < module_.instances.size(); ++i) {
-    if (module_.instances[i].name == name) return static_cast<int>(i);
+  // Indexed as instances are added (a system of thousands of instances resolves a name per
+  // connection: a scan each time was quadratic). The first of a repeated name wins, as a scan's.
+  for (std::size_t i = instances_indexed_; i < module_.instances.size(); ++i) {
+    instance_index_.emplace(module_.instances[i].name, static_cast<int>(i));
   }
-  return -1;
+  instances_indexed_ = module_.instances.size();
+  const auto it = instance_index_.find(name);
+  return it == instance_index_.end() ? -1 : it->second;
 }
 
 std::string Scope::suggest_signal(std::string_view name) const {

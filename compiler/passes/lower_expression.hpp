@@ -89,6 +89,8 @@ class Scope {
   std::set<int> done_;
   std::map<int, int> derivative_signals_;  // continuous state -> its `x.der` signal
   int hidden_blocks_ = 0;
+  mutable std::map<std::string, int, std::less<>> instance_index_;  // find_instance()
+  mutable std::size_t instances_indexed_ = 0;
 };
 
 }  // namespace dyson::compiler::passes
