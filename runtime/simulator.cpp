@@ -40,13 +40,21 @@ std::vector<SignalInfo> select_signals(const Network& network, std::span<const s
   for (const std::string& name : names) {
     const auto found =
         std::find_if(all.begin(), all.end(), [&](const SignalInfo& s) { return name == s.name; });
+    // A vector's name (DND `p: real[3]`) stands for its elements p[0], p[1], ... in order.
+    const std::string element_prefix = name + "[";
+    const std::size_t before = selected.size();
     if (found == all.end()) {
+      for (const SignalInfo& s : all) {
+        if (std::string_view(s.name).starts_with(element_prefix)) selected.push_back(s);
+      }
+    }
+    if (found == all.end() && selected.size() == before) {
       std::vector<std::string_view> known;
       for (const SignalInfo& s : all) known.push_back(s.name);
       throw RunError(fmt::format("{}: unknown signal '{}'{} (--list-signals lists them)", option,
                                  name, did_you_mean(name, known)));
     }
-    selected.push_back(*found);
+    if (found != all.end()) selected.push_back(*found);
   }
   return selected;
 }

@@ -35,8 +35,9 @@ struct StepGrid {
 // Throws RunError if the grid would have more than 2^53 steps.
 StepGrid make_step_grid(double until, double dt);
 
-// The signals to log: all of the network's, or those named (in that order). Throws RunError for
-// an unknown name, naming `option` and listing the nearest names.
+// The signals to log: all of the network's, or those named (in that order; a vector's name
+// stands for its elements `p[0]`, `p[1]`, ...). Throws RunError for an unknown name, naming
+// `option` and listing the nearest names.
 std::vector<SignalInfo> select_signals(const Network& network, std::span<const std::string> names,
                                        std::string_view option = "--signals");
 

@@ -30,7 +30,14 @@ std::string value_text(const SignalInfo& s) {
 const bool* stop_signal(const Network& network, const std::string& name, const char* option) {
   if (name.empty()) return nullptr;
   const std::vector<std::string> names = {name};
-  const SignalInfo signal = select_signals(network, names, option).front();
+  const std::vector<SignalInfo> found = select_signals(network, names, option);
+  if (found.size() != 1) {
+    throw RunError(
+        fmt::format("{} {}: '{}' is a vector; a stop condition is one boolean signal, "
+                    "e.g. {}",
+                    option, name, name, found.front().name));
+  }
+  const SignalInfo signal = found.front();
   if (signal.type != SignalType::boolean) {
     throw RunError(
         fmt::format("{} {}: the signal ({}) is real; a stop condition is a boolean "

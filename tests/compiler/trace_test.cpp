@@ -533,6 +533,25 @@ namespace {
 using dyson::test_support::read_trace;
 using dyson::test_support::WorkDirectory;
 
+// A vector's name selects its elements for the trace (`--signals p` logs p[0] and p[1]), but
+// cannot be a stop condition, which is one boolean signal.
+TEST(Trace, VectorNameSelectsItsElements) {
+  WorkDirectory work;
+  const auto file = work.file("selected.csv");
+  const auto run = work.run("tests/compiler/trace/vector_oscillator.dnd",
+                            {"--until", "0.01", "--dt", "0.001", "--trace", file.string(),
+                             "--signals", "radius,p,ahead"});
+  ASSERT_EQ(run.exit_code, 0) << run.stderr_text;
+  const std::string text = dyson::test_support::read_text(file);
+  EXPECT_EQ(text.substr(0, text.find('\n')), "time,radius,p[0],p[1],ahead[0],ahead[1]");
+  const auto stop = work.run("tests/compiler/trace/vector_oscillator.dnd",
+                             {"--until", "0.01", "--dt", "0.001", "--fail-when", "ahead"});
+  EXPECT_NE(stop.exit_code, 0);
+  EXPECT_NE(stop.stderr_text.find("'ahead' is a vector; a stop condition is one boolean signal"),
+            std::string::npos)
+      << stop.stderr_text;
+}
+
 // Vector signals are scalarised element by element: a 2-D oscillator written with vectors
 // follows cos/sin per element, its reductions keep |p| = 1 and p.q = 0, and vector instance
 // ports connect positionally and by name (a scalar broadcast to a vector port).
