@@ -66,7 +66,7 @@ struct report_syntax_error {
 struct comment_class;
 const x3::rule<comment_class> comment = "comment";
 const auto comment_def =
-    lexeme["//" >> *(char_ - eol) >> (eol | eoi)] | lexeme["/*" >> *(char_ - "*/") > lit("*/")];
+    lexeme["//" >> *(char_ - eol) >> (eol | eoi)] | lexeme[("/*" >> *(char_ - "*/")) > lit("*/")];
 const auto skipper = x3::space | comment;
 
 inline auto keyword(const char* word) {
@@ -267,7 +267,7 @@ const auto set_vector = [](auto& ctx) {
 const auto vector_literal_def = ('[' > (expression % ',') > ']')[set_vector];
 const auto conditional_def = keyword("if") > expression > keyword("then") > expression >
                              keyword("else") > expression;
-const auto call_def = identifier >> '(' > arguments > ')';
+const auto call_def = (identifier >> '(') > arguments > ')';
 const auto arguments_def = -(argument % ',');
 // X3 neither undoes a failed alternative's partial attribute nor maps (name, value) onto the
 // optional name reliably, so both forms set every member themselves.
