@@ -17,6 +17,15 @@ const char* describe(double value) {
   return std::isnan(value) ? "NaN" : "infinite";
 }
 
+// `signal` is `vector[k]` for a whole number k (not `p[0].der`, a signal of its own).
+bool is_element_of(std::string_view signal, std::string_view vector) {
+  if (signal.size() < vector.size() + 3 || !signal.starts_with(vector)) return false;
+  const std::string_view index = signal.substr(vector.size());
+  if (index.front() != '[' || index.back() != ']') return false;
+  const std::string_view digits = index.substr(1, index.size() - 2);
+  return std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; });
+}
+
 }  // namespace
 
 StepGrid make_step_grid(double until, double dt) {
@@ -41,11 +50,10 @@ std::vector<SignalInfo> select_signals(const Network& network, std::span<const s
     const auto found =
         std::find_if(all.begin(), all.end(), [&](const SignalInfo& s) { return name == s.name; });
     // A vector's name (DND `p: real[3]`) stands for its elements p[0], p[1], ... in order.
-    const std::string element_prefix = name + "[";
     const std::size_t before = selected.size();
     if (found == all.end()) {
       for (const SignalInfo& s : all) {
-        if (std::string_view(s.name).starts_with(element_prefix)) selected.push_back(s);
+        if (is_element_of(s.name, name)) selected.push_back(s);
       }
     }
     if (found == all.end() && selected.size() == before) {

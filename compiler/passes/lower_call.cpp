@@ -286,9 +286,22 @@ class CallLowering {
                                      scope_.module_.name + " defined by integrate(...)");
       return nullptr;
     }
-    const std::string& x = path->parts[0].name;
     ir::Module& m = scope_.module_;
-    const int signal = m.find_signal(x);
+    // der(v) of a vector state, lowered once per element: element k is der(v[k]).
+    std::string x = path->parts[0].name;
+    int signal = m.find_signal(x);
+    if (const ir::VectorSignal* v = signal < 0 ? m.find_vector(x) : nullptr) {
+      if (scope_.element < 0 || scope_.element >= v->size) {
+        diagnostics().error(at(c), "der(" + x + ") is a vector (" + x + " has " +
+                                       std::to_string(v->size) +
+                                       " elements); use it where a vector is expected, e.g. "
+                                       "'signal rate: real[" +
+                                       std::to_string(v->size) + "] = der(" + x + ");'");
+        return nullptr;
+      }
+      signal = v->first + scope_.element;
+      x = m.signals[static_cast<std::size_t>(signal)].name;
+    }
     const auto pending = scope_.definitions.find(signal);
     const ast::Operand* definition =
         pending != scope_.definitions.end() ? innermost(*pending->second.value) : nullptr;

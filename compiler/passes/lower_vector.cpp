@@ -63,7 +63,9 @@ class SizeInference {
   int node(const x3::forward_ast<ast::Call>& c_ast) {
     const ast::Call& c = c_ast.get();
     const std::string& name = c.function.name;
-    if (name == "der" || c.arguments.empty()) return 0;
+    if (c.arguments.empty()) return 0;
+    // der(v) of a vector state is a vector (lower_call reports any other argument).
+    if (name == "der") return c.arguments.size() == 1 ? expression(c.arguments[0].value) : 0;
     // lookup(x, [xs], [ys]): element-wise in x; the tables are tables.
     if (name == "lookup") return expression(c.arguments[0].value);
     int size = 0;

@@ -570,6 +570,7 @@ TEST(Trace, VectorOscillatorFollowsCosineAndSine) {
   const auto ahead0 = trace.column("ahead[0]"), ahead1 = trace.column("ahead[1]");
   const auto y1 = trace.column("y1"), twice0 = trace.column("twice[0]");
   const auto n_y0 = trace.column("n.y[0]"), n_y1 = trace.column("n.y[1]");
+  const auto dp0 = trace.column("dp[0]"), dp1 = trace.column("dp[1]");
   ASSERT_EQ(time.size(), 5001u);
   for (std::size_t i = 0; i < time.size(); ++i) {
     const double t = time[i], c = std::cos(t), s = std::sin(t);
@@ -577,6 +578,8 @@ TEST(Trace, VectorOscillatorFollowsCosineAndSine) {
     ASSERT_NEAR(p1[i], s, 1e-9) << "t = " << t;
     ASSERT_NEAR(q0[i], -s, 1e-9) << "t = " << t;
     ASSERT_NEAR(q1[i], c, 1e-9) << "t = " << t;
+    ASSERT_NEAR(dp0[i], q0[i], 1e-12) << "t = " << t;  // der(p) is the integrators' input, q
+    ASSERT_NEAR(dp1[i], q1[i], 1e-12) << "t = " << t;
     ASSERT_NEAR(radius[i], 1.0, 1e-9) << "t = " << t;
     ASSERT_NEAR(pq[i], 0.0, 1e-9) << "t = " << t;
     ASSERT_NEAR(energy[i], 2.0, 1e-9) << "t = " << t;
