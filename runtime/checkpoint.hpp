@@ -33,7 +33,7 @@ inline constexpr std::uint32_t checkpoint_format_version = 1;
 struct TrainingProgress {
   std::uint64_t iterations_completed = 0;
   std::uint64_t unfailed_streak = 0;  // consecutive iterations, up to the last, that did not fail
-  double best_duration = 0.0;           // the longest iteration so far, simulated seconds
+  double best_duration = 0.0;         // the longest iteration so far, simulated seconds
 
   bool operator==(const TrainingProgress&) const = default;
 };

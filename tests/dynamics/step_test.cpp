@@ -26,6 +26,20 @@ Model pendulum() {
   return model;
 }
 
+// A free-floating body of `mass` with its COM at `com` and principal inertia (0.1, 0.2, 0.3).
+Model free_body(double mass, const Eigen::Vector3d& com) {
+  Model model;
+  BodySpec spec;
+  spec.body_name = "body";
+  spec.joint_name = "base";
+  spec.type = JointType::floating;
+  spec.inertia.mass = mass;
+  spec.inertia.com = com;
+  spec.inertia.inertia_com = Eigen::Vector3d(0.1, 0.2, 0.3).asDiagonal();
+  add_body(model, spec);
+  return model;
+}
+
 // q(T) after T / dt steps from q = 1 rad at rest.
 double pendulum_angle(IntegratorKind method, double dt, double duration = 1.0) {
   const Model model = pendulum();
@@ -59,15 +73,7 @@ TEST(Step, EulerAndRk4ConvergeAtOrdersOneAndFour) {
 
 // rhs() over [q | v] is [configuration_derivative | qdd] at the same state, also for nq != nv.
 TEST(Step, RhsIsConfigurationDerivativeAndAccelerations) {
-  Model model;
-  BodySpec spec;
-  spec.body_name = "body";
-  spec.joint_name = "base";
-  spec.type = JointType::floating;
-  spec.inertia.mass = 2.0;
-  spec.inertia.com = Eigen::Vector3d(0.1, 0.0, 0.0);
-  spec.inertia.inertia_com = Eigen::Vector3d(0.1, 0.2, 0.3).asDiagonal();
-  add_body(model, spec);
+  Model model = free_body(2.0, Eigen::Vector3d(0.1, 0.0, 0.0));
   model.contact_points.push_back({"foot", 0, Eigen::Vector3d(0.0, 0.0, -0.5)});
   const Terrain terrain;
   const ContactModel contacts(model, terrain.ground);
@@ -90,14 +96,7 @@ TEST(Step, RhsIsConfigurationDerivativeAndAccelerations) {
 
 // A tumbling free body under RK4 keeps a unit quaternion (normalize_configuration each step).
 TEST(Step, Rk4KeepsQuaternionsUnit) {
-  Model model;
-  BodySpec spec;
-  spec.body_name = "body";
-  spec.joint_name = "base";
-  spec.type = JointType::floating;
-  spec.inertia.mass = 1.0;
-  spec.inertia.inertia_com = Eigen::Vector3d(0.1, 0.2, 0.3).asDiagonal();
-  add_body(model, spec);
+  const Model model = free_body(1.0, Eigen::Vector3d::Zero());
   const Terrain terrain;
   const ContactModel contacts(model, terrain.ground);
   const MultibodySystem system{model, terrain, contacts, {}};
@@ -115,15 +114,7 @@ TEST(Step, Rk4KeepsQuaternionsUnit) {
 // cache emptied before every step, a bouncing, tumbling body with contacts follows the same
 // trajectory bit for bit, under both integrators. A stale reuse would change it at once.
 TEST(Step, ReusedKinematicsGiveTheSameTrajectoryBitForBit) {
-  Model model;
-  BodySpec spec;
-  spec.body_name = "body";
-  spec.joint_name = "base";
-  spec.type = JointType::floating;
-  spec.inertia.mass = 2.0;
-  spec.inertia.com = Eigen::Vector3d(0.05, 0.0, 0.0);
-  spec.inertia.inertia_com = Eigen::Vector3d(0.1, 0.2, 0.3).asDiagonal();
-  add_body(model, spec);
+  Model model = free_body(2.0, Eigen::Vector3d(0.05, 0.0, 0.0));
   model.contact_points.push_back({"a", 0, Eigen::Vector3d(0.2, 0.0, -0.3)});
   model.contact_points.push_back({"b", 0, Eigen::Vector3d(-0.2, 0.1, -0.3)});
   const Terrain terrain;
