@@ -94,11 +94,6 @@ ContactModel::ContactModel(const Model& model, std::vector<ContactPoint> points,
                                   std::to_string(point.body) + " out of range");
     }
   }
-  std::vector<char> needed(static_cast<std::size_t>(num_bodies_), 0);
-  for (const ContactPoint& point : points_)
-    for (int b = point.body; b >= 0 && !needed[b]; b = model.bodies[b].parent) needed[b] = 1;
-  for (int b = 0; b < num_bodies_; ++b)
-    if (needed[b]) kinematic_bodies_.push_back(b);
   const ContactParameters& p = parameters_;
   if (!(p.normal_stiffness >= 0.0 && p.normal_damping >= 0.0 && p.planar_stiffness >= 0.0 &&
         p.planar_damping >= 0.0 && p.kinetic_friction >= 0.0 &&

@@ -79,10 +79,6 @@ class ContactModel {
   int num_points() const { return static_cast<int>(points_.size()); }
   const std::vector<ContactPoint>& points() const { return points_; }
   const ContactParameters& parameters() const { return parameters_; }
-  // The bodies whose kinematics compute() and update() read: those carrying a contact point and
-  // all their ancestors, in increasing order (empty without contact points). The step's commit
-  // runs forward kinematics on these only.
-  const std::vector<int>& kinematic_bodies() const { return kinematic_bodies_; }
 
   // A cleared state and an output sized for this model (allocation happens here only).
   ContactState make_state() const;
@@ -111,7 +107,6 @@ class ContactModel {
   int num_bodies_ = 0;
   std::vector<ContactPoint> points_;
   ContactParameters parameters_;
-  std::vector<int> kinematic_bodies_;
 };
 
 }  // namespace dyson::dynamics

@@ -96,18 +96,6 @@ void forward_kinematics(const Model& model, Data& data, const Eigen::Ref<const E
   }
 }
 
-void forward_kinematics(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q,
-                        const Eigen::Ref<const Eigen::VectorXd>& v,
-                        const std::vector<int>& bodies) {
-  check_size("forward_kinematics", "q", q.size(), model.nq);
-  check_size("forward_kinematics", "v", v.size(), model.nv);
-  for (const int i : bodies) {
-    body_pose(model, data, q, i);
-    body_world_velocity(model, data, v, i);
-    body_velocity(data, i);
-  }
-}
-
 void body_velocities(const Model& model, Data& data) {
   for (int i = 0; i < model.num_bodies(); ++i) body_velocity(data, i);
 }
@@ -117,16 +105,6 @@ void world_kinematics(const Model& model, Data& data, const Eigen::Ref<const Eig
   check_size("world_kinematics", "q", q.size(), model.nq);
   check_size("world_kinematics", "v", v.size(), model.nv);
   for (int i = 0; i < model.num_bodies(); ++i) {
-    body_pose(model, data, q, i);
-    body_world_velocity(model, data, v, i);
-  }
-}
-
-void world_kinematics(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q,
-                      const Eigen::Ref<const Eigen::VectorXd>& v, const std::vector<int>& bodies) {
-  check_size("world_kinematics", "q", q.size(), model.nq);
-  check_size("world_kinematics", "v", v.size(), model.nv);
-  for (const int i : bodies) {
     body_pose(model, data, q, i);
     body_world_velocity(model, data, v, i);
   }

@@ -18,18 +18,10 @@ void forward_kinematics(const Model& model, Data& data, const Eigen::Ref<const E
 void forward_kinematics(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q,
                         const Eigen::Ref<const Eigen::VectorXd>& v);
 
-// The same for the listed bodies only: `bodies` is in increasing order and holds every listed
-// body's parent (a set closed under ancestors, such as ContactModel::kinematic_bodies()). The
-// other bodies' entries are left as they were. Allocates nothing.
-void forward_kinematics(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q,
-                        const Eigen::Ref<const Eigen::VectorXd>& v, const std::vector<int>& bodies);
-
 // forward_kinematics(q, v) without the body-coordinate data.v: oMi, oS and ov only, which is all
 // that aba_after_kinematics(), point_velocity() and the contact forces read (the step's path).
 void world_kinematics(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q,
                       const Eigen::Ref<const Eigen::VectorXd>& v);
-void world_kinematics(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q,
-                      const Eigen::Ref<const Eigen::VectorXd>& v, const std::vector<int>& bodies);
 
 // data.v (body coordinates) from the oMi and ov that world_kinematics() left: what
 // forward_kinematics(q, v) adds to it, bit for bit.

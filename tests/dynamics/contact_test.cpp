@@ -189,22 +189,6 @@ TEST(Contact, BlockSlidesJustAboveTheFrictionAngleWithKineticFriction) {
   RecordProperty("slide_acceleration_relative_error", std::to_string(measured / predicted - 1.0));
 }
 
-// The commit's kinematics cover exactly the contact bodies and their ancestors, parents first:
-// on the biped, the two feet's legs and the body, not the arms.
-TEST(Contact, KinematicBodiesAreTheContactBodiesAndTheirAncestors) {
-  const Model model = load_urdf_file(DYSON_EXAMPLES_DIR "/biped/biped.urdf");
-  const ContactModel contacts(model, ContactParameters{});
-  std::vector<bool> expected(model.num_bodies(), false);
-  for (const ContactPoint& point : contacts.points())
-    for (int b = point.body; b >= 0; b = model.bodies[b].parent) expected[b] = true;
-  std::vector<int> expected_list;
-  for (int b = 0; b < model.num_bodies(); ++b)
-    if (expected[b]) expected_list.push_back(b);
-  EXPECT_EQ(contacts.kinematic_bodies(), expected_list);
-  EXPECT_LT(static_cast<int>(expected_list.size()), model.num_bodies());
-  EXPECT_TRUE(ContactModel(model, {}, ContactParameters{}).kinematic_bodies().empty());
-}
-
 // The normal force never pulls: a point just inside the ground moving out fast feels no force,
 // and a dropped, bouncing mass sees N >= 0 throughout.
 TEST(Contact, NormalForceNeverPulls) {

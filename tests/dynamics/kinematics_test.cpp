@@ -50,26 +50,6 @@ TEST(Kinematics, JointTransformTimesTreeIsTheProduct) {
   }
 }
 
-// Kinematics on a list of bodies closed under ancestors equals the full pass on those bodies.
-TEST(Kinematics, BodyListMatchesFullPass) {
-  std::mt19937 rng(46);
-  const Model model = random_model(10, Topology::tree, rng, {true, false});
-  const Eigen::VectorXd q = random_configuration(model, rng), v = random_vector(model.nv, rng);
-  Data full(model), partial(model);
-  forward_kinematics(model, full, q, v);
-  std::vector<int> bodies;
-  std::vector<bool> listed(model.num_bodies(), false);
-  for (int b = model.num_bodies() - 1; b >= 0; b = model.bodies[b].parent) listed[b] = true;
-  for (int b = 0; b < model.num_bodies(); ++b)
-    if (listed[b]) bodies.push_back(b);
-  forward_kinematics(model, partial, q, v, bodies);
-  for (const int b : bodies) {
-    EXPECT_TRUE(partial.oMi[b].rotation.isApprox(full.oMi[b].rotation, 1e-15)) << b;
-    EXPECT_TRUE(vectors_near(partial.oMi[b].translation, full.oMi[b].translation, 1e-15)) << b;
-    EXPECT_TRUE(vectors_near(partial.v[b], full.v[b], 1e-15)) << b;
-  }
-}
-
 // A point's world velocity is the time derivative of its world position (finite differences).
 TEST(Kinematics, PointVelocityIsDerivativeOfPosition) {
   std::mt19937 rng(41);
