@@ -15,6 +15,7 @@
 
 #include "dynamics/joint.hpp"
 #include "dynamics/spatial.hpp"
+#include "dynamics/visual.hpp"
 
 namespace dyson::dynamics {
 
@@ -46,6 +47,7 @@ struct Model {
   BaseType base = BaseType::fixed;
   std::vector<ContactPoint> contact_points;  // in declaration order
   std::vector<ContactPoint> probes;          // terrain probes (sensors only), in order
+  std::vector<Visual> visuals;  // the URDF's <visual> shapes, in link visiting order (visual.hpp)
   // One entry per movable joint, in joint-index order (== body order).
   std::vector<std::string> joint_names;
   std::vector<int> joint_q_index;

@@ -102,7 +102,7 @@ class Terrain {
   ContactParameters ground;  // table 7.1 defaults
   double gravity = 9.81;     // m/s^2 along -z
 
- private:
+  // A planar piece as add_piece() stored it (recordings draw them).
   struct Piece {
     std::string name;
     std::vector<Eigen::Vector2d> polygon;  // convex, counter-clockwise
@@ -112,6 +112,9 @@ class Terrain {
     bool contains(const Eigen::Vector2d& xy) const;
     double height(const Eigen::Vector2d& xy) const { return height_at_origin + gradient.dot(xy); }
   };
+  const std::vector<Piece>& pieces() const { return pieces_; }
+
+ private:
   // The gradient of the surface at (x, y) and its height.
   void surface_at(double x, double y, double& height, Eigen::Vector2d& gradient) const;
 

@@ -42,6 +42,7 @@ class UrdfConverter {
     extension_ = parse_urdf_extension(text, source_);
     check_extension_names(*urdf_model);
 
+    urdf_model_ = urdf_model;
     model_.name = urdf_model->getName();
     model_.base = extension_.base;
     const urdf::Link& root = *urdf_model->getRoot();
@@ -253,6 +254,7 @@ class UrdfConverter {
   // (-1 = the world) and X_link_body places the link frame in that body's frame.
   void visit(const urdf::Link& link, int body, const SpatialTransform& X_link_body) {
     link_frames_.insert_or_assign(link.name, std::make_pair(body, X_link_body));
+    add_visuals(link, body, X_link_body);
     std::vector<urdf::JointSharedPtr> joints = link.child_joints;
     std::sort(joints.begin(), joints.end(),
               [](const auto& a, const auto& b) { return a->name < b->name; });
@@ -289,6 +291,75 @@ class UrdfConverter {
         default: fail_at("joint", joint->name, "unknown joint type");
       }
     }
+  }
+
+  // The link's <visual> shapes, placed in its body's frame (visual.hpp). Sizes must be finite and
+  // positive; a mesh's file name is kept as data (the recording resolves it, never the compiler).
+  void add_visuals(const urdf::Link& link, int body, const SpatialTransform& X_link_body) {
+    for (const urdf::VisualSharedPtr& visual : link.visual_array) {
+      if (!visual || !visual->geometry) continue;
+      Visual shape;
+      shape.body = body;
+      shape.link = link.name;
+      const SpatialTransform X_visual_body = to_transform(visual->origin) * X_link_body;
+      shape.position = X_visual_body.r;
+      shape.rotation =
+          Eigen::Quaterniond(Eigen::Matrix3d(X_visual_body.E.transpose())).normalized();
+      if (!shape.position.allFinite() || !shape.rotation.coeffs().allFinite())
+        fail_at("link", link.name, "a <visual> origin is not finite");
+      shape.geometry = visual_geometry(link, *visual->geometry);
+      const urdf::MaterialSharedPtr material =
+          visual->material ? visual->material : urdf_model_->getMaterial(visual->material_name);
+      if (material &&
+          material->color.r + material->color.g + material->color.b + material->color.a > 0.0f) {
+        shape.color = {material->color.r, material->color.g, material->color.b, material->color.a};
+        shape.color = shape.color.cwiseMax(0.0).cwiseMin(1.0);
+        shape.has_color = shape.color.allFinite();
+        if (!shape.has_color) shape.color = Visual().color;
+      }
+      model_.visuals.push_back(std::move(shape));
+    }
+  }
+
+  VisualGeometry visual_geometry(const urdf::Link& link, const urdf::Geometry& geometry) const {
+    VisualGeometry shape;
+    const auto positive = [&](double value, const char* what) {
+      if (!(value > 0.0) || !std::isfinite(value))
+        fail_at("link", link.name,
+                std::string("<visual> ") + what + " must be a positive number, got " +
+                    std::to_string(value));
+      return value;
+    };
+    switch (geometry.type) {
+      case urdf::Geometry::BOX: {
+        const auto& box = static_cast<const urdf::Box&>(geometry);
+        shape.type = VisualGeometry::Type::box;
+        shape.size = {positive(box.dim.x, "box size x"), positive(box.dim.y, "box size y"),
+                      positive(box.dim.z, "box size z")};
+        break;
+      }
+      case urdf::Geometry::CYLINDER: {
+        const auto& cylinder = static_cast<const urdf::Cylinder&>(geometry);
+        shape.type = VisualGeometry::Type::cylinder;
+        shape.radius = positive(cylinder.radius, "cylinder radius");
+        shape.length = positive(cylinder.length, "cylinder length");
+        break;
+      }
+      case urdf::Geometry::SPHERE:
+        shape.type = VisualGeometry::Type::sphere;
+        shape.radius = positive(static_cast<const urdf::Sphere&>(geometry).radius, "sphere radius");
+        break;
+      case urdf::Geometry::MESH: {
+        const auto& mesh = static_cast<const urdf::Mesh&>(geometry);
+        shape.type = VisualGeometry::Type::mesh;
+        shape.mesh_filename = mesh.filename;
+        shape.scale = {mesh.scale.x, mesh.scale.y, mesh.scale.z};
+        if (!shape.scale.allFinite() || shape.scale.cwiseAbs().minCoeff() == 0.0)
+          fail_at("link", link.name, "<visual> mesh scale must be finite and non-zero");
+        break;
+      }
+    }
+    return shape;
   }
 
   urdf::LinkSharedPtr find_child(const urdf::Link& link, const urdf::Joint& joint) const {
@@ -347,6 +418,7 @@ class UrdfConverter {
   }
 
   std::string source_;
+  urdf::ModelInterfaceSharedPtr urdf_model_;  // for the named materials of <visual> elements
   Model model_;
   UrdfExtension extension_;
   std::set<std::string> ball_joints_;                          // URDF fixed joints made spherical

@@ -154,6 +154,80 @@ TEST(UrdfLoader, ErrorsNameSourceAndCulprit) {
   }
 }
 
+// A visual on a link welded by a fixed joint moves with the parent's body: its placement is the
+// fixed joint's origin composed with the visual's, the same composition that places a contact
+// point given at the same spot of the welded link (a second route to the same numbers).
+TEST(UrdfLoader, VisualsOfWeldedLinksArePlacedInTheirBodysFrame) {
+  const std::string hand =
+      "<link name='hand'><visual><origin xyz='1 0 0' rpy='0 0 1.5707963267948966'/>"
+      "<geometry><box size='0.1 0.2 0.3'/></geometry><material name='red'/></visual></link>";
+  const Model model = load_urdf(
+      "<robot name='r' xmlns:dyson='urn:dyson:urdf:1'><material name='red'><color rgba='1 0 0 "
+      "1'/></material><link name='base'/>" +
+          link("arm", 1, "0 0 0") + hand +
+          joint("j", "continuous", "base", "arm", "<axis xyz='0 0 1'/>") +
+          joint("weld", "fixed", "arm", "hand",
+                "<origin xyz='0 0 1' rpy='0 0 1.5707963267948966'/>") +
+          "<dyson:contact name='c' link='hand' xyz='1 0 0'/></robot>",
+      "visual.urdf");
+  ASSERT_EQ(model.visuals.size(), 1u);
+  const Visual& visual = model.visuals[0];
+  EXPECT_EQ(visual.body, model.find_body("arm"));
+  EXPECT_EQ(visual.link, "hand");
+  EXPECT_TRUE(vectors_near(visual.position, model.contact_points.at(0).point, 1e-12));
+  EXPECT_TRUE(vectors_near(visual.position, Eigen::Vector3d(0, 1, 1), 1e-12));
+  // Two quarter turns about z: a half turn.
+  EXPECT_TRUE(visual.rotation.toRotationMatrix().isApprox(
+      Eigen::AngleAxisd(3.141592653589793, Eigen::Vector3d::UnitZ()).toRotationMatrix(), 1e-12));
+  EXPECT_EQ(visual.geometry.type, VisualGeometry::Type::box);
+  EXPECT_TRUE(vectors_near(visual.geometry.size, Eigen::Vector3d(0.1, 0.2, 0.3), 0.0));
+  EXPECT_TRUE(visual.has_color);
+  EXPECT_TRUE(vectors_near(visual.color, Eigen::Vector4d(1, 0, 0, 1), 0.0));
+}
+
+// Every URDF shape type is read, a mesh's file name kept as data; the world's own links keep
+// body -1.
+TEST(UrdfLoader, ReadsEveryVisualShape) {
+  const auto visual = [](const std::string& geometry) {
+    return "<visual><geometry>" + geometry + "</geometry></visual>";
+  };
+  const Model model = load_urdf(
+      robot("<link name='base'>" + visual("<sphere radius='0.5'/>") + "</link>" +
+            "<link name='arm'><inertial><mass value='1'/><inertia ixx='1' ixy='0' ixz='0' "
+            "iyy='1' iyz='0' izz='1'/></inertial>" +
+            visual("<cylinder radius='0.1' length='2'/>") +
+            visual("<mesh filename='meshes/a\"b;c.stl' scale='2 2 2'/>") + "</link>" +
+            joint("j", "continuous", "base", "arm", "<axis xyz='0 0 1'/>")),
+      "shapes.urdf");
+  ASSERT_EQ(model.visuals.size(), 3u);
+  EXPECT_EQ(model.visuals[0].body, -1);
+  EXPECT_EQ(model.visuals[0].geometry.type, VisualGeometry::Type::sphere);
+  EXPECT_DOUBLE_EQ(model.visuals[0].geometry.radius, 0.5);
+  EXPECT_FALSE(model.visuals[0].has_color);
+  EXPECT_EQ(model.visuals[1].geometry.type, VisualGeometry::Type::cylinder);
+  EXPECT_DOUBLE_EQ(model.visuals[1].geometry.length, 2.0);
+  EXPECT_EQ(model.visuals[2].geometry.type, VisualGeometry::Type::mesh);
+  EXPECT_EQ(model.visuals[2].geometry.mesh_filename, "meshes/a\"b;c.stl");
+  EXPECT_TRUE(vectors_near(model.visuals[2].geometry.scale, Eigen::Vector3d(2, 2, 2), 0.0));
+}
+
+// A shape of no size is an error that names the link.
+TEST(UrdfLoader, RejectsVisualsOfNoSize) {
+  const std::string text = robot(
+      "<link name='base'/><link name='arm'><inertial><mass value='1'/><inertia ixx='1' "
+      "ixy='0' ixz='0' iyy='1' iyz='0' izz='1'/></inertial><visual><geometry><box "
+      "size='1 -1 1'/></geometry></visual></link>" +
+      joint("j", "continuous", "base", "arm", "<axis xyz='0 0 1'/>"));
+  try {
+    load_urdf(text, "bad.urdf");
+    ADD_FAILURE() << "no error";
+  } catch (const ModelError& e) {
+    EXPECT_NE(std::string(e.what()).find("link 'arm': <visual> box size y must be a positive"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 // A missing file is a ModelError naming the path.
 TEST(UrdfLoader, MissingFile) {
   EXPECT_THROW(load_urdf_file("/nonexistent/robot.urdf"), ModelError);
