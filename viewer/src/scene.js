@@ -1,0 +1,225 @@
+// Scene and geometry builder: lights, ground grid, terrain pieces and one group per body carrying
+// its visuals. Built once from the header; afterwards only the body groups' transforms change.
+
+import * as THREE from 'three';
+import { STLLoader } from 'three/addons/loaders/STLLoader.js';
+import { OBJLoader } from 'three/addons/loaders/OBJLoader.js';
+import { decodeBase64 } from './recording.js';
+
+export const BACKGROUND = 0xf4f6f9;
+
+function material(color) {
+  const [r, g, b, a] = color || [0.7, 0.72, 0.76, 1];
+  return new THREE.MeshStandardMaterial({
+    color: new THREE.Color(r, g, b),
+    roughness: 0.55,
+    metalness: 0.1,
+    transparent: a < 1,
+    opacity: a,
+  });
+}
+
+/** A geometry for one visual's `geometry` description, in the visual's own frame (z axis up). */
+function buildGeometry(g) {
+  switch (g.type) {
+    case 'box':
+      return new THREE.BoxGeometry(...g.size);
+    case 'sphere':
+      return new THREE.SphereGeometry(g.radius, 32, 16);
+    case 'cylinder':
+      return new THREE.CylinderGeometry(g.radius, g.radius, g.length, 32).rotateX(Math.PI / 2);
+    case 'capsule':
+      return new THREE.CapsuleGeometry(g.radius, g.length, 8, 24).rotateX(Math.PI / 2);
+    case 'mesh': {
+      const bytes = decodeBase64(g.data || '');
+      let geometry;
+      if ((g.format || '').toLowerCase() === 'obj') {
+        const object = new OBJLoader().parse(new TextDecoder().decode(bytes));
+        const parts = [];
+        object.traverse((o) => o.isMesh && parts.push(o.geometry));
+        geometry = parts[0] || new THREE.BufferGeometry();
+      } else {
+        geometry = new STLLoader().parse(bytes.buffer);
+      }
+      if (g.scale) geometry.scale(...g.scale);
+      geometry.computeVertexNormals();
+      return geometry;
+    }
+    default:
+      return null;
+  }
+}
+
+function terrainPiece(piece, mat) {
+  // The polygon, lifted onto its plane, extruded down to z = 0.
+  const pts = piece.polygon;
+  const h = (x, y) =>
+    piece.height_at_origin + (piece.gradient ? piece.gradient[0] * x + piece.gradient[1] * y : 0);
+  const n = pts.length;
+  const pos = [];
+  const push = (x, y, z) => pos.push(x, y, z);
+  for (let i = 1; i < n - 1; i++) {
+    // top (fan), counter-clockwise seen from above
+    push(pts[0][0], pts[0][1], h(...pts[0]));
+    push(pts[i][0], pts[i][1], h(...pts[i]));
+    push(pts[i + 1][0], pts[i + 1][1], h(...pts[i + 1]));
+  }
+  for (let i = 0; i < n; i++) {
+    const a = pts[i];
+    const b = pts[(i + 1) % n];
+    const ha = Math.max(h(...a), 0);
+    const hb = Math.max(h(...b), 0);
+    push(a[0], a[1], 0);
+    push(b[0], b[1], 0);
+    push(b[0], b[1], hb);
+    push(a[0], a[1], 0);
+    push(b[0], b[1], hb);
+    push(a[0], a[1], ha);
+  }
+  // Make the top face upward whatever the polygon's winding.
+  let area = 0;
+  for (let i = 0; i < n; i++) {
+    const a = pts[i];
+    const b = pts[(i + 1) % n];
+    area += a[0] * b[1] - b[0] * a[1];
+  }
+  const geometry = new THREE.BufferGeometry();
+  const array = new Float32Array(pos);
+  if (area < 0) {
+    for (let t = 0; t < array.length; t += 9) {
+      for (let k = 0; k < 3; k++) {
+        const tmp = array[t + 3 + k];
+        array[t + 3 + k] = array[t + 6 + k];
+        array[t + 6 + k] = tmp;
+      }
+    }
+  }
+  geometry.setAttribute('position', new THREE.BufferAttribute(array, 3));
+  geometry.computeVertexNormals();
+  const mesh = new THREE.Mesh(geometry, mat);
+  mesh.castShadow = true;
+  mesh.receiveShadow = true;
+  mesh.name = piece.name || 'terrain';
+  const edges = new THREE.LineSegments(
+    new THREE.EdgesGeometry(geometry, 20),
+    new THREE.LineBasicMaterial({ color: 0x8a94a3 }),
+  );
+  mesh.add(edges);
+  return mesh;
+}
+
+/** Builds the whole scene. Returns {scene, bodies: [Group], sun, bounds, ground}. */
+export function buildScene(recording) {
+  const { header } = recording;
+  const scene = new THREE.Scene();
+  scene.background = new THREE.Color(BACKGROUND);
+
+  scene.add(new THREE.HemisphereLight(0xffffff, 0xb9c0ca, 1.6));
+  const sun = new THREE.DirectionalLight(0xffffff, 2.2);
+  sun.position.set(3, -4, 8);
+  sun.castShadow = true;
+  sun.shadow.mapSize.set(2048, 2048);
+  sun.shadow.bias = -0.0005;
+  sun.shadow.normalBias = 0.01;
+  scene.add(sun);
+  scene.add(sun.target);
+
+  // Extent of what the recording covers (root path plus terrain), to size ground and shadows.
+  const extent = new THREE.Box3();
+  const { poses, frameCount: N, B } = recording;
+  const stride = Math.max(1, Math.floor(N / 2000));
+  for (let f = 0; f < N; f += stride) {
+    for (let b = 0; b < B; b++) {
+      const o = (f * B + b) * 7;
+      extent.expandByPoint(new THREE.Vector3(poses[o], poses[o + 1], poses[o + 2]));
+    }
+  }
+  for (const piece of header.terrain.pieces) {
+    for (const [x, y] of piece.polygon) extent.expandByPoint(new THREE.Vector3(x, y, 0));
+  }
+  if (extent.isEmpty()) extent.set(new THREE.Vector3(-1, -1, 0), new THREE.Vector3(1, 1, 1));
+  const centre = extent.getCenter(new THREE.Vector3());
+  const span = Math.max(extent.max.x - extent.min.x, extent.max.y - extent.min.y, 2);
+  const half = Math.ceil(span / 2 + 4);
+
+  // Ground plane z = 0 with a 1 m grid (and 0.1 m minor lines near the robot).
+  const groundSize = 2 * half;
+  const ground = new THREE.Mesh(
+    new THREE.PlaneGeometry(groundSize * 4, groundSize * 4),
+    new THREE.MeshStandardMaterial({ color: 0xdde2e8, roughness: 0.95 }),
+  );
+  ground.position.set(Math.round(centre.x), Math.round(centre.y), 0);
+  ground.receiveShadow = true;
+  ground.name = 'ground';
+  scene.add(ground);
+  const grid = new THREE.GridHelper(groundSize, groundSize, 0x8d97a5, 0xb4bcc7);
+  grid.rotateX(Math.PI / 2);
+  grid.position.set(Math.round(centre.x), Math.round(centre.y), 0.0005);
+  grid.material.transparent = true;
+  grid.material.opacity = 0.9;
+  scene.add(grid);
+  const axes = new THREE.AxesHelper(0.3);
+  axes.position.z = 0.001;
+  scene.add(axes);
+
+  const terrainMat = new THREE.MeshStandardMaterial({
+    color: 0xc9b99a,
+    roughness: 0.85,
+    side: THREE.DoubleSide,
+  });
+  for (const piece of header.terrain.pieces) scene.add(terrainPiece(piece, terrainMat));
+
+  const bodies = header.bodies.map((b, i) => {
+    const group = new THREE.Group();
+    group.name = b.name;
+    group.userData.bodyIndex = i;
+    scene.add(group);
+    return group;
+  });
+  const world = new THREE.Group();
+  world.name = '(world)';
+  scene.add(world);
+  for (const v of header.visuals) {
+    const geometry = buildGeometry(v.geometry || {});
+    if (!geometry) continue;
+    const mesh = new THREE.Mesh(geometry, material(v.color));
+    const o = v.origin || {};
+    if (o.xyz) mesh.position.set(...o.xyz);
+    if (o.quat) mesh.quaternion.set(...o.quat);
+    mesh.castShadow = true;
+    mesh.receiveShadow = true;
+    const parent = v.body >= 0 ? bodies[v.body] : world;
+    if (!parent) continue;
+    mesh.userData.bodyIndex = v.body;
+    parent.add(mesh);
+  }
+
+  // Shadow camera covering the extent.
+  const sc = sun.shadow.camera;
+  const r = Math.max(span / 2 + 2, 3);
+  sc.left = -r;
+  sc.right = r;
+  sc.top = r;
+  sc.bottom = -r;
+  sc.near = 0.1;
+  sc.far = 60;
+  sun.target.position.copy(centre).setZ(0);
+  sun.position.copy(centre).add(new THREE.Vector3(4, -6, 14));
+  sc.updateProjectionMatrix();
+
+  return { scene, bodies, sun, extent, ground };
+}
+
+/** Bounding box of a body's visuals in its own frame (null if it has none). */
+export function localBounds(group) {
+  const box = new THREE.Box3();
+  for (const child of group.children) {
+    if (!child.isMesh) continue;
+    child.updateMatrix();
+    child.geometry.computeBoundingBox();
+    const b = child.geometry.boundingBox.clone();
+    b.applyMatrix4(child.matrix);
+    box.union(b);
+  }
+  return box.isEmpty() ? null : box;
+}

@@ -1,0 +1,232 @@
+// The viewer: owns the renderer and wires the scene, camera rig, playback, trails, forces, plots,
+// iteration chart and readout together around one timeline (the Rerun idea: every view shows the
+// same cursor). Geometry is built once; a frame only moves transforms and redraws.
+
+import * as THREE from 'three';
+import { buildScene } from './scene.js';
+import { CameraRig } from './camera.js';
+import { Playback } from './playback.js';
+import { Trails, trailCandidates, defaultTrails, resolveTrail } from './trails.js';
+import { Forces } from './forces.js';
+import { Plots } from './plots.js';
+import { IterationChart } from './iterchart.js';
+import { Readout } from './readout.js';
+
+export class Viewer {
+  constructor(rec, dom, { movie = false } = {}) {
+    this.rec = rec;
+    this.dom = dom;
+    this.movie = movie;
+    const canvas = dom.canvas;
+    this.renderer =
+      dom.renderer ||
+      new THREE.WebGLRenderer({
+        canvas,
+        antialias: true,
+        preserveDrawingBuffer: true,
+        powerPreference: 'high-performance',
+      });
+    this.renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
+    this.renderer.shadowMap.enabled = true;
+    this.renderer.shadowMap.type = THREE.PCFShadowMap;
+    this.renderer.outputColorSpace = THREE.SRGBColorSpace;
+
+    const built = buildScene(rec);
+    this.scene = built.scene;
+    this.bodies = built.bodies;
+    this.sun = built.sun;
+    this.rig = new CameraRig(canvas, built.extent);
+    this.playback = new Playback(rec);
+    this.trails = new Trails(this.scene, rec);
+    this.forces = new Forces(this.scene, rec);
+    this.selected = rec.B > 0 ? 0 : -1;
+    this.selectionBox = new THREE.BoxHelper(undefined, 0x30638e);
+    this.selectionBox.visible = false;
+    this.scene.add(this.selectionBox);
+    this.readout = new Readout(dom.readout, rec);
+    this.plots = new Plots(dom.plots, rec, (t) => this.seek(t));
+    this.chart = null;
+    if (rec.header.training && rec.iterations.length > 0) {
+      dom.iterationsPanel.hidden = false;
+      this.chart = new IterationChart(dom.iterationChart, rec, (k) => this.setIteration(k));
+    } else {
+      dom.iterationsPanel.hidden = true;
+    }
+    this.candidates = trailCandidates(rec, this.bodies);
+    this.trailList = defaultTrails(this.candidates);
+    this.trails.set(this.trailList);
+    this.plots.setSignals(rec.header.signals.map((_, i) => i).slice(0, 2));
+    this.onIterationChange = [];
+    this.dirty = true;
+    this._root = new THREE.Vector3();
+    this._lastIteration = -1;
+
+    this.playback.onChange(() => {
+      this.dirty = true;
+    });
+    this.rig.controls.addEventListener('change', () => {
+      this.dirty = true;
+    });
+    this._iterationChanged();
+    this.resize();
+    this.playback.applyPoses(this.bodies);
+    this._homeCamera();
+    this.rig.setMode('follow', this.rootPosition());
+  }
+
+  rootPosition() {
+    return this.bodies.length ? this._root.copy(this.bodies[0].position) : null;
+  }
+
+  _homeCamera() {
+    const box = new THREE.Box3();
+    for (const b of this.bodies) box.expandByObject(b);
+    if (box.isEmpty()) box.setFromCenterAndSize(new THREE.Vector3(0, 0, 0.5), new THREE.Vector3(1, 1, 1));
+    const size = box.getSize(new THREE.Vector3()).length();
+    const focus = this.bodies.length ? this.bodies[0].position.clone() : box.getCenter(new THREE.Vector3());
+    this.rig.home(focus, size);
+  }
+
+  _iterationChanged() {
+    const it = this.playback.iterationInfo;
+    if (!it || it.iteration === this._lastIteration) return;
+    this._lastIteration = it.iteration;
+    const range = [it.start_frame, it.end_frame];
+    this.trails.setRange(range);
+    this.plots.setRange(range);
+    if (this.chart) this.chart.setCurrent(it.iteration);
+    for (const fn of this.onIterationChange) fn(it);
+  }
+
+  setIteration(k) {
+    if (!this.playback.setIteration(k)) throw new Error(`no iteration ${k}`);
+    this._iterationChanged();
+    this.render();
+  }
+
+  seek(t) {
+    this.playback.seek(t);
+    this.render();
+  }
+
+  setTrails(list) {
+    this.trailList = list.flatMap((spec) => resolveTrail(spec, this.rec, this.candidates));
+    this.trails.set(this.trailList);
+    this.render();
+  }
+
+  select(index) {
+    this.selected = index;
+    this.readout.last.body = -2;
+    this.dirty = true;
+    if (this.onSelect) this.onSelect(index);
+  }
+
+  resize() {
+    const canvas = this.dom.canvas;
+    const width = canvas.clientWidth || 1;
+    const height = canvas.clientHeight || 1;
+    if (this._size && this._size[0] === width && this._size[1] === height) return;
+    this._size = [width, height];
+    this.renderer.setSize(width, height, false);
+    this.rig.resize(width, height);
+    this.dirty = true;
+  }
+
+  /** Moves everything to the playback's time and draws the frame. */
+  render() {
+    this.resize();
+    this._iterationChanged();
+    const pb = this.playback;
+    pb.applyPoses(this.bodies);
+    const frame = pb.frame;
+    this.rig.update(this.rootPosition());
+    this.trails.update(frame);
+    this.forces.update(frame);
+    if (this.selected >= 0) {
+      this.selectionBox.setFromObject(this.bodies[this.selected]);
+      this.selectionBox.visible = !this.movie;
+    }
+    if (!this.movie) {
+      this.readout.update(frame, this.selected);
+      this.plots.setCursor(pb.time, frame);
+      if (this.onFrame) this.onFrame(pb, frame);
+    }
+    // Keep the shadow camera over the robot.
+    if (this.bodies.length) {
+      const p = this.bodies[0].position;
+      this.sun.target.position.set(p.x, p.y, 0);
+      this.sun.position.set(p.x + 4, p.y - 6, 14);
+    }
+    this.renderer.render(this.scene, this.rig.camera);
+    this.dirty = false;
+  }
+
+  /** Starts the animation loop (not in movie mode). */
+  start() {
+    let last = performance.now();
+    const tick = (now) => {
+      const dt = Math.min((now - last) / 1000, 0.1);
+      last = now;
+      if (this.stopped) return;
+      this.playback.advance(dt);
+      this.resize();
+      if (this.dirty) this.render();
+      requestAnimationFrame(tick);
+    };
+    requestAnimationFrame(tick);
+  }
+
+  stop() {
+    this.stopped = true;
+  }
+
+  /** Body index under a canvas point (CSS pixels), or -1. */
+  pick(x, y) {
+    const canvas = this.dom.canvas;
+    const ndc = new THREE.Vector2((x / canvas.clientWidth) * 2 - 1, -(y / canvas.clientHeight) * 2 + 1);
+    const ray = new THREE.Raycaster();
+    ray.setFromCamera(ndc, this.rig.camera);
+    const hits = ray.intersectObjects(this.bodies, true);
+    for (const h of hits) {
+      let o = h.object;
+      while (o && o.userData.bodyIndex === undefined) o = o.parent;
+      if (o && o.userData.bodyIndex >= 0) return o.userData.bodyIndex;
+    }
+    return -1;
+  }
+
+  /** Screen position (CSS pixels of the canvas) of a world point. */
+  project(point) {
+    const v = point.clone().project(this.rig.camera);
+    const canvas = this.dom.canvas;
+    return { x: ((v.x + 1) / 2) * canvas.clientWidth, y: ((1 - v.y) / 2) * canvas.clientHeight };
+  }
+
+  /** Renders n frames advancing time by 1/60 s each (wrapping at the iteration's end). */
+  renderStats(n) {
+    const pb = this.playback;
+    const gl = this.renderer.getContext();
+    const times = [];
+    for (let i = 0; i < n; i++) {
+      let t = pb.time + pb.speed / 60;
+      if (t > pb.end) t = pb.start;
+      pb.time = t;
+      const t0 = performance.now();
+      this.render();
+      gl.finish();
+      times.push(performance.now() - t0);
+    }
+    const meanMs = times.reduce((a, b) => a + b, 0) / Math.max(n, 1);
+    return { meanMs, maxMs: Math.max(...times), frames: n };
+  }
+
+  dispose() {
+    this.stop();
+    this.rig.controls.dispose();
+    this.scene.traverse((o) => {
+      if (o.geometry) o.geometry.dispose();
+      if (o.material) o.material.dispose();
+    });
+  }
+}
