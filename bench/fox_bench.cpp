@@ -12,11 +12,11 @@
 
 #include <benchmark/benchmark.h>
 
-#include "runtime/fox_unit.hpp"
+#include "runtime/fox/unit.hpp"
 
 namespace {
 
-using namespace dyson::runtime;
+using namespace dyson::runtime::fox;
 
 FoxConfig biped_like(std::size_t num_weights, std::size_t num_inputs, double t_max, int seed) {
   FoxConfig config;

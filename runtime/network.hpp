@@ -13,7 +13,7 @@
 #include <string_view>
 
 #include "runtime/learner.hpp"
-#include "runtime/plant_measurement.hpp"
+#include "runtime/plant/plant_measurement.hpp"
 
 namespace dyson::runtime {
 
@@ -44,7 +44,7 @@ struct PlantDescription {
   std::size_t num_positions;   // nq the compiler saw; checked again when the runtime loads it
   std::size_t num_velocities;  // nv
   // The measured sensors the network reads, in the order of PlantIO::measurements.
-  const MeasurementRequest* measurements = nullptr;
+  const plant::MeasurementRequest* measurements = nullptr;
   std::size_t num_measurements = 0;
   // The world: a terrain JSON file (dynamics/terrain.hpp); null: table 7.1's flat ground.
   const char* terrain_path = nullptr;

@@ -5,7 +5,7 @@
 #include "compiler/driver/simulator_build.hpp"
 #include "compiler/version.hpp"
 #include "runtime/run_error.hpp"
-#include "runtime/run_options.hpp"
+#include "runtime/simulation/run_options.hpp"
 
 #include <unistd.h>
 #include <CLI/CLI.hpp>
@@ -131,7 +131,7 @@ int main(int argc, char** argv) {
 
   CommonOptions common;
   std::string output;
-  dyson::runtime::RunOptions run_options;
+  dyson::runtime::simulation::RunOptions run_options;
 
   auto* check = app.add_subcommand("check", "parse and check a DND file; exit 1 on any error");
   add_common(*check, common);
@@ -147,7 +147,7 @@ int main(int argc, char** argv) {
       ->required();
   auto* run = app.add_subcommand("run", "build (or reuse) a DND system's simulator and run it");
   add_common(*run, common);
-  dyson::runtime::add_run_options(*run, run_options);
+  dyson::runtime::simulation::add_run_options(*run, run_options);
 
   dyson::cli::DynamicsCommandOptions dynamics_options;
   auto* dynamics = dyson::cli::add_dynamics_command(app, dynamics_options);
@@ -179,9 +179,10 @@ int main(int argc, char** argv) {
       return 0;
     }
     // run: hand over to the simulator with the same options.
-    dyson::runtime::validate(run_options);
+    dyson::runtime::simulation::validate(run_options);
     std::vector<std::string> words{sim.executable.string()};
-    for (auto& w : dyson::runtime::to_arguments(run_options)) words.push_back(std::move(w));
+    for (auto& w : dyson::runtime::simulation::to_arguments(run_options))
+      words.push_back(std::move(w));
     std::vector<char*> args;
     for (auto& w : words) args.push_back(w.data());
     args.push_back(nullptr);

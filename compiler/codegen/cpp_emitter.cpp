@@ -70,7 +70,7 @@ class Emitter {
          << network_.location.file->display_name() << " (system " << network_.name << ").\n"
          << "// Do not edit: change the DND source and run `dyson emit` again.\n"
          << "#include \"runtime/dnd_math.hpp\"\n"
-         << (network_.foxes.empty() ? "" : "#include \"runtime/fox_unit.hpp\"\n")
+         << (network_.foxes.empty() ? "" : "#include \"runtime/fox/unit.hpp\"\n")
          << "#include \"runtime/network.hpp\"\n\n"
          << "#include <cmath>\n\n"
          << (sectioned ? "namespace dyson_generated {\n\n" : "namespace {\n\n")
@@ -90,7 +90,7 @@ class Emitter {
       }
       if (!plant.measurements.empty()) {
         out_ << "// The measured sensors read below as io_.measurements[i], in this order.\n"
-             << constant << "dyson::runtime::MeasurementRequest kMeasurements[] = {\n";
+             << constant << "dyson::runtime::plant::MeasurementRequest kMeasurements[] = {\n";
         for (const auto& m : plant.measurements) {
           out_ << "    {" << quoted(m.target) << ", " << quoted(m.quantity) << "},\n";
         }
@@ -155,7 +155,7 @@ class Emitter {
            << "  // across training iterations.\n";
       for (const auto& f : network_.foxes) {
         const std::string n = CppNames::mangle(f.name);
-        out_ << "  std::unique_ptr<dyson::runtime::FoxUnit> " << n << "__unit;  // "
+        out_ << "  std::unique_ptr<dyson::runtime::fox::FoxUnit> " << n << "__unit;  // "
              << f.location.line_string() << "\n"
              << "  double " << n << "__inputs[" << f.inputs.size() << "] = {};\n";
       }
@@ -380,7 +380,7 @@ class Emitter {
   void fox_construction(const ir::FlatFox& f, std::size_t index) {
     const std::string n = CppNames::mangle(f.name);
     out_ << "  if (!" << n << "__unit) {  // " << f.location.line_string() << "\n"
-         << "    dyson::runtime::FoxConfig c;\n    c.inputs = {";
+         << "    dyson::runtime::fox::FoxConfig c;\n    c.inputs = {";
     for (std::size_t i = 0; i < f.inputs.size(); ++i) {
       const auto& in = f.inputs[i];
       out_ << (i ? ", " : "") << "{" << expressions_.emit(*in.min) << ", "
@@ -395,7 +395,7 @@ class Emitter {
       if (key == "weights") out_ << "    c.num_weights = static_cast<std::size_t>(" << v << ");\n";
       if (key == "t_max") out_ << "    c.time_constant = " << v << ";\n";
       if (key == "tau") {
-        out_ << "    c.profile = dyson::runtime::EligibilityProfile::first_order;\n"
+        out_ << "    c.profile = dyson::runtime::fox::EligibilityProfile::first_order;\n"
              << "    c.time_constant = " << v << ";\n";
       }
       if (key == "alpha1") out_ << "    c.alpha1 = " << v << ";\n";
@@ -405,15 +405,15 @@ class Emitter {
       if (key == "max") out_ << "    c.output_max = " << v << ";\n";
       if (key == "seed") out_ << "    c.seed = static_cast<std::uint64_t>(" << v << ");\n";
       if (key == "gate_error") {
-        out_ << "    if (" << v << ") c.gating = dyson::runtime::FoxGating::error;\n";
+        out_ << "    if (" << v << ") c.gating = dyson::runtime::fox::FoxGating::error;\n";
       }
       if (key == "gate_edge") {
         out_ << "    if (" << v
-             << ") c.gate_trigger = dyson::runtime::FoxGateTrigger::rising_edge;\n";
+             << ") c.gate_trigger = dyson::runtime::fox::FoxGateTrigger::rising_edge;\n";
       }
     }
     if (f.hold) out_ << "    c.sample_and_hold = true;\n";
-    out_ << "    " << n << "__unit = dyson::runtime::make_fox_unit(" << quoted(f.name)
+    out_ << "    " << n << "__unit = dyson::runtime::fox::make_fox_unit(" << quoted(f.name)
          << ", std::move(c));\n"
          << "    learners_[" << index << "] = " << n << "__unit.get();\n  }\n";
   }

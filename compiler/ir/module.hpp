@@ -50,7 +50,7 @@ struct DiscreteState {
   int fox = -1;  // >= 0: the output of that FOX unit (`next` is its recall, see FoxBlock)
 };
 
-// A FOX learning unit (runtime/fox_unit.hpp, docs/fox.md). At each step boundary its output is
+// A FOX learning unit (runtime/fox/unit.hpp, docs/fox.md). At each step boundary its output is
 // recalled at `inputs` (held while `hold` is false, when given), then it learns from `error`
 // under `gate`. Settings are constants: n_a, weights, t_max or tau, alpha1, alpha2, beta, min,
 // max, seed, gate_error, gate_edge.
@@ -130,7 +130,7 @@ struct Plant {
     std::vector<ExprPtr> initial;  // per initial_settings(kind); null: 0
   };
   std::vector<Joint> joints;  // every movable joint, in model order
-  // A measured sensor the network reads (runtime/plant_measurement.hpp), in first-use order;
+  // A measured sensor the network reads (runtime/plant/plant_measurement.hpp), in first-use order;
   // a sensor Ref with SensorQuantity::measured indexes this.
   struct Measurement {
     std::string target;    // link, contact point or ball joint

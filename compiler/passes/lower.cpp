@@ -5,7 +5,7 @@
 #include "compiler/passes/lower_instance.hpp"
 #include "compiler/passes/lower_machine.hpp"
 #include "compiler/passes/lower_plant.hpp"
-#include "runtime/name_suggestions.hpp"
+#include "runtime/simulation/name_suggestions.hpp"
 
 #include <algorithm>
 #include <map>
@@ -428,8 +428,9 @@ void ModuleLowering::declare_instance(const ast::Instance& syntax) {
     for (const auto& m : program_.modules) {
       if (!m->is_system) names.push_back(m->name);
     }
-    diagnostics_.error(at(syntax.module), "unknown module '" + syntax.module.name + "'" +
-                                              runtime::did_you_mean(syntax.module.name, names));
+    diagnostics_.error(at(syntax.module),
+                       "unknown module '" + syntax.module.name + "'" +
+                           runtime::simulation::did_you_mean(syntax.module.name, names));
     return;
   }
   if (target == &module_) {

@@ -1,7 +1,7 @@
 #include "compiler/passes/lower_call.hpp"
 
 #include "compiler/passes/lower_vector.hpp"
-#include "runtime/name_suggestions.hpp"
+#include "runtime/simulation/name_suggestions.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -64,8 +64,8 @@ class CallLowering {
                                           "falling",   "edge", "hold",   "since", "pulse",
                                           "gate",      "sum",  "dot",    "norm"};
       for (const auto& f : kFunctions) names.push_back(f.name);
-      diagnostics().error(at(c.function),
-                          "unknown function '" + name + "'" + runtime::did_you_mean(name, names));
+      diagnostics().error(at(c.function), "unknown function '" + name + "'" +
+                                              runtime::simulation::did_you_mean(name, names));
       return nullptr;
     }
     if (static_cast<int>(c.arguments.size()) != builtin->arity) {

@@ -3,7 +3,7 @@
 #include "compiler/passes/lower_call.hpp"
 #include "compiler/passes/lower_plant.hpp"
 #include "compiler/passes/lower_vector.hpp"
-#include "runtime/name_suggestions.hpp"
+#include "runtime/simulation/name_suggestions.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -361,9 +361,9 @@ class ExpressionLowering {
             members.push_back(std::string_view(sig.name).substr(head.size() + 1));
           }
         }
-        diagnostics().error(at(p.parts[1]), "'" + head + "' has no output or state '" +
-                                                p.parts[1].name + "'" +
-                                                runtime::did_you_mean(p.parts[1].name, members));
+        diagnostics().error(at(p.parts[1]),
+                            "'" + head + "' has no output or state '" + p.parts[1].name + "'" +
+                                runtime::simulation::did_you_mean(p.parts[1].name, members));
         return nullptr;
       }
       return ir::reference({RefKind::signal, s, 0}, scope_.signal_type(s), where);
@@ -382,11 +382,11 @@ class ExpressionLowering {
         }
         const bool is_input =
             s >= 0 && target.signals[static_cast<std::size_t>(s)].kind == SignalKind::input;
-        diagnostics().error(at(p.parts[1]), is_input
-                                                ? "'" + port + "' is an input of " + head + " (" +
-                                                      target.name + "); only outputs can be read"
-                                                : target.name + " has no output '" + port + "'" +
-                                                      runtime::did_you_mean(port, outputs));
+        diagnostics().error(at(p.parts[1]),
+                            is_input ? "'" + port + "' is an input of " + head + " (" +
+                                           target.name + "); only outputs can be read"
+                                     : target.name + " has no output '" + port + "'" +
+                                           runtime::simulation::did_you_mean(port, outputs));
         return nullptr;
       }
       return ir::reference({RefKind::instance_output, inst, s},
@@ -538,7 +538,7 @@ std::string Scope::suggest_signal(std::string_view name) const {
   for (const auto& s : module_.signals) names.push_back(s.name);
   for (const auto& p : module_.parameters) names.push_back(p.name);
   for (const auto& i : module_.instances) names.push_back(i.name);
-  return runtime::did_you_mean(name, names);
+  return runtime::simulation::did_you_mean(name, names);
 }
 
 }  // namespace dyson::compiler::passes

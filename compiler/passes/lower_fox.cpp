@@ -1,6 +1,6 @@
 #include "compiler/passes/lower_fox.hpp"
 
-#include "runtime/name_suggestions.hpp"
+#include "runtime/simulation/name_suggestions.hpp"
 
 #include <array>
 
@@ -62,8 +62,9 @@ void define_fox(const SourceFile& file, const ast::Fox& syntax, ir::Module& modu
     if (it == kSettings.end()) {
       std::vector<std::string_view> names;
       for (const auto& s : kSettings) names.push_back(s.first);
-      diagnostics.error(located(file, *a.name), "a FOX unit has no setting '" + a.name->name + "'" +
-                                                    runtime::did_you_mean(a.name->name, names));
+      diagnostics.error(located(file, *a.name),
+                        "a FOX unit has no setting '" + a.name->name + "'" +
+                            runtime::simulation::did_you_mean(a.name->name, names));
       ok = false;
       continue;
     }

@@ -1,7 +1,7 @@
 #include "compiler/passes/lower_instance.hpp"
 
 #include "compiler/passes/lower_vector.hpp"
-#include "runtime/name_suggestions.hpp"
+#include "runtime/simulation/name_suggestions.hpp"
 
 #include <algorithm>
 #include <string>
@@ -34,7 +34,7 @@ void connect_instance(const SourceFile& file, Scope& scope, const ir::Module& pa
         std::vector<std::string_view> names;
         for (const auto& p : target->parameters) names.push_back(p.name);
         diagnostics.error(at(*a.name), target->name + " has no parameter '" + a.name->name + "'" +
-                                           runtime::did_you_mean(a.name->name, names));
+                                           runtime::simulation::did_you_mean(a.name->name, names));
         continue;
       }
     } else if (index >= static_cast<int>(target->parameters.size())) {
@@ -93,7 +93,7 @@ void connect_instance(const SourceFile& file, Scope& scope, const ir::Module& pa
         std::vector<std::string_view> names;
         for (const auto& p : ports) names.push_back(p.name);
         diagnostics.error(at(*a.name), target->name + " has no input '" + a.name->name + "'" +
-                                           runtime::did_you_mean(a.name->name, names));
+                                           runtime::simulation::did_you_mean(a.name->name, names));
         continue;
       }
       port = static_cast<std::size_t>(it - ports.begin());

@@ -1,6 +1,6 @@
 #include "compiler/passes/lower_machine.hpp"
 
-#include "runtime/name_suggestions.hpp"
+#include "runtime/simulation/name_suggestions.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -133,9 +133,10 @@ class MachineDefinition {
   void run() {
     const int initial = find_state(syntax_, syntax_.initial.name);
     if (initial < 0) {
-      diagnostics_.error(located(file_, syntax_.initial),
-                         "machine " + name_ + " has no state '" + syntax_.initial.name + "'" +
-                             runtime::did_you_mean(syntax_.initial.name, state_names(syntax_)));
+      diagnostics_.error(
+          located(file_, syntax_.initial),
+          "machine " + name_ + " has no state '" + syntax_.initial.name + "'" +
+              runtime::simulation::did_you_mean(syntax_.initial.name, state_names(syntax_)));
       return;
     }
     // The machine's signals are read inside it by their bare names.
@@ -271,9 +272,10 @@ class MachineDefinition {
         if (!t) continue;
         const int target = find_state(syntax_, t->target.name);
         if (target < 0) {
-          diagnostics_.error(located(file_, t->target),
-                             "machine " + name_ + " has no state '" + t->target.name + "'" +
-                                 runtime::did_you_mean(t->target.name, state_names(syntax_)));
+          diagnostics_.error(
+              located(file_, t->target),
+              "machine " + name_ + " has no state '" + t->target.name + "'" +
+                  runtime::simulation::did_you_mean(t->target.name, state_names(syntax_)));
           continue;
         }
         ExprPtr guard = scope_.lower_signal_expression(t->condition, -1);

@@ -1,7 +1,7 @@
 #include "compiler/passes/lower_plant.hpp"
 
 #include "compiler/passes/lower_expression.hpp"
-#include "runtime/name_suggestions.hpp"
+#include "runtime/simulation/name_suggestions.hpp"
 
 #include <filesystem>
 
@@ -29,9 +29,9 @@ std::string joined(const std::vector<std::string>& names) {
 }
 
 // The DND quantities a target of this kind offers, for messages.
-std::vector<std::string> measured_quantities(runtime::MeasuredOn on) {
+std::vector<std::string> measured_quantities(runtime::plant::MeasuredOn on) {
   std::vector<std::string> names;
-  for (const auto& m : runtime::measurement_table()) {
+  for (const auto& m : runtime::plant::measurement_table()) {
     if (m.on == on) names.emplace_back(m.quantity);
   }
   return names;
@@ -141,10 +141,11 @@ void PlantBinding::unknown(const ast::Identifier& name) {
   for (const auto& p : info_.probes) names.push_back(p);
   diagnostics_.error(at(name), "the plant model '" + plant_->model_display_path +
                                    "' has no joint, link, contact point or probe '" + name.name +
-                                   "'" + runtime::did_you_mean(name.name, names));
+                                   "'" + runtime::simulation::did_you_mean(name.name, names));
 }
 
-ir::ExprPtr PlantBinding::measured(const std::string& target, const runtime::MeasurementInfo& info,
+ir::ExprPtr PlantBinding::measured(const std::string& target,
+                                   const runtime::plant::MeasurementInfo& info,
                                    SourceLocation where) {
   auto& list = plant_->measurements;
   std::size_t k = 0;
@@ -187,31 +188,32 @@ ir::ExprPtr PlantBinding::read(const ast::Path& path, SourceLocation where) {
         }
         offered.push_back(std::string("rate_") + kAxes[axis]);
       }
-      if (const auto* m = find_measurement(runtime::MeasuredOn::spherical_joint, quantity)) {
+      if (const auto* m = find_measurement(runtime::plant::MeasuredOn::spherical_joint, quantity)) {
         return measured(name.name, *m, where);
       }
-      for (auto& q : measured_quantities(runtime::MeasuredOn::spherical_joint)) {
+      for (auto& q : measured_quantities(runtime::plant::MeasuredOn::spherical_joint)) {
         offered.push_back(q);
       }
     }
   }
   if (link) {
-    if (const auto* m = find_measurement(runtime::MeasuredOn::link, quantity)) {
+    if (const auto* m = find_measurement(runtime::plant::MeasuredOn::link, quantity)) {
       return measured(name.name, *m, where);
     }
-    for (auto& q : measured_quantities(runtime::MeasuredOn::link)) offered.push_back(q);
+    for (auto& q : measured_quantities(runtime::plant::MeasuredOn::link)) offered.push_back(q);
   }
   if (point) {
-    if (const auto* m = find_measurement(runtime::MeasuredOn::contact_point, quantity)) {
+    if (const auto* m = find_measurement(runtime::plant::MeasuredOn::contact_point, quantity)) {
       return measured(name.name, *m, where);
     }
-    for (auto& q : measured_quantities(runtime::MeasuredOn::contact_point)) offered.push_back(q);
+    for (auto& q : measured_quantities(runtime::plant::MeasuredOn::contact_point))
+      offered.push_back(q);
   }
   if (probe) {
-    if (const auto* m = find_measurement(runtime::MeasuredOn::probe, quantity)) {
+    if (const auto* m = find_measurement(runtime::plant::MeasuredOn::probe, quantity)) {
       return measured(name.name, *m, where);
     }
-    for (auto& q : measured_quantities(runtime::MeasuredOn::probe)) offered.push_back(q);
+    for (auto& q : measured_quantities(runtime::plant::MeasuredOn::probe)) offered.push_back(q);
   }
   const std::string what = head + "." + name.name;
   if (quantity.empty()) {
@@ -220,9 +222,10 @@ ir::ExprPtr PlantBinding::read(const ast::Path& path, SourceLocation where) {
     return nullptr;
   }
   std::vector<std::string_view> candidates(offered.begin(), offered.end());
-  diagnostics_.error(at(path.parts[2]), "'" + what + "' has no sensor '" + quantity + "'" +
-                                            runtime::did_you_mean(quantity, candidates) +
-                                            " (its sensors: " + joined(offered) + ")");
+  diagnostics_.error(at(path.parts[2]),
+                     "'" + what + "' has no sensor '" + quantity + "'" +
+                         runtime::simulation::did_you_mean(quantity, candidates) +
+                         " (its sensors: " + joined(offered) + ")");
   return nullptr;
 }
 

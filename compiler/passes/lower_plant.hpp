@@ -1,7 +1,7 @@
 // Internal to passes/lower: a system's plant. Loads and checks the robot model and the terrain
 // (file errors located at the DND string), and resolves `plant.<name>.<quantity>`: joint
 // sensors and actuators, and the measured sensors of links, contact points and ball joints
-// (runtime/plant_measurement.hpp), with file:line:col errors for names the model lacks.
+// (runtime/plant/plant_measurement.hpp), with file:line:col errors for names the model lacks.
 #pragma once
 
 #include "compiler/diagnostics.hpp"
@@ -13,7 +13,7 @@
 #include <optional>
 #include <string>
 
-#include "runtime/plant_measurement.hpp"
+#include "runtime/plant/plant_measurement.hpp"
 
 namespace dyson::compiler::passes {
 
@@ -58,7 +58,7 @@ class PlantBinding {
   bool is_probe(std::string_view name) const;
   // Reports an unknown name with suggestions.
   void unknown(const ast::Identifier& name);
-  ir::ExprPtr measured(const std::string& target, const runtime::MeasurementInfo& info,
+  ir::ExprPtr measured(const std::string& target, const runtime::plant::MeasurementInfo& info,
                        SourceLocation where);
 
   const SourceFile& file_;

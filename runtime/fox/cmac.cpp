@@ -1,10 +1,10 @@
-#include "runtime/fox_cmac.hpp"
+#include "runtime/fox/cmac.hpp"
 
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
-namespace dyson::runtime {
+namespace dyson::runtime::fox {
 namespace {
 
 // A splitmix64 generator: portable, so that a seed gives the same permutations with any standard
@@ -104,4 +104,4 @@ void CmacAddressing::weight_indices(const int* q, std::uint32_t* indices) const 
   }
 }
 
-}  // namespace dyson::runtime
+}  // namespace dyson::runtime::fox

@@ -10,7 +10,7 @@
 #include <cstdint>
 #include <vector>
 
-namespace dyson::runtime {
+namespace dyson::runtime::fox {
 
 // splitmix64's output function (Steele, Lea & Flood, "Fast splittable pseudorandom number
 // generators", OOPSLA 2014): a bijective, well-mixed 64-bit integer hash.
@@ -131,4 +131,4 @@ class CmacAddressing {
   std::vector<FoxInput> inputs_;
 };
 
-}  // namespace dyson::runtime
+}  // namespace dyson::runtime::fox

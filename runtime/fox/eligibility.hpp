@@ -9,7 +9,7 @@
 #include <cmath>
 #include <cstdint>
 
-namespace dyson::runtime {
+namespace dyson::runtime::fox {
 
 enum class EligibilityProfile : std::uint8_t { second_order, first_order };
 
@@ -61,4 +61,4 @@ class EligibilityFilter {
   double drive_gain_xi_;
 };
 
-}  // namespace dyson::runtime
+}  // namespace dyson::runtime::fox

@@ -1,15 +1,15 @@
-// The loop of fox_slots.hpp, written once for a vector of 2 or 4 doubles (GCC's and Clang's
+// The loop of slots.hpp, written once for a vector of 2 or 4 doubles (GCC's and Clang's
 // generic vectors) and compiled once per instruction set, and the output's sum in the same order:
-// in an unnamed namespace, so that each file including it (fox_slots.cpp, fox_slots_avx2.cpp,
-// fox_unit.cpp) keeps its own copy, compiled with its own flags.
+// in an unnamed namespace, so that each file including it (slots.cpp, slots_avx2.cpp,
+// unit.cpp) keeps its own copy, compiled with its own flags.
 #pragma once
 
 #include <cstddef>
 #include <cstring>
 
-#include "runtime/fox_slots.hpp"
+#include "runtime/fox/slots.hpp"
 
-namespace dyson::runtime {
+namespace dyson::runtime::fox {
 namespace {
 
 // A step's coefficients, in the callee.
@@ -132,4 +132,4 @@ inline double sum_slots(const Slots& s) {
 }
 
 }  // namespace
-}  // namespace dyson::runtime
+}  // namespace dyson::runtime::fox

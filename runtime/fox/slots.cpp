@@ -1,8 +1,8 @@
-#include "runtime/fox_slots.hpp"
+#include "runtime/fox/slots.hpp"
 
-#include "runtime/fox_slot_loop.hpp"
+#include "runtime/fox/slot_loop.hpp"
 
-namespace dyson::runtime {
+namespace dyson::runtime::fox {
 
 double train_slots_portable(const Slots& slots, const SlotFilter& filter, double shrink,
                             double rate, double drive, SlotCase which) {
@@ -17,4 +17,4 @@ SlotKernel slot_kernel() {
   return train_slots_portable;
 }
 
-}  // namespace dyson::runtime
+}  // namespace dyson::runtime::fox

@@ -7,7 +7,7 @@
 
 #include <cstddef>
 
-namespace dyson::runtime {
+namespace dyson::runtime::fox {
 
 // The slots' arrays (structure of arrays), `size` of them, an even number. A slot holding no
 // weight has multiplicity and state 0.
@@ -50,4 +50,4 @@ double train_slots_avx2(const Slots& slots, const SlotFilter& filter, double shr
 // The fastest of them this CPU runs.
 SlotKernel slot_kernel();
 
-}  // namespace dyson::runtime
+}  // namespace dyson::runtime::fox

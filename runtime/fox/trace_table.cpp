@@ -1,6 +1,6 @@
-#include "runtime/fox_trace_table.hpp"
+#include "runtime/fox/trace_table.hpp"
 
-namespace dyson::runtime {
+namespace dyson::runtime::fox {
 namespace {
 
 // Rebase the lazy accumulators before c^(k-B) falls below this: their differences then lose at
@@ -95,4 +95,4 @@ void FoxTraceTable::index_traces(std::size_t num_buckets) {
   }
 }
 
-}  // namespace dyson::runtime
+}  // namespace dyson::runtime::fox

@@ -15,10 +15,10 @@
 #include <cstdint>
 #include <vector>
 
-#include "runtime/fox_cmac.hpp"
-#include "runtime/fox_eligibility.hpp"
+#include "runtime/fox/cmac.hpp"
+#include "runtime/fox/eligibility.hpp"
 
-namespace dyson::runtime {
+namespace dyson::runtime::fox {
 
 class FoxTraceTable {
  public:
@@ -186,4 +186,4 @@ class FoxTraceTable {
   double dt_;
 };
 
-}  // namespace dyson::runtime
+}  // namespace dyson::runtime::fox

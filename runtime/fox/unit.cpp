@@ -1,6 +1,6 @@
-#include "runtime/fox_unit.hpp"
+#include "runtime/fox/unit.hpp"
 
-#include "runtime/fox_slot_loop.hpp"
+#include "runtime/fox/slot_loop.hpp"
 #include "runtime/run_error.hpp"
 
 #include <algorithm>
@@ -9,7 +9,7 @@
 #include <stdexcept>
 #include <utility>
 
-namespace dyson::runtime {
+namespace dyson::runtime::fox {
 namespace {
 
 // Slots for n_a association units: an even number, for the two-lane sums (the last one, when
@@ -463,4 +463,4 @@ std::unique_ptr<FoxUnit> make_fox_unit(std::string name, FoxConfig config) {
   }
 }
 
-}  // namespace dyson::runtime
+}  // namespace dyson::runtime::fox

@@ -23,13 +23,13 @@
 #include <string>
 #include <vector>
 
-#include "runtime/fox_cmac.hpp"
-#include "runtime/fox_eligibility.hpp"
-#include "runtime/fox_slots.hpp"
-#include "runtime/fox_trace_table.hpp"
+#include "runtime/fox/cmac.hpp"
+#include "runtime/fox/eligibility.hpp"
+#include "runtime/fox/slots.hpp"
+#include "runtime/fox/trace_table.hpp"
 #include "runtime/learner.hpp"
 
-namespace dyson::runtime {
+namespace dyson::runtime::fox {
 
 // What the gate multiplies (thesis section 7.6): the eligibility driving force (the default), or
 // the error.
@@ -197,4 +197,4 @@ class FoxUnit final : public Learner {
 // value) as a RunError naming the unit, the user's mistake, not an internal error.
 std::unique_ptr<FoxUnit> make_fox_unit(std::string name, FoxConfig config);
 
-}  // namespace dyson::runtime
+}  // namespace dyson::runtime::fox

@@ -1,9 +1,9 @@
-#include "runtime/number_text.hpp"
+#include "runtime/output/number_text.hpp"
 
 #include <charconv>
 #include <cmath>
 
-namespace dyson::runtime {
+namespace dyson::runtime::output {
 
 char* write_double(char* out, double value) {
   return std::to_chars(out, out + max_double_chars, value).ptr;
@@ -26,4 +26,4 @@ std::optional<double> parse_finite_double(std::string_view text) {
   return value;
 }
 
-}  // namespace dyson::runtime
+}  // namespace dyson::runtime::output

@@ -6,7 +6,7 @@
 #include <string>
 #include <string_view>
 
-namespace dyson::runtime {
+namespace dyson::runtime::output {
 
 // The longest text `std::to_chars` writes for a double in its shortest form
 // ("-2.2250738585072014e-308" is 24 characters).
@@ -21,4 +21,4 @@ std::string format_double(double value);
 // The whole of `text` as a finite double ("1", "-2.5e-3", "+4"), or nullopt.
 std::optional<double> parse_finite_double(std::string_view text);
 
-}  // namespace dyson::runtime
+}  // namespace dyson::runtime::output

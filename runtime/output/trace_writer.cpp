@@ -1,4 +1,4 @@
-#include "runtime/trace_writer.hpp"
+#include "runtime/output/trace_writer.hpp"
 
 #include <fcntl.h>
 #include <fmt/format.h>
@@ -8,10 +8,10 @@
 #include <cstdio>
 #include <cstring>
 
-#include "runtime/number_text.hpp"
+#include "runtime/output/number_text.hpp"
 #include "runtime/run_error.hpp"
 
-namespace dyson::runtime {
+namespace dyson::runtime::output {
 namespace {
 
 // Rows are batched into one write(2) per megabyte: a 10 s run at 1 kHz with a handful of signals
@@ -116,4 +116,4 @@ void TraceWriter::discard() {
   ::unlink(partial_path_.c_str());
 }
 
-}  // namespace dyson::runtime
+}  // namespace dyson::runtime::output

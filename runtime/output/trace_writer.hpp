@@ -17,7 +17,7 @@
 
 #include "runtime/network.hpp"
 
-namespace dyson::runtime {
+namespace dyson::runtime::output {
 
 class TraceWriter {
  public:
@@ -68,4 +68,4 @@ class TraceWriter {
   std::int64_t calls_ = 0;
 };
 
-}  // namespace dyson::runtime
+}  // namespace dyson::runtime::output

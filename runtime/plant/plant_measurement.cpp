@@ -1,8 +1,8 @@
-#include "runtime/plant_measurement.hpp"
+#include "runtime/plant/plant_measurement.hpp"
 
 #include <array>
 
-namespace dyson::runtime {
+namespace dyson::runtime::plant {
 
 namespace {
 
@@ -80,4 +80,4 @@ const MeasurementInfo* find_measurement(MeasuredOn on, std::string_view quantity
   return nullptr;
 }
 
-}  // namespace dyson::runtime
+}  // namespace dyson::runtime::plant

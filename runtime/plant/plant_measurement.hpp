@@ -3,7 +3,7 @@
 // ball joint's angles). DND reads them as `plant.<target>.<quantity>` (docs/language.md, "The
 // plant"); the compiler checks the names against the table below, the generated code lists what
 // it reads in its PlantDescription, and the runtime computes exactly those before each
-// `evaluate()`. Light on purpose: generated code includes it through network.hpp.
+// `evaluate()`. Light on purpose: generated code includes it through runtime/network.hpp.
 #pragma once
 
 #include <cstddef>
@@ -11,7 +11,7 @@
 #include <span>
 #include <string_view>
 
-namespace dyson::runtime {
+namespace dyson::runtime::plant {
 
 // What a measurement is taken on: a link (a body of the model), a named contact point, a
 // spherical (ball) joint, or a terrain probe (the URDF extension's <dyson:probe>: a named point
@@ -80,4 +80,4 @@ struct MeasurementRequest {
   const char* quantity;  // MeasurementInfo::quantity
 };
 
-}  // namespace dyson::runtime
+}  // namespace dyson::runtime::plant

@@ -1,8 +1,8 @@
-#include "runtime/plant_model.hpp"
+#include "runtime/plant/plant_model.hpp"
 
 #include <fmt/format.h>
 
-#include "runtime/plant_sensors.hpp"
+#include "runtime/plant/plant_sensors.hpp"
 #include "runtime/run_error.hpp"
 
 #include <Eigen/Core>
@@ -17,7 +17,7 @@
 #include "dynamics/terrain.hpp"
 #include "dynamics/urdf_loader.hpp"
 
-namespace dyson::runtime {
+namespace dyson::runtime::plant {
 
 namespace {
 
@@ -131,4 +131,4 @@ std::unique_ptr<PlantModel> load_plant_model(const PlantDescription& plant,
   return std::make_unique<RigidBodyPlant>(std::move(model), terrain, plant);
 }
 
-}  // namespace dyson::runtime
+}  // namespace dyson::runtime::plant

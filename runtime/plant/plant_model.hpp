@@ -14,7 +14,7 @@ namespace dyson::dynamics {
 class Terrain;  // dynamics/terrain.hpp; declared only, to keep Eigen out of the simulator
 }
 
-namespace dyson::runtime {
+namespace dyson::runtime::plant {
 
 class PlantModel {
  public:
@@ -64,4 +64,4 @@ std::unique_ptr<PlantModel> load_plant_model(const PlantDescription& plant);
 std::unique_ptr<PlantModel> load_plant_model(const PlantDescription& plant,
                                              const dynamics::Terrain& terrain);
 
-}  // namespace dyson::runtime
+}  // namespace dyson::runtime::plant

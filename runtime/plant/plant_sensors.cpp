@@ -1,4 +1,4 @@
-#include "runtime/plant_sensors.hpp"
+#include "runtime/plant/plant_sensors.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 
 #include "runtime/run_error.hpp"
 
-namespace dyson::runtime {
+namespace dyson::runtime::plant {
 
 namespace {
 
@@ -182,4 +182,4 @@ void PlantSensors::measure(const dynamics::Model& model, const dynamics::Terrain
   }
 }
 
-}  // namespace dyson::runtime
+}  // namespace dyson::runtime::plant

@@ -12,9 +12,9 @@
 #include "dynamics/data.hpp"
 #include "dynamics/model.hpp"
 #include "dynamics/terrain.hpp"
-#include "runtime/plant_measurement.hpp"
+#include "runtime/plant/plant_measurement.hpp"
 
-namespace dyson::runtime {
+namespace dyson::runtime::plant {
 
 class PlantSensors {
  public:
@@ -45,4 +45,4 @@ class PlantSensors {
   bool needs_contacts_ = false;
 };
 
-}  // namespace dyson::runtime
+}  // namespace dyson::runtime::plant

@@ -1,9 +1,9 @@
-#include "runtime/name_suggestions.hpp"
+#include "runtime/simulation/name_suggestions.hpp"
 
 #include <algorithm>
 #include <vector>
 
-namespace dyson::runtime {
+namespace dyson::runtime::simulation {
 
 std::size_t edit_distance(std::string_view a, std::string_view b) {
   // Three rolling rows of the dynamic-programming table (the transposition looks two rows back).
@@ -57,4 +57,4 @@ std::string did_you_mean(std::string_view name, std::span<const std::string_view
   return text;
 }
 
-}  // namespace dyson::runtime
+}  // namespace dyson::runtime::simulation

@@ -6,7 +6,7 @@
 #include <string>
 #include <string_view>
 
-namespace dyson::runtime {
+namespace dyson::runtime::simulation {
 
 // Optimal-string-alignment distance: Levenshtein plus adjacent transpositions, so that the common
 // typo "gian" for "gain" costs 1, not 2.
@@ -17,4 +17,4 @@ std::size_t edit_distance(std::string_view a, std::string_view b);
 // or "" when nothing is close.
 std::string did_you_mean(std::string_view name, std::span<const std::string_view> known);
 
-}  // namespace dyson::runtime
+}  // namespace dyson::runtime::simulation

@@ -1,13 +1,13 @@
-#include "runtime/parameter_overrides.hpp"
+#include "runtime/simulation/parameter_overrides.hpp"
 
 #include <fmt/format.h>
 #include <algorithm>
 
-#include "runtime/name_suggestions.hpp"
-#include "runtime/number_text.hpp"
+#include "runtime/output/number_text.hpp"
 #include "runtime/run_error.hpp"
+#include "runtime/simulation/name_suggestions.hpp"
 
-namespace dyson::runtime {
+namespace dyson::runtime::simulation {
 
 ParameterOverrides::ParameterOverrides(std::span<const std::string> assignments) {
   for (const std::string& assignment : assignments) {
@@ -20,7 +20,7 @@ ParameterOverrides::ParameterOverrides(std::span<const std::string> assignments)
     if (name.empty()) {
       throw RunError(fmt::format("--set '{}': the parameter name is empty", assignment));
     }
-    const auto value = parse_finite_double(text);
+    const auto value = output::parse_finite_double(text);
     if (!value) {
       throw RunError(
           fmt::format("--set '{}': the value '{}' is not a finite number", assignment, text));
@@ -65,4 +65,4 @@ void ParameterOverrides::check_all_used() const {
   throw RunError(message);
 }
 
-}  // namespace dyson::runtime
+}  // namespace dyson::runtime::simulation

@@ -10,7 +10,7 @@
 
 #include "runtime/network.hpp"
 
-namespace dyson::runtime {
+namespace dyson::runtime::simulation {
 
 class ParameterOverrides final : public ParameterSource {
  public:
@@ -45,4 +45,4 @@ class ParameterOverrides final : public ParameterSource {
   std::vector<Parameter> parameters_;
 };
 
-}  // namespace dyson::runtime
+}  // namespace dyson::runtime::simulation

@@ -1,4 +1,4 @@
-#include "runtime/run_command.hpp"
+#include "runtime/simulation/run_command.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ostream.h>
@@ -8,20 +8,21 @@
 #include <memory>
 #include <ostream>
 
-#include "runtime/number_text.hpp"
-#include "runtime/parameter_overrides.hpp"
+#include "runtime/output/number_text.hpp"
+#include "runtime/output/trace_writer.hpp"
 #include "runtime/run_error.hpp"
-#include "runtime/simulator.hpp"
-#include "runtime/trace_writer.hpp"
-#include "runtime/training_run.hpp"
+#include "runtime/simulation/parameter_overrides.hpp"
+#include "runtime/simulation/simulator.hpp"
+#include "runtime/training/training_run.hpp"
 
-namespace dyson::runtime {
+namespace dyson::runtime::simulation {
 namespace {
 
 void list_parameters(const ParameterOverrides& overrides, std::ostream& out) {
   for (const ParameterOverrides::Parameter& p : overrides.parameters()) {
-    fmt::print(out, "{}={}", p.name, format_double(p.default_value));
-    if (p.value != p.default_value) fmt::print(out, "  (set to {})", format_double(p.value));
+    fmt::print(out, "{}={}", p.name, output::format_double(p.default_value));
+    if (p.value != p.default_value)
+      fmt::print(out, "  (set to {})", output::format_double(p.value));
     out << '\n';
   }
 }
@@ -35,7 +36,7 @@ void list_signals(const Network& network, std::ostream& out) {
 
 std::string value_text(const SignalInfo& s) {
   if (s.type == SignalType::boolean) return *static_cast<const bool*>(s.value) ? "1" : "0";
-  return format_double(*static_cast<const double*>(s.value));
+  return output::format_double(*static_cast<const double*>(s.value));
 }
 
 }  // namespace
@@ -49,19 +50,21 @@ void run_command(Network& network, const RunOptions& options, std::ostream& out)
   if (options.list_signals) list_signals(network, out);
   if (options.list_parameters || options.list_signals) return;
 
-  const SimulatorSettings settings{{parse_solver(options.solver), options.rtol, options.atol},
-                                   control_period_steps(options.control_dt, options.dt)};
+  const SimulatorSettings settings{
+      {solver::parse_solver(options.solver), options.rtol, options.atol},
+      control_period_steps(options.control_dt, options.dt)};
   const std::vector<SignalInfo> logged = select_signals(network, options.signals);
   Simulator simulator(network, settings);
   // A run of several iterations traces them all, told apart by a first column `iteration`.
   const bool several = options.iterations > 1;
-  std::unique_ptr<TraceWriter> trace;
+  std::unique_ptr<output::TraceWriter> trace;
   if (!options.trace.empty()) {
-    trace = std::make_unique<TraceWriter>(options.trace, logged, several);
+    trace = std::make_unique<output::TraceWriter>(options.trace, logged, several);
     trace->set_interval(options.trace_every);
   }
   std::FILE* progress = !options.quiet && ::isatty(STDERR_FILENO) != 0 ? stderr : nullptr;
-  const TrainingResult training = run_training(network, simulator, options, trace.get(), progress);
+  const training::TrainingResult training =
+      training::run_training(network, simulator, options, trace.get(), progress);
   if (trace) trace->commit();
 
   if (options.quiet) return;
@@ -69,11 +72,12 @@ void run_command(Network& network, const RunOptions& options, std::ostream& out)
   if (several || !options.resume.empty()) {
     fmt::print(out, "{}: {} iterations ({} failed), {} s simulated; longest iteration {} s\n",
                network.name(), training.iterations_run, training.failures,
-               format_double(training.simulated_seconds),
-               format_double(training.progress.best_duration));
+               output::format_double(training.simulated_seconds),
+               output::format_double(training.progress.best_duration));
   } else {
     fmt::print(out, "{}: simulated {} s in {} steps of {} s{}\n", network.name(),
-               format_double(result.final_time), result.steps, format_double(options.dt),
+               output::format_double(result.final_time), result.steps,
+               output::format_double(options.dt),
                result.failed      ? fmt::format(" (stopped: {} became true)", options.fail_when)
                : result.succeeded ? fmt::format(" (done: {} became true)", options.succeed_when)
                                   : "");
@@ -88,9 +92,9 @@ void run_command(Network& network, const RunOptions& options, std::ostream& out)
     fmt::print(out, "trace: {} ({} rows, {} columns)\n",
                std::filesystem::absolute(trace->path()).string(), trace->rows(), trace->columns());
   } else if (training.iterations_run > 0) {
-    fmt::print(out, "final values at t = {} s:\n", format_double(result.final_time));
+    fmt::print(out, "final values at t = {} s:\n", output::format_double(result.final_time));
     for (const SignalInfo& s : logged) fmt::print(out, "  {} = {}\n", s.name, value_text(s));
   }
 }
 
-}  // namespace dyson::runtime
+}  // namespace dyson::runtime::simulation

@@ -6,12 +6,12 @@
 #include <iosfwd>
 
 #include "runtime/network.hpp"
-#include "runtime/run_options.hpp"
+#include "runtime/simulation/run_options.hpp"
 
-namespace dyson::runtime {
+namespace dyson::runtime::simulation {
 
 // Throws RunError for bad options, parameters or signals, an unwritable trace or a state that
 // stops being finite; dyson::dynamics::ModelError for a bad plant model.
 void run_command(Network& network, const RunOptions& options, std::ostream& out);
 
-}  // namespace dyson::runtime
+}  // namespace dyson::runtime::simulation

@@ -1,14 +1,14 @@
-#include "runtime/run_options.hpp"
+#include "runtime/simulation/run_options.hpp"
 
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
 #include <cmath>
 
-#include "runtime/integrator.hpp"
-#include "runtime/number_text.hpp"
+#include "runtime/output/number_text.hpp"
 #include "runtime/run_error.hpp"
+#include "runtime/solver/integrator.hpp"
 
-namespace dyson::runtime {
+namespace dyson::runtime::simulation {
 
 void add_run_options(CLI::App& app, RunOptions& options) {
   app.add_option("--until", options.until, "Simulated time in seconds")
@@ -92,7 +92,7 @@ void validate(const RunOptions& options) {
     throw RunError(fmt::format("--until {}: the end time must be a non-negative number of seconds",
                                options.until));
   }
-  static_cast<void>(parse_solver(options.solver));
+  static_cast<void>(solver::parse_solver(options.solver));
   if (!(options.rtol > 0.0) || !std::isfinite(options.rtol) || !(options.atol > 0.0) ||
       !std::isfinite(options.atol)) {
     throw RunError(fmt::format("--rtol {} --atol {}: the tolerances must be positive numbers",
@@ -130,8 +130,8 @@ void validate(const RunOptions& options) {
 std::vector<std::string> to_arguments(const RunOptions& options) {
   // "--name=value" words, so that a value starting with '-' (a path, a negative number) is never
   // taken for an option.
-  std::vector<std::string> words = {"--until=" + format_double(options.until),
-                                    "--dt=" + format_double(options.dt)};
+  std::vector<std::string> words = {"--until=" + output::format_double(options.until),
+                                    "--dt=" + output::format_double(options.dt)};
   for (const std::string& assignment : options.set) words.push_back("--set=" + assignment);
   if (!options.trace.empty()) words.push_back("--trace=" + options.trace);
   if (options.trace_every != 1) {
@@ -143,16 +143,18 @@ std::vector<std::string> to_arguments(const RunOptions& options) {
   if (options.quiet) words.push_back("--quiet");
   const RunOptions defaults;
   if (options.solver != defaults.solver) words.push_back("--solver=" + options.solver);
-  if (options.rtol != defaults.rtol) words.push_back("--rtol=" + format_double(options.rtol));
-  if (options.atol != defaults.atol) words.push_back("--atol=" + format_double(options.atol));
+  if (options.rtol != defaults.rtol)
+    words.push_back("--rtol=" + output::format_double(options.rtol));
+  if (options.atol != defaults.atol)
+    words.push_back("--atol=" + output::format_double(options.atol));
   if (options.control_dt != defaults.control_dt) {
-    words.push_back("--control-dt=" + format_double(options.control_dt));
+    words.push_back("--control-dt=" + output::format_double(options.control_dt));
   }
   if (options.iterations != defaults.iterations) {
     words.push_back("--iterations=" + std::to_string(options.iterations));
   }
   if (options.iteration_time != defaults.iteration_time) {
-    words.push_back("--iteration-time=" + format_double(options.iteration_time));
+    words.push_back("--iteration-time=" + output::format_double(options.iteration_time));
   }
   if (options.stop_after_successes != defaults.stop_after_successes) {
     words.push_back("--stop-after-successes=" + std::to_string(options.stop_after_successes));
@@ -170,4 +172,4 @@ std::vector<std::string> to_arguments(const RunOptions& options) {
   return words;
 }
 
-}  // namespace dyson::runtime
+}  // namespace dyson::runtime::simulation

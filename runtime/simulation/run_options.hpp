@@ -10,7 +10,7 @@ namespace CLI {
 class App;  // CLI11 is a heavy header; only run_options.cpp and the callers that parse include it
 }
 
-namespace dyson::runtime {
+namespace dyson::runtime::simulation {
 
 struct RunOptions {
   double until = 10.0;               // simulated seconds
@@ -23,18 +23,18 @@ struct RunOptions {
   bool list_parameters = false;
   bool quiet = false;
 
-  // Solver (integrator.hpp): rk4, euler (semi-implicit), cvode-bdf, cvode-adams; CVODE's
+  // Solver (solver/integrator.hpp): rk4, euler (semi-implicit), cvode-bdf, cvode-adams; CVODE's
   // tolerances; the discrete blocks' sample period (0: every step of --dt).
   std::string solver = "rk4";
   double rtol = 1e-6;
   double atol = 1e-9;
   double control_dt = 0.0;
 
-  // Training runs (training_run.hpp): a run is `iterations` iterations (the total, counting those
-  // a resumed checkpoint already did), each ending as failed when the boolean signal `fail_when`
-  // is true, as succeeded when `succeed_when` is (the course is done), or after `iteration_time`
-  // seconds (0: --until); stop_after_successes > 0 stops earlier, once that many iterations in a
-  // row did not fail.
+  // Training runs (training/training_run.hpp): a run is `iterations` iterations (the total,
+  // counting those a resumed checkpoint already did), each ending as failed when the boolean
+  // signal `fail_when` is true, as succeeded when `succeed_when` is (the course is done), or after
+  // `iteration_time` seconds (0: --until); stop_after_successes > 0 stops earlier, once that many
+  // iterations in a row did not fail.
   std::int64_t iterations = 1;
   double iteration_time = 0.0;
   std::int64_t stop_after_successes = 0;
@@ -44,8 +44,8 @@ struct RunOptions {
   std::vector<std::string> summary_signals;  // final values to add to the summary
   bool no_learning = false;                  // learners only recall (ablation)
 
-  // Checkpoints (checkpoint.hpp): weights saved after every iteration and at the end; loaded
-  // before the first iteration; resume also continues the iteration count and the summary.
+  // Checkpoints (training/checkpoint.hpp): weights saved after every iteration and at the end;
+  // loaded before the first iteration; resume also continues the iteration count and the summary.
   std::string save;
   std::string load;
   std::string resume;
@@ -68,4 +68,4 @@ void validate(const RunOptions& options);
 // shortest round-trip form).
 std::vector<std::string> to_arguments(const RunOptions& options);
 
-}  // namespace dyson::runtime
+}  // namespace dyson::runtime::simulation

@@ -1,4 +1,4 @@
-#include "runtime/simulator.hpp"
+#include "runtime/simulation/simulator.hpp"
 
 #include <optional>
 
@@ -6,11 +6,11 @@
 #include <algorithm>
 #include <cmath>
 
-#include "runtime/name_suggestions.hpp"
+#include "runtime/output/trace_writer.hpp"
 #include "runtime/run_error.hpp"
-#include "runtime/trace_writer.hpp"
+#include "runtime/simulation/name_suggestions.hpp"
 
-namespace dyson::runtime {
+namespace dyson::runtime::simulation {
 namespace {
 
 const char* describe(double value) {
@@ -87,10 +87,11 @@ std::int64_t control_period_steps(double control_dt, double dt) {
 }
 
 Simulator::Simulator(Network& network, const SimulatorSettings& settings)
-    : Simulator(network, network.plant() != nullptr ? load_plant_model(*network.plant()) : nullptr,
+    : Simulator(network,
+                network.plant() != nullptr ? plant::load_plant_model(*network.plant()) : nullptr,
                 settings) {}
 
-Simulator::Simulator(Network& network, std::unique_ptr<PlantModel> plant,
+Simulator::Simulator(Network& network, std::unique_ptr<plant::PlantModel> plant,
                      const SimulatorSettings& settings)
     : network_(network), plant_(std::move(plant)), settings_(settings) {
   if (settings_.control_period < 1) throw RunError("the control period must be at least one step");
@@ -138,8 +139,8 @@ Simulator::Simulator(Network& network, std::unique_ptr<PlantModel> plant,
     }
     measurements_.resize(plant_->num_measurements());
   }
-  OdeSystem& state_equation = *this;
-  integrator_ = make_integrator(state_equation, settings_.solver);
+  solver::OdeSystem& state_equation = *this;
+  integrator_ = solver::make_integrator(state_equation, settings_.solver);
 }
 
 Simulator::~Simulator() = default;
@@ -225,7 +226,7 @@ void Simulator::step_to(double t1) {
   ++steps_;
   while (true) {
     // dxdt_ is f(t_, x_) from the last evaluation: RK4's k1.
-    const StepEnd end = integrator_->advance(t_, t1, x_.data(), dxdt_.data());
+    const solver::StepEnd end = integrator_->advance(t_, t1, x_.data(), dxdt_.data());
     t_ = end.time;
     if (plant_) plant_->normalize_configuration(x_.data() + num_network_states_);
     check_state();
@@ -265,7 +266,7 @@ void Simulator::prepare(double dt) {
   network_.reset();
 }
 
-RunResult Simulator::run(const StepGrid& grid, TraceWriter* trace, StopSignals stop,
+RunResult Simulator::run(const StepGrid& grid, output::TraceWriter* trace, StopSignals stop,
                          StepObserver* observer) {
   const auto stopped = [&](std::int64_t k) -> std::optional<RunResult> {
     if (stop.fail != nullptr && *stop.fail) return RunResult{t_, k, true, false};
@@ -287,4 +288,4 @@ RunResult Simulator::run(const StepGrid& grid, TraceWriter* trace, StopSignals s
   return {t_, grid.steps, false, false};
 }
 
-}  // namespace dyson::runtime
+}  // namespace dyson::runtime::simulation

@@ -14,13 +14,15 @@
 #include <string_view>
 #include <vector>
 
-#include "runtime/integrator.hpp"
 #include "runtime/network.hpp"
-#include "runtime/plant_model.hpp"
+#include "runtime/plant/plant_model.hpp"
+#include "runtime/solver/integrator.hpp"
 
-namespace dyson::runtime {
-
+namespace dyson::runtime::output {
 class TraceWriter;
+}  // namespace dyson::runtime::output
+
+namespace dyson::runtime::simulation {
 
 // The output times t_k = k dt for k < steps, and t_steps = until exactly. Times are computed as
 // k * dt, never accumulated, so that step 10000 of 1e-3 lands on 10 and not 10 +- 1e-12. When
@@ -62,7 +64,7 @@ class StepObserver {
 };
 
 struct SimulatorSettings {
-  SolverSettings solver;
+  solver::SolverSettings solver;
   // The discrete blocks' sample period in steps of the grid: update() runs at the start of every
   // control_period-th step (t = 0, T, 2T, ...), and at every located event. 1: every step.
   std::int64_t control_period = 1;
@@ -72,13 +74,13 @@ struct SimulatorSettings {
 // rounding); control_dt = 0 means every step. Throws RunError otherwise.
 std::int64_t control_period_steps(double control_dt, double dt);
 
-class Simulator final : private OdeSystem {
+class Simulator final : private solver::OdeSystem {
  public:
   // Loads the network's plant (if it has one) with the dynamics library. Call after
   // `network.bind_parameters()`: the initial state may depend on parameters.
   explicit Simulator(Network& network, const SimulatorSettings& settings = {});
   // With a given plant model (tests, or a plant loaded elsewhere); null iff the network has none.
-  Simulator(Network& network, std::unique_ptr<PlantModel> plant,
+  Simulator(Network& network, std::unique_ptr<plant::PlantModel> plant,
             const SimulatorSettings& settings = {});
   ~Simulator() override;
   // The integrator holds a reference to this object (its state equation).
@@ -108,7 +110,7 @@ class Simulator final : private OdeSystem {
   // at the first grid time where a stop signal is true (that row is still logged; failure wins
   // when both are). `observer`, if not null, is told the time after every step (a progress
   // display).
-  RunResult run(const StepGrid& grid, TraceWriter* trace, StopSignals stop = {},
+  RunResult run(const StepGrid& grid, output::TraceWriter* trace, StopSignals stop = {},
                 StepObserver* observer = nullptr);
 
   double time() const { return t_; }
@@ -137,7 +139,7 @@ class Simulator final : private OdeSystem {
   void end_plant_step();
 
   Network& network_;
-  std::unique_ptr<PlantModel> plant_;
+  std::unique_ptr<plant::PlantModel> plant_;
   SimulatorSettings settings_;
   std::size_t num_network_states_ = 0;
   std::size_t nq_ = 0;
@@ -148,11 +150,11 @@ class Simulator final : private OdeSystem {
   std::vector<double> tau_;
   std::vector<double> measurements_;  // the plant's measured sensors (PlantIO::measurements)
   std::vector<std::string> state_names_;
-  std::unique_ptr<Integrator> integrator_;
+  std::unique_ptr<solver::Integrator> integrator_;
   double t_ = 0.0;
   std::int64_t steps_ = 0;          // steps since reset(): which of them are control instants
   double last_update_time_ = -1.0;  // the time of the last update(), < 0: none yet
   std::int64_t events_ = 0;
 };
 
-}  // namespace dyson::runtime
+}  // namespace dyson::runtime::simulation

@@ -7,12 +7,13 @@
 #include <string_view>
 
 #include "runtime/network.hpp"
-#include "runtime/run_command.hpp"
 #include "runtime/run_error.hpp"
-#include "runtime/run_options.hpp"
+#include "runtime/simulation/run_command.hpp"
+#include "runtime/simulation/run_options.hpp"
 
 #include "dynamics/model_error.hpp"
 
+namespace dyson::runtime::simulation {
 namespace {
 
 // One "error: " per line, so that a message listing several problems reads as several errors.
@@ -26,23 +27,24 @@ void print_error(std::string_view message) {
 }
 
 }  // namespace
+}  // namespace dyson::runtime::simulation
 
 int main(int argc, char** argv) {
   try {
     const std::unique_ptr<dyson::runtime::Network> network = dyson_make_network();
     CLI::App app(fmt::format("Simulates the DND network '{}'.", network->name()), network->name());
-    dyson::runtime::RunOptions options;
-    dyson::runtime::add_run_options(app, options);
+    dyson::runtime::simulation::RunOptions options;
+    dyson::runtime::simulation::add_run_options(app, options);
     try {
       app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
       return app.exit(e);
     }
-    dyson::runtime::run_command(*network, options, std::cout);
+    dyson::runtime::simulation::run_command(*network, options, std::cout);
     std::cout.flush();
     return 0;
   } catch (const dyson::runtime::RunError& e) {
-    print_error(e.what());
+    dyson::runtime::simulation::print_error(e.what());
     return 1;
   } catch (const dyson::dynamics::ModelError& e) {
     // Its message already reads "<source>: error: ...".

@@ -1,4 +1,4 @@
-#include "runtime/cvode_integrator.hpp"
+#include "runtime/solver/cvode_integrator.hpp"
 
 #include <cvode/cvode.h>
 #include <fmt/format.h>
@@ -15,7 +15,7 @@
 
 #include "runtime/run_error.hpp"
 
-namespace dyson::runtime {
+namespace dyson::runtime::solver {
 
 // All SUNDIALS objects of one integrator, created in the order of the examples and freed in the
 // reverse order.
@@ -205,4 +205,4 @@ long CvodeIntegrator::steps_taken() const {
   return steps;
 }
 
-}  // namespace dyson::runtime
+}  // namespace dyson::runtime::solver

@@ -12,9 +12,9 @@
 
 #include <memory>
 
-#include "runtime/integrator.hpp"
+#include "runtime/solver/integrator.hpp"
 
-namespace dyson::runtime {
+namespace dyson::runtime::solver {
 
 class CvodeIntegrator final : public Integrator {
  public:
@@ -42,4 +42,4 @@ class CvodeIntegrator final : public Integrator {
   std::unique_ptr<Solver> solver_;
 };
 
-}  // namespace dyson::runtime
+}  // namespace dyson::runtime::solver

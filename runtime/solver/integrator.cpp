@@ -1,11 +1,11 @@
-#include "runtime/integrator.hpp"
+#include "runtime/solver/integrator.hpp"
 
 #include <fmt/format.h>
 
-#include "runtime/cvode_integrator.hpp"
 #include "runtime/run_error.hpp"
+#include "runtime/solver/cvode_integrator.hpp"
 
-namespace dyson::runtime {
+namespace dyson::runtime::solver {
 
 Rk4Integrator::Rk4Integrator(OdeSystem& system)
     : system_(system),
@@ -105,4 +105,4 @@ std::unique_ptr<Integrator> make_integrator(OdeSystem& system, const SolverSetti
   throw RunError("unknown solver");
 }
 
-}  // namespace dyson::runtime
+}  // namespace dyson::runtime::solver

@@ -8,7 +8,7 @@
 #include <string_view>
 #include <vector>
 
-namespace dyson::runtime {
+namespace dyson::runtime::solver {
 
 // The right-hand side dx/dt = f(t, x) of an ODE of fixed size, with what some methods need
 // besides: event functions (CVODE's root finding) and the mechanical layout (semi-implicit Euler).
@@ -115,4 +115,4 @@ struct SolverSettings {
 // The integrator `settings` names, integrating `system` (which it keeps a reference to).
 std::unique_ptr<Integrator> make_integrator(OdeSystem& system, const SolverSettings& settings);
 
-}  // namespace dyson::runtime
+}  // namespace dyson::runtime::solver

@@ -1,4 +1,4 @@
-#include "runtime/checkpoint.hpp"
+#include "runtime/training/checkpoint.hpp"
 
 #include <fcntl.h>
 #include <fmt/format.h>
@@ -16,7 +16,7 @@
 
 #include "runtime/run_error.hpp"
 
-namespace dyson::runtime {
+namespace dyson::runtime::training {
 namespace {
 
 constexpr std::string_view magic = "DYSONCKP";
@@ -230,4 +230,4 @@ TrainingProgress load_checkpoint(const std::string& path, Network& network) {
   return progress;
 }
 
-}  // namespace dyson::runtime
+}  // namespace dyson::runtime::training

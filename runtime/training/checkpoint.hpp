@@ -25,7 +25,7 @@
 
 #include "runtime/network.hpp"
 
-namespace dyson::runtime {
+namespace dyson::runtime::training {
 
 inline constexpr std::uint32_t checkpoint_format_version = 1;
 
@@ -46,4 +46,4 @@ void save_checkpoint(const std::string& path, Network& network, const TrainingPr
 // network's learners. Returns the progress recorded in it.
 TrainingProgress load_checkpoint(const std::string& path, Network& network);
 
-}  // namespace dyson::runtime
+}  // namespace dyson::runtime::training

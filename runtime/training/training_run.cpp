@@ -1,4 +1,4 @@
-#include "runtime/training_run.hpp"
+#include "runtime/training/training_run.hpp"
 
 #include <fcntl.h>
 #include <fmt/format.h>
@@ -12,25 +12,25 @@
 #include <sstream>
 #include <vector>
 
-#include "runtime/number_text.hpp"
+#include "runtime/output/number_text.hpp"
+#include "runtime/output/trace_writer.hpp"
 #include "runtime/run_error.hpp"
-#include "runtime/trace_writer.hpp"
 
-namespace dyson::runtime {
+namespace dyson::runtime::training {
 namespace {
 
 using Clock = std::chrono::steady_clock;
 
 std::string value_text(const SignalInfo& s) {
   if (s.type == SignalType::boolean) return *static_cast<const bool*>(s.value) ? "1" : "0";
-  return format_double(*static_cast<const double*>(s.value));
+  return output::format_double(*static_cast<const double*>(s.value));
 }
 
 // The --fail-when or --succeed-when signal: it must exist and be boolean.
 const bool* stop_signal(const Network& network, const std::string& name, const char* option) {
   if (name.empty()) return nullptr;
   const std::vector<std::string> names = {name};
-  const std::vector<SignalInfo> found = select_signals(network, names, option);
+  const std::vector<SignalInfo> found = simulation::select_signals(network, names, option);
   if (found.size() != 1) {
     throw RunError(
         fmt::format("{} {}: '{}' is a vector; a stop condition is one boolean signal, "
@@ -141,7 +141,7 @@ class SummaryWriter {
 
 // The one-line display on a terminal: redrawn in place ("\r", erase line) at most four times a
 // second, after the first half second (short runs never show it), and at each iteration's end.
-class ProgressLine final : public StepObserver {
+class ProgressLine final : public simulation::StepObserver {
  public:
   explicit ProgressLine(std::FILE* out) : out_(out), start_(Clock::now()), last_draw_(start_) {}
   ~ProgressLine() override {
@@ -206,16 +206,17 @@ std::string progress_text(std::int64_t iteration, double duration, double best,
                      duration, best, simulated_per_wall_second);
 }
 
-TrainingResult run_training(Network& network, Simulator& simulator, const RunOptions& options,
-                            TraceWriter* trace, std::FILE* progress) {
-  const StopSignals stop{stop_signal(network, options.fail_when, "--fail-when"),
-                         stop_signal(network, options.succeed_when, "--succeed-when")};
+TrainingResult run_training(Network& network, simulation::Simulator& simulator,
+                            const simulation::RunOptions& options, output::TraceWriter* trace,
+                            std::FILE* progress) {
+  const simulation::StopSignals stop{stop_signal(network, options.fail_when, "--fail-when"),
+                                     stop_signal(network, options.succeed_when, "--succeed-when")};
   // Only the signals asked for (select_signals would give all of them for none).
   const std::vector<SignalInfo> summary_signals =
       options.summary_signals.empty()
           ? std::vector<SignalInfo>{}
-          : select_signals(network, options.summary_signals, "--summary-signals");
-  const StepGrid grid = make_step_grid(
+          : simulation::select_signals(network, options.summary_signals, "--summary-signals");
+  const simulation::StepGrid grid = simulation::make_step_grid(
       options.iteration_time > 0.0 ? options.iteration_time : options.until, options.dt);
 
   TrainingResult result;
@@ -257,7 +258,7 @@ TrainingResult run_training(Network& network, Simulator& simulator, const RunOpt
     state.best_duration = std::max(state.best_duration, duration);
 
     if (summary) {
-      std::string row = fmt::format("{},{},{}", iteration, format_double(duration),
+      std::string row = fmt::format("{},{},{}", iteration, output::format_double(duration),
                                     result.last.failed      ? "failed"
                                     : result.last.succeeded ? "succeeded"
                                                             : "time_limit");
@@ -276,4 +277,4 @@ TrainingResult run_training(Network& network, Simulator& simulator, const RunOpt
   return result;
 }
 
-}  // namespace dyson::runtime
+}  // namespace dyson::runtime::training

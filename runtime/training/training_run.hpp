@@ -18,20 +18,22 @@
 #include <cstdio>
 #include <string>
 
-#include "runtime/checkpoint.hpp"
 #include "runtime/network.hpp"
-#include "runtime/run_options.hpp"
-#include "runtime/simulator.hpp"
+#include "runtime/simulation/run_options.hpp"
+#include "runtime/simulation/simulator.hpp"
+#include "runtime/training/checkpoint.hpp"
 
-namespace dyson::runtime {
-
+namespace dyson::runtime::output {
 class TraceWriter;
+}  // namespace dyson::runtime::output
+
+namespace dyson::runtime::training {
 
 struct TrainingResult {
   std::int64_t iterations_run = 0;  // by this process (a resumed run counts only its own)
   std::int64_t failures = 0;        // of those
   double simulated_seconds = 0.0;   // of those, in all
-  RunResult last;                   // the last iteration's
+  simulation::RunResult last;       // the last iteration's
   TrainingProgress progress;        // after the last iteration, as checkpointed
 };
 
@@ -42,11 +44,12 @@ struct TrainingResult {
 // not null, gets the progress line (the caller passes stderr when it is a terminal). Throws
 // RunError for a bad signal name or checkpoint, or a run that fails (its checkpoint and summary
 // then stand as of the last completed iteration).
-TrainingResult run_training(Network& network, Simulator& simulator, const RunOptions& options,
-                            TraceWriter* trace, std::FILE* progress);
+TrainingResult run_training(Network& network, simulation::Simulator& simulator,
+                            const simulation::RunOptions& options, output::TraceWriter* trace,
+                            std::FILE* progress);
 
 // The progress line's text: "iteration 12: 34.5 s, best 120 s, 850 simulated s per s".
 std::string progress_text(std::int64_t iteration, double duration, double best,
                           double simulated_per_wall_second);
 
-}  // namespace dyson::runtime
+}  // namespace dyson::runtime::training

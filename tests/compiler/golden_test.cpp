@@ -87,7 +87,8 @@ std::vector<std::string> checkable_lines(const std::string& cpp) {
   const bool has_plant = cpp.find("kPlant{") != std::string::npos;
   for (const auto& line : lines_of(cpp)) {
     if (line.rfind("constexpr dyson::runtime::PlantDescription", 0) == 0) out.push_back(line);
-    if (line.rfind("constexpr dyson::runtime::MeasurementRequest", 0) == 0) in_measurements = true;
+    if (line.rfind("constexpr dyson::runtime::plant::MeasurementRequest", 0) == 0)
+      in_measurements = true;
     if (in_measurements) {
       out.push_back(trim(line));
       in_measurements = line != "};";

@@ -1,4 +1,5 @@
-# Tests of runtime/, one *_test.cpp per source file pair, with hand-written test-double networks.
+# Tests of runtime/, one *_test.cpp per source file pair in the same sub-folder as its source
+# (fox/, solver/, plant/, ...), with hand-written test-double networks shared from this folder.
 
 # A simulator linked as `dyson build` links one, around a hand-written network.
 add_executable(runtime_test_simulator oscillator_simulator.cpp)
@@ -6,24 +7,24 @@ target_link_libraries(runtime_test_simulator PRIVATE dyson_simulator_main dyson_
 
 add_executable(runtime_tests
   allocation_counter.cpp
-  checkpoint_test.cpp
-  cvode_integrator_test.cpp
-  fox_cmac_test.cpp
-  fox_eligibility_test.cpp
-  fox_slots_test.cpp
-  fox_trace_table_test.cpp
-  fox_unit_test.cpp
-  integrator_test.cpp
-  name_suggestions_test.cpp
-  number_text_test.cpp
-  parameter_overrides_test.cpp
-  plant_model_test.cpp
-  plant_sensors_test.cpp
-  run_options_test.cpp
-  simulator_main_test.cpp
-  simulator_test.cpp
-  trace_writer_test.cpp
-  training_run_test.cpp)
+  fox/cmac_test.cpp
+  fox/eligibility_test.cpp
+  fox/slots_test.cpp
+  fox/trace_table_test.cpp
+  fox/unit_test.cpp
+  output/number_text_test.cpp
+  output/trace_writer_test.cpp
+  plant/plant_model_test.cpp
+  plant/plant_sensors_test.cpp
+  simulation/name_suggestions_test.cpp
+  simulation/parameter_overrides_test.cpp
+  simulation/run_options_test.cpp
+  simulation/simulator_main_test.cpp
+  simulation/simulator_test.cpp
+  solver/cvode_integrator_test.cpp
+  solver/integrator_test.cpp
+  training/checkpoint_test.cpp
+  training/training_run_test.cpp)
 target_link_libraries(runtime_tests PRIVATE dyson_runtime dyson_warnings GTest::gtest_main
                                             CLI11::CLI11)
 target_compile_definitions(runtime_tests PRIVATE

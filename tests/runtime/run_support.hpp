@@ -5,17 +5,17 @@
 #include <string>
 
 #include "runtime/network.hpp"
-#include "runtime/run_command.hpp"
 #include "runtime/run_error.hpp"
-#include "runtime/run_options.hpp"
+#include "runtime/simulation/run_command.hpp"
+#include "runtime/simulation/run_options.hpp"
 
 namespace dyson::runtime::testing {
 
 // The RunError message of a run, or "" if it ran without one.
-inline std::string run_error_of(Network& network, const RunOptions& options) {
+inline std::string run_error_of(Network& network, const simulation::RunOptions& options) {
   std::ostringstream out;
   try {
-    run_command(network, options, out);
+    simulation::run_command(network, options, out);
   } catch (const RunError& e) {
     return e.what();
   }

@@ -11,7 +11,7 @@
 
 #include "runtime/learner.hpp"
 #include "runtime/network.hpp"
-#include "runtime/plant_model.hpp"
+#include "runtime/plant/plant_model.hpp"
 
 namespace dyson::runtime::testing {
 
@@ -144,7 +144,7 @@ class PassivePlantNetwork final : public Network {
 
 // A one-joint plant q'' = tau - q - damping * v (a unit mass on a unit spring) standing in for a
 // rigid-body model.
-class SpringPlant final : public PlantModel {
+class SpringPlant final : public plant::PlantModel {
  public:
   explicit SpringPlant(double damping = 0.0) : damping_(damping) {}
   std::size_t num_positions() const override { return 1; }

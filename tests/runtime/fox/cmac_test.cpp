@@ -1,4 +1,4 @@
-#include "runtime/fox_cmac.hpp"
+#include "runtime/fox/cmac.hpp"
 
 #include <gtest/gtest.h>
 #include <algorithm>
@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <vector>
 
-namespace dyson::runtime {
+namespace dyson::runtime::fox {
 namespace {
 
 std::set<std::uint32_t> addressed(const CmacAddressing& cmac, const std::vector<double>& y) {
@@ -189,4 +189,4 @@ TEST(CmacAddressing, RefusesBadDisplacements) {
 }
 
 }  // namespace
-}  // namespace dyson::runtime
+}  // namespace dyson::runtime::fox

@@ -1,9 +1,9 @@
-#include "runtime/fox_eligibility.hpp"
+#include "runtime/fox/eligibility.hpp"
 
 #include <gtest/gtest.h>
 #include <cmath>
 
-namespace dyson::runtime {
+namespace dyson::runtime::fox {
 namespace {
 
 // The second-order profile's impulse response (a unit-area pulse of one step) peaks at t_max
@@ -56,4 +56,4 @@ TEST(EligibilityFilter, ClosedFormDecayEqualsStepping) {
 }
 
 }  // namespace
-}  // namespace dyson::runtime
+}  // namespace dyson::runtime::fox

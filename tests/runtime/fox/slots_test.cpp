@@ -1,4 +1,4 @@
-#include "runtime/fox_slots.hpp"
+#include "runtime/fox/slots.hpp"
 
 #include <gtest/gtest.h>
 #include <cstdint>
@@ -6,7 +6,7 @@
 #include <random>
 #include <vector>
 
-namespace dyson::runtime {
+namespace dyson::runtime::fox {
 namespace {
 
 // A unit's slots, with random state and multiplicities 0, 1 and 2.
@@ -58,4 +58,4 @@ TEST(FoxSlots, EveryKernelGivesThePortableResultsBitForBit) {
 }
 
 }  // namespace
-}  // namespace dyson::runtime
+}  // namespace dyson::runtime::fox

@@ -1,11 +1,11 @@
-#include "runtime/fox_trace_table.hpp"
+#include "runtime/fox/trace_table.hpp"
 
 #include <gtest/gtest.h>
 #include <cmath>
 #include <cstdint>
 #include <vector>
 
-namespace dyson::runtime {
+namespace dyson::runtime::fox {
 namespace {
 
 // A trace caught up lazily equals its weight trained step by step with the freely decaying
@@ -77,4 +77,4 @@ TEST(FoxTraceTable, RebaseDropsNegligibleTraces) {
 }
 
 }  // namespace
-}  // namespace dyson::runtime
+}  // namespace dyson::runtime::fox

@@ -1,4 +1,4 @@
-#include "runtime/fox_unit.hpp"
+#include "runtime/fox/unit.hpp"
 
 #include <gtest/gtest.h>
 #include <algorithm>
@@ -10,7 +10,7 @@
 
 #include "tests/runtime/allocation_counter.hpp"
 
-namespace dyson::runtime {
+namespace dyson::runtime::fox {
 namespace {
 
 // One constant input: every step addresses the same n_a weights.
@@ -406,4 +406,4 @@ TEST(FoxUnit, RefusesABadConfiguration) {
 }
 
 }  // namespace
-}  // namespace dyson::runtime
+}  // namespace dyson::runtime::fox

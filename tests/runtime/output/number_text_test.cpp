@@ -1,4 +1,4 @@
-#include "runtime/number_text.hpp"
+#include "runtime/output/number_text.hpp"
 
 #include <gtest/gtest.h>
 #include <bit>
@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <limits>
 
-namespace dyson::runtime {
+namespace dyson::runtime::output {
 namespace {
 
 // Formatting then parsing gives back the same bits, for awkward values included.
@@ -38,4 +38,4 @@ TEST(NumberText, ParsesOnlyWholeFiniteNumbers) {
 }
 
 }  // namespace
-}  // namespace dyson::runtime
+}  // namespace dyson::runtime::output

@@ -1,4 +1,4 @@
-#include "runtime/trace_writer.hpp"
+#include "runtime/output/trace_writer.hpp"
 
 #include <gtest/gtest.h>
 #include <sys/resource.h>
@@ -11,12 +11,12 @@
 #include <sstream>
 #include <vector>
 
-#include "runtime/number_text.hpp"
+#include "runtime/output/number_text.hpp"
 #include "runtime/run_error.hpp"
 #include "tests/runtime/allocation_counter.hpp"
 #include "tests/runtime/scratch_directory.hpp"
 
-namespace dyson::runtime {
+namespace dyson::runtime::output {
 namespace {
 
 using testing::read_text;
@@ -208,4 +208,4 @@ TEST(TraceWriter, LargeTraceIsWholeAndRowsAllocateNothing) {
 }
 
 }  // namespace
-}  // namespace dyson::runtime
+}  // namespace dyson::runtime::output

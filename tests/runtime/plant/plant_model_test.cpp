@@ -1,6 +1,6 @@
 // The rigid-body plant: a URDF robot with contact points lands on the default ground (table 7.1)
 // through PlantModel's forward_dynamics/end_step seam, and its anchors reset between runs.
-#include "runtime/plant_model.hpp"
+#include "runtime/plant/plant_model.hpp"
 
 #include <cmath>
 #include <vector>
@@ -9,7 +9,7 @@
 
 #include "dynamics/terrain.hpp"
 
-namespace dyson::runtime {
+namespace dyson::runtime::plant {
 namespace {
 
 // A 10 kg floating box, 0.1 m high, with four bottom-corner contact points.
@@ -65,4 +65,4 @@ TEST(PlantModel, TerrainGivesGravityAndGroundConstants) {
 }
 
 }  // namespace
-}  // namespace dyson::runtime
+}  // namespace dyson::runtime::plant

@@ -1,7 +1,7 @@
 // The plant's measured sensors against hand-computed values: a floating box posed and moved by
 // the same helper generated code uses (floating_base_state), on flat ground and on a ramp; its
 // contact forces at rest; a ball joint's rotation vector.
-#include "runtime/plant_model.hpp"
+#include "runtime/plant/plant_model.hpp"
 
 #include <cmath>
 #include <numbers>
@@ -14,7 +14,7 @@
 #include "runtime/dnd_math.hpp"
 #include "runtime/run_error.hpp"
 
-namespace dyson::runtime {
+namespace dyson::runtime::plant {
 namespace {
 
 // A floating 0.2 m cube with four bottom-corner contacts, and an arm on a ball joint.
@@ -173,4 +173,4 @@ TEST(PlantSensors, UnknownTargetIsRefused) {
 }
 
 }  // namespace
-}  // namespace dyson::runtime
+}  // namespace dyson::runtime::plant

@@ -1,10 +1,10 @@
-#include "runtime/name_suggestions.hpp"
+#include "runtime/simulation/name_suggestions.hpp"
 
 #include <gtest/gtest.h>
 #include <string_view>
 #include <vector>
 
-namespace dyson::runtime {
+namespace dyson::runtime::simulation {
 namespace {
 
 // The distance is a metric on these words: zero only for equal words, and symmetric.
@@ -40,4 +40,4 @@ TEST(DidYouMean, SuggestsNearestAndQualifiedNames) {
 }
 
 }  // namespace
-}  // namespace dyson::runtime
+}  // namespace dyson::runtime::simulation

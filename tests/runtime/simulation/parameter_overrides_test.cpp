@@ -1,4 +1,4 @@
-#include "runtime/parameter_overrides.hpp"
+#include "runtime/simulation/parameter_overrides.hpp"
 
 #include <gtest/gtest.h>
 #include <string>
@@ -6,7 +6,7 @@
 
 #include "runtime/run_error.hpp"
 
-namespace dyson::runtime {
+namespace dyson::runtime::simulation {
 namespace {
 
 std::string error_of(const std::vector<std::string>& assignments) {
@@ -66,4 +66,4 @@ TEST(ParameterOverrides, UnknownNameSuggestsNearestNames) {
 }
 
 }  // namespace
-}  // namespace dyson::runtime
+}  // namespace dyson::runtime::simulation

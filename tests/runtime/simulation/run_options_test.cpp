@@ -1,4 +1,4 @@
-#include "runtime/run_options.hpp"
+#include "runtime/simulation/run_options.hpp"
 
 #include <gtest/gtest.h>
 #include <CLI/CLI.hpp>
@@ -9,7 +9,7 @@
 
 #include "runtime/run_error.hpp"
 
-namespace dyson::runtime {
+namespace dyson::runtime::simulation {
 namespace {
 
 RunOptions parse(std::vector<std::string> words) {
@@ -148,4 +148,4 @@ TEST(RunOptions, NonNumericTimeIsParseError) {
 }
 
 }  // namespace
-}  // namespace dyson::runtime
+}  // namespace dyson::runtime::simulation

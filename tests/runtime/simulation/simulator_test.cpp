@@ -1,4 +1,4 @@
-#include "runtime/simulator.hpp"
+#include "runtime/simulation/simulator.hpp"
 
 #include <gtest/gtest.h>
 #include <algorithm>
@@ -11,16 +11,16 @@
 #include <string>
 #include <vector>
 
-#include "runtime/number_text.hpp"
-#include "runtime/run_command.hpp"
+#include "runtime/output/number_text.hpp"
+#include "runtime/output/trace_writer.hpp"
 #include "runtime/run_error.hpp"
-#include "runtime/trace_writer.hpp"
+#include "runtime/simulation/run_command.hpp"
 #include "tests/runtime/allocation_counter.hpp"
 #include "tests/runtime/run_support.hpp"
 #include "tests/runtime/scratch_directory.hpp"
 #include "tests/runtime/test_networks.hpp"
 
-namespace dyson::runtime {
+namespace dyson::runtime::simulation {
 namespace {
 
 using testing::run_error_of;
@@ -45,7 +45,7 @@ std::vector<std::vector<double>> read_trace(const std::string& path,
     std::vector<double> row;
     std::istringstream fields(line);
     for (std::string field; std::getline(fields, field, ',');) {
-      row.push_back(parse_finite_double(field).value());
+      row.push_back(output::parse_finite_double(field).value());
     }
     rows.push_back(row);
   }
@@ -148,7 +148,7 @@ TEST(Simulator, NanDerivativeStopsRunNamingStateAndTime) {
   options.trace = dir.file("out.csv");
   // The step from 0.2 to 0.3 evaluates at 0.25: the state is first NaN at t = 0.30000000000000004.
   EXPECT_EQ(run_error_of(network, options),
-            "state 'integrator.y' is NaN at t = " + format_double(3 * 0.1) + " s");
+            "state 'integrator.y' is NaN at t = " + output::format_double(3 * 0.1) + " s");
   EXPECT_TRUE(std::filesystem::is_empty(dir.path()));
 }
 
@@ -250,7 +250,7 @@ TEST(Simulator, StepLoopAllocatesNothing) {
   Network* networks[] = {&oscillator, &with_plant};
   for (int i = 0; i < 2; ++i) {
     const std::vector<SignalInfo> logged = select_signals(*networks[i], {});
-    TraceWriter trace(dir.file("out" + std::to_string(i) + ".csv"), logged);
+    output::TraceWriter trace(dir.file("out" + std::to_string(i) + ".csv"), logged);
     Simulator& simulator = simulators[i];
     simulator.reset();
     trace.write_row(simulator.time());
@@ -270,7 +270,7 @@ TEST(Simulator, RunAllocatesNothing) {
   HarmonicOscillator network;
   Simulator simulator(network, nullptr);
   const std::vector<SignalInfo> logged = select_signals(network, {});
-  TraceWriter trace(dir.file("out.csv"), logged);
+  output::TraceWriter trace(dir.file("out.csv"), logged);
   const StepGrid grid = make_step_grid(10.0, 1e-3);
   const std::size_t before = testing::allocation_count();
   const RunResult result = simulator.run(grid, &trace);
@@ -370,4 +370,4 @@ TEST(Simulator, UnloggedSignalIsGuarded) {
 }
 
 }  // namespace
-}  // namespace dyson::runtime
+}  // namespace dyson::runtime::simulation

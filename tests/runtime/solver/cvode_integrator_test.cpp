@@ -1,4 +1,4 @@
-#include "runtime/cvode_integrator.hpp"
+#include "runtime/solver/cvode_integrator.hpp"
 
 #include <gtest/gtest.h>
 #include <algorithm>
@@ -8,14 +8,14 @@
 #include <string>
 #include <vector>
 
-#include "runtime/run_command.hpp"
 #include "runtime/run_error.hpp"
-#include "runtime/simulator.hpp"
+#include "runtime/simulation/run_command.hpp"
+#include "runtime/simulation/simulator.hpp"
 #include "tests/runtime/allocation_counter.hpp"
 #include "tests/runtime/scratch_directory.hpp"
 #include "tests/runtime/test_networks.hpp"
 
-namespace dyson::runtime {
+namespace dyson::runtime::solver {
 namespace {
 
 using testing::BouncingBall;
@@ -71,8 +71,9 @@ TEST(CvodeIntegrator, OscillatorToTolerances) {
 TEST(CvodeIntegrator, BouncingBallImpactsLocatedByRootFinding) {
   for (SolverKind kind : {SolverKind::cvode_bdf, SolverKind::cvode_adams}) {
     BouncingBall ball;
-    Simulator simulator(ball, nullptr, {{kind, 1e-10, 1e-12}, 1});
-    const StepGrid grid = make_step_grid(1.5, 0.01);  // impacts at 0.4515, 1.174 s: off the grid
+    simulation::Simulator simulator(ball, nullptr, {{kind, 1e-10, 1e-12}, 1});
+    const simulation::StepGrid grid =
+        simulation::make_step_grid(1.5, 0.01);  // impacts at 0.4515, 1.174 s: off the grid
     simulator.run(grid, nullptr);
     ASSERT_GE(ball.impacts, 2u) << solver_name(kind);
     for (std::size_t k = 0; k < 2; ++k) {
@@ -87,8 +88,8 @@ TEST(CvodeIntegrator, BouncingBallImpactsLocatedByRootFinding) {
 // A fixed-step solver sees the impact only at the next step boundary: within one step.
 TEST(CvodeIntegrator, FixedStepSeesImpactAtNextStep) {
   BouncingBall ball;
-  Simulator simulator(ball, nullptr);
-  simulator.run(make_step_grid(0.6, 0.01), nullptr);
+  simulation::Simulator simulator(ball, nullptr);
+  simulator.run(simulation::make_step_grid(0.6, 0.01), nullptr);
   ASSERT_GE(ball.impacts, 1u);
   EXPECT_GT(ball.impact_times[0], BouncingBall::impact_time(0));
   EXPECT_LE(ball.impact_times[0], BouncingBall::impact_time(0) + 0.01 + 1e-12);
@@ -99,8 +100,8 @@ TEST(CvodeIntegrator, FixedStepSeesImpactAtNextStep) {
 TEST(CvodeIntegrator, SolversAgreeOnSmoothProblem) {
   const auto final_state = [](SolverKind kind, double dt) {
     HarmonicOscillator network;
-    Simulator simulator(network, nullptr, {{kind, 1e-10, 1e-12}, 1});
-    simulator.run(make_step_grid(5.0, dt), nullptr);
+    simulation::Simulator simulator(network, nullptr, {{kind, 1e-10, 1e-12}, 1});
+    simulator.run(simulation::make_step_grid(5.0, dt), nullptr);
     return std::vector<double>(simulator.state().begin(), simulator.state().end());
   };
   const std::vector<double> exact = {std::cos(5.0), -std::sin(5.0)};
@@ -123,14 +124,14 @@ TEST(CvodeIntegrator, IdenticalRunsGiveByteIdenticalTraces) {
     std::string traces[2];
     for (int i = 0; i < 2; ++i) {
       BouncingBall ball;
-      RunOptions options;
+      simulation::RunOptions options;
       options.until = 3.0;
       options.dt = 0.01;
       options.solver = solver;
       options.quiet = true;
       options.trace = dir.file(std::string(solver) + std::to_string(i) + ".csv");
       std::ostringstream out;
-      run_command(ball, options, out);
+      simulation::run_command(ball, options, out);
       traces[i] = read_text(options.trace);
       EXPECT_GE(ball.impacts, 3u);
     }
@@ -143,12 +144,12 @@ TEST(CvodeIntegrator, IdenticalRunsGiveByteIdenticalTraces) {
 // the state whose derivative is NaN.
 TEST(CvodeIntegrator, NanDerivativeIsRunErrorNamingState) {
   testing::NanAfterQuarterSecond network;
-  RunOptions options;
+  simulation::RunOptions options;
   options.dt = 0.1;
   options.solver = "cvode-bdf";
   std::ostringstream out;
   try {
-    run_command(network, options, out);
+    simulation::run_command(network, options, out);
     FAIL() << "no error";
   } catch (const RunError& e) {
     const std::string message = e.what();
@@ -175,7 +176,7 @@ TEST(CvodeIntegrator, ChangedStateRestartsFromIt) {
 // Once running, CVODE steps, root returns, update()s and re-initialisations allocate nothing.
 TEST(CvodeIntegrator, StepLoopWithEventsAllocatesNothing) {
   BouncingBall ball;
-  Simulator simulator(ball, nullptr, {{SolverKind::cvode_bdf, 1e-8, 1e-10}, 1});
+  simulation::Simulator simulator(ball, nullptr, {{SolverKind::cvode_bdf, 1e-8, 1e-10}, 1});
   simulator.reset();
   simulator.step_to(0.01);
   const std::size_t before = testing::allocation_count();
@@ -185,4 +186,4 @@ TEST(CvodeIntegrator, StepLoopWithEventsAllocatesNothing) {
 }
 
 }  // namespace
-}  // namespace dyson::runtime
+}  // namespace dyson::runtime::solver

@@ -1,4 +1,4 @@
-#include "runtime/integrator.hpp"
+#include "runtime/solver/integrator.hpp"
 
 #include <gtest/gtest.h>
 #include <algorithm>
@@ -10,7 +10,7 @@
 
 #include "tests/runtime/allocation_counter.hpp"
 
-namespace dyson::runtime {
+namespace dyson::runtime::solver {
 namespace {
 
 // x'' = -x as the system [x, v]' = [v, -x]; counts its evaluations.
@@ -132,4 +132,4 @@ TEST(SolverKind, NamesRoundTrip) {
 }
 
 }  // namespace
-}  // namespace dyson::runtime
+}  // namespace dyson::runtime::solver

@@ -1,4 +1,4 @@
-#include "runtime/checkpoint.hpp"
+#include "runtime/training/checkpoint.hpp"
 
 #include <gtest/gtest.h>
 #include <sys/resource.h>
@@ -16,7 +16,7 @@
 #include "tests/runtime/scratch_directory.hpp"
 #include "tests/runtime/test_networks.hpp"
 
-namespace dyson::runtime {
+namespace dyson::runtime::training {
 namespace {
 
 using testing::read_text;
@@ -208,4 +208,4 @@ TEST(Checkpoint, FullDiskLeavesOldCheckpointIntact) {
 }
 
 }  // namespace
-}  // namespace dyson::runtime
+}  // namespace dyson::runtime::training

@@ -1,4 +1,4 @@
-#include "runtime/training_run.hpp"
+#include "runtime/training/training_run.hpp"
 
 #include <gtest/gtest.h>
 #include <cmath>
@@ -8,14 +8,14 @@
 #include <string>
 #include <vector>
 
-#include "runtime/number_text.hpp"
-#include "runtime/run_command.hpp"
+#include "runtime/output/number_text.hpp"
 #include "runtime/run_error.hpp"
+#include "runtime/simulation/run_command.hpp"
 #include "tests/runtime/run_support.hpp"
 #include "tests/runtime/scratch_directory.hpp"
 #include "tests/runtime/test_networks.hpp"
 
-namespace dyson::runtime {
+namespace dyson::runtime::training {
 namespace {
 
 using testing::run_error_of;
@@ -44,17 +44,17 @@ std::vector<SummaryRow> read_summary(const std::string& path, std::string* heade
     std::getline(fields, field, ',');
     row.iteration = std::stoi(field);
     std::getline(fields, field, ',');
-    row.duration = parse_finite_double(field).value();
+    row.duration = output::parse_finite_double(field).value();
     std::getline(fields, row.end, ',');
     while (std::getline(fields, field, ','))
-      row.values.push_back(parse_finite_double(field).value());
+      row.values.push_back(output::parse_finite_double(field).value());
     rows.push_back(row);
   }
   return rows;
 }
 
-RunOptions training_options(const ScratchDirectory& dir, int iterations) {
-  RunOptions options;
+simulation::RunOptions training_options(const ScratchDirectory& dir, int iterations) {
+  simulation::RunOptions options;
   options.iterations = iterations;
   options.iteration_time = 1.0;
   options.fail_when = "fell";
@@ -70,7 +70,7 @@ RunOptions training_options(const ScratchDirectory& dir, int iterations) {
 TEST(TrainingRun, IterationsResetStateAndKeepWeights) {
   ScratchDirectory dir;
   TrainingToy network;
-  run_command(network, training_options(dir, 4), std::cout);
+  simulation::run_command(network, training_options(dir, 4), std::cout);
   std::string header;
   const std::vector<SummaryRow> rows = read_summary(dir.file("summary.csv"), &header);
   EXPECT_EQ(header, "iteration,duration,end,clock,steps,fell");
@@ -97,9 +97,9 @@ TEST(TrainingRun, IterationsResetStateAndKeepWeights) {
 TEST(TrainingRun, NoLearningKeepsWeights) {
   ScratchDirectory dir;
   TrainingToy network;
-  RunOptions options = training_options(dir, 3);
+  simulation::RunOptions options = training_options(dir, 3);
   options.no_learning = true;
-  run_command(network, options, std::cout);
+  simulation::run_command(network, options, std::cout);
   const std::vector<SummaryRow> rows = read_summary(options.summary);
   ASSERT_EQ(rows.size(), 3u);
   for (const SummaryRow& row : rows) EXPECT_EQ(row.duration, rows[0].duration);
@@ -112,10 +112,10 @@ TEST(TrainingRun, NoLearningKeepsWeights) {
 TEST(TrainingRun, TimeLimitAndStopAfterSuccesses) {
   ScratchDirectory dir;
   TrainingToy network;
-  RunOptions options = training_options(dir, 10);
+  simulation::RunOptions options = training_options(dir, 10);
   options.iteration_time = 0.05;
   options.stop_after_successes = 2;
-  run_command(network, options, std::cout);
+  simulation::run_command(network, options, std::cout);
   const std::vector<SummaryRow> rows = read_summary(options.summary);
   ASSERT_EQ(rows.size(), 2u);
   for (const SummaryRow& row : rows) {
@@ -130,23 +130,23 @@ TEST(TrainingRun, TimeLimitAndStopAfterSuccesses) {
 // between the two) is dropped on resume.
 TEST(TrainingRun, ResumeContinuesNumberingSummaryAndWeights) {
   ScratchDirectory straight_dir, resumed_dir;
-  RunOptions straight = training_options(straight_dir, 5);
+  simulation::RunOptions straight = training_options(straight_dir, 5);
   straight.save = straight_dir.file("weights.ckpt");
   TrainingToy straight_network;
-  run_command(straight_network, straight, std::cout);
+  simulation::run_command(straight_network, straight, std::cout);
 
-  RunOptions first = training_options(resumed_dir, 3);
+  simulation::RunOptions first = training_options(resumed_dir, 3);
   first.save = resumed_dir.file("weights.ckpt");
   TrainingToy first_network;
-  run_command(first_network, first, std::cout);
+  simulation::run_command(first_network, first, std::cout);
   ASSERT_EQ(read_summary(first.summary).size(), 3u);
   std::ofstream(first.summary, std::ios::app) << "4,0.5,failed,0.5,500,1\n";  // not checkpointed
 
-  RunOptions resumed = first;
+  simulation::RunOptions resumed = first;
   resumed.iterations = 5;
   resumed.resume = first.save;
   TrainingToy resumed_network;
-  run_command(resumed_network, resumed, std::cout);
+  simulation::run_command(resumed_network, resumed, std::cout);
   EXPECT_EQ(resumed_network.learner().iterations, 2);
   EXPECT_EQ(read_text(resumed.summary), read_text(straight.summary));
   EXPECT_EQ(read_text(resumed.save), read_text(straight.save));
@@ -156,16 +156,16 @@ TEST(TrainingRun, ResumeContinuesNumberingSummaryAndWeights) {
 // --load takes the weights but starts the numbering and the summary afresh.
 TEST(TrainingRun, LoadStartsNumberingAfresh) {
   ScratchDirectory dir;
-  RunOptions first = training_options(dir, 2);
+  simulation::RunOptions first = training_options(dir, 2);
   first.save = dir.file("weights.ckpt");
   TrainingToy trained;
-  run_command(trained, first, std::cout);
+  simulation::run_command(trained, first, std::cout);
   const double first_second = read_summary(first.summary)[1].duration;
 
-  RunOptions loaded = training_options(dir, 1);
+  simulation::RunOptions loaded = training_options(dir, 1);
   loaded.load = first.save;
   TrainingToy network;
-  run_command(network, loaded, std::cout);
+  simulation::run_command(network, loaded, std::cout);
   const std::vector<SummaryRow> rows = read_summary(loaded.summary);
   ASSERT_EQ(rows.size(), 1u);
   EXPECT_EQ(rows[0].iteration, 1);
@@ -176,15 +176,15 @@ TEST(TrainingRun, LoadStartsNumberingAfresh) {
 // get their checkpoint all the same.
 TEST(TrainingRun, LoadsIntoLearnersBuiltAtFirstReset) {
   ScratchDirectory dir;
-  RunOptions first = training_options(dir, 2);
+  simulation::RunOptions first = training_options(dir, 2);
   first.save = dir.file("weights.ckpt");
   TrainingToy trained;
-  run_command(trained, first, std::cout);
+  simulation::run_command(trained, first, std::cout);
 
-  RunOptions resumed = training_options(dir, 3);
+  simulation::RunOptions resumed = training_options(dir, 3);
   resumed.resume = first.save;
   TrainingToy lazy(3, "k1", true);
-  run_command(lazy, resumed, std::cout);
+  simulation::run_command(lazy, resumed, std::cout);
   EXPECT_EQ(read_summary(resumed.summary).size(), 3u);
   EXPECT_GT(lazy.learner().weights()[0], trained.learner().weights()[0]);
 }
@@ -194,10 +194,10 @@ TEST(TrainingRun, LoadsIntoLearnersBuiltAtFirstReset) {
 TEST(TrainingRun, TraceHasIterationColumn) {
   ScratchDirectory dir;
   TrainingToy network;
-  RunOptions options = training_options(dir, 2);
+  simulation::RunOptions options = training_options(dir, 2);
   options.trace = dir.file("trace.csv");
   options.signals = {"clock"};
-  run_command(network, options, std::cout);
+  simulation::run_command(network, options, std::cout);
   std::istringstream in(read_text(options.trace));
   std::string line;
   std::getline(in, line);
@@ -219,11 +219,11 @@ TEST(TrainingRun, TraceHasIterationColumn) {
 TEST(TrainingRun, SucceedWhenEndsIterationsAsSucceeded) {
   ScratchDirectory dir;
   TrainingToy network;
-  RunOptions options = training_options(dir, 5);
+  simulation::RunOptions options = training_options(dir, 5);
   options.fail_when.clear();
   options.succeed_when = "done";
   options.stop_after_successes = 2;
-  run_command(network, options, std::cout);
+  simulation::run_command(network, options, std::cout);
   const std::vector<SummaryRow> rows = read_summary(dir.file("summary.csv"));
   ASSERT_EQ(rows.size(), 2u);
   for (const auto& row : rows) {
@@ -236,7 +236,7 @@ TEST(TrainingRun, SucceedWhenEndsIterationsAsSucceeded) {
 TEST(TrainingRun, FailWhenMustBeBooleanSignal) {
   ScratchDirectory dir;
   TrainingToy network;
-  RunOptions options = training_options(dir, 2);
+  simulation::RunOptions options = training_options(dir, 2);
   options.fail_when = "clock";
   EXPECT_NE(
       run_error_of(network, options).find("--fail-when clock: the signal (toy.dnd:2) is real"),
@@ -253,9 +253,9 @@ TEST(TrainingRun, FailWhenMustBeBooleanSignal) {
 TEST(TrainingRun, SummaryWithoutSignals) {
   ScratchDirectory dir;
   TrainingToy network;
-  RunOptions options = training_options(dir, 1);
+  simulation::RunOptions options = training_options(dir, 1);
   options.summary_signals.clear();
-  run_command(network, options, std::cout);
+  simulation::run_command(network, options, std::cout);
   std::string header;
   const std::vector<SummaryRow> rows = read_summary(options.summary, &header);
   EXPECT_EQ(header, "iteration,duration,end");
@@ -266,11 +266,11 @@ TEST(TrainingRun, SummaryWithoutSignals) {
 // A summary whose columns differ from this run's is not continued.
 TEST(TrainingRun, ResumeRefusesSummaryWithOtherColumns) {
   ScratchDirectory dir;
-  RunOptions first = training_options(dir, 1);
+  simulation::RunOptions first = training_options(dir, 1);
   first.save = dir.file("weights.ckpt");
   TrainingToy network;
-  run_command(network, first, std::cout);
-  RunOptions resumed = first;
+  simulation::run_command(network, first, std::cout);
+  simulation::RunOptions resumed = first;
   resumed.iterations = 2;
   resumed.resume = first.save;
   resumed.summary_signals = {"clock"};
@@ -285,4 +285,4 @@ TEST(TrainingRun, ProgressText) {
 }
 
 }  // namespace
-}  // namespace dyson::runtime
+}  // namespace dyson::runtime::training
