@@ -213,6 +213,10 @@ const api = {
     need().bodies[bodyIndex(name)].visible = Boolean(visible);
     viewer.render();
   },
+  /** The Viewer object itself (for debugging and benchmarks; not a stable API). */
+  _viewer() {
+    return need();
+  },
   state() {
     const v = need();
     const p = v.playback;

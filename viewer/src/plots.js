@@ -38,13 +38,13 @@ export class Plots {
   }
 
   rebuild() {
+    this.width = Math.max((this.container.clientWidth || this.width + 4) - 4, 200);
     for (const c of this.charts) c.u.destroy();
     this.container.replaceChildren();
     this.charts = [];
     if (!this.range) return;
     const [first, last] = this.range;
     const xs = this.rec.time.subarray(first, last + 1);
-    this.width = Math.max(this.container.clientWidth - 4, 200);
     for (const [n, s] of this.selected.entries()) {
       const colour = COLORS[n % COLORS.length];
       const box = document.createElement('div');
@@ -110,6 +110,7 @@ export class Plots {
   }
 
   resize() {
+    if (!this.container.clientWidth) return;
     const width = Math.max(this.container.clientWidth - 4, 200);
     if (Math.abs(width - this.width) < 2) return;
     this.width = width;

@@ -118,7 +118,7 @@ export function buildScene(recording) {
   const sun = new THREE.DirectionalLight(0xffffff, 2.2);
   sun.position.set(3, -4, 8);
   sun.castShadow = true;
-  sun.shadow.mapSize.set(2048, 2048);
+  sun.shadow.mapSize.set(1024, 1024);
   sun.shadow.bias = -0.0005;
   sun.shadow.normalBias = 0.01;
   scene.add(sun);
@@ -146,7 +146,7 @@ export function buildScene(recording) {
   const groundSize = 2 * half;
   const ground = new THREE.Mesh(
     new THREE.PlaneGeometry(groundSize * 4, groundSize * 4),
-    new THREE.MeshStandardMaterial({ color: 0xdde2e8, roughness: 0.95 }),
+    new THREE.MeshLambertMaterial({ color: 0xdde2e8 }),
   );
   ground.position.set(Math.round(centre.x), Math.round(centre.y), 0);
   ground.receiveShadow = true;

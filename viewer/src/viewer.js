@@ -145,7 +145,7 @@ export class Viewer {
     this.forces.update(frame);
     if (this.selected >= 0) {
       this.selectionBox.setFromObject(this.bodies[this.selected]);
-      this.selectionBox.visible = !this.movie;
+      this.selectionBox.visible = !this.movie && this.bodies[this.selected].visible;
     }
     if (!this.movie) {
       this.readout.update(frame, this.selected);
@@ -207,18 +207,22 @@ export class Viewer {
   renderStats(n) {
     const pb = this.playback;
     const gl = this.renderer.getContext();
+    const pixel = new Uint8Array(4);
     const times = [];
+    let cpu = 0;
     for (let i = 0; i < n; i++) {
       let t = pb.time + pb.speed / 60;
       if (t > pb.end) t = pb.start;
       pb.time = t;
       const t0 = performance.now();
       this.render();
-      gl.finish();
+      cpu += performance.now() - t0;
+      // Reading a pixel waits until the GPU has really drawn the frame (gl.finish does not).
+      gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
       times.push(performance.now() - t0);
     }
     const meanMs = times.reduce((a, b) => a + b, 0) / Math.max(n, 1);
-    return { meanMs, maxMs: Math.max(...times), frames: n };
+    return { meanMs, maxMs: Math.max(...times), cpuMeanMs: cpu / Math.max(n, 1), frames: n };
   }
 
   dispose() {

@@ -1,0 +1,416 @@
+// Browser tests of the viewer: headless Debian Chromium driven by playwright-core.
+//
+//   node --test tests/viewer/              (generates its own recordings)
+//   DYSON_TEST_RECORDING=run.dysonrec DYSON_TEST_TRACE=run.csv node --test tests/viewer/
+//   node tests/viewer/viewer.test.mjs --recording run.dysonrec --trace run.csv
+// The recording should be a training run (several iterations) and the trace a CSV
+// `iteration,time,<signals>` or `time,<signals>` written with the same signals, full precision.
+
+import { test, before, after } from "node:test";
+import assert from "node:assert/strict";
+import { readFileSync, writeFileSync, mkdtempSync } from "node:fs";
+import { tmpdir } from "node:os";
+import { join } from "node:path";
+import { pathToFileURL } from "node:url";
+import {
+  buildViewer,
+  serve,
+  launch,
+  openViewer,
+  makeRecording,
+  parseForTest,
+  readTrace,
+  viewerDir,
+} from "./harness.mjs";
+
+const argOf = (name) => {
+  const i = process.argv.indexOf(name);
+  return i >= 0 ? process.argv[i + 1] : undefined;
+};
+
+let recordingPath = argOf("--recording") || process.env.DYSON_TEST_RECORDING;
+let tracePath = argOf("--trace") || process.env.DYSON_TEST_TRACE;
+if (!recordingPath) {
+  recordingPath = makeRecording("pendulum.dysonrec", [
+    "--iterations",
+    "3",
+    "--no-last-end",
+  ]);
+  tracePath = recordingPath.replace(/\.dysonrec$/, ".csv");
+  makeRecording("again.dysonrec", [
+    "--iterations",
+    "3",
+    "--no-last-end",
+    "--out",
+    recordingPath,
+    "--trace",
+    tracePath,
+  ]);
+}
+const parsed = parseForTest(recordingPath);
+const scratch = mkdtempSync(join(tmpdir(), "dyson-viewer-test-"));
+const bytes = readFileSync(recordingPath);
+
+// Variants of the recording: truncated in the middle of a frame, a future version, bad magic.
+const frameRecord = 8 + parsed.header.frame_bytes;
+const truncatedPath = join(scratch, "truncated.dysonrec");
+writeFileSync(
+  truncatedPath,
+  bytes.subarray(0, bytes.length - Math.floor(frameRecord * 2.5)),
+);
+const futurePath = join(scratch, "future.dysonrec");
+const future = Buffer.from(bytes);
+future.writeUInt32LE(2, 8);
+writeFileSync(futurePath, future);
+const magicPath = join(scratch, "magic.dysonrec");
+const magic = Buffer.from(bytes);
+magic.write("NOTDYSON", 0, "latin1");
+writeFileSync(magicPath, magic);
+
+let dist;
+let server;
+let browser;
+let page;
+
+before(async () => {
+  dist = buildViewer();
+  server = await serve(dist, {
+    "/recording.dysonrec": recordingPath,
+    "/truncated.dysonrec": truncatedPath,
+    "/future.dysonrec": futurePath,
+    "/magic.dysonrec": magicPath,
+  });
+  browser = await launch();
+  const opened = await openViewer(browser, `${server.url}/`);
+  assert.equal(
+    opened.error,
+    null,
+    `viewer failed to open the recording: ${opened.error}`,
+  );
+  page = opened.page;
+});
+
+after(async () => {
+  if (browser) await browser.close();
+  if (server) await server.close();
+});
+
+/** Frames of iteration k in the independently parsed file. */
+const framesOf = (k) => parsed.frames.filter((f) => f.iteration === k);
+const iterationNumbers = [...new Set(parsed.frames.map((f) => f.iteration))];
+
+/** RGBA of the canvas at CSS pixel (x, y), and the whole canvas' luminance variance. */
+async function pixels(points) {
+  return page.evaluate((pts) => {
+    const c = document.getElementById("view");
+    const t = document.createElement("canvas");
+    t.width = c.width;
+    t.height = c.height;
+    const ctx = t.getContext("2d");
+    ctx.drawImage(c, 0, 0);
+    const sx = c.width / c.clientWidth;
+    const sy = c.height / c.clientHeight;
+    const img = ctx.getImageData(0, 0, t.width, t.height).data;
+    let sum = 0;
+    let sum2 = 0;
+    const n = img.length / 4;
+    for (let i = 0; i < img.length; i += 4) {
+      const l = 0.299 * img[i] + 0.587 * img[i + 1] + 0.114 * img[i + 2];
+      sum += l;
+      sum2 += l * l;
+    }
+    const at = pts.map(([x, y]) => {
+      const i = (Math.round(y * sy) * t.width + Math.round(x * sx)) * 4;
+      return [img[i], img[i + 1], img[i + 2], img[i + 3]];
+    });
+    return { variance: sum2 / n - (sum / n) ** 2, at };
+  }, points);
+}
+
+test("info lists the bodies, signals and iterations of the file", async () => {
+  const info = await page.evaluate(() => window.dysonViewer.info());
+  assert.deepEqual(
+    info.bodies,
+    parsed.header.bodies.map((b) => b.name),
+  );
+  assert.deepEqual(
+    info.signals,
+    parsed.header.signals.map((s) => s.name),
+  );
+  assert.equal(info.frames, parsed.frames.length);
+  assert.deepEqual(
+    info.iterations.map((it) => it.iteration),
+    iterationNumbers,
+  );
+  assert.equal(info.truncated, null);
+});
+
+test("the canvas is not blank", async () => {
+  await page.evaluate(() => window.dysonViewer.seek(0.5));
+  const { variance } = await pixels([]);
+  assert.ok(variance > 20, `canvas luminance variance ${variance}`);
+});
+
+test("a body is drawn where the recording puts it", async () => {
+  const k = iterationNumbers[iterationNumbers.length > 1 ? 1 : 0];
+  const frames = framesOf(k);
+  const frame = frames[Math.floor(frames.length / 3)];
+  const body = parsed.header.bodies[0].name;
+  await page.evaluate(
+    ([k, t]) => {
+      window.dysonViewer.setIteration(k);
+      window.dysonViewer.setCamera("follow");
+      window.dysonViewer.seek(t);
+    },
+    [k, frame.time],
+  );
+  const { projection, view, width, height } = await page.evaluate(() =>
+    window.dysonViewer.camera(),
+  );
+  const [x, y, z] = frame.pose(0);
+  // clip = P V [x y z 1], matrices column-major.
+  const mul = (m, v) =>
+    [0, 1, 2, 3].map(
+      (r) => m[r] * v[0] + m[4 + r] * v[1] + m[8 + r] * v[2] + m[12 + r] * v[3],
+    );
+  const clip = mul(projection, mul(view, [x, y, z, 1]));
+  const mine = {
+    x: ((clip[0] / clip[3] + 1) / 2) * width,
+    y: ((1 - clip[1] / clip[3]) / 2) * height,
+  };
+  const theirs = await page.evaluate(
+    (b) => window.dysonViewer.projectBody(b),
+    body,
+  );
+  assert.ok(
+    Math.abs(mine.x - theirs.x) < 0.5 && Math.abs(mine.y - theirs.y) < 0.5,
+    `${JSON.stringify({ mine, theirs })}`,
+  );
+  assert.ok(
+    mine.x > 0 && mine.x < width && mine.y > 0 && mine.y < height,
+    "body is on screen",
+  );
+  // The pixel there changes when the body is hidden: it is really drawn there.
+  const shown = (await pixels([[mine.x, mine.y]])).at[0];
+  await page.evaluate((b) => window.dysonViewer.setBodyVisible(b, false), body);
+  const hidden = (await pixels([[mine.x, mine.y]])).at[0];
+  await page.evaluate((b) => window.dysonViewer.setBodyVisible(b, true), body);
+  const diff =
+    Math.abs(shown[0] - hidden[0]) +
+    Math.abs(shown[1] - hidden[1]) +
+    Math.abs(shown[2] - hidden[2]);
+  assert.ok(diff > 30, `pixel with body ${shown}, without ${hidden}`);
+});
+
+test("scrubbing to a time shows the recorded values in the readout", async () => {
+  for (const k of iterationNumbers) {
+    const frames = framesOf(k);
+    for (const index of [0, Math.floor(frames.length / 2), frames.length - 1]) {
+      const frame = frames[index];
+      const next = frames[index + 1];
+      // Exactly at the frame, and between it and the next one: both show this frame's values.
+      const times = [
+        frame.time,
+        next ? (frame.time + next.time) / 2 : frame.time,
+      ];
+      for (const t of times) {
+        for (const b of [0, parsed.B - 1]) {
+          const r = await page.evaluate(
+            ([k, t, body]) => {
+              window.dysonViewer.setIteration(k);
+              window.dysonViewer.selectBody(body);
+              window.dysonViewer.seek(t);
+              return window.dysonViewer.readout();
+            },
+            [k, t, parsed.header.bodies[b].name],
+          );
+          const pose = frame.pose(b);
+          assert.equal(r.time, frame.time);
+          assert.equal(r.body, parsed.header.bodies[b].name);
+          assert.deepEqual(r.position, pose.slice(0, 3));
+          assert.deepEqual(r.quaternion, pose.slice(3, 7));
+          for (const j of parsed.header.joints) {
+            const expected = Array.from({ length: j.nq }, (_, i) =>
+              frame.q(j.q_index + i),
+            );
+            assert.deepEqual(
+              r.joints[j.name],
+              expected,
+              `joint ${j.name} at t = ${t}`,
+            );
+          }
+        }
+      }
+    }
+  }
+});
+
+test(
+  "the plot at the cursor shows the trace value at that time",
+  { skip: !tracePath },
+  async () => {
+    const trace = readTrace(tracePath);
+    const hasIteration = trace.columns[0] === "iteration";
+    const timeCol = hasIteration ? 1 : 0;
+    const names = parsed.header.signals.map((s) => s.name);
+    let compared = 0;
+    for (const k of iterationNumbers) {
+      const rows = trace.rows.filter((r) => !hasIteration || r[0] === k);
+      const frames = framesOf(k);
+      for (const index of [
+        1,
+        Math.floor(frames.length / 2),
+        frames.length - 2,
+      ]) {
+        const frame = frames[index];
+        if (!frame) continue;
+        const row = rows.find((r) => r[timeCol] === frame.time);
+        if (!row) continue;
+        const next = frames[index + 1];
+        for (const t of [
+          frame.time,
+          next ? (frame.time + next.time) / 2 : frame.time,
+        ]) {
+          for (const [c, name] of trace.columns.entries()) {
+            const s = names.indexOf(name);
+            if (c <= timeCol || s < 0) continue;
+            const value = await page.evaluate(
+              ([k, t, name]) => {
+                window.dysonViewer.setIteration(k);
+                window.dysonViewer.seek(t);
+                return window.dysonViewer.plotValueAt(name);
+              },
+              [k, t, name],
+            );
+            assert.equal(value, row[c], `${name} at iteration ${k}, t = ${t}`);
+            assert.equal(value, frame.signal(s));
+            compared++;
+          }
+        }
+      }
+    }
+    assert.ok(compared > 0, "no frame time matched a trace row");
+  },
+);
+
+test(
+  "the iteration chart lists every iteration",
+  { skip: !parsed.header.training },
+  async () => {
+    const chart = await page.evaluate(() =>
+      window.dysonViewer.iterationChart(),
+    );
+    assert.deepEqual(
+      chart.map((c) => c.iteration),
+      iterationNumbers,
+    );
+    for (const c of chart)
+      assert.ok(
+        c.duration > 0,
+        `iteration ${c.iteration} duration ${c.duration}`,
+      );
+    // The last iteration of the generated run has no iteration-end record: its last frame's time.
+    const last = framesOf(iterationNumbers[iterationNumbers.length - 1]);
+    const lastChart = chart[chart.length - 1];
+    assert.ok(lastChart.duration >= last[last.length - 1].time - 1e-9);
+  },
+);
+
+test("query parameters choose the iteration, time and camera", async () => {
+  const k = iterationNumbers[iterationNumbers.length - 1];
+  const t = framesOf(k)[5].time;
+  const { page: p, error } = await openViewer(
+    browser,
+    `${server.url}/?iteration=${k}&t=${t}&camera=top`,
+  );
+  assert.equal(error, null);
+  const state = await p.evaluate(() => window.dysonViewer.state());
+  assert.equal(state.iteration, k);
+  assert.equal(state.time, t);
+  assert.equal(state.camera, "top");
+  await p.close();
+});
+
+test("movie mode shows only the canvas, filling the window", async () => {
+  const { page: p, error } = await openViewer(
+    browser,
+    `${server.url}/?movie=1`,
+    { width: 640, height: 360 },
+  );
+  assert.equal(error, null);
+  const box = await p.evaluate(() => {
+    const r = document.getElementById("view").getBoundingClientRect();
+    return {
+      w: r.width,
+      h: r.height,
+      toolbar: getComputedStyle(document.getElementById("toolbar")).display,
+    };
+  });
+  assert.deepEqual(box, { w: 640, h: 360, toolbar: "none" });
+  await p.evaluate(() => window.dysonViewer.setCaption("iteration 2"));
+  assert.equal(await p.textContent("#caption"), "iteration 2");
+  await p.close();
+});
+
+test("a truncated file opens up to its last complete frame, with a notice", async () => {
+  const expected = parseForTest(truncatedPath).frames.length;
+  assert.ok(expected < parsed.frames.length);
+  const { page: p, error } = await openViewer(
+    browser,
+    `${server.url}/?recording=truncated.dysonrec`,
+  );
+  assert.equal(error, null);
+  const info = await p.evaluate(() => window.dysonViewer.info());
+  assert.equal(info.frames, expected);
+  assert.ok(info.truncated && info.truncated.bytes > 0);
+  assert.match(await p.textContent("#notice"), /truncated/);
+  assert.equal(await p.isVisible("#notice"), true);
+  await p.close();
+});
+
+test("a file of a future version shows a clear error", async () => {
+  const { page: p, error } = await openViewer(
+    browser,
+    `${server.url}/?recording=future.dysonrec`,
+  );
+  const message =
+    "recording version 2 is newer than this viewer (reads version 1)";
+  assert.equal(error, message);
+  assert.equal(await p.textContent("#error"), message);
+  assert.equal(await p.isVisible("#error"), true);
+  await p.close();
+});
+
+test("a file with another magic is not a Dyson recording", async () => {
+  const { page: p, error } = await openViewer(
+    browser,
+    `${server.url}/?recording=magic.dysonrec`,
+  );
+  assert.equal(error, "not a Dyson recording");
+  assert.equal(await p.textContent("#error"), "not a Dyson recording");
+  await p.close();
+});
+
+test("the self-contained page (everything inlined) works from a file:// URL", async () => {
+  const { inlinePage } = await import(
+    pathToFileURL(join(viewerDir, "build.mjs")).href
+  );
+  const html = inlinePage(
+    readFileSync(join(dist, "index.html"), "utf8"),
+    readFileSync(join(dist, "viewer.js"), "utf8"),
+    readFileSync(join(dist, "viewer.css"), "utf8"),
+    bytes,
+  );
+  const file = join(scratch, "view.html");
+  writeFileSync(file, html);
+  const {
+    page: p,
+    error,
+    errors,
+  } = await openViewer(browser, pathToFileURL(file).href);
+  assert.equal(error, null);
+  assert.deepEqual(errors, []);
+  const info = await p.evaluate(() => window.dysonViewer.info());
+  assert.equal(info.frames, parsed.frames.length);
+  await p.close();
+});
