@@ -26,8 +26,9 @@ target_compile_options(dyson_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshado
 # GCC 12 reports -Wrestrict wrongly on std::string concatenation at -O2/-O3 (GCC bug 105329).
 target_compile_options(dyson_warnings INTERFACE $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 
-# The parts, in dependency order: the compiler checks plant bindings against dynamics models.
-foreach(part dynamics runtime compiler)
+# The parts, in dependency order: the compiler checks plant bindings against dynamics models,
+# and `dyson view` serves the viewer's bundle.
+foreach(part dynamics runtime viewer compiler)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()

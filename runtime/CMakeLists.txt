@@ -1,5 +1,5 @@
 # The runtime kernel every generated simulator links: integrator, simulator loop, trace writer,
-# parameter overrides, run options; and the simulators' shared main().
+# recordings for the viewer, parameter overrides, run options; and the simulators' shared main().
 # SUNDIALS 6 (Debian: libsundials-dev) for the CVODE integrator; only solver/cvode_integrator.cpp
 # sees it.
 find_package(SUNDIALS 6 REQUIRED)
@@ -14,6 +14,13 @@ add_library(dyson_runtime SHARED
   plant/plant_measurement.cpp
   plant/plant_model.cpp
   plant/plant_sensors.cpp
+  recording/base64.cpp
+  recording/generated_shapes.cpp
+  recording/mesh_file.cpp
+  recording/reader.cpp
+  recording/recorder.cpp
+  recording/scene.cpp
+  recording/writer.cpp
   simulation/name_suggestions.cpp
   simulation/parameter_overrides.cpp
   simulation/run_command.cpp
@@ -31,7 +38,8 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
   target_compile_definitions(dyson_runtime PUBLIC DYSON_FOX_AVX2)
 endif()
 target_include_directories(dyson_runtime PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(dyson_runtime PUBLIC dyson_dynamics PRIVATE dyson_warnings fmt::fmt CLI11::CLI11)
+target_link_libraries(dyson_runtime PUBLIC dyson_dynamics PRIVATE dyson_warnings fmt::fmt CLI11::CLI11
+                                                               nlohmann_json::nlohmann_json)
 target_link_libraries(dyson_runtime PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial
                                             SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense
                                             SUNDIALS::sunnonlinsolfixedpoint)

@@ -2,7 +2,8 @@
 # Installs the Debian packages Dyson needs (only those missing), then configures and builds it
 # (CMake, Ninja, Release unless BUILD_TYPE says otherwise) in ./build. MuJoCo is for the tests
 # and benchmarks only (a second engine to check the dynamics against); Graphviz draws
-# `dyson graph`; gnuplot the quick start's plot.
+# `dyson graph`; gnuplot the quick start's plot; Chromium and ffmpeg render `dyson movie` (and
+# run the viewer's browser tests); Node.js bundles the viewer from viewer/package-lock.json.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 
@@ -13,7 +14,10 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libmujoco-dev
   gnuplot-nox graphviz
+  chromium ffmpeg
 )
+# Node.js and npm: the machine's own if it has them (a newer Node.js than Debian's), else Debian's.
+command -v node >/dev/null && command -v npm >/dev/null || packages+=(nodejs npm)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -25,6 +29,14 @@ if [ ${#missing[@]} -gt 0 ]; then
   export DEBIAN_FRONTEND=noninteractive
   "${sudo_cmd[@]}" apt-get update -qq
   "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+# The viewer's npm packages, exactly as the committed lock file says; again only when it changed.
+lock_sum=$(sha256sum "$root/viewer/package-lock.json" | cut -d' ' -f1)
+if [ "$(cat "$root/viewer/node_modules/.dyson-lock-sha256" 2>/dev/null)" != "$lock_sum" ]; then
+  echo "setup: npm ci (viewer/)"
+  (cd "$root/viewer" && npm ci --no-audit --no-fund --loglevel=error)
+  echo "$lock_sum" > "$root/viewer/node_modules/.dyson-lock-sha256"
 fi
 
 cmake -S "$root" -B "$root/build" -G Ninja -DCMAKE_BUILD_TYPE="${BUILD_TYPE:-Release}"

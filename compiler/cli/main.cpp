@@ -1,5 +1,6 @@
 // `dyson`: the command-line tool. check, emit, build and run a DND file.
 #include "compiler/cli/dynamics_command.hpp"
+#include "compiler/cli/view_command.hpp"
 #include "compiler/driver/compilation.hpp"
 #include "compiler/driver/process.hpp"
 #include "compiler/driver/simulator_build.hpp"
@@ -151,11 +152,17 @@ int main(int argc, char** argv) {
 
   dyson::cli::DynamicsCommandOptions dynamics_options;
   auto* dynamics = dyson::cli::add_dynamics_command(app, dynamics_options);
+  dyson::cli::ViewCommandOptions view_options;
+  auto* view = dyson::cli::add_view_command(app, view_options);
+  dyson::compiler::view::MovieOptions movie_options;
+  auto* movie = dyson::cli::add_movie_command(app, movie_options);
 
   CLI11_PARSE(app, argc, argv);
   if (dynamics->parsed()) {
     return dyson::cli::run_dynamics_command(dynamics_options, std::cout, std::cerr);
   }
+  if (view->parsed()) return dyson::cli::run_view_command(view_options, std::cout, std::cerr);
+  if (movie->parsed()) return dyson::cli::run_movie_command(movie_options, std::cout, std::cerr);
 
   try {
     if (check->parsed()) return compile(common, false) ? 0 : 1;

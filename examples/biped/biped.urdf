@@ -4,6 +4,12 @@
      every joint at 0, the body origin (the pelvis, between the hip joints) is 0.92 m above the
      soles and the top of the head 1.75 m. -->
 <robot name="biped" xmlns:dyson="urn:dyson:urdf:1">
+  <!-- What the viewer draws (docs/viewer.md); the dynamics reads only <inertial>. -->
+  <material name="torso"><color rgba="0.25 0.32 0.45 1"/></material>
+  <material name="limb"><color rgba="0.78 0.80 0.83 1"/></material>
+  <material name="joint"><color rgba="0.35 0.38 0.42 1"/></material>
+  <material name="foot"><color rgba="0.93 0.55 0.18 1"/></material>
+  <material name="head"><color rgba="0.85 0.72 0.60 1"/></material>
   <dyson:base type="floating"/>
 
   <!-- Table 7.2: body (torso, pelvis and head, rigid: the thesis' biped has no lower back flexibility). -->
@@ -13,6 +19,21 @@
       <mass value="30.0"/>
       <inertia ixx="0.9125" ixy="0" ixz="0" iyy="1.15625" iyz="0" izz="0.1696"/>
     </inertial>
+    <visual>
+      <origin xyz="0 0 0.30"/>
+      <geometry><box size="0.34 0.18 0.56"/></geometry>
+      <material name="torso"/>
+    </visual>
+    <visual>
+      <origin xyz="0 0 0.72"/>
+      <geometry><sphere radius="0.1"/></geometry>
+      <material name="head"/>
+    </visual>
+    <visual>
+      <origin xyz="0 0 0" rpy="0 1.5707963267948966 0"/>
+      <geometry><cylinder radius="0.05" length="0.26"/></geometry>
+      <material name="joint"/>
+    </visual>
   </link>
 
   <!-- ===== right leg: hip main (x), hip side (y), hip twist (z), knee, ankle, ankle side ===== -->
@@ -33,6 +54,11 @@
       <mass value="0.001"/>
       <inertia ixx="1e-06" ixy="0" ixz="0" iyy="1e-06" iyz="0" izz="1e-06"/>
     </inertial>
+    <visual>
+      <origin xyz="0 0 0"/>
+      <geometry><sphere radius="0.06"/></geometry>
+      <material name="joint"/>
+    </visual>
   </link>
   <joint name="right_hip_side" type="revolute">
     <parent link="right_hip_main_link"/>
@@ -66,6 +92,11 @@
       <mass value="4.0"/>
       <inertia ixx="0.2208" ixy="0" ixz="0" iyy="0.2181" iyz="0" izz="0.0123"/>
     </inertial>
+    <visual>
+      <origin xyz="0 0 -0.215"/>
+      <geometry><cylinder radius="0.05" length="0.40"/></geometry>
+      <material name="limb"/>
+    </visual>
   </link>
   <!-- Knee: flexion is negative (the shin swings back). -->
   <joint name="right_knee" type="revolute">
@@ -84,6 +115,16 @@
       <mass value="2.5"/>
       <inertia ixx="0.1051" ixy="0" ixz="0" iyy="0.1038" iyz="0" izz="0.0047"/>
     </inertial>
+    <visual>
+      <origin xyz="0 0 0"/>
+      <geometry><sphere radius="0.05"/></geometry>
+      <material name="joint"/>
+    </visual>
+    <visual>
+      <origin xyz="0 0 -0.21"/>
+      <geometry><cylinder radius="0.04" length="0.40"/></geometry>
+      <material name="limb"/>
+    </visual>
   </link>
   <!-- Ankle: positive lifts the toes (dorsiflexion). -->
   <joint name="right_ankle" type="revolute">
@@ -101,6 +142,11 @@
       <mass value="0.001"/>
       <inertia ixx="1e-06" ixy="0" ixz="0" iyy="1e-06" iyz="0" izz="1e-06"/>
     </inertial>
+    <visual>
+      <origin xyz="0 0 0"/>
+      <geometry><sphere radius="0.04"/></geometry>
+      <material name="joint"/>
+    </visual>
   </link>
   <joint name="right_ankle_side" type="revolute">
     <parent link="right_ankle_link"/>
@@ -118,6 +164,11 @@
       <mass value="0.5"/>
       <inertia ixx="0.08" ixy="0" ixz="0" iyy="0.018" iyz="0" izz="0.065"/>
     </inertial>
+    <visual>
+      <origin xyz="0 0.065 -0.05"/>
+      <geometry><box size="0.11 0.29 0.04"/></geometry>
+      <material name="foot"/>
+    </visual>
   </link>
   <dyson:contact name="right_heel_outer" link="right_foot" xyz="0.04 -0.06 -0.07"/>
   <dyson:contact name="right_heel_inner" link="right_foot" xyz="-0.04 -0.06 -0.07"/>
@@ -142,6 +193,11 @@
       <mass value="0.001"/>
       <inertia ixx="1e-06" ixy="0" ixz="0" iyy="1e-06" iyz="0" izz="1e-06"/>
     </inertial>
+    <visual>
+      <origin xyz="0 0 0"/>
+      <geometry><sphere radius="0.06"/></geometry>
+      <material name="joint"/>
+    </visual>
   </link>
   <joint name="left_hip_side" type="revolute">
     <parent link="left_hip_main_link"/>
@@ -175,6 +231,11 @@
       <mass value="4.0"/>
       <inertia ixx="0.2208" ixy="0" ixz="0" iyy="0.2181" iyz="0" izz="0.0123"/>
     </inertial>
+    <visual>
+      <origin xyz="0 0 -0.215"/>
+      <geometry><cylinder radius="0.05" length="0.40"/></geometry>
+      <material name="limb"/>
+    </visual>
   </link>
   <!-- Knee: flexion is negative (the shin swings back). -->
   <joint name="left_knee" type="revolute">
@@ -193,6 +254,16 @@
       <mass value="2.5"/>
       <inertia ixx="0.1051" ixy="0" ixz="0" iyy="0.1038" iyz="0" izz="0.0047"/>
     </inertial>
+    <visual>
+      <origin xyz="0 0 0"/>
+      <geometry><sphere radius="0.05"/></geometry>
+      <material name="joint"/>
+    </visual>
+    <visual>
+      <origin xyz="0 0 -0.21"/>
+      <geometry><cylinder radius="0.04" length="0.40"/></geometry>
+      <material name="limb"/>
+    </visual>
   </link>
   <!-- Ankle: positive lifts the toes (dorsiflexion). -->
   <joint name="left_ankle" type="revolute">
@@ -210,6 +281,11 @@
       <mass value="0.001"/>
       <inertia ixx="1e-06" ixy="0" ixz="0" iyy="1e-06" iyz="0" izz="1e-06"/>
     </inertial>
+    <visual>
+      <origin xyz="0 0 0"/>
+      <geometry><sphere radius="0.04"/></geometry>
+      <material name="joint"/>
+    </visual>
   </link>
   <joint name="left_ankle_side" type="revolute">
     <parent link="left_ankle_link"/>
@@ -227,6 +303,11 @@
       <mass value="0.5"/>
       <inertia ixx="0.08" ixy="0" ixz="0" iyy="0.018" iyz="0" izz="0.065"/>
     </inertial>
+    <visual>
+      <origin xyz="0 0.065 -0.05"/>
+      <geometry><box size="0.11 0.29 0.04"/></geometry>
+      <material name="foot"/>
+    </visual>
   </link>
   <dyson:contact name="left_heel_outer" link="left_foot" xyz="-0.04 -0.06 -0.07"/>
   <dyson:contact name="left_heel_inner" link="left_foot" xyz="0.04 -0.06 -0.07"/>
@@ -251,6 +332,11 @@
       <mass value="1.0"/>
       <inertia ixx="0.014" ixy="0" ixz="0" iyy="0.0017" iyz="0" izz="0.014"/>
     </inertial>
+    <visual>
+      <origin xyz="0 0 0"/>
+      <geometry><sphere radius="0.05"/></geometry>
+      <material name="joint"/>
+    </visual>
   </link>
   <!-- Shoulder B: raises the arm sideways (abduction is negative on the right). -->
   <joint name="right_shoulder_b" type="revolute">
@@ -269,6 +355,11 @@
       <mass value="2.0"/>
       <inertia ixx="0.083" ixy="0" ixz="0" iyy="0.083" iyz="0" izz="0.0014"/>
     </inertial>
+    <visual>
+      <origin xyz="0 0 -0.15"/>
+      <geometry><cylinder radius="0.035" length="0.28"/></geometry>
+      <material name="limb"/>
+    </visual>
   </link>
   <!-- Elbow: flexion is positive (the forearm swings forward). -->
   <joint name="right_elbow" type="revolute">
@@ -287,6 +378,16 @@
       <mass value="1.5"/>
       <inertia ixx="0.0617" ixy="0" ixz="0" iyy="0.0617" iyz="0" izz="0.0009"/>
     </inertial>
+    <visual>
+      <origin xyz="0 0 0"/>
+      <geometry><sphere radius="0.035"/></geometry>
+      <material name="joint"/>
+    </visual>
+    <visual>
+      <origin xyz="0 0 -0.15"/>
+      <geometry><cylinder radius="0.03" length="0.28"/></geometry>
+      <material name="limb"/>
+    </visual>
   </link>
 
   <!-- ===== left arm: shoulder A (x), shoulder B (y), elbow (x) ===== -->
@@ -307,6 +408,11 @@
       <mass value="1.0"/>
       <inertia ixx="0.014" ixy="0" ixz="0" iyy="0.0017" iyz="0" izz="0.014"/>
     </inertial>
+    <visual>
+      <origin xyz="0 0 0"/>
+      <geometry><sphere radius="0.05"/></geometry>
+      <material name="joint"/>
+    </visual>
   </link>
   <!-- Shoulder B: raises the arm sideways (abduction is negative on the right). -->
   <joint name="left_shoulder_b" type="revolute">
@@ -325,6 +431,11 @@
       <mass value="2.0"/>
       <inertia ixx="0.083" ixy="0" ixz="0" iyy="0.083" iyz="0" izz="0.0014"/>
     </inertial>
+    <visual>
+      <origin xyz="0 0 -0.15"/>
+      <geometry><cylinder radius="0.035" length="0.28"/></geometry>
+      <material name="limb"/>
+    </visual>
   </link>
   <!-- Elbow: flexion is positive (the forearm swings forward). -->
   <joint name="left_elbow" type="revolute">
@@ -343,5 +454,15 @@
       <mass value="1.5"/>
       <inertia ixx="0.0617" ixy="0" ixz="0" iyy="0.0617" iyz="0" izz="0.0009"/>
     </inertial>
+    <visual>
+      <origin xyz="0 0 0"/>
+      <geometry><sphere radius="0.035"/></geometry>
+      <material name="joint"/>
+    </visual>
+    <visual>
+      <origin xyz="0 0 -0.15"/>
+      <geometry><cylinder radius="0.03" length="0.28"/></geometry>
+      <material name="limb"/>
+    </visual>
   </link>
 </robot>

@@ -3,6 +3,10 @@
      Frame: x forward, y left, z up; standing upright, the foot sole is at z = 0 when the body
      origin (the hip) is at z = 0.765 m. -->
 <robot name="hopper" xmlns:dyson="urn:dyson:urdf:1">
+  <!-- What the viewer draws (docs/viewer.md); the dynamics reads only <inertial>. -->
+  <material name="frame"><color rgba="0.25 0.32 0.45 1"/></material>
+  <material name="tube"><color rgba="0.78 0.80 0.83 1"/></material>
+  <material name="foot"><color rgba="0.93 0.55 0.18 1"/></material>
   <dyson:base type="floating"/>
 
   <!-- The body: 10 kg (thesis) centred on the hip, its mass spread out in a frame about 1 m
@@ -15,6 +19,21 @@
       <mass value="10.0"/>
       <inertia ixx="1.0" ixy="0" ixz="0" iyy="1.0" iyz="0" izz="0.5"/>
     </inertial>
+    <visual>
+      <origin xyz="0 0 0"/>
+      <geometry><box size="0.24 0.24 0.12"/></geometry>
+      <material name="frame"/>
+    </visual>
+    <visual>
+      <origin xyz="0 0 0"/>
+      <geometry><box size="1.0 0.04 0.04"/></geometry>
+      <material name="frame"/>
+    </visual>
+    <visual>
+      <origin xyz="0 0 0"/>
+      <geometry><box size="0.04 1.0 0.04"/></geometry>
+      <material name="frame"/>
+    </visual>
   </link>
 
   <!-- The hip: a ball-and-socket joint at the body's centre (declared fixed for plain URDF tools,
@@ -33,6 +52,11 @@
       <mass value="1.0"/>
       <inertia ixx="0.021058" ixy="0" ixz="0" iyy="0.021058" iyz="0" izz="0.00045"/>
     </inertial>
+    <visual>
+      <origin xyz="0 0 -0.25"/>
+      <geometry><cylinder radius="0.03" length="0.5"/></geometry>
+      <material name="tube"/>
+    </visual>
   </link>
 
   <!-- The telescopic leg: a prismatic joint with a force actuator. q = 0 is the nominal length
@@ -55,6 +79,16 @@
       <mass value="0.3"/>
       <inertia ixx="0.000273" ixy="0" ixz="0" iyy="0.000273" iyz="0" izz="0.0005"/>
     </inertial>
+    <visual>
+      <origin xyz="0 0 0"/>
+      <geometry><box size="0.1 0.1 0.03"/></geometry>
+      <material name="foot"/>
+    </visual>
+    <visual>
+      <origin xyz="0 0 0.26"/>
+      <geometry><cylinder radius="0.015" length="0.5"/></geometry>
+      <material name="foot"/>
+    </visual>
   </link>
 
   <!-- Ground contact at the sole's four corners. -->

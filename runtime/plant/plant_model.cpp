@@ -6,6 +6,7 @@
 #include "runtime/run_error.hpp"
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <vector>
 
@@ -82,6 +83,32 @@ class RigidBodyPlant final : public PlantModel {
   void reset_discrete_state(const double* q, const double* v) override {
     contact_state_.clear();
     end_step(q, v);
+  }
+
+  const dynamics::Model* rigid_body_model() const override { return &model_; }
+  const dynamics::Terrain* terrain() const override { return &terrain_; }
+
+  void record_frame(const double* q, const double* v, float* bodies, float* contacts) override {
+    const Eigen::Map<const Eigen::VectorXd> q_map(q, model_.nq), v_map(v, model_.nv);
+    dynamics::update_kinematics(system_, workspace_, q_map, v_map);
+    for (int i = 0; i < model_.num_bodies(); ++i) {
+      const dynamics::Pose& pose = workspace_.data.oMi[i];
+      const Eigen::Quaterniond rotation(pose.rotation);
+      const double values[7] = {pose.translation.x(), pose.translation.y(), pose.translation.z(),
+                                rotation.x(),         rotation.y(),         rotation.z(),
+                                rotation.w()};
+      for (int k = 0; k < 7; ++k) bodies[7 * i + k] = static_cast<float>(values[k]);
+    }
+    if (contacts_.num_points() == 0) return;
+    contacts_.forces(workspace_.data, contact_state_, workspace_.contact);
+    for (int c = 0; c < contacts_.num_points(); ++c) {
+      const dynamics::ContactOutput::Point& p = workspace_.contact.points[c];
+      const Eigen::Vector3d force = p.normal_force * p.normal + p.planar_force;
+      const double state = !p.in_contact ? 0.0 : p.sliding ? 2.0 : 1.0;
+      const double values[8] = {p.position.x(), p.position.y(), p.position.z(), state,
+                                p.normal_force, force.x(),      force.y(),      force.z()};
+      for (int k = 0; k < 8; ++k) contacts[8 * c + k] = static_cast<float>(values[k]);
+    }
   }
 
   void end_step(const double* q, const double* v) override {

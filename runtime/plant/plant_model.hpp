@@ -12,7 +12,8 @@
 
 namespace dyson::dynamics {
 class Terrain;  // dynamics/terrain.hpp; declared only, to keep Eigen out of the simulator
-}
+struct Model;
+}  // namespace dyson::dynamics
 
 namespace dyson::runtime::plant {
 
@@ -52,6 +53,17 @@ class PlantModel {
   // cleared; stick/slip switches). Called once after every step, never inside one. Allocates
   // nothing.
   virtual void end_step(const double* /*q*/, const double* /*v*/) {}
+
+  // For recordings (runtime/recording): the rigid-body model and its terrain, or null for a plant
+  // that has none (a test double).
+  virtual const dynamics::Model* rigid_body_model() const { return nullptr; }
+  virtual const dynamics::Terrain* terrain() const { return nullptr; }
+  // At (q, v) under the committed contact state: each body's world pose (7 floats: position,
+  // then the rotation as a quaternion x y z w) into `bodies`, each contact point's world
+  // position, state (0 free, 1 sticking, 2 sliding), normal force and total force (8 floats)
+  // into `contacts` (docs/recording.md). Allocates nothing.
+  virtual void record_frame(const double* /*q*/, const double* /*v*/, float* /*bodies*/,
+                            float* /*contacts*/) {}
 };
 
 // Loads the plant's URDF text with the dynamics library and checks its nq/nv against the counts

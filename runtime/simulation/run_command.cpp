@@ -10,6 +10,7 @@
 
 #include "runtime/output/number_text.hpp"
 #include "runtime/output/trace_writer.hpp"
+#include "runtime/recording/recorder.hpp"
 #include "runtime/run_error.hpp"
 #include "runtime/simulation/parameter_overrides.hpp"
 #include "runtime/simulation/simulator.hpp"
@@ -39,6 +40,20 @@ std::string value_text(const SignalInfo& s) {
   return output::format_double(*static_cast<const double*>(s.value));
 }
 
+// The recording's signals: --record-signals, else the trace's --signals, else the system's own
+// (not those inside instances: the biped has thousands).
+std::vector<SignalInfo> recorded_signals(const Network& network, const RunOptions& options) {
+  if (!options.record_signals.empty()) {
+    return select_signals(network, options.record_signals, "--record-signals");
+  }
+  if (!options.signals.empty()) return select_signals(network, options.signals);
+  std::vector<SignalInfo> own;
+  for (const SignalInfo& s : network.signals()) {
+    if (std::string_view(s.name).find('.') == std::string_view::npos) own.push_back(s);
+  }
+  return own;
+}
+
 }  // namespace
 
 void run_command(Network& network, const RunOptions& options, std::ostream& out) {
@@ -62,10 +77,22 @@ void run_command(Network& network, const RunOptions& options, std::ostream& out)
     trace = std::make_unique<output::TraceWriter>(options.trace, logged, several);
     trace->set_interval(options.trace_every);
   }
+  std::unique_ptr<recording::Recorder> recorder;
+  const std::vector<SignalInfo> recorded =
+      options.record.empty() ? std::vector<SignalInfo>{} : recorded_signals(network, options);
+  if (!options.record.empty()) {
+    std::string warnings;
+    recorder = std::make_unique<recording::Recorder>(
+        recording::RecorderSettings{options.record, options.record_rate,
+                                    several || !options.resume.empty(), recorded},
+        network, simulator.plant(), warnings);
+    if (!options.quiet) fmt::print(stderr, "{}", warnings);
+  }
   std::FILE* progress = !options.quiet && ::isatty(STDERR_FILENO) != 0 ? stderr : nullptr;
   const training::TrainingResult training =
-      training::run_training(network, simulator, options, trace.get(), progress);
+      training::run_training(network, simulator, options, trace.get(), progress, recorder.get());
   if (trace) trace->commit();
+  if (recorder) recorder->close();
 
   if (options.quiet) return;
   const RunResult& result = training.last;
@@ -87,6 +114,11 @@ void run_command(Network& network, const RunOptions& options, std::ostream& out)
   }
   if (!options.save.empty()) {
     fmt::print(out, "checkpoint: {}\n", std::filesystem::absolute(options.save).string());
+  }
+  if (recorder) {
+    const std::string path = std::filesystem::absolute(recorder->path()).string();
+    fmt::print(out, "recording: {} ({} frames; watch it: dyson view {})\n", path,
+               recorder->frames(), path);
   }
   if (trace) {
     fmt::print(out, "trace: {} ({} rows, {} columns)\n",

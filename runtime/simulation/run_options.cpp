@@ -30,6 +30,18 @@ void add_run_options(CLI::App& app, RunOptions& options) {
       ->type_name("A,B,...")
       ->delimiter(',')
       ->take_all();
+  app.add_option("--record", options.record,
+                 "Write a recording for `dyson view` and `dyson movie` to this file")
+      ->type_name("OUT.dysonrec");
+  app.add_option("--record-rate", options.record_rate,
+                 "Recording frames per second of simulated time, whatever --dt is")
+      ->capture_default_str()
+      ->type_name("HZ");
+  app.add_option("--record-signals", options.record_signals,
+                 "Signals the recording stores (default: --signals, else the system's own)")
+      ->type_name("A,B,...")
+      ->delimiter(',')
+      ->take_all();
   app.add_flag("--list-signals", options.list_signals, "List the network's signals and exit");
   app.add_flag("--list-parameters", options.list_parameters,
                "List the parameters with their values and exit");
@@ -122,6 +134,15 @@ void validate(const RunOptions& options) {
   if (!options.summary_signals.empty() && options.summary.empty()) {
     throw RunError("--summary-signals needs --summary");
   }
+  if (!(options.record_rate > 0.0) || !std::isfinite(options.record_rate) ||
+      options.record_rate > 1e6) {
+    throw RunError(
+        fmt::format("--record-rate {}: frames per simulated second, a positive number up to 1e6",
+                    options.record_rate));
+  }
+  if (!options.record_signals.empty() && options.record.empty()) {
+    throw RunError("--record-signals needs --record");
+  }
   if (!options.load.empty() && !options.resume.empty()) {
     throw RunError("--load and --resume exclude each other (--resume also loads the weights)");
   }
@@ -138,10 +159,17 @@ std::vector<std::string> to_arguments(const RunOptions& options) {
     words.push_back("--trace-every=" + std::to_string(options.trace_every));
   }
   for (const std::string& signal : options.signals) words.push_back("--signals=" + signal);
+  if (!options.record.empty()) words.push_back("--record=" + options.record);
+  const RunOptions defaults;
+  if (options.record_rate != defaults.record_rate) {
+    words.push_back("--record-rate=" + output::format_double(options.record_rate));
+  }
+  for (const std::string& signal : options.record_signals) {
+    words.push_back("--record-signals=" + signal);
+  }
   if (options.list_signals) words.push_back("--list-signals");
   if (options.list_parameters) words.push_back("--list-parameters");
   if (options.quiet) words.push_back("--quiet");
-  const RunOptions defaults;
   if (options.solver != defaults.solver) words.push_back("--solver=" + options.solver);
   if (options.rtol != defaults.rtol)
     words.push_back("--rtol=" + output::format_double(options.rtol));

@@ -19,6 +19,11 @@ struct RunOptions {
   std::string trace;                 // CSV output path; empty: no trace, print final values
   std::int64_t trace_every = 1;      // log every N-th step (and each iteration's first)
   std::vector<std::string> signals;  // signals to log; empty: all
+  // Recording for the viewer (runtime/recording, docs/viewer.md): its path, frames per simulated
+  // second, and the signals stored with the frames (empty: --signals, or the system's own).
+  std::string record;
+  double record_rate = 60.0;
+  std::vector<std::string> record_signals;
   bool list_signals = false;
   bool list_parameters = false;
   bool quiet = false;

@@ -267,7 +267,7 @@ void Simulator::prepare(double dt) {
 }
 
 RunResult Simulator::run(const StepGrid& grid, output::TraceWriter* trace, StopSignals stop,
-                         StepObserver* observer) {
+                         StepObserver* observer, StateRecorder* recorder) {
   const auto stopped = [&](std::int64_t k) -> std::optional<RunResult> {
     if (stop.fail != nullptr && *stop.fail) return RunResult{t_, k, true, false};
     if (stop.succeed != nullptr && *stop.succeed) return RunResult{t_, k, false, true};
@@ -277,11 +277,13 @@ RunResult Simulator::run(const StepGrid& grid, output::TraceWriter* trace, StopS
   reset();
   check_signals();
   if (trace != nullptr) trace->write_row(t_);
+  if (recorder != nullptr) recorder->record(t_, x_);
   if (const auto result = stopped(0)) return *result;
   for (std::int64_t k = 1; k <= grid.steps; ++k) {
     step_to(grid.time(k));
     check_signals();
     if (trace != nullptr) trace->write_row(t_);
+    if (recorder != nullptr) recorder->record(t_, x_);
     if (observer != nullptr) observer->after_step(t_);
     if (const auto result = stopped(k)) return *result;
   }

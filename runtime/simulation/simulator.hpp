@@ -63,6 +63,15 @@ class StepObserver {
   virtual void after_step(double t) = 0;
 };
 
+// Told the state at t = 0 and after every step of a run (the recording: runtime/recording); must
+// not allocate.
+class StateRecorder {
+ public:
+  virtual ~StateRecorder() = default;
+  // x = [network states | plant q | plant v].
+  virtual void record(double t, std::span<const double> x) = 0;
+};
+
 struct SimulatorSettings {
   solver::SolverSettings solver;
   // The discrete blocks' sample period in steps of the grid: update() runs at the start of every
@@ -110,10 +119,14 @@ class Simulator final : private solver::OdeSystem {
   // at the first grid time where a stop signal is true (that row is still logged; failure wins
   // when both are). `observer`, if not null, is told the time after every step (a progress
   // display).
+  // `recorder`, if not null, is told the state where the trace logs a row (before the trace's
+  // own --trace-every thinning) and decides itself which instants it keeps.
   RunResult run(const StepGrid& grid, output::TraceWriter* trace, StopSignals stop = {},
-                StepObserver* observer = nullptr);
+                StepObserver* observer = nullptr, StateRecorder* recorder = nullptr);
 
   double time() const { return t_; }
+  // The plant (null for a network without one).
+  plant::PlantModel* plant() const { return plant_.get(); }
   std::span<const double> state() const { return x_; }
   // One name per entry of x: the network's state names, then "plant.<joint>.q" and ".v".
   std::span<const std::string> state_names() const { return state_names_; }

@@ -14,6 +14,7 @@
 
 #include "runtime/output/number_text.hpp"
 #include "runtime/output/trace_writer.hpp"
+#include "runtime/recording/recorder.hpp"
 #include "runtime/run_error.hpp"
 
 namespace dyson::runtime::training {
@@ -208,7 +209,7 @@ std::string progress_text(std::int64_t iteration, double duration, double best,
 
 TrainingResult run_training(Network& network, simulation::Simulator& simulator,
                             const simulation::RunOptions& options, output::TraceWriter* trace,
-                            std::FILE* progress) {
+                            std::FILE* progress, recording::Recorder* recording) {
   const simulation::StopSignals stop{stop_signal(network, options.fail_when, "--fail-when"),
                                      stop_signal(network, options.succeed_when, "--succeed-when")};
   // Only the signals asked for (select_signals would give all of them for none).
@@ -243,12 +244,19 @@ TrainingResult run_training(Network& network, simulation::Simulator& simulator,
       break;
     }
     if (trace != nullptr) trace->set_iteration(iteration);
+    if (recording != nullptr) recording->begin_iteration(iteration);
     if (line) {
       line->begin_iteration(iteration, result.simulated_seconds);
       line->set_best(state.best_duration);
     }
-    result.last = simulator.run(grid, trace, stop, line.get());
+    result.last = simulator.run(grid, trace, stop, line.get(), recording);
     const double duration = result.last.final_time;
+    if (recording != nullptr) {
+      recording->end_iteration(duration, simulator.state(),
+                               result.last.failed      ? recording::IterationEnd::failed
+                               : result.last.succeeded ? recording::IterationEnd::succeeded
+                                                       : recording::IterationEnd::time_limit);
+    }
 
     ++result.iterations_run;
     result.simulated_seconds += duration;

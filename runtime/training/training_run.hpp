@@ -27,6 +27,10 @@ namespace dyson::runtime::output {
 class TraceWriter;
 }  // namespace dyson::runtime::output
 
+namespace dyson::runtime::recording {
+class Recorder;
+}
+
 namespace dyson::runtime::training {
 
 struct TrainingResult {
@@ -40,13 +44,14 @@ struct TrainingResult {
 // Runs the iterations `options` asks for on `simulator` (built for `network`, parameters bound):
 // --iterations, --iteration-time (or --until), --stop-after-successes, --fail-when, --summary,
 // --summary-signals, --no-learning, --save, --load, --resume. `trace`, if not null, gets every
-// iteration's rows (it should have an iteration column when there are several). `progress`, if
+// iteration's rows (it should have an iteration column when there are several); `recording`, if
+// not null, every iteration's frames and its end. `progress`, if
 // not null, gets the progress line (the caller passes stderr when it is a terminal). Throws
 // RunError for a bad signal name or checkpoint, or a run that fails (its checkpoint and summary
 // then stand as of the last completed iteration).
 TrainingResult run_training(Network& network, simulation::Simulator& simulator,
                             const simulation::RunOptions& options, output::TraceWriter* trace,
-                            std::FILE* progress);
+                            std::FILE* progress, recording::Recorder* recording = nullptr);
 
 // The progress line's text: "iteration 12: 34.5 s, best 120 s, 850 simulated s per s".
 std::string progress_text(std::int64_t iteration, double duration, double best,

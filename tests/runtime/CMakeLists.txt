@@ -16,6 +16,10 @@ add_executable(runtime_tests
   output/trace_writer_test.cpp
   plant/plant_model_test.cpp
   plant/plant_sensors_test.cpp
+  recording/base64_test.cpp
+  recording/generated_shapes_test.cpp
+  recording/mesh_file_test.cpp
+  recording/recorder_test.cpp
   simulation/name_suggestions_test.cpp
   simulation/parameter_overrides_test.cpp
   simulation/run_options_test.cpp
@@ -26,7 +30,7 @@ add_executable(runtime_tests
   training/checkpoint_test.cpp
   training/training_run_test.cpp)
 target_link_libraries(runtime_tests PRIVATE dyson_runtime dyson_warnings GTest::gtest_main
-                                            CLI11::CLI11)
+                                            CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(runtime_tests PRIVATE
   DYSON_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   DYSON_TEST_SIMULATOR="$<TARGET_FILE:runtime_test_simulator>")

@@ -1,0 +1,119 @@
+#include "runtime/recording/recorder.hpp"
+
+#include <cmath>
+#include <cstring>
+
+#include "dynamics/model.hpp"
+#include "runtime/plant/plant_model.hpp"
+#include "runtime/recording/scene.hpp"
+#include "runtime/run_error.hpp"
+
+namespace dyson::runtime::recording {
+namespace {
+
+template <class T>
+void put(std::byte* at, T value) {
+  std::memcpy(at, &value, sizeof value);
+}
+
+FrameLayout layout_for(const plant::PlantModel* plant, std::size_t signals) {
+  FrameLayout layout;
+  const dynamics::Model* model = plant != nullptr ? plant->rigid_body_model() : nullptr;
+  if (model != nullptr) {
+    layout.bodies = static_cast<std::size_t>(model->num_bodies());
+    layout.contacts = model->contact_points.size();
+    layout.positions = static_cast<std::size_t>(model->nq);
+  }
+  layout.signals = signals;
+  return layout;
+}
+
+std::string header_for(const RecorderSettings& settings, const Network& network,
+                       const plant::PlantModel* plant, const FrameLayout& layout,
+                       std::string& warnings) {
+  if (!(settings.rate > 0.0) || !std::isfinite(settings.rate)) {
+    throw RunError("--record-rate must be a positive number of frames per second");
+  }
+  SceneInputs scene;
+  scene.system = network.name();
+  if (plant != nullptr) {
+    scene.model = plant->rigid_body_model();
+    scene.terrain = plant->terrain();
+  }
+  if (network.plant() != nullptr && network.plant()->urdf_path != nullptr) {
+    scene.urdf_path = network.plant()->urdf_path;
+  }
+  scene.signals = settings.signals;
+  scene.record_rate = settings.rate;
+  scene.training = settings.training;
+  return scene_header(scene, layout, warnings);
+}
+
+}  // namespace
+
+Recorder::Recorder(const RecorderSettings& settings, const Network& network,
+                   plant::PlantModel* plant, std::string& warnings)
+    : layout_(layout_for(plant, settings.signals.size())),
+      rate_(settings.rate),
+      signals_(settings.signals.begin(), settings.signals.end()),
+      plant_(layout_.bodies > 0 ? plant : nullptr),
+      network_states_(network.num_states()),
+      nq_(layout_.positions),
+      writer_(settings.path, header_for(settings, network, plant, layout_, warnings)),
+      record_(kRecordHeadBytes + layout_.frame_bytes()),
+      bodies_(kFloatsPerBody * layout_.bodies),
+      contacts_(kFloatsPerContact * layout_.contacts) {
+  put(record_.data(), static_cast<std::uint32_t>(RecordTag::frame));
+  put(record_.data() + 4, static_cast<std::uint32_t>(layout_.frame_bytes()));
+}
+
+void Recorder::begin_iteration(std::int64_t iteration) {
+  iteration_ = iteration;
+  next_frame_ = 0;
+  last_time_ = -1.0;
+}
+
+void Recorder::record(double t, std::span<const double> x) {
+  // Due at k / rate; the tolerance keeps a step that lands on the instant up to rounding.
+  if (t * rate_ < static_cast<double>(next_frame_) - 1e-9) return;
+  write_frame(t, x);
+  next_frame_ = static_cast<std::int64_t>(std::floor(t * rate_ + 1e-9)) + 1;
+}
+
+void Recorder::end_iteration(double t, std::span<const double> x, IterationEnd end) {
+  if (t != last_time_) write_frame(t, x);
+  std::byte record[kRecordHeadBytes + kIterationEndBytes] = {};
+  put(record, static_cast<std::uint32_t>(RecordTag::iteration_end));
+  put(record + 4, static_cast<std::uint32_t>(kIterationEndBytes));
+  put(record + 8, static_cast<std::uint32_t>(iteration_));
+  put(record + 12, static_cast<std::uint32_t>(end));
+  put(record + 16, t);
+  writer_.append(record);
+}
+
+void Recorder::write_frame(double t, std::span<const double> x) {
+  std::byte* frame = record_.data() + kRecordHeadBytes;
+  put(frame + FrameLayout::time_offset, t);
+  put(frame + FrameLayout::iteration_offset, static_cast<std::uint32_t>(iteration_));
+  if (plant_ != nullptr) {
+    const double* q = x.data() + network_states_;
+    plant_->record_frame(q, q + nq_, bodies_.data(), contacts_.data());
+    std::memcpy(frame + FrameLayout::poses_offset, bodies_.data(), 4 * bodies_.size());
+    std::memcpy(frame + layout_.contacts_offset(), contacts_.data(), 4 * contacts_.size());
+    std::byte* positions = frame + layout_.positions_offset();
+    for (std::size_t i = 0; i < nq_; ++i) put(positions + 4 * i, static_cast<float>(q[i]));
+  }
+  std::byte* values = frame + layout_.signals_offset();
+  for (std::size_t k = 0; k < signals_.size(); ++k) {
+    const SignalInfo& s = signals_[k];
+    const double value = s.type == SignalType::real           ? *static_cast<const double*>(s.value)
+                         : *static_cast<const bool*>(s.value) ? 1.0
+                                                              : 0.0;
+    put(values + 8 * k, value);
+  }
+  writer_.append(record_);
+  last_time_ = t;
+  ++frames_;
+}
+
+}  // namespace dyson::runtime::recording

@@ -1,0 +1,70 @@
+// Takes a run's frames at a rate of simulated time and appends them to a recording
+// (docs/recording.md): the simulator tells it the state after every step, and it keeps the first
+// step at or after each multiple of 1 / rate, with that step's exact time, plus every
+// iteration's first and last instant (the fall itself). The frame buffer is sized once: the
+// per-step path allocates nothing.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "runtime/network.hpp"
+#include "runtime/recording/format.hpp"
+#include "runtime/recording/writer.hpp"
+#include "runtime/simulation/simulator.hpp"
+
+namespace dyson::runtime::plant {
+class PlantModel;
+}
+
+namespace dyson::runtime::recording {
+
+struct RecorderSettings {
+  std::string path;
+  double rate = 60.0;  // frames per simulated second
+  bool training = false;
+  std::span<const SignalInfo> signals;  // recorded with every frame
+};
+
+class Recorder final : public simulation::StateRecorder {
+ public:
+  // Writes the header at once. `plant` may be null (a network without one: frames carry only
+  // time and signals). Mesh files that cannot be embedded are reported in `warnings`.
+  Recorder(const RecorderSettings& settings, const Network& network, plant::PlantModel* plant,
+           std::string& warnings);
+
+  // The next frame is the iteration's t = 0.
+  void begin_iteration(std::int64_t iteration);
+  // StateRecorder: a frame if one is due at t (x = [network states | q | v]).
+  void record(double t, std::span<const double> x) override;
+  // The iteration's last instant (if not just recorded) and its end record.
+  void end_iteration(double t, std::span<const double> x, IterationEnd end);
+  // Syncs and closes the file.
+  void close() { writer_.close(); }
+
+  const std::string& path() const { return writer_.path(); }
+  std::int64_t frames() const { return frames_; }
+  const FrameLayout& layout() const { return layout_; }
+
+ private:
+  void write_frame(double t, std::span<const double> x);
+
+  FrameLayout layout_;
+  double rate_;
+  std::vector<SignalInfo> signals_;
+  plant::PlantModel* plant_;
+  std::size_t network_states_ = 0;
+  std::size_t nq_ = 0;
+  RecordingWriter writer_;
+  std::vector<std::byte> record_;  // record head + frame payload
+  std::vector<float> bodies_, contacts_;
+  std::int64_t iteration_ = 1;
+  std::int64_t next_frame_ = 0;  // the index k of the next frame instant k / rate
+  double last_time_ = -1.0;      // of the last frame written in this iteration
+  std::int64_t frames_ = 0;
+};
+
+}  // namespace dyson::runtime::recording
