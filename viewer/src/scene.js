@@ -108,6 +108,32 @@ function terrainPiece(piece, mat) {
   return mesh;
 }
 
+/** A square grid of 1 m lines (every 5th darker), 2*half metres wide, in the plane z = 0. The
+ *  viewer keeps it centred on the robot, snapped to whole metres, so it looks endless. */
+function makeGrid(half) {
+  const minor = [];
+  const major = [];
+  for (let i = -half; i <= half; i++) {
+    const target = i % 5 === 0 ? major : minor;
+    // Short segments, not one long line: some software rasterisers (SwiftShader) drop a whole line
+    // when one of its ends is behind the camera.
+    for (let j = -half; j < half; j++) target.push(i, j, 0, i, j + 1, 0, j, i, 0, j + 1, i, 0);
+  }
+  const group = new THREE.Group();
+  group.name = 'grid';
+  for (const [points, colour] of [
+    [minor, 0xb4bcc7],
+    [major, 0x8d97a5],
+  ]) {
+    const geometry = new THREE.BufferGeometry();
+    geometry.setAttribute('position', new THREE.Float32BufferAttribute(points, 3));
+    const lines = new THREE.LineSegments(geometry, new THREE.LineBasicMaterial({ color: colour }));
+    lines.position.z = 0.001;
+    group.add(lines);
+  }
+  return group;
+}
+
 /** Builds the whole scene. Returns {scene, bodies: [Group], sun, bounds, ground}. */
 export function buildScene(recording) {
   const { header } = recording;
@@ -139,24 +165,22 @@ export function buildScene(recording) {
   }
   if (extent.isEmpty()) extent.set(new THREE.Vector3(-1, -1, 0), new THREE.Vector3(1, 1, 1));
   const centre = extent.getCenter(new THREE.Vector3());
-  const span = Math.max(extent.max.x - extent.min.x, extent.max.y - extent.min.y, 2);
-  const half = Math.ceil(span / 2 + 4);
 
-  // Ground plane z = 0 with a 1 m grid (and 0.1 m minor lines near the robot).
-  const groundSize = 2 * half;
+  // Ground plane z = 0 (120 m square) with a 40 m grid of 1 m lines; both follow the robot.
   const ground = new THREE.Mesh(
-    new THREE.PlaneGeometry(groundSize * 4, groundSize * 4),
-    new THREE.MeshLambertMaterial({ color: 0xdde2e8 }),
+    new THREE.PlaneGeometry(120, 120, 12, 12),
+    new THREE.MeshLambertMaterial({
+      color: 0xdde2e8,
+      polygonOffset: true,
+      polygonOffsetFactor: 1,
+      polygonOffsetUnits: 1,
+    }),
   );
   ground.position.set(Math.round(centre.x), Math.round(centre.y), 0);
   ground.receiveShadow = true;
   ground.name = 'ground';
   scene.add(ground);
-  const grid = new THREE.GridHelper(groundSize, groundSize, 0x8d97a5, 0xb4bcc7);
-  grid.rotateX(Math.PI / 2);
-  grid.position.set(Math.round(centre.x), Math.round(centre.y), 0.0005);
-  grid.material.transparent = true;
-  grid.material.opacity = 0.9;
+  const grid = makeGrid(20);
   scene.add(grid);
   const axes = new THREE.AxesHelper(0.3);
   axes.position.z = 0.001;
@@ -196,7 +220,8 @@ export function buildScene(recording) {
 
   // Shadow camera covering the extent.
   const sc = sun.shadow.camera;
-  const r = Math.max(span / 2 + 2, 3);
+  // The sun (and its shadow camera) follows the root body: see Viewer.render.
+  const r = 4;
   sc.left = -r;
   sc.right = r;
   sc.top = r;
@@ -207,7 +232,7 @@ export function buildScene(recording) {
   sun.position.copy(centre).add(new THREE.Vector3(4, -6, 14));
   sc.updateProjectionMatrix();
 
-  return { scene, bodies, sun, extent, ground };
+  return { scene, bodies, sun, extent, ground, grid };
 }
 
 /** Bounding box of a body's visuals in its own frame (null if it has none). */

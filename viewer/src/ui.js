@@ -18,7 +18,9 @@ export const SHORTCUTS = [
   ['g', 'contact forces on / off'],
   ['o', 'open another recording'],
   ['?', 'this help'],
-  ['mouse', 'left drag orbit, right drag pan, wheel zoom, click a body to select it'],
+  ['drag / right-drag', 'orbit / pan'],
+  ['wheel', 'zoom'],
+  ['click', 'select a body'],
 ];
 
 const $ = (id) => document.getElementById(id);

@@ -35,6 +35,8 @@ export class Viewer {
     this.scene = built.scene;
     this.bodies = built.bodies;
     this.sun = built.sun;
+    this.grid = built.grid;
+    this.ground = built.ground;
     this.rig = new CameraRig(canvas, built.extent);
     this.playback = new Playback(rec);
     this.trails = new Trails(this.scene, rec);
@@ -157,6 +159,8 @@ export class Viewer {
       const p = this.bodies[0].position;
       this.sun.target.position.set(p.x, p.y, 0);
       this.sun.position.set(p.x + 4, p.y - 6, 14);
+      this.grid.position.set(Math.round(p.x / 5) * 5, Math.round(p.y / 5) * 5, 0);
+      this.ground.position.set(this.grid.position.x, this.grid.position.y, 0);
     }
     this.renderer.render(this.scene, this.rig.camera);
     this.dirty = false;
