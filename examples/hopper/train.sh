@@ -5,6 +5,9 @@
 #   summary.csv    one row per iteration: duration, end (failed/succeeded), laps, final k1 and k4
 #   trace.csv      every iteration at 20 Hz: position, speeds, hop-by-hop speeds, gains
 #   weights.fox    the learned weights (checkpoint; --load it to continue)
+#   training.dysonrec  every iteration recorded at 60 Hz for the viewer (docs/viewer.md):
+#                  `dyson view` it, or `dyson movie` it
+#   last.png       a still of the last iteration from above, rendered by `dyson movie --png`
 #   durations.png  the iteration-duration curve (as figure 7.12 draws the biped's)
 #   path.png       the last iteration's path seen from above, against the square
 #   speed.png      the last iteration's hop-by-hop speed against the desired speed
@@ -16,10 +19,10 @@ set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 out="$root/results/hopper"
 mkdir -p "$out"
-name=summary trace=trace iterations=20 pictures=""
+name=summary trace=trace recording=training iterations=20 pictures=""
 extra=()
 if [ "${1:-}" = "--no-learning" ]; then
-  name=ablation trace=ablation_trace iterations=1 pictures=ablation_
+  name=ablation trace=ablation_trace recording=ablation iterations=1 pictures=ablation_
   extra=(--no-learning)
   shift
 fi
@@ -29,8 +32,19 @@ build/compiler/dyson run examples/hopper/hopper.dnd --dt 0.001 --iterations "$it
   --summary "$out/$name.csv" --summary-signals laps,x,y,k1,k4 --save "$out/weights.fox" \
   --trace "$out/$trace.csv" --trace-every 50 \
   --signals x,y,z,speed,desired_speed,hop_speed,hop_desired,laps,k1,k4,touch \
+  --record "$out/$recording.dysonrec" \
   "${extra[@]}" "$@"
 echo "summary: $out/$name.csv"
+# A still of the last iteration, 20 s in (or at its end, if it fell sooner), seen from above.
+last_duration=$(tail -n 1 "$out/$name.csv" | cut -d, -f2)
+still_time=$(awk -v d="$last_duration" 'BEGIN { print (d < 20 ? d : 20) }')
+if build/compiler/dyson movie "$out/$recording.dysonrec" -o "$out/${pictures}last.png" \
+     --png "$still_time" --camera follow --size 1280x720 > /dev/null; then
+  echo "still: $out/${pictures}last.png"
+else
+  echo "no still: dyson movie failed (is Debian's chromium installed?)"
+fi
+echo "watch it: build/compiler/dyson view $out/$recording.dysonrec"
 command -v gnuplot >/dev/null || { echo "gnuplot not found: no pictures"; exit 0; }
 # The last iteration's rows (the trace's first column is the iteration).
 last=$(tail -n 1 "$out/$name.csv" | cut -d, -f1)

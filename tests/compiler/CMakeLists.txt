@@ -2,7 +2,7 @@
 file(GLOB compiler_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp
                                                   ${CMAKE_CURRENT_SOURCE_DIR}/*/*_test.cpp)
 add_executable(compiler_tests ${compiler_test_sources})
-target_link_libraries(compiler_tests PRIVATE dyson_compiler GTest::gtest_main dyson_warnings)
+target_link_libraries(compiler_tests PRIVATE dyson_compiler dyson_view GTest::gtest_main dyson_warnings)
 target_compile_definitions(compiler_tests PRIVATE
   DYSON_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   DYSON_EXECUTABLE="$<TARGET_FILE:dyson>"

@@ -157,8 +157,11 @@ TEST(Energy, FreeFloatingTreeConservesMomentumAndEnergy) {
 TEST(Energy, PendulumPotential) {
   const Model model = load_urdf_file(DYSON_EXAMPLES_DIR "/pendulum/pendulum.urdf");
   Data data(model);
-  EXPECT_NEAR(potential_energy(model, data, Eigen::VectorXd::Zero(1)), -1.0 * 9.81 * 0.5, 1e-15);
-  EXPECT_NEAR(potential_energy(model, data, Eigen::VectorXd::Constant(1, M_PI / 2)), 0.0, 1e-15);
+  // The hinge is 1.5 m above the world origin; the centre of mass 0.5 m from the hinge.
+  EXPECT_NEAR(potential_energy(model, data, Eigen::VectorXd::Zero(1)), 1.0 * 9.81 * (1.5 - 0.5),
+              1e-14);
+  EXPECT_NEAR(potential_energy(model, data, Eigen::VectorXd::Constant(1, M_PI / 2)),
+              1.0 * 9.81 * 1.5, 1e-14);
   // T = 1/2 I w^2 with I = 1/3 about the hinge.
   EXPECT_NEAR(
       kinetic_energy(model, data, Eigen::VectorXd::Zero(1), Eigen::VectorXd::Constant(1, 2.0)),

@@ -25,8 +25,9 @@ TEST(Kinematics, PendulumTipPosition) {
   Data data(model);
   const double q = 0.7;
   forward_kinematics(model, data, Eigen::VectorXd::Constant(1, q));
+  // The hinge is 1.5 m above the world origin.
   EXPECT_TRUE(vectors_near(point_position(data, 0, {0, 0, -1}),
-                           Eigen::Vector3d(-std::sin(q), 0, -std::cos(q)), 1e-15));
+                           Eigen::Vector3d(-std::sin(q), 0, 1.5 - std::cos(q)), 1e-15));
 }
 
 // joint_transform(joint, q, X_tree) is XJ(q) X_tree, also on the shortcut for coordinate axes,
