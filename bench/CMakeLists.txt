@@ -24,6 +24,22 @@ target_sources(generated_step_bench PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/step_con
 # Compiled as `dyson build` compiles generated code.
 set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/step_controller_generated.cpp PROPERTIES
   COMPILE_OPTIONS "${DYSON_GENERATED_CODE_FLAGS}")
+# recording_bench links the hopper's controller, emitted from examples/hopper/hopper.dnd.
+add_custom_command(
+  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/hopper_generated.cpp
+  COMMAND dyson emit ${PROJECT_SOURCE_DIR}/examples/hopper/hopper.dnd
+          -o ${CMAKE_CURRENT_BINARY_DIR}/hopper_generated.cpp
+  DEPENDS dyson ${PROJECT_SOURCE_DIR}/examples/hopper/hopper.dnd
+          ${PROJECT_SOURCE_DIR}/examples/hopper/hopper.urdf
+          ${PROJECT_SOURCE_DIR}/examples/hopper/course.json ${PROJECT_SOURCE_DIR}/lib/lljc.dnd
+          ${PROJECT_SOURCE_DIR}/lib/blocks.dnd
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+  COMMENT "dyson emit examples/hopper/hopper.dnd")
+target_sources(recording_bench PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/hopper_generated.cpp)
+# Generated code is not held to the project's warnings (`dyson build` compiles it without them):
+# the hopper's signal `c` shadows a local of the generated reset().
+set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/hopper_generated.cpp PROPERTIES
+  COMPILE_OPTIONS "${DYSON_GENERATED_CODE_FLAGS};-Wno-shadow")
 if(TARGET dynamics_bench)
   target_sources(dynamics_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/dynamics/mujoco_model.cpp)
   target_link_libraries(dynamics_bench PRIVATE dyson_mujoco)
