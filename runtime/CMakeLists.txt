@@ -20,6 +20,7 @@ add_library(dyson_runtime SHARED
   recording/reader.cpp
   recording/recorder.cpp
   recording/scene.cpp
+  recording/signal_driven_model.cpp
   recording/writer.cpp
   simulation/name_suggestions.cpp
   simulation/parameter_overrides.cpp

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstring>
 
+#include <fmt/format.h>
+
 #include "dynamics/model.hpp"
 #include "runtime/plant/plant_model.hpp"
 #include "runtime/recording/scene.hpp"
@@ -16,10 +18,30 @@ void put(std::byte* at, T value) {
   std::memcpy(at, &value, sizeof value);
 }
 
-FrameLayout layout_for(const plant::PlantModel* plant, std::size_t signals) {
+std::unique_ptr<SignalDrivenModel> display_model(const RecorderSettings& settings,
+                                                 const Network& network,
+                                                 const plant::PlantModel* plant) {
+  if (settings.model_path.empty()) {
+    if (!settings.joint_bindings.empty()) throw RunError("--record-joint needs --record-model");
+    return nullptr;
+  }
+  if (plant != nullptr) {
+    throw RunError(fmt::format(
+        "--record-model: '{}' has a plant of its own, which the recording draws; --record-model "
+        "is for plants written in DND",
+        network.name()));
+  }
+  return std::make_unique<SignalDrivenModel>(settings.model_path, settings.joint_bindings, network);
+}
+
+FrameLayout layout_for(const plant::PlantModel* plant, const SignalDrivenModel* display,
+                       std::size_t signals) {
   FrameLayout layout;
-  const dynamics::Model* model = plant != nullptr ? plant->rigid_body_model() : nullptr;
-  if (model != nullptr) {
+  if (display != nullptr) {
+    layout.bodies = static_cast<std::size_t>(display->model().num_bodies());
+    layout.positions = static_cast<std::size_t>(display->model().nq);
+  } else if (const dynamics::Model* model =
+                 plant != nullptr ? plant->rigid_body_model() : nullptr) {
     layout.bodies = static_cast<std::size_t>(model->num_bodies());
     layout.contacts = model->contact_points.size();
     layout.positions = static_cast<std::size_t>(model->nq);
@@ -29,8 +51,8 @@ FrameLayout layout_for(const plant::PlantModel* plant, std::size_t signals) {
 }
 
 std::string header_for(const RecorderSettings& settings, const Network& network,
-                       const plant::PlantModel* plant, const FrameLayout& layout,
-                       std::string& warnings) {
+                       const plant::PlantModel* plant, const SignalDrivenModel* display,
+                       const FrameLayout& layout, std::string& warnings) {
   if (!(settings.rate > 0.0) || !std::isfinite(settings.rate)) {
     throw RunError("--record-rate must be a positive number of frames per second");
   }
@@ -43,6 +65,11 @@ std::string header_for(const RecorderSettings& settings, const Network& network,
   if (network.plant() != nullptr && network.plant()->urdf_path != nullptr) {
     scene.urdf_path = network.plant()->urdf_path;
   }
+  if (display != nullptr) {
+    scene.model = &display->model();
+    scene.urdf_path = display->urdf_path();
+    scene.with_contacts = false;  // drawn, not simulated: nothing touches the ground
+  }
   scene.signals = settings.signals;
   scene.record_rate = settings.rate;
   scene.training = settings.training;
@@ -53,16 +80,19 @@ std::string header_for(const RecorderSettings& settings, const Network& network,
 
 Recorder::Recorder(const RecorderSettings& settings, const Network& network,
                    plant::PlantModel* plant, std::string& warnings)
-    : layout_(layout_for(plant, settings.signals.size())),
+    : display_(display_model(settings, network, plant)),
+      layout_(layout_for(plant, display_.get(), settings.signals.size())),
       rate_(settings.rate),
       signals_(settings.signals.begin(), settings.signals.end()),
       plant_(layout_.bodies > 0 ? plant : nullptr),
       network_states_(network.num_states()),
       nq_(layout_.positions),
-      writer_(settings.path, header_for(settings, network, plant, layout_, warnings)),
+      writer_(settings.path,
+              header_for(settings, network, plant, display_.get(), layout_, warnings)),
       record_(kRecordHeadBytes + layout_.frame_bytes()),
       bodies_(kFloatsPerBody * layout_.bodies),
-      contacts_(kFloatsPerContact * layout_.contacts) {
+      contacts_(kFloatsPerContact * layout_.contacts),
+      display_q_(display_ ? layout_.positions : 0) {
   put(record_.data(), static_cast<std::uint32_t>(RecordTag::frame));
   put(record_.data() + 4, static_cast<std::uint32_t>(layout_.frame_bytes()));
 }
@@ -102,6 +132,13 @@ void Recorder::write_frame(double t, std::span<const double> x) {
     std::memcpy(frame + layout_.contacts_offset(), contacts_.data(), 4 * contacts_.size());
     std::byte* positions = frame + layout_.positions_offset();
     for (std::size_t i = 0; i < nq_; ++i) put(positions + 4 * i, static_cast<float>(q[i]));
+  } else if (display_) {
+    display_->pose(display_q_.data(), bodies_.data());
+    std::memcpy(frame + FrameLayout::poses_offset, bodies_.data(), 4 * bodies_.size());
+    std::byte* positions = frame + layout_.positions_offset();
+    for (std::size_t i = 0; i < display_q_.size(); ++i) {
+      put(positions + 4 * i, static_cast<float>(display_q_[i]));
+    }
   }
   std::byte* values = frame + layout_.signals_offset();
   for (std::size_t k = 0; k < signals_.size(); ++k) {

@@ -7,12 +7,14 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <string>
 #include <vector>
 
 #include "runtime/network.hpp"
 #include "runtime/recording/format.hpp"
+#include "runtime/recording/signal_driven_model.hpp"
 #include "runtime/recording/writer.hpp"
 #include "runtime/simulation/simulator.hpp"
 
@@ -27,12 +29,17 @@ struct RecorderSettings {
   double rate = 60.0;  // frames per simulated second
   bool training = false;
   std::span<const SignalInfo> signals;  // recorded with every frame
+  // For a network without a plant: a URDF to draw, posed by "JOINT=SIGNAL" bindings
+  // (signal_driven_model.hpp). Empty: none.
+  std::string model_path;
+  std::span<const std::string> joint_bindings;
 };
 
 class Recorder final : public simulation::StateRecorder {
  public:
   // Writes the header at once. `plant` may be null (a network without one: frames carry only
-  // time and signals). Mesh files that cannot be embedded are reported in `warnings`.
+  // time and signals, unless settings.model_path gives a model to draw). Mesh files that cannot
+  // be embedded are reported in `warnings`. Throws RunError for a model path with a plant.
   Recorder(const RecorderSettings& settings, const Network& network, plant::PlantModel* plant,
            std::string& warnings);
 
@@ -52,6 +59,7 @@ class Recorder final : public simulation::StateRecorder {
  private:
   void write_frame(double t, std::span<const double> x);
 
+  std::unique_ptr<SignalDrivenModel> display_;  // null unless settings.model_path
   FrameLayout layout_;
   double rate_;
   std::vector<SignalInfo> signals_;
@@ -61,6 +69,7 @@ class Recorder final : public simulation::StateRecorder {
   RecordingWriter writer_;
   std::vector<std::byte> record_;  // record head + frame payload
   std::vector<float> bodies_, contacts_;
+  std::vector<double> display_q_;
   std::int64_t iteration_ = 1;
   std::int64_t next_frame_ = 0;  // the index k of the next frame instant k / rate
   double last_time_ = -1.0;      // of the last frame written in this iteration

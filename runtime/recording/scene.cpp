@@ -127,7 +127,8 @@ std::string scene_header(const SceneInputs& in, const FrameLayout& layout, std::
     header["bodies"] = bodies_json(*in.model);
     header["joints"] = joints_json(*in.model);
     header["visuals"] = visuals_json(in, warnings);
-    for (const dynamics::ContactPoint& c : in.model->contact_points) {
+    for (const dynamics::ContactPoint& c :
+         in.with_contacts ? in.model->contact_points : std::vector<dynamics::ContactPoint>{}) {
       header["contacts"].push_back(
           {{"name", c.name}, {"body", c.body}, {"point", vector_json(c.point)}});
     }

@@ -25,6 +25,7 @@ struct SceneInputs {
   std::span<const SignalInfo> signals;
   double record_rate = 60.0;
   bool training = false;
+  bool with_contacts = true;  // list the model's contact points (not for a model only drawn)
 };
 
 // The header's JSON text. Mesh files are read here (mesh_file.hpp); one that cannot be read is

@@ -84,7 +84,8 @@ void run_command(Network& network, const RunOptions& options, std::ostream& out)
     std::string warnings;
     recorder = std::make_unique<recording::Recorder>(
         recording::RecorderSettings{options.record, options.record_rate,
-                                    several || !options.resume.empty(), recorded},
+                                    several || !options.resume.empty(), recorded,
+                                    options.record_model, options.record_joints},
         network, simulator.plant(), warnings);
     if (!options.quiet) fmt::print(stderr, "{}", warnings);
   }

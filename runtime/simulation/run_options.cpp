@@ -42,6 +42,13 @@ void add_run_options(CLI::App& app, RunOptions& options) {
       ->type_name("A,B,...")
       ->delimiter(',')
       ->take_all();
+  app.add_option("--record-model", options.record_model,
+                 "For a plant written in DND: a URDF the recording draws, posed by --record-joint")
+      ->type_name("MODEL.urdf");
+  app.add_option("--record-joint", options.record_joints,
+                 "Pose a joint of --record-model from a signal (repeatable)")
+      ->type_name("JOINT=SIGNAL")
+      ->take_all();
   app.add_flag("--list-signals", options.list_signals, "List the network's signals and exit");
   app.add_flag("--list-parameters", options.list_parameters,
                "List the parameters with their values and exit");
@@ -140,8 +147,9 @@ void validate(const RunOptions& options) {
         fmt::format("--record-rate {}: frames per simulated second, a positive number up to 1e6",
                     options.record_rate));
   }
-  if (!options.record_signals.empty() && options.record.empty()) {
-    throw RunError("--record-signals needs --record");
+  if (options.record.empty() && (!options.record_signals.empty() || !options.record_model.empty() ||
+                                 !options.record_joints.empty())) {
+    throw RunError("--record-signals, --record-model and --record-joint need --record");
   }
   if (!options.load.empty() && !options.resume.empty()) {
     throw RunError("--load and --resume exclude each other (--resume also loads the weights)");
@@ -166,6 +174,10 @@ std::vector<std::string> to_arguments(const RunOptions& options) {
   }
   for (const std::string& signal : options.record_signals) {
     words.push_back("--record-signals=" + signal);
+  }
+  if (!options.record_model.empty()) words.push_back("--record-model=" + options.record_model);
+  for (const std::string& joint : options.record_joints) {
+    words.push_back("--record-joint=" + joint);
   }
   if (options.list_signals) words.push_back("--list-signals");
   if (options.list_parameters) words.push_back("--list-parameters");

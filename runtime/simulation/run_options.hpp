@@ -24,6 +24,9 @@ struct RunOptions {
   std::string record;
   double record_rate = 60.0;
   std::vector<std::string> record_signals;
+  // For a plant written in DND: a URDF to draw, its 1-DOF joints posed by "JOINT=SIGNAL".
+  std::string record_model;
+  std::vector<std::string> record_joints;
   bool list_signals = false;
   bool list_parameters = false;
   bool quiet = false;

@@ -16,6 +16,7 @@
 #include "runtime/output/number_text.hpp"
 #include "runtime/output/trace_writer.hpp"
 #include "runtime/recording/reader.hpp"
+#include "runtime/run_error.hpp"
 #include "runtime/simulation/simulator.hpp"
 #include "tests/runtime/scratch_directory.hpp"
 #include "tests/runtime/test_networks.hpp"
@@ -45,7 +46,7 @@ void record_pendulum(Pendulum& p, const std::string& path, const std::string& tr
                      double until, double rate) {
   std::string warnings;
   const std::span<const SignalInfo> signals = p.network.signals();
-  Recorder recorder({path, rate, false, signals}, p.network, p.simulator.plant(), warnings);
+  Recorder recorder({path, rate, false, signals, {}, {}}, p.network, p.simulator.plant(), warnings);
   output::TraceWriter trace(trace_path, signals);
   recorder.begin_iteration(1);
   const StepGrid grid = make_step_grid(until, 1e-3);
@@ -138,8 +139,8 @@ TEST(Recorder, TrainingIterationsHaveTheirIndexAndEnd) {
   const std::string path = dir.file("train.dysonrec");
   {
     std::string warnings;
-    Recorder recorder({path, 30.0, true, p.network.signals()}, p.network, p.simulator.plant(),
-                      warnings);
+    Recorder recorder({path, 30.0, true, p.network.signals(), {}, {}}, p.network,
+                      p.simulator.plant(), warnings);
     for (std::int64_t iteration = 1; iteration <= 3; ++iteration) {
       recorder.begin_iteration(iteration);
       const StepGrid grid = make_step_grid(0.1 * static_cast<double>(iteration), 1e-3);
@@ -158,6 +159,62 @@ TEST(Recorder, TrainingIterationsHaveTheirIndexAndEnd) {
   EXPECT_EQ(r.iteration(0), 1u);
   EXPECT_EQ(r.iteration(r.num_frames() - 1), 3u);
   EXPECT_EQ(r.time(r.num_frames() - 1), 0.1 * 3.0);  // the last instant is always a frame
+}
+
+// A network without a plant (an oscillator written as integrators) drawn with a URDF whose hinge
+// is posed from its signal x: the rod's recorded rotation is x about the hinge's y, and q is x.
+TEST(Recorder, DrawsAModelPosedBySignalsForAPlantWrittenInDnd) {
+  ScratchDirectory dir;
+  testing::HarmonicOscillator network;
+  Simulator simulator(network);
+  const std::string path = dir.file("oscillator.dysonrec");
+  const std::vector<std::string> joints = {"hinge=x"};
+  {
+    std::string warnings;
+    Recorder recorder({path, 10.0, false, network.signals(),
+                       DYSON_SOURCE_DIR "/examples/pendulum/pendulum.urdf", joints},
+                      network, nullptr, warnings);
+    recorder.begin_iteration(1);
+    const auto result = simulator.run(make_step_grid(1.0, 1e-3), nullptr, {}, nullptr, &recorder);
+    recorder.end_iteration(result.final_time, simulator.state(), IterationEnd::time_limit);
+  }
+  const Recording r = Recording::read(path);
+  ASSERT_EQ(r.num_frames(), 11u);
+  EXPECT_EQ(r.body_names(), std::vector<std::string>{"rod"});
+  for (std::size_t k = 0; k < r.num_frames(); ++k) {
+    const double x = r.signal(k, 0);
+    EXPECT_NEAR(x, std::cos(r.time(k)), 1e-6);  // x0 cos(omega t), as the network computes
+    EXPECT_FLOAT_EQ(r.position(k, 0), static_cast<float>(x));
+    const auto pose = r.body_pose(k, 0);
+    const double sign = pose[6] < 0.0 ? -1.0 : 1.0;
+    EXPECT_NEAR(sign * pose[4], std::sin(x / 2.0), 1e-6);
+    EXPECT_NEAR(sign * pose[6], std::cos(x / 2.0), 1e-6);
+  }
+}
+
+// A model to draw is refused where it does not fit: a network that has a plant, an unknown joint
+// or signal (with the nearest names).
+TEST(Recorder, SignalDrivenModelErrorsNameTheCulprit) {
+  ScratchDirectory dir;
+  testing::HarmonicOscillator network;
+  const std::string urdf = DYSON_SOURCE_DIR "/examples/pendulum/pendulum.urdf";
+  const auto message = [&](std::vector<std::string> joints, plant::PlantModel* plant) {
+    try {
+      std::string warnings;
+      Recorder({dir.file("r.dysonrec"), 60.0, false, network.signals(), urdf, joints}, network,
+               plant, warnings);
+    } catch (const RunError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(message({"hinj=x"}, nullptr).find("has no joint 'hinj'; did you mean 'hinge'?"),
+            std::string::npos);
+  EXPECT_NE(message({"hinge=xx"}, nullptr).find("unknown signal 'xx'"), std::string::npos);
+  EXPECT_NE(message({"hinge"}, nullptr).find("write JOINT=SIGNAL"), std::string::npos);
+  Pendulum p;
+  EXPECT_NE(message({"hinge=x"}, p.simulator.plant()).find("has a plant of its own"),
+            std::string::npos);
 }
 
 // A file cut anywhere (a killed run) opens up to its last complete record and says how much

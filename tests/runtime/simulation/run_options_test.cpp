@@ -103,6 +103,32 @@ TEST(RunOptions, SolverTrainingAndCheckpointOptionsRoundTrip) {
   EXPECT_EQ(parse(to_arguments(load)), load);
 }
 
+// The recording options parse, round-trip, and are refused without --record or at a bad rate.
+TEST(RunOptions, RecordingOptionsRoundTripAndNeedRecord) {
+  const RunOptions parsed = parse({"--record", "-run.dysonrec", "--record-rate", "29.97",
+                                   "--record-signals", "x,y", "--record-model", "view.urdf",
+                                   "--record-joint", "cart=x", "--record-joint", "pole=theta"});
+  EXPECT_EQ(parsed.record, "-run.dysonrec");
+  EXPECT_EQ(parsed.record_rate, 29.97);
+  EXPECT_EQ(parsed.record_signals, (std::vector<std::string>{"x", "y"}));
+  EXPECT_EQ(parsed.record_model, "view.urdf");
+  EXPECT_EQ(parsed.record_joints, (std::vector<std::string>{"cart=x", "pole=theta"}));
+  EXPECT_EQ(parse(to_arguments(parsed)), parsed);
+  EXPECT_NO_THROW(validate(parsed));
+  const auto refused = [](auto change) {
+    RunOptions options;
+    change(options);
+    EXPECT_THROW(validate(options), RunError);
+  };
+  refused([](RunOptions& o) { o.record_signals = {"x"}; });
+  refused([](RunOptions& o) { o.record_model = "view.urdf"; });
+  refused([](RunOptions& o) { o.record_joints = {"cart=x"}; });
+  refused([](RunOptions& o) {
+    o.record = "r.dysonrec";
+    o.record_rate = 0.0;
+  });
+}
+
 // Bad solver names, tolerances, counts and combinations are refused.
 TEST(RunOptions, ValidateRejectsBadTrainingOptions) {
   const auto refused = [](auto change) {
