@@ -190,16 +190,74 @@ test("a body is drawn where the recording puts it", async () => {
     mine.x > 0 && mine.x < width && mine.y > 0 && mine.y < height,
     "body is on screen",
   );
-  // The pixel there changes when the body is hidden: it is really drawn there.
-  const shown = (await pixels([[mine.x, mine.y]])).at[0];
+  // The pixel at the centre of the body's first visual changes when the body is hidden: it is
+  // really drawn there. (Not at the origin: the pendulum's hinge hides the rod's origin.)
+  const visual = parsed.header.visuals.find((v) => v.body === 0);
+  const o = visual?.origin?.xyz || [0, 0, 0];
+  const [qx, qy, qz, qw] = frame.pose(0).slice(3, 7);
+  // v + 2 w (q x v) + 2 q x (q x v), q the quaternion's vector part.
+  const cross = (a, b) => [
+    a[1] * b[2] - a[2] * b[1],
+    a[2] * b[0] - a[0] * b[2],
+    a[0] * b[1] - a[1] * b[0],
+  ];
+  const u = cross([qx, qy, qz], o);
+  const uu = cross([qx, qy, qz], u);
+  const centre = [0, 1, 2].map(
+    (i) => [x, y, z][i] + o[i] + 2 * qw * u[i] + 2 * uu[i],
+  );
+  const c = mul(projection, mul(view, [...centre, 1]));
+  const at = [
+    ((c[0] / c[3] + 1) / 2) * width,
+    ((1 - c[1] / c[3]) / 2) * height,
+  ];
+  const shown = (await pixels([at])).at[0];
   await page.evaluate((b) => window.dysonViewer.setBodyVisible(b, false), body);
-  const hidden = (await pixels([[mine.x, mine.y]])).at[0];
+  const hidden = (await pixels([at])).at[0];
   await page.evaluate((b) => window.dysonViewer.setBodyVisible(b, true), body);
   const diff =
     Math.abs(shown[0] - hidden[0]) +
     Math.abs(shown[1] - hidden[1]) +
     Math.abs(shown[2] - hidden[2]);
   assert.ok(diff > 30, `pixel with body ${shown}, without ${hidden}`);
+});
+
+test("the camera frames the robot in the follow, fixed and top views", async () => {
+  const k = iterationNumbers[0];
+  for (const mode of ["follow", "fixed", "top"]) {
+    const r = await page.evaluate(
+      ([k, mode]) => {
+        const api = window.dysonViewer;
+        api.setIteration(k);
+        api.setCamera(mode);
+        const v = api._viewer();
+        const f = v.playback.iterationInfo.start_frame;
+        const xs = [];
+        const ys = [];
+        for (const p of v.robotPoints(f)) {
+          const s = v.project(p);
+          xs.push(s.x);
+          ys.push(s.y);
+        }
+        const { width, height } = api.camera();
+        return {
+          left: Math.min(...xs) / width,
+          right: Math.max(...xs) / width,
+          top: Math.min(...ys) / height,
+          bottom: Math.max(...ys) / height,
+        };
+      },
+      [k, mode],
+    );
+    const msg = `${mode}: ${JSON.stringify(r)}`;
+    // All of the robot on screen, and not a speck: at least a fifth of the frame's width or
+    // height in the three-quarter views (the top view shows at least 3 m of ground).
+    assert.ok(r.left >= 0 && r.right <= 1 && r.top >= 0 && r.bottom <= 1, msg);
+    const fill = Math.max(r.right - r.left, r.bottom - r.top);
+    assert.ok(fill > (mode === "top" ? 0.02 : 0.2), msg);
+    assert.ok(fill < 0.9, msg);
+  }
+  await page.evaluate(() => window.dysonViewer.setCamera("follow"));
 });
 
 test("scrubbing to a time shows the recorded values in the readout", async () => {
@@ -256,38 +314,52 @@ test(
     let compared = 0;
     for (const k of iterationNumbers) {
       const rows = trace.rows.filter((r) => !hasIteration || r[0] === k);
+      const rowAt = new Map(rows.map((r) => [r[timeCol], r]));
       const frames = framesOf(k);
-      for (const index of [
-        1,
-        Math.floor(frames.length / 2),
-        frames.length - 2,
-      ]) {
+      // Frames are taken at step times, so a trace written every step (or every nth step, as
+      // the hopper's training trace is) has rows at exactly some frames' times: compare at the
+      // first, middle and last of those (and between each and the next frame).
+      const matching = frames
+        .map((f, index) => index)
+        .filter((index) => rowAt.has(frames[index].time));
+      const picks = [
+        ...new Set([
+          matching[0],
+          matching[Math.floor(matching.length / 2)],
+          matching[matching.length - 1],
+        ]),
+      ].filter((index) => index !== undefined);
+      for (const index of picks) {
         const frame = frames[index];
-        if (!frame) continue;
-        const row = rows.find((r) => r[timeCol] === frame.time);
-        if (!row) continue;
+        const row = rowAt.get(frame.time);
         const next = frames[index + 1];
         for (const t of [
           frame.time,
           next ? (frame.time + next.time) / 2 : frame.time,
         ]) {
-          for (const [c, name] of trace.columns.entries()) {
-            const s = names.indexOf(name);
-            if (c <= timeCol || s < 0) continue;
-            const value = await page.evaluate(
-              ([k, t, name]) => {
-                window.dysonViewer.setIteration(k);
-                window.dysonViewer.seek(t);
-                return window.dysonViewer.plotValueAt(name);
-              },
-              [k, t, name],
+          const columns = [...trace.columns.entries()].filter(
+            ([c, name]) => c > timeCol && names.includes(name),
+          );
+          const values = await page.evaluate(
+            ([k, t, list]) => {
+              window.dysonViewer.setIteration(k);
+              window.dysonViewer.seek(t);
+              return list.map((name) => window.dysonViewer.plotValueAt(name));
+            },
+            [k, t, columns.map(([, name]) => name)],
+          );
+          for (const [i, [c, name]] of columns.entries()) {
+            assert.equal(
+              values[i],
+              row[c],
+              `${name} at iteration ${k}, t = ${t}`,
             );
-            assert.equal(value, row[c], `${name} at iteration ${k}, t = ${t}`);
-            assert.equal(value, frame.signal(s));
+            assert.equal(values[i], frame.signal(names.indexOf(name)));
             compared++;
           }
         }
       }
+      assert.ok(picks.length > 0, `no frame of iteration ${k} is in the trace`);
     }
     assert.ok(compared > 0, "no frame time matched a trace row");
   },

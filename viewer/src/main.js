@@ -101,7 +101,7 @@ function open(bytes, name, initial = {}) {
   );
   if (initial.iteration !== undefined && initial.iteration !== null)
     viewer.setIteration(Number(initial.iteration));
-  if (initial.camera) viewer.rig.setMode(initial.camera, viewer.rootPosition());
+  if (initial.camera) viewer.setCamera(initial.camera);
   if (initial.t !== undefined && initial.t !== null) viewer.playback.seek(Number(initial.t));
   document.title = `${rec.header.system || 'recording'} — Dyson viewer`;
   viewer.render();
@@ -151,7 +151,7 @@ const api = {
   },
   setCamera(mode) {
     const v = need();
-    v.rig.setMode(mode, v.rootPosition());
+    v.setCamera(mode);
     v.render();
   },
   setCaption(text) {

@@ -232,7 +232,7 @@ export function buildScene(recording) {
   sun.position.copy(centre).add(new THREE.Vector3(4, -6, 14));
   sc.updateProjectionMatrix();
 
-  return { scene, bodies, sun, extent, ground, grid };
+  return { scene, bodies, sun, extent, ground, grid, world };
 }
 
 /** Bounding box of a body's visuals in its own frame (null if it has none). */
@@ -247,4 +247,16 @@ export function localBounds(group) {
     box.union(b);
   }
   return box.isEmpty() ? null : box;
+}
+
+/** Bounding boxes of a group's visuals, each in the group's frame. */
+export function visualBounds(group) {
+  const boxes = [];
+  for (const child of group.children) {
+    if (!child.isMesh) continue;
+    child.updateMatrix();
+    child.geometry.computeBoundingBox();
+    boxes.push(child.geometry.boundingBox.clone().applyMatrix4(child.matrix));
+  }
+  return boxes;
 }

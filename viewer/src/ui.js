@@ -64,8 +64,7 @@ export function bindUI(viewer, { onOpenFile }) {
     viewer.dirty = true;
   };
   showMode(viewer.rig.mode);
-  for (const b of camButtons)
-    on(b, 'click', () => viewer.rig.setMode(b.dataset.camera, viewer.rootPosition()));
+  for (const b of camButtons) on(b, 'click', () => viewer.setCamera(b.dataset.camera));
 
   // Transport.
   const speed = $('speed');
@@ -236,13 +235,11 @@ export function bindUI(viewer, { onOpenFile }) {
     else if (k === '[') pb.faster(-1);
     else if (k === ']') pb.faster(1);
     else if (k === '\\') pb.setSpeed(1);
-    else if (k === 'f') viewer.rig.setMode('follow', viewer.rootPosition());
-    else if (k === 'c') viewer.rig.setMode('fixed', viewer.rootPosition());
-    else if (k === 't') viewer.rig.setMode('top', viewer.rootPosition());
-    else if (k === 'r') {
-      viewer._homeCamera();
-      viewer.rig.setMode(viewer.rig.mode === 'top' ? 'follow' : viewer.rig.mode, viewer.rootPosition());
-    } else if (k === 'PageUp') stepIteration(-1);
+    else if (k === 'f') viewer.setCamera('follow');
+    else if (k === 'c') viewer.setCamera('fixed');
+    else if (k === 't') viewer.setCamera('top');
+    else if (k === 'r') viewer.resetCamera();
+    else if (k === 'PageUp') stepIteration(-1);
     else if (k === 'PageDown') stepIteration(1);
     else if (k === 'g') toggleForces(!viewer.forces.enabled);
     else if (k === 'o') input.click();

@@ -3,7 +3,7 @@
 // same cursor). Geometry is built once; a frame only moves transforms and redraws.
 
 import * as THREE from 'three';
-import { buildScene } from './scene.js';
+import { buildScene, visualBounds } from './scene.js';
 import { CameraRig } from './camera.js';
 import { Playback } from './playback.js';
 import { Trails, trailCandidates, defaultTrails, resolveTrail } from './trails.js';
@@ -37,6 +37,10 @@ export class Viewer {
     this.sun = built.sun;
     this.grid = built.grid;
     this.ground = built.ground;
+    this.world = built.world;
+    // Each visual's bounds in its body's frame, for framing the camera.
+    this._visualBounds = this.bodies.map((g) => visualBounds(g));
+    this._worldBounds = visualBounds(this.world);
     this.rig = new CameraRig(canvas, built.extent);
     this.playback = new Playback(rec);
     this.trails = new Trails(this.scene, rec);
@@ -72,21 +76,61 @@ export class Viewer {
     this._iterationChanged();
     this.resize();
     this.playback.applyPoses(this.bodies);
-    this._homeCamera();
-    this.rig.setMode('follow', this.rootPosition());
+    this.setCamera('follow');
   }
 
   rootPosition() {
     return this.bodies.length ? this._root.copy(this.bodies[0].position) : null;
   }
 
-  _homeCamera() {
-    const box = new THREE.Box3();
-    for (const b of this.bodies) box.expandByObject(b);
-    if (box.isEmpty()) box.setFromCenterAndSize(new THREE.Vector3(0, 0, 0.5), new THREE.Vector3(1, 1, 1));
-    const size = box.getSize(new THREE.Vector3()).length();
-    const focus = this.bodies.length ? this.bodies[0].position.clone() : box.getCenter(new THREE.Vector3());
-    this.rig.home(focus, size);
+  /** The robot at frame f as world points: the corners of each visual's bounding box (the
+   *  origin of a body without visuals), and of what is welded to the world (the pendulum's
+   *  base); not the terrain. */
+  robotPoints(f) {
+    const points = [];
+    const P = this.rec.poses;
+    const B = this.rec.B;
+    const m = new THREE.Matrix4();
+    const p = new THREE.Vector3();
+    const q = new THREE.Quaternion();
+    const one = new THREE.Vector3(1, 1, 1);
+    const corners = (boxes, matrix) => {
+      for (const box of boxes)
+        for (let i = 0; i < 8; i++)
+          points.push(
+            new THREE.Vector3(
+              i & 1 ? box.max.x : box.min.x,
+              i & 2 ? box.max.y : box.min.y,
+              i & 4 ? box.max.z : box.min.z,
+            ).applyMatrix4(matrix),
+          );
+    };
+    if (f >= 0 && f < this.rec.frameCount) {
+      for (let b = 0; b < B; b++) {
+        const o = (f * B + b) * 7;
+        p.set(P[o], P[o + 1], P[o + 2]);
+        q.set(P[o + 3], P[o + 4], P[o + 5], P[o + 6]);
+        if (!this._visualBounds[b].length) points.push(p.clone());
+        else corners(this._visualBounds[b], m.compose(p, q, one));
+      }
+    }
+    corners(this._worldBounds, m.identity());
+    if (!points.length) points.push(new THREE.Vector3(0, 0, 0.5));
+    return points;
+  }
+
+  /** Camera mode, framing the robot: at t = 0 of the iteration for `fixed`, now otherwise. */
+  setCamera(mode) {
+    const it = this.playback.iterationInfo;
+    const f = mode === 'fixed' && it ? it.start_frame : this.playback.frame;
+    this.playback.applyPoses(this.bodies);
+    this.rig.setMode(mode, this.rootPosition(), this.robotPoints(f));
+    this.dirty = true;
+  }
+
+  /** Frames the robot again in the current mode (the `r` key). */
+  resetCamera() {
+    this.setCamera(this.rig.mode);
   }
 
   _iterationChanged() {
@@ -103,6 +147,9 @@ export class Viewer {
   setIteration(k) {
     if (!this.playback.setIteration(k)) throw new Error(`no iteration ${k}`);
     this._iterationChanged();
+    // A camera the user has not moved frames the new iteration's start, so that what a movie or
+    // a still shows does not depend on the iterations looked at before.
+    if (!this.rig.userMoved) this.setCamera(this.rig.mode);
     this.render();
   }
 
