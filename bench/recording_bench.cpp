@@ -45,8 +45,8 @@ void run_hopper(benchmark::State& state, bool record) {
       if (std::string_view(s.name).find('.') == std::string_view::npos) own.push_back(s);
     }
     recorder = std::make_unique<recording::Recorder>(
-        recording::RecorderSettings{path, 60.0, true, own, {}, {}}, *network, simulator.plant(),
-        warnings);
+        recording::RecorderSettings{path, 60.0, true, own, {}, {}, false}, *network,
+        simulator.plant(), warnings);
   }
   simulation::StopSignals stop;
   for (const SignalInfo& s : network->signals()) {

@@ -87,8 +87,9 @@ Recorder::Recorder(const RecorderSettings& settings, const Network& network,
       plant_(layout_.bodies > 0 ? plant : nullptr),
       network_states_(network.num_states()),
       nq_(layout_.positions),
-      writer_(settings.path,
-              header_for(settings, network, plant, display_.get(), layout_, warnings)),
+      path_(settings.path),
+      header_(header_for(settings, network, plant, display_.get(), layout_, warnings)),
+      resume_(settings.resume),
       record_(kRecordHeadBytes + layout_.frame_bytes()),
       bodies_(kFloatsPerBody * layout_.bodies),
       contacts_(kFloatsPerContact * layout_.contacts),
@@ -97,8 +98,16 @@ Recorder::Recorder(const RecorderSettings& settings, const Network& network,
   put(record_.data() + 4, static_cast<std::uint32_t>(layout_.frame_bytes()));
 }
 
+void Recorder::open() {
+  writer_.emplace(
+      resume_ && iteration_ > 1
+          ? RecordingWriter::continuing(path_, header_, static_cast<std::uint32_t>(iteration_ - 1))
+          : RecordingWriter(path_, header_));
+}
+
 void Recorder::begin_iteration(std::int64_t iteration) {
   iteration_ = iteration;
+  if (!writer_) open();
   next_frame_ = 0;
   last_time_ = -1.0;
 }
@@ -111,17 +120,18 @@ void Recorder::record(double t, std::span<const double> x) {
 }
 
 void Recorder::end_iteration(double t, std::span<const double> x, IterationEnd end) {
-  if (t != last_time_) write_frame(t, x);
+  if (t != last_time_) write_frame(t, x);  // opens the file if no frame did yet
   std::byte record[kRecordHeadBytes + kIterationEndBytes] = {};
   put(record, static_cast<std::uint32_t>(RecordTag::iteration_end));
   put(record + 4, static_cast<std::uint32_t>(kIterationEndBytes));
   put(record + 8, static_cast<std::uint32_t>(iteration_));
   put(record + 12, static_cast<std::uint32_t>(end));
   put(record + 16, t);
-  writer_.append(record);
+  writer_->append(record);
 }
 
 void Recorder::write_frame(double t, std::span<const double> x) {
+  if (!writer_) open();
   std::byte* frame = record_.data() + kRecordHeadBytes;
   put(frame + FrameLayout::time_offset, t);
   put(frame + FrameLayout::iteration_offset, static_cast<std::uint32_t>(iteration_));
@@ -148,7 +158,7 @@ void Recorder::write_frame(double t, std::span<const double> x) {
                                                               : 0.0;
     put(values + 8 * k, value);
   }
-  writer_.append(record_);
+  writer_->append(record_);
   last_time_ = t;
   ++frames_;
 }

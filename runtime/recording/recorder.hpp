@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -33,11 +34,15 @@ struct RecorderSettings {
   // (signal_driven_model.hpp). Empty: none.
   std::string model_path;
   std::span<const std::string> joint_bindings;
+  // A resumed run: an existing recording of the same run is continued after the iterations the
+  // checkpoint holds (RecordingWriter::continuing), not overwritten.
+  bool resume = false;
 };
 
 class Recorder final : public simulation::StateRecorder {
  public:
-  // Writes the header at once. `plant` may be null (a network without one: frames carry only
+  // Builds the header; the file is written from the first begin_iteration() (when a resumed
+  // run's first iteration is known). `plant` may be null (a network without one: frames carry only
   // time and signals, unless settings.model_path gives a model to draw). Mesh files that cannot
   // be embedded are reported in `warnings`. Throws RunError for a model path with a plant.
   Recorder(const RecorderSettings& settings, const Network& network, plant::PlantModel* plant,
@@ -50,13 +55,16 @@ class Recorder final : public simulation::StateRecorder {
   // The iteration's last instant (if not just recorded) and its end record.
   void end_iteration(double t, std::span<const double> x, IterationEnd end);
   // Syncs and closes the file.
-  void close() { writer_.close(); }
+  void close() {
+    if (writer_) writer_->close();
+  }
 
-  const std::string& path() const { return writer_.path(); }
+  const std::string& path() const { return path_; }
   std::int64_t frames() const { return frames_; }
   const FrameLayout& layout() const { return layout_; }
 
  private:
+  void open();
   void write_frame(double t, std::span<const double> x);
 
   std::unique_ptr<SignalDrivenModel> display_;  // null unless settings.model_path
@@ -66,8 +74,11 @@ class Recorder final : public simulation::StateRecorder {
   plant::PlantModel* plant_;
   std::size_t network_states_ = 0;
   std::size_t nq_ = 0;
-  RecordingWriter writer_;
-  std::vector<std::byte> record_;  // record head + frame payload
+  std::string path_;
+  std::string header_;
+  bool resume_ = false;
+  std::optional<RecordingWriter> writer_;  // from the first begin_iteration()
+  std::vector<std::byte> record_;          // record head + frame payload
   std::vector<float> bodies_, contacts_;
   std::vector<double> display_q_;
   std::int64_t iteration_ = 1;

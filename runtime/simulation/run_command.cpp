@@ -83,9 +83,13 @@ void run_command(Network& network, const RunOptions& options, std::ostream& out)
   if (!options.record.empty()) {
     std::string warnings;
     recorder = std::make_unique<recording::Recorder>(
-        recording::RecorderSettings{options.record, options.record_rate,
-                                    several || !options.resume.empty(), recorded,
-                                    options.record_model, options.record_joints},
+        recording::RecorderSettings{.path = options.record,
+                                    .rate = options.record_rate,
+                                    .training = several || !options.resume.empty(),
+                                    .signals = recorded,
+                                    .model_path = options.record_model,
+                                    .joint_bindings = options.record_joints,
+                                    .resume = !options.resume.empty()},
         network, simulator.plant(), warnings);
     if (!options.quiet) fmt::print(stderr, "{}", warnings);
   }

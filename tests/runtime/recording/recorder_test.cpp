@@ -46,7 +46,8 @@ void record_pendulum(Pendulum& p, const std::string& path, const std::string& tr
                      double until, double rate) {
   std::string warnings;
   const std::span<const SignalInfo> signals = p.network.signals();
-  Recorder recorder({path, rate, false, signals, {}, {}}, p.network, p.simulator.plant(), warnings);
+  Recorder recorder({path, rate, false, signals, {}, {}, false}, p.network, p.simulator.plant(),
+                    warnings);
   output::TraceWriter trace(trace_path, signals);
   recorder.begin_iteration(1);
   const StepGrid grid = make_step_grid(until, 1e-3);
@@ -139,7 +140,7 @@ TEST(Recorder, TrainingIterationsHaveTheirIndexAndEnd) {
   const std::string path = dir.file("train.dysonrec");
   {
     std::string warnings;
-    Recorder recorder({path, 30.0, true, p.network.signals(), {}, {}}, p.network,
+    Recorder recorder({path, 30.0, true, p.network.signals(), {}, {}, false}, p.network,
                       p.simulator.plant(), warnings);
     for (std::int64_t iteration = 1; iteration <= 3; ++iteration) {
       recorder.begin_iteration(iteration);
@@ -172,7 +173,7 @@ TEST(Recorder, DrawsAModelPosedBySignalsForAPlantWrittenInDnd) {
   {
     std::string warnings;
     Recorder recorder({path, 10.0, false, network.signals(),
-                       DYSON_SOURCE_DIR "/examples/pendulum/pendulum.urdf", joints},
+                       DYSON_SOURCE_DIR "/examples/pendulum/pendulum.urdf", joints, false},
                       network, nullptr, warnings);
     recorder.begin_iteration(1);
     const auto result = simulator.run(make_step_grid(1.0, 1e-3), nullptr, {}, nullptr, &recorder);
@@ -201,8 +202,8 @@ TEST(Recorder, SignalDrivenModelErrorsNameTheCulprit) {
   const auto message = [&](std::vector<std::string> joints, plant::PlantModel* plant) {
     try {
       std::string warnings;
-      Recorder({dir.file("r.dysonrec"), 60.0, false, network.signals(), urdf, joints}, network,
-               plant, warnings);
+      Recorder({dir.file("r.dysonrec"), 60.0, false, network.signals(), urdf, joints, false},
+               network, plant, warnings);
     } catch (const RunError& e) {
       return std::string(e.what());
     }
@@ -215,6 +216,48 @@ TEST(Recorder, SignalDrivenModelErrorsNameTheCulprit) {
   Pendulum p;
   EXPECT_NE(message({"hinge=x"}, p.simulator.plant()).find("has a plant of its own"),
             std::string::npos);
+}
+
+// A resumed training run continues its recording: the frames of the iteration a crash cut short
+// are dropped and that iteration is recorded again, once; another run's recording is refused.
+TEST(Recorder, ResumedRunContinuesItsRecording) {
+  ScratchDirectory dir;
+  Pendulum p;
+  const std::string path = dir.file("train.dysonrec");
+  const StepGrid grid = make_step_grid(0.2, 1e-3);
+  const auto iterations = [&](std::int64_t first, std::int64_t last, bool resume) {
+    std::string warnings;
+    Recorder recorder({path, 30.0, true, p.network.signals(), {}, {}, resume}, p.network,
+                      p.simulator.plant(), warnings);
+    for (std::int64_t k = first; k <= last; ++k) {
+      recorder.begin_iteration(k);
+      const auto result = p.simulator.run(grid, nullptr, {}, nullptr, &recorder);
+      recorder.end_iteration(result.final_time, p.simulator.state(), IterationEnd::time_limit);
+    }
+    // The "crash": iteration last + 1 recorded in part, with no end record.
+    recorder.begin_iteration(last + 1);
+    p.simulator.run(make_step_grid(0.1, 1e-3), nullptr, {}, nullptr, &recorder);
+  };
+  iterations(1, 3, false);
+  iterations(4, 5, true);  // the checkpoint held 3 iterations
+  const Recording r = Recording::read(path);
+  ASSERT_EQ(r.iterations().size(), 6u);  // 1..5, and the cut-short 6
+  for (std::uint32_t k = 0; k < 6; ++k) EXPECT_EQ(r.iterations()[k].iteration, k + 1);
+  // Iteration 4, cut short the first time, has as many frames as any whole iteration.
+  std::size_t first = 0, fourth = 0;
+  for (std::size_t f = 0; f < r.num_frames(); ++f) {
+    first += r.iteration(f) == 1;
+    fourth += r.iteration(f) == 4;
+  }
+  EXPECT_EQ(first, 7u);  // 0.2 s at 30 Hz: t = 0, 1/30, ..., 0.2
+  EXPECT_EQ(fourth, first);
+  // A recording of other signals is not this run's: refused, and left as it was.
+  const std::string before = read_text(path);
+  std::string warnings;
+  Recorder other({path, 30.0, true, p.network.signals().first(1), {}, {}, true}, p.network,
+                 p.simulator.plant(), warnings);
+  EXPECT_THROW(other.begin_iteration(4), RunError);
+  EXPECT_EQ(read_text(path), before);
 }
 
 // A file cut anywhere (a killed run) opens up to its last complete record and says how much
