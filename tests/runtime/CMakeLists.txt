@@ -20,6 +20,7 @@ add_executable(runtime_tests
   recording/generated_shapes_test.cpp
   recording/mesh_file_test.cpp
   recording/recorder_test.cpp
+  recording/scene_test.cpp
   simulation/name_suggestions_test.cpp
   simulation/parameter_overrides_test.cpp
   simulation/run_options_test.cpp

@@ -117,6 +117,32 @@ TEST(Movie, StillsAndTheirLimits) {
       << refused;
 }
 
+// Out-takes: the last half second of each chosen iteration of a training recording, one after
+// the other (3 iterations of 1 s; iterations 1 and 3 at 10 fps: 6 frames each).
+TEST(Movie, OuttakesAreTheLastSecondsOfEachIteration) {
+  WorkDirectory work;
+  const fs::path recording = work.file("training.dysonrec");
+  const auto run = work.run(
+      "examples/pendulum/pendulum.dnd",
+      {"--iterations", "3", "--iteration-time", "1", "--quiet", "--record", recording.string()});
+  ASSERT_EQ(run.exit_code, 0) << run.stderr_text;
+  const fs::path movie = work.file("outtakes.mp4");
+  const std::string command = dyson() + " movie " + shell_quote(recording.string()) + " -o " +
+                              shell_quote(movie.string()) +
+                              " --outtakes 1,3 --outtake-seconds 0.5 --fps 10 --size 160x120";
+  ASSERT_EQ(std::system(command.c_str()), 0) << command;
+  const std::string probe = output_of(
+      "ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames "
+      "-of default=noprint_wrappers=1 " +
+      shell_quote(movie.string()));
+  EXPECT_NE(probe.find("nb_read_frames=12"), std::string::npos) << probe;
+  const std::string refused = output_of(dyson() + " movie " + shell_quote(recording.string()) +
+                                        " -o /dev/null --outtakes 4 2>&1");
+  EXPECT_NE(refused.find("error: the recording has no iteration 4 (it has 1 to 3)"),
+            std::string::npos)
+      << refused;
+}
+
 // One HTTP GET on 127.0.0.1; the whole response.
 std::string http_get(int port, const std::string& target) {
   const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
