@@ -40,10 +40,7 @@ void run_hopper(benchmark::State& state, bool record) {
   if (record) {
     std::string warnings;
     // The system's own signals, as `dyson run --record` takes them by default.
-    std::vector<SignalInfo> own;
-    for (const SignalInfo& s : network->signals()) {
-      if (std::string_view(s.name).find('.') == std::string_view::npos) own.push_back(s);
-    }
+    const std::vector<SignalInfo> own = recording::system_signals(*network);
     recorder = std::make_unique<recording::Recorder>(
         recording::RecorderSettings{path, 60.0, true, own, {}, {}, false}, *network,
         simulator.plant(), warnings);

@@ -78,6 +78,14 @@ std::string header_for(const RecorderSettings& settings, const Network& network,
 
 }  // namespace
 
+std::vector<SignalInfo> system_signals(const Network& network) {
+  std::vector<SignalInfo> own;
+  for (const SignalInfo& s : network.signals()) {
+    if (std::string_view(s.name).find('.') == std::string_view::npos) own.push_back(s);
+  }
+  return own;
+}
+
 Recorder::Recorder(const RecorderSettings& settings, const Network& network,
                    plant::PlantModel* plant, std::string& warnings)
     : display_(display_model(settings, network, plant)),

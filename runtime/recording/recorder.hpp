@@ -39,6 +39,10 @@ struct RecorderSettings {
   bool resume = false;
 };
 
+// What a recording stores by default: the system's own signals, not those inside its instances
+// (the biped has thousands).
+std::vector<SignalInfo> system_signals(const Network& network);
+
 class Recorder final : public simulation::StateRecorder {
  public:
   // Builds the header; the file is written from the first begin_iteration() (when a resumed

@@ -40,18 +40,13 @@ std::string value_text(const SignalInfo& s) {
   return output::format_double(*static_cast<const double*>(s.value));
 }
 
-// The recording's signals: --record-signals, else the trace's --signals, else the system's own
-// (not those inside instances: the biped has thousands).
+// The recording's signals: --record-signals, else the trace's --signals, else the system's own.
 std::vector<SignalInfo> recorded_signals(const Network& network, const RunOptions& options) {
   if (!options.record_signals.empty()) {
     return select_signals(network, options.record_signals, "--record-signals");
   }
   if (!options.signals.empty()) return select_signals(network, options.signals);
-  std::vector<SignalInfo> own;
-  for (const SignalInfo& s : network.signals()) {
-    if (std::string_view(s.name).find('.') == std::string_view::npos) own.push_back(s);
-  }
-  return own;
+  return recording::system_signals(network);
 }
 
 }  // namespace
