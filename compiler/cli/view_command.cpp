@@ -56,6 +56,20 @@ std::pair<int, int> parse_size(const std::string& text) {
   return {w, h};
 }
 
+// Runs `body`; a bad recording, or a browser, encoder or file that fails, is reported on `err`
+// with exit status 1.
+template <class Body>
+int reporting_errors(std::ostream& err, Body&& body) {
+  try {
+    return body();
+  } catch (const RecordingError& e) {
+    err << e.what() << '\n';
+  } catch (const ViewError& e) {
+    err << "error: " << e.what() << '\n';
+  }
+  return 1;
+}
+
 }  // namespace
 
 CLI::App* add_view_command(CLI::App& app, ViewCommandOptions& o) {
@@ -71,7 +85,7 @@ CLI::App* add_view_command(CLI::App& app, ViewCommandOptions& o) {
 }
 
 int run_view_command(const ViewCommandOptions& o, std::ostream& out, std::ostream& err) {
-  try {
+  return reporting_errors(err, [&] {
     const Recording recording = Recording::read(o.recording);
     describe(recording, o.recording, out);
     const compiler::view::ViewerPage page = compiler::view::load_viewer_page();
@@ -92,12 +106,7 @@ int run_view_command(const ViewCommandOptions& o, std::ostream& out, std::ostrea
       out.flush();
     });
     return 0;
-  } catch (const RecordingError& e) {
-    err << e.what() << '\n';
-  } catch (const ViewError& e) {
-    err << "error: " << e.what() << '\n';
-  }
-  return 1;
+  });
 }
 
 CLI::App* add_movie_command(CLI::App& app, compiler::view::MovieOptions& o) {
@@ -134,15 +143,10 @@ CLI::App* add_movie_command(CLI::App& app, compiler::view::MovieOptions& o) {
 }
 
 int run_movie_command(const compiler::view::MovieOptions& o, std::ostream& out, std::ostream& err) {
-  try {
+  return reporting_errors(err, [&] {
     compiler::view::make_movie(o, out);
     return 0;
-  } catch (const RecordingError& e) {
-    err << e.what() << '\n';
-  } catch (const ViewError& e) {
-    err << "error: " << e.what() << '\n';
-  }
-  return 1;
+  });
 }
 
 }  // namespace dyson::cli

@@ -98,9 +98,11 @@ BrowserSession::BrowserSession(const std::string& url, int width, int height) {
   ::fcntl(from_browser_, F_SETFD, FD_CLOEXEC);
 
   const nlohmann::json target = call("Target.createTarget", {{"url", "about:blank"}}, false);
-  const nlohmann::json attached = call(
-      "Target.attachToTarget", {{"targetId", target.at("targetId")}, {"flatten", true}}, false);
-  session_ = attached.at("sessionId").get<std::string>();
+  const nlohmann::json attached =
+      call("Target.attachToTarget", {{"targetId", target.value("targetId", "")}, {"flatten", true}},
+           false);
+  session_ = attached.value("sessionId", "");
+  if (session_.empty()) throw ViewError("Chromium opened no page to render in");
   call("Emulation.setDeviceMetricsOverride",
        {{"width", width}, {"height", height}, {"deviceScaleFactor", 1}, {"mobile", false}});
   call("Page.enable", nlohmann::json::object());
@@ -120,7 +122,7 @@ BrowserSession::~BrowserSession() {
   if (!profile_.empty()) std::filesystem::remove_all(profile_, error);
 }
 
-nlohmann::json BrowserSession::evaluate(std::string_view expression) {
+nlohmann::json BrowserSession::evaluate(std::string_view expression) try {
   const nlohmann::json result =
       call("Runtime.evaluate",
            {{"expression", expression}, {"awaitPromise", true}, {"returnByValue", true}});
@@ -133,6 +135,9 @@ nlohmann::json BrowserSession::evaluate(std::string_view expression) {
     throw ViewError("the viewer page failed: " + text);
   }
   return result.at("result").value("value", nlohmann::json());
+} catch (const nlohmann::json::exception& e) {
+  throw ViewError(std::string("Chromium's answer to an evaluation is not as expected: ") +
+                  e.what());
 }
 
 void BrowserSession::wait_until(std::string_view condition) {
@@ -140,7 +145,8 @@ void BrowserSession::wait_until(std::string_view condition) {
   for (int attempt = 0; attempt < 1200; ++attempt) {
     // Until the navigation commits, the old page may answer, or none.
     try {
-      if (evaluate(check).get<bool>()) return;
+      const nlohmann::json ready = evaluate(check);
+      if (ready.is_boolean() && ready.get<bool>()) return;
     } catch (const ViewError&) {
     }
     ::usleep(100'000);
@@ -150,8 +156,9 @@ void BrowserSession::wait_until(std::string_view condition) {
 
 std::string BrowserSession::screenshot_png() {
   const nlohmann::json shot = call("Page.captureScreenshot", {{"format", "png"}});
-  std::optional<std::string> png =
-      runtime::recording::base64_decode(shot.at("data").get<std::string>());
+  const auto data = shot.find("data");
+  if (data == shot.end() || !data->is_string()) throw ViewError("Chromium sent no screenshot");
+  std::optional<std::string> png = runtime::recording::base64_decode(data->get<std::string>());
   if (!png) throw ViewError("Chromium returned a screenshot that is not base64");
   return std::move(*png);
 }
@@ -164,12 +171,16 @@ nlohmann::json BrowserSession::call(const std::string& method, nlohmann::json pa
   write_all(to_browser_, message.dump() + '\0');
   while (true) {
     const nlohmann::json answer = nlohmann::json::parse(read_message(), nullptr, false);
-    if (answer.is_discarded() || !answer.contains("id") || answer.at("id") != id) continue;
+    if (!answer.is_object() || !answer.contains("id") || answer.at("id") != id) continue;
     if (answer.contains("error")) {
+      const nlohmann::json& error = answer.at("error");
       throw ViewError("Chromium refused " + method + ": " +
-                      answer.at("error").value("message", std::string("no reason given")));
+                      (error.is_object() ? error.value("message", std::string("no reason given"))
+                                         : error.dump()));
     }
-    return answer.value("result", nlohmann::json::object());
+    const nlohmann::json result = answer.value("result", nlohmann::json::object());
+    if (!result.is_object()) throw ViewError("Chromium answered " + method + " with no result");
+    return result;
   }
 }
 
