@@ -7,7 +7,8 @@
 // Another recording can be opened with the file picker or by dropping it on the page.
 //
 // Query parameters: camera=follow|fixed|top, iteration=K, t=SECONDS, movie=1 (no UI chrome, the
-// canvas fills the window, no animation loop: frames are drawn only when the API asks).
+// canvas fills the window, no animation loop: frames are drawn only when the API asks),
+// quality=high|fast and its overrides (viewer.js, QUALITY).
 //
 // window.dysonViewer, for movies and tests:
 //   ready                 Promise, resolved when the recording is loaded and the first frame
@@ -27,7 +28,8 @@
 //                         joints: {name: [values]}}: the frame at or before the current time
 //   plotValueAt(signal)   the value the plot of that signal shows at the cursor
 //   iterationChart()      [{iteration, duration}] as the iteration chart shows them
-//   renderStats(n)        renders n frames advancing time by 1/60 s; {meanMs, maxMs, frames}
+//   renderStats(n)        renders n frames advancing time by 1/60 s; {meanMs, medianMs, maxMs,
+//                         updateMeanMs, submitMeanMs, cpuMeanMs, frames, ...} (viewer.js)
 //   camera()              {projection: [16], view: [16], width, height}: the camera's matrices
 //                         (column-major, as three.js stores them) and the canvas size (CSS px)
 //   selectBody(name), setBodyVisible(name, visible), state()   (for tests)
@@ -35,7 +37,7 @@
 import 'uplot/dist/uPlot.min.css';
 import './style.css';
 import { parseRecording, decodeBase64 } from './recording.js';
-import { Viewer } from './viewer.js';
+import { Viewer, qualityFrom } from './viewer.js';
 import { bindUI } from './ui.js';
 
 const params = new URLSearchParams(location.search);
@@ -90,7 +92,7 @@ function open(bytes, name, initial = {}) {
     iterationChart: $('iteration-chart'),
   };
   dom.iterationChart.replaceChildren();
-  viewer = new Viewer(rec, dom, { movie });
+  viewer = new Viewer(rec, dom, { movie, quality: qualityFrom(params) });
   unbind = bindUI(viewer, { onOpenFile: openFile });
   $('error').hidden = true;
   $('loading').hidden = true;

@@ -7,29 +7,50 @@ import { OBJLoader } from 'three/addons/loaders/OBJLoader.js';
 import { decodeBase64 } from './recording.js';
 
 export const BACKGROUND = 0xf4f6f9;
+/** The ground's colour as the lights (hemisphere and sun) show it. */
+const GROUND = 0xdde3eb;
+const GROUND_PLANE = new THREE.Plane(new THREE.Vector3(0, 0, 1), 0);
 
-function material(color) {
-  const [r, g, b, a] = color || [0.7, 0.72, 0.76, 1];
-  return new THREE.MeshStandardMaterial({
-    color: new THREE.Color(r, g, b),
-    roughness: 0.55,
-    metalness: 0.1,
-    transparent: a < 1,
-    opacity: a,
-  });
+/** Body materials: 'standard' (physically based, the default look) or 'lambert' (diffuse only,
+ *  cheaper per pixel for a software rasteriser). One material per colour, shared. */
+function materialCache(kind) {
+  const cache = new Map();
+  return (color) => {
+    const [r, g, b, a] = color || [0.7, 0.72, 0.76, 1];
+    const key = [r, g, b, a].join(',');
+    if (!cache.has(key)) {
+      // Clipped at the ground: what is below z = 0 (a foot sinking into it) is hidden.
+      const common = {
+        color: new THREE.Color(r, g, b),
+        transparent: a < 1,
+        opacity: a,
+        clippingPlanes: [GROUND_PLANE],
+      };
+      cache.set(
+        key,
+        kind === 'lambert'
+          ? new THREE.MeshLambertMaterial(common)
+          : new THREE.MeshStandardMaterial({ ...common, roughness: 0.55, metalness: 0.1 }),
+      );
+    }
+    return cache.get(key);
+  };
 }
 
-/** A geometry for one visual's `geometry` description, in the visual's own frame (z axis up). */
-function buildGeometry(g) {
+/** A geometry for one visual's `geometry` description, in the visual's own frame (z axis up).
+ *  `coarse`: fewer segments (for its shadow; a mesh is itself). */
+function buildGeometry(g, coarse = false) {
   switch (g.type) {
     case 'box':
       return new THREE.BoxGeometry(...g.size);
     case 'sphere':
-      return new THREE.SphereGeometry(g.radius, 32, 16);
+      return new THREE.SphereGeometry(g.radius, coarse ? 12 : 32, coarse ? 6 : 16);
     case 'cylinder':
-      return new THREE.CylinderGeometry(g.radius, g.radius, g.length, 32).rotateX(Math.PI / 2);
+      return new THREE.CylinderGeometry(g.radius, g.radius, g.length, coarse ? 12 : 32).rotateX(Math.PI / 2);
     case 'capsule':
-      return new THREE.CapsuleGeometry(g.radius, g.length, 8, 24).rotateX(Math.PI / 2);
+      return new THREE.CapsuleGeometry(g.radius, g.length, coarse ? 3 : 8, coarse ? 12 : 24).rotateX(
+        Math.PI / 2,
+      );
     case 'mesh': {
       const bytes = decodeBase64(g.data || '');
       let geometry;
@@ -97,8 +118,6 @@ function terrainPiece(piece, mat) {
   geometry.setAttribute('position', new THREE.BufferAttribute(array, 3));
   geometry.computeVertexNormals();
   const mesh = new THREE.Mesh(geometry, mat);
-  mesh.castShadow = true;
-  mesh.receiveShadow = true;
   mesh.name = piece.name || 'terrain';
   const edges = new THREE.LineSegments(
     new THREE.EdgesGeometry(geometry, 20),
@@ -108,17 +127,23 @@ function terrainPiece(piece, mat) {
   return mesh;
 }
 
-/** A square grid of 1 m lines (every 5th darker), 2*half metres wide, in the plane z = 0. The
- *  viewer keeps it centred on the robot, snapped to whole metres, so it looks endless. */
-function makeGrid(half) {
+/** The ground grid in the plane z = 0: 1 m lines out to `minorHalf` metres, and every 5th line,
+ *  darker, out to `majorHalf`. The viewer keeps it centred on the robot, snapped to 5 m, so it
+ *  looks endless. Lines are cut in 2 m segments, not drawn whole: some software rasterisers
+ *  (SwiftShader) drop a whole line when one of its ends is behind the camera, and a 2 m segment
+ *  that reaches behind a camera looking down from above 1.5 m cannot reach into its view. */
+function makeGrid(minorHalf = 10, majorHalf = 30) {
   const minor = [];
   const major = [];
-  for (let i = -half; i <= half; i++) {
-    const target = i % 5 === 0 ? major : minor;
-    // Short segments, not one long line: some software rasterisers (SwiftShader) drop a whole line
-    // when one of its ends is behind the camera.
-    for (let j = -half; j < half; j++) target.push(i, j, 0, i, j + 1, 0, j, i, 0, j + 1, i, 0);
-  }
+  const lines = (target, half, every, skip) => {
+    for (let i = -half; i <= half; i += every) {
+      if (skip && i % skip === 0) continue;
+      for (let j = -half; j < half; j += SEGMENT)
+        target.push(i, j, 0, i, j + SEGMENT, 0, j, i, 0, j + SEGMENT, i, 0);
+    }
+  };
+  lines(minor, minorHalf, 1, 5);
+  lines(major, majorHalf, 5, 0);
   const group = new THREE.Group();
   group.name = 'grid';
   for (const [points, colour] of [
@@ -133,24 +158,43 @@ function makeGrid(half) {
   }
   return group;
 }
+const SEGMENT = 2;
 
-/** Builds the whole scene. Returns {scene, bodies: [Group], sun, bounds, ground}. */
-export function buildScene(recording) {
+/** From the sun's target to the sun (the sun follows the root body). */
+export const SUN_OFFSET = new THREE.Vector3(4, -6, 14);
+
+/**
+ * Builds the whole scene. Returns {scene, bodies: [Group], world, sky, grid, extent}. Options:
+ * `materials` ('standard' or 'lambert'). The robot's shadow is shadows.js's.
+ */
+export function buildScene(recording, { materials = 'standard' } = {}) {
+  const material = materialCache(materials);
   const { header } = recording;
   const scene = new THREE.Scene();
-  scene.background = new THREE.Color(BACKGROUND);
+  // The ground plane z = 0 is flat and evenly lit, so it is the clear colour (in the colour the
+  // lights give it) rather than a lit plane over most of the frame: that is what a software
+  // rasteriser spends its time on. Above the horizon the sky: the inside of a wide open cylinder
+  // standing on the ground around the camera (within the far plane).
+  scene.background = new THREE.Color(GROUND);
+  const sky = new THREE.Mesh(
+    new THREE.CylinderGeometry(300, 300, 300, 16, 1, true).rotateX(Math.PI / 2).translate(0, 0, 150),
+    new THREE.MeshBasicMaterial({
+      color: BACKGROUND,
+      side: THREE.BackSide,
+      depthTest: false,
+      depthWrite: false,
+    }),
+  );
+  sky.renderOrder = -1;
+  sky.name = 'sky';
+  scene.add(sky);
 
   scene.add(new THREE.HemisphereLight(0xffffff, 0xb9c0ca, 1.6));
   const sun = new THREE.DirectionalLight(0xffffff, 2.2);
-  sun.position.set(3, -4, 8);
-  sun.castShadow = true;
-  sun.shadow.mapSize.set(1024, 1024);
-  sun.shadow.bias = -0.0005;
-  sun.shadow.normalBias = 0.01;
+  sun.position.copy(SUN_OFFSET);
   scene.add(sun);
-  scene.add(sun.target);
 
-  // Extent of what the recording covers (root path plus terrain), to size ground and shadows.
+  // Extent of what the recording covers (root path plus terrain).
   const extent = new THREE.Box3();
   const { poses, frameCount: N, B } = recording;
   const stride = Math.max(1, Math.floor(N / 2000));
@@ -164,33 +208,17 @@ export function buildScene(recording) {
     for (const [x, y] of piece.polygon) extent.expandByPoint(new THREE.Vector3(x, y, 0));
   }
   if (extent.isEmpty()) extent.set(new THREE.Vector3(-1, -1, 0), new THREE.Vector3(1, 1, 1));
-  const centre = extent.getCenter(new THREE.Vector3());
 
-  // Ground plane z = 0 (120 m square) with a 40 m grid of 1 m lines; both follow the robot.
-  const ground = new THREE.Mesh(
-    new THREE.PlaneGeometry(120, 120, 12, 12),
-    new THREE.MeshLambertMaterial({
-      color: 0xdde2e8,
-      polygonOffset: true,
-      polygonOffsetFactor: 1,
-      polygonOffsetUnits: 1,
-    }),
-  );
-  ground.position.set(Math.round(centre.x), Math.round(centre.y), 0);
-  ground.receiveShadow = true;
-  ground.name = 'ground';
-  scene.add(ground);
-  const grid = makeGrid(20);
+  const grid = makeGrid();
   scene.add(grid);
   const axes = new THREE.AxesHelper(0.3);
   axes.position.z = 0.001;
   scene.add(axes);
 
-  const terrainMat = new THREE.MeshStandardMaterial({
-    color: 0xc9b99a,
-    roughness: 0.85,
-    side: THREE.DoubleSide,
-  });
+  const terrainMat =
+    materials === 'lambert'
+      ? new THREE.MeshLambertMaterial({ color: 0xc9b99a, side: THREE.DoubleSide })
+      : new THREE.MeshStandardMaterial({ color: 0xc9b99a, roughness: 0.85, side: THREE.DoubleSide });
   for (const piece of header.terrain.pieces) scene.add(terrainPiece(piece, terrainMat));
 
   const bodies = header.bodies.map((b, i) => {
@@ -207,32 +235,17 @@ export function buildScene(recording) {
     const geometry = buildGeometry(v.geometry || {});
     if (!geometry) continue;
     const mesh = new THREE.Mesh(geometry, material(v.color));
+    mesh.userData.shadowGeometry = v.geometry.type === 'mesh' ? geometry : buildGeometry(v.geometry, true);
     const o = v.origin || {};
     if (o.xyz) mesh.position.set(...o.xyz);
     if (o.quat) mesh.quaternion.set(...o.quat);
-    mesh.castShadow = true;
-    mesh.receiveShadow = true;
     const parent = v.body >= 0 ? bodies[v.body] : world;
     if (!parent) continue;
     mesh.userData.bodyIndex = v.body;
     parent.add(mesh);
   }
 
-  // Shadow camera covering the extent.
-  const sc = sun.shadow.camera;
-  // The sun (and its shadow camera) follows the root body: see Viewer.render.
-  const r = 4;
-  sc.left = -r;
-  sc.right = r;
-  sc.top = r;
-  sc.bottom = -r;
-  sc.near = 0.1;
-  sc.far = 60;
-  sun.target.position.copy(centre).setZ(0);
-  sun.position.copy(centre).add(new THREE.Vector3(4, -6, 14));
-  sc.updateProjectionMatrix();
-
-  return { scene, bodies, sun, extent, ground, grid, world };
+  return { scene, bodies, world, sky, grid, extent };
 }
 
 /** Bounding box of a body's visuals in its own frame (null if it has none). */

@@ -6,6 +6,8 @@
 import * as THREE from 'three';
 import { localBounds } from './scene.js';
 
+/** Trail points closer than this to the previous one are dropped (m). */
+const MIN_STEP = 0.004;
 const COLORS = [0xd1495b, 0x00798c, 0xedae49, 0x30638e, 0x6a4c93, 0x3c9d5d, 0xe07a5f, 0x003d5b];
 
 /** Every trail the UI offers: root top, each foot, and each body's origin. */
@@ -114,14 +116,30 @@ export class Trails {
         out[k + 1] = P[o + 1] + py + 2 * (w * cy + z * cx - x * cz);
         out[k + 2] = P[o + 2] + pz + 2 * (w * cz + x * cy - y * cx);
       }
-      t.line.geometry.setAttribute('position', new THREE.BufferAttribute(out, 3));
+      // Drop points closer than MIN_STEP to the last one kept (a robot standing still, or a
+      // recording at a high rate): t.count[k] is the number of points kept up to frame first + k.
+      t.count = new Uint32Array(n);
+      let kept = 0;
+      for (let k = 0; k < n; k++) {
+        const i = 3 * k;
+        const j = 3 * (kept - 1);
+        if (
+          kept === 0 ||
+          Math.hypot(out[i] - out[j], out[i + 1] - out[j + 1], out[i + 2] - out[j + 2]) >= MIN_STEP
+        ) {
+          out.copyWithin(3 * kept, i, i + 3);
+          kept++;
+        }
+        t.count[k] = kept;
+      }
+      t.line.geometry.setAttribute('position', new THREE.BufferAttribute(out.slice(0, 3 * kept), 3));
       t.line.geometry.setDrawRange(0, 1);
     }
   }
 
   update(frame) {
     if (!this.range) return;
-    const count = Math.max(frame - this.range[0] + 1, 1);
-    for (const t of this.trails) t.line.geometry.setDrawRange(0, count);
+    const k = Math.min(Math.max(frame - this.range[0], 0), this.range[1] - this.range[0]);
+    for (const t of this.trails) t.line.geometry.setDrawRange(0, t.count[k]);
   }
 }

@@ -3,7 +3,8 @@
 // same cursor). Geometry is built once; a frame only moves transforms and redraws.
 
 import * as THREE from 'three';
-import { buildScene, visualBounds } from './scene.js';
+import { buildScene, visualBounds, SUN_OFFSET } from './scene.js';
+import { PlanarShadows } from './shadows.js';
 import { CameraRig } from './camera.js';
 import { Playback } from './playback.js';
 import { Trails, trailCandidates, defaultTrails, resolveTrail } from './trails.js';
@@ -12,35 +13,64 @@ import { Plots } from './plots.js';
 import { IterationChart } from './iterchart.js';
 import { Readout } from './readout.js';
 
+/**
+ * Rendering settings by quality level (`?quality=high|fast`), each overridable for benchmarks:
+ * `?antialias=0|1` (multisampling), `?shadows=0|1`, `?materials=standard|lambert`,
+ * `?pixelratio=R` (drawing-buffer pixels per CSS pixel; default: the screen's, at most 2).
+ */
+export const QUALITY = {
+  high: { antialias: true, shadows: true, materials: 'standard', pixelRatio: null },
+  fast: { antialias: false, shadows: true, materials: 'lambert', pixelRatio: 1 },
+};
+
+/** The settings for the page's query parameters. */
+export function qualityFrom(params) {
+  const name = params.get('quality') || 'high';
+  if (!QUALITY[name]) throw new Error(`unknown quality ${name} (high or fast)`);
+  const q = { ...QUALITY[name], name };
+  if (params.has('antialias')) q.antialias = params.get('antialias') === '1';
+  if (params.has('shadows')) q.shadows = params.get('shadows') === '1';
+  if (params.has('materials')) q.materials = params.get('materials');
+  if (params.has('pixelratio')) q.pixelRatio = Number(params.get('pixelratio')) || 1;
+  return q;
+}
+
 export class Viewer {
-  constructor(rec, dom, { movie = false } = {}) {
+  constructor(rec, dom, { movie = false, quality = QUALITY.high } = {}) {
     this.rec = rec;
     this.dom = dom;
     this.movie = movie;
+    this.quality = quality;
     const canvas = dom.canvas;
     this.renderer =
       dom.renderer ||
       new THREE.WebGLRenderer({
         canvas,
-        antialias: true,
+        antialias: quality.antialias,
         preserveDrawingBuffer: true,
         powerPreference: 'high-performance',
       });
-    this.renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
-    this.renderer.shadowMap.enabled = true;
-    this.renderer.shadowMap.type = THREE.PCFShadowMap;
+    this.renderer.setPixelRatio(quality.pixelRatio || Math.min(window.devicePixelRatio || 1, 2));
+    this.renderer.shadowMap.enabled = false;
+    this.renderer.localClippingEnabled = true;
     this.renderer.outputColorSpace = THREE.SRGBColorSpace;
 
-    const built = buildScene(rec);
+    const built = buildScene(rec, quality);
     this.scene = built.scene;
     this.bodies = built.bodies;
-    this.sun = built.sun;
     this.grid = built.grid;
-    this.ground = built.ground;
+    this.sky = built.sky;
     this.world = built.world;
     // Each visual's bounds in its body's frame, for framing the camera.
     this._visualBounds = this.bodies.map((g) => visualBounds(g));
     this._worldBounds = visualBounds(this.world);
+    this.shadows = new PlanarShadows(
+      this.scene,
+      [...this.bodies, this.world],
+      rec.header.terrain,
+      SUN_OFFSET,
+    );
+    this.shadows.visible = quality.shadows;
     this.rig = new CameraRig(canvas, built.extent);
     this.playback = new Playback(rec);
     this.trails = new Trails(this.scene, rec);
@@ -184,6 +214,7 @@ export class Viewer {
 
   /** Moves everything to the playback's time and draws the frame. */
   render() {
+    const t0 = performance.now();
     this.resize();
     this._iterationChanged();
     const pb = this.playback;
@@ -201,16 +232,21 @@ export class Viewer {
       this.plots.setCursor(pb.time, frame);
       if (this.onFrame) this.onFrame(pb, frame);
     }
-    // Keep the shadow camera over the robot.
+    // The grid follows the robot (snapped to 5 m, so it looks endless), the sky the camera.
     if (this.bodies.length) {
       const p = this.bodies[0].position;
-      this.sun.target.position.set(p.x, p.y, 0);
-      this.sun.position.set(p.x + 4, p.y - 6, 14);
       this.grid.position.set(Math.round(p.x / 5) * 5, Math.round(p.y / 5) * 5, 0);
-      this.ground.position.set(this.grid.position.x, this.grid.position.y, 0);
     }
+    const eye = this.rig.camera.position;
+    this.sky.position.set(eye.x, eye.y, 0);
+    this.shadows.update(this.bodies.length ? this.bodies[0].position : null);
+    const t1 = performance.now();
     this.renderer.render(this.scene, this.rig.camera);
     this.dirty = false;
+    // The page's own work: moving the scene to the frame, and three.js issuing the WebGL calls
+    // (which Chromium queues for the GPU process: the rasterisation is not in these).
+    this.lastUpdateMs = t1 - t0;
+    this.lastSubmitMs = performance.now() - t1;
   }
 
   /** Starts the animation loop (not in movie mode). */
@@ -254,26 +290,50 @@ export class Viewer {
     return { x: ((v.x + 1) / 2) * canvas.clientWidth, y: ((1 - v.y) / 2) * canvas.clientHeight };
   }
 
-  /** Renders n frames advancing time by 1/60 s each (wrapping at the iteration's end). */
+  /**
+   * Renders n frames advancing time by 1/60 s each (wrapping at the iteration's end). Returns
+   * {meanMs, medianMs, maxMs} per frame until its pixels are drawn, and the page's own share of it:
+   * updateMeanMs (poses, trails, forces, camera, readout and plot cursor) and submitMeanMs (the
+   * three.js render call); cpuMeanMs is their sum. The rest of meanMs is the GPU process
+   * rasterising (SwiftShader, in headless Chromium).
+   */
   renderStats(n) {
     const pb = this.playback;
     const gl = this.renderer.getContext();
     const pixel = new Uint8Array(4);
     const times = [];
-    let cpu = 0;
+    let update = 0;
+    let submit = 0;
     for (let i = 0; i < n; i++) {
       let t = pb.time + pb.speed / 60;
       if (t > pb.end) t = pb.start;
       pb.time = t;
       const t0 = performance.now();
       this.render();
-      cpu += performance.now() - t0;
+      update += this.lastUpdateMs;
+      submit += this.lastSubmitMs;
       // Reading a pixel waits until the GPU has really drawn the frame (gl.finish does not).
       gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
       times.push(performance.now() - t0);
     }
-    const meanMs = times.reduce((a, b) => a + b, 0) / Math.max(n, 1);
-    return { meanMs, maxMs: Math.max(...times), cpuMeanMs: cpu / Math.max(n, 1), frames: n };
+    const m = Math.max(n, 1);
+    const meanMs = times.reduce((a, b) => a + b, 0) / m;
+    const size = new THREE.Vector2();
+    this.renderer.getDrawingBufferSize(size);
+    const sorted = [...times].sort((a, b) => a - b);
+    return {
+      meanMs,
+      medianMs: sorted[Math.floor(sorted.length / 2)] ?? 0,
+      maxMs: Math.max(...times),
+      updateMeanMs: update / m,
+      submitMeanMs: submit / m,
+      cpuMeanMs: (update + submit) / m,
+      frames: n,
+      drawingBuffer: [size.x, size.y],
+      quality: { ...this.quality },
+      drawCalls: this.renderer.info.render.calls,
+      triangles: this.renderer.info.render.triangles,
+    };
   }
 
   dispose() {
