@@ -128,7 +128,11 @@ CLI::App* add_movie_command(CLI::App& app, compiler::view::MovieOptions& o) {
          [&o](const std::string& text) { std::tie(o.width, o.height) = parse_size(text); },
          "frame size in pixels (default 1280x720)")
       ->type_name("WxH");
-  cmd->add_option("--camera", o.camera, "follow (the robot), fixed or top")->capture_default_str();
+  cmd->add_option("--camera", o.camera,
+                  "follow (the robot), fixed, top, or course (the whole iteration from above)")
+      ->capture_default_str();
+  cmd->add_option("--quality", o.quality, "high, or fast (no antialiasing, simpler shading)")
+      ->capture_default_str();
   cmd->add_option("--iteration", o.iteration, "the training iteration to show (default: the last)")
       ->type_name("K");
   cmd->add_option("--outtakes", o.outtakes,

@@ -142,8 +142,11 @@ void check(const MovieOptions& o) {
   if (o.width < 16 || o.height < 16 || o.width > 7680 || o.height > 4320) {
     throw ViewError(fmt::format("--size {}x{}: from 16x16 to 7680x4320", o.width, o.height));
   }
-  if (o.camera != "follow" && o.camera != "fixed" && o.camera != "top") {
-    throw ViewError("--camera " + o.camera + ": follow, fixed or top");
+  if (o.camera != "follow" && o.camera != "fixed" && o.camera != "top" && o.camera != "course") {
+    throw ViewError("--camera " + o.camera + ": follow, fixed, top or course");
+  }
+  if (o.quality != "high" && o.quality != "fast") {
+    throw ViewError("--quality " + o.quality + ": high or fast");
   }
   if (!(o.outtake_seconds > 0.0) || !std::isfinite(o.outtake_seconds)) {
     throw ViewError("--outtake-seconds: a positive number of seconds");
@@ -197,21 +200,26 @@ void make_movie(const MovieOptions& o, std::ostream& out) {
   const fs::path page = folder.path() / "movie.html";
   std::ofstream(page, std::ios::binary)
       << self_contained_html(load_viewer_page(), read_bytes(o.recording));
-  BrowserSession browser(fmt::format("file://{}?movie=1&camera={}", page.string(), o.camera),
-                         o.width, o.height);
+  BrowserSession browser(
+      fmt::format("file://{}?movie=1&camera={}&quality={}", page.string(), o.camera, o.quality),
+      o.width, o.height);
   browser.wait_until("window.dysonViewer && document.readyState === 'complete'");
   browser.evaluate("window.dysonViewer.ready.then(() => true)");
 
-  const auto show = [&](const MovieSegment& segment, double t) {
+  // A segment starts with its iteration selected (the camera frames it) and its caption; then
+  // each frame is one seek to a simulated instant and one screenshot.
+  const auto begin = [&](const MovieSegment& segment) {
     browser.evaluate(
-        fmt::format("window.dysonViewer.setIteration({}), "
-                    "window.dysonViewer.setCaption({}), "
-                    "window.dysonViewer.seek({}), true",
-                    segment.iteration, nlohmann::json(segment.caption).dump(), t));
+        fmt::format("window.dysonViewer.setIteration({}), window.dysonViewer.setCaption({}), true",
+                    segment.iteration, nlohmann::json(segment.caption).dump()));
+  };
+  const auto show = [&](double t) {
+    browser.evaluate(fmt::format("window.dysonViewer.seek({}), true", t));
     return browser.screenshot_png();
   };
   if (o.png_time) {
-    const std::string png = show(segments.front(), *o.png_time);
+    begin(segments.front());
+    const std::string png = show(*o.png_time);
     std::ofstream file(o.output, std::ios::binary);
     file << png;
     if (!file.flush()) throw ViewError("cannot write '" + o.output + "'");
@@ -224,8 +232,9 @@ void make_movie(const MovieOptions& o, std::ostream& out) {
   Encoder encoder(o.output, o.fps);
   std::size_t frames = 0;
   for (const MovieSegment& segment : segments) {
+    begin(segment);
     for (const double t : frame_times(segment, o.fps, o.speed)) {
-      encoder.add_frame(show(segment, t));
+      encoder.add_frame(show(t));
       ++frames;
     }
   }

@@ -20,7 +20,8 @@ struct MovieOptions {
   double fps = 30.0;                   // frames per second of movie
   double speed = 1.0;                  // simulated seconds per second of movie
   int width = 1280, height = 720;      // pixels
-  std::string camera = "follow";       // follow, fixed or top
+  std::string camera = "follow";       // follow, fixed, top or course
+  std::string quality = "high";        // high (antialiased, lit) or fast (viewer/README.md)
   std::int64_t iteration = 0;          // 0: the last one
   std::vector<std::int64_t> outtakes;  // the last `outtake_seconds` of each, captioned
   double outtake_seconds = 3.0;

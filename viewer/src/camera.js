@@ -2,17 +2,22 @@
 //   follow  framed on the robot, then moves with the root body in x-y (not in z: a hopping or
 //           bobbing robot does not shake the ground in the picture);
 //   fixed   framed on the robot at t = 0 of the iteration, then stays where the user puts it;
-//   top     looking straight down on the root body, following it in x-y.
+//   top     looking straight down on the root body, following it in x-y;
+//   course  the whole iteration at once, from high up at an angle: the root body's path over the
+//           iteration, the robot and the terrain's pieces framed together (the thesis' stills of
+//           a run), then fixed.
 // Framing fits the robot (the corners of its visuals' boxes) in a three-quarter view (from the front right, about 24°
 // above the horizon), filling FILL of the frame. The world is z-up.
 
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 
-export const CAMERA_MODES = ['follow', 'fixed', 'top'];
+export const CAMERA_MODES = ['follow', 'fixed', 'top', 'course'];
 
 /** Direction from the target to the camera in the three-quarter view. */
 const VIEW_DIRECTION = new THREE.Vector3(0.75, -1, 0.55).normalize();
+/** The course view's: from the front right, about 50° above the horizon. */
+const COURSE_DIRECTION = new THREE.Vector3(0.5, -0.8, 1.1).normalize();
 /** Fraction of the frame (height or width, whichever binds) the robot's box fills. */
 const FILL = 0.62;
 /** Smallest box framed (m): a tiny robot still shows some ground around it. */
@@ -68,12 +73,12 @@ export class CameraRig {
   }
 
   /** Frames points (the robot's) in the three-quarter view, looking at their box's centre. */
-  frame(points) {
+  frame(points, direction = VIEW_DIRECTION) {
     const box = new THREE.Box3().setFromPoints(points);
     const centre = box.getCenter(new THREE.Vector3());
-    const d = this.fitDistance(points, centre, VIEW_DIRECTION);
+    const d = this.fitDistance(points, centre, direction);
     this.controls.target.copy(centre);
-    this.camera.position.copy(centre).addScaledVector(VIEW_DIRECTION, d);
+    this.camera.position.copy(centre).addScaledVector(direction, d);
     this.camera.up.set(0, 0, 1);
     this.controls.update();
     this.userMoved = false;
@@ -104,6 +109,7 @@ export class CameraRig {
     this.mode = mode;
     if (points && points.length) {
       if (mode === 'top') this.frameTop(points);
+      else if (mode === 'course') this.frame(points, COURSE_DIRECTION);
       else this.frame(points);
     }
     this.last = root ? root.clone() : null;
@@ -113,7 +119,7 @@ export class CameraRig {
   /** Called every frame with the root body's position. */
   update(root) {
     if (!root) return;
-    if (this.mode === 'fixed' || !this.last) {
+    if (this.mode === 'fixed' || this.mode === 'course' || !this.last) {
       this.last = root.clone();
       return;
     }

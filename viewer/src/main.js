@@ -6,7 +6,7 @@
 //   2. the URL in the query parameter ?recording=URL (default: recording.dysonrec next to the page).
 // Another recording can be opened with the file picker or by dropping it on the page.
 //
-// Query parameters: camera=follow|fixed|top, iteration=K, t=SECONDS, movie=1 (no UI chrome, the
+// Query parameters: camera=follow|fixed|top|course, iteration=K, t=SECONDS, movie=1 (no UI chrome, the
 // canvas fills the window, no animation loop: frames are drawn only when the API asks),
 // quality=high|fast and its overrides (viewer.js, QUALITY).
 //
@@ -18,7 +18,7 @@
 //                         truncated: null | {bytes}}
 //   setIteration(k)       selects iteration k (as numbered in the file) and draws it at t = 0
 //   seek(t)               time within the current iteration; draws the frame before returning
-//   setCamera(mode)       'follow' | 'fixed' | 'top'
+//   setCamera(mode)       'follow' | 'fixed' | 'top' | 'course'
 //   setCaption(text)      text drawn over the canvas (e.g. "iteration 12"); '' removes it
 //   setTrails(list)       trails to draw; items: 'top' (root body's top), 'feet', 'NAME.foot',
 //                         'NAME' (a body's origin), or {body: NAME | index, point: [x, y, z]}

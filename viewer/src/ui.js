@@ -13,6 +13,7 @@ export const SHORTCUTS = [
   ['f', 'camera follows the robot'],
   ['c', 'fixed camera'],
   ['t', 'top view'],
+  ['v', 'course view (the whole iteration)'],
   ['r', 'reset the camera'],
   ['PageUp / PageDown', 'previous / next iteration'],
   ['g', 'contact forces on / off'],
@@ -238,6 +239,7 @@ export function bindUI(viewer, { onOpenFile }) {
     else if (k === 'f') viewer.setCamera('follow');
     else if (k === 'c') viewer.setCamera('fixed');
     else if (k === 't') viewer.setCamera('top');
+    else if (k === 'v') viewer.setCamera('course');
     else if (k === 'r') viewer.resetCamera();
     else if (k === 'PageUp') stepIteration(-1);
     else if (k === 'PageDown') stepIteration(1);

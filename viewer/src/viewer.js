@@ -149,12 +149,36 @@ export class Viewer {
     return points;
   }
 
-  /** Camera mode, framing the robot: at t = 0 of the iteration for `fixed`, now otherwise. */
+  /** The course view's points: the robot at the iteration's start, the root body's path over the
+   *  whole iteration (its height range included) and the terrain's pieces. */
+  coursePoints(it) {
+    const points = this.robotPoints(it.start_frame);
+    const P = this.rec.poses;
+    const B = this.rec.B;
+    if (B > 0) {
+      const step = Math.max(1, Math.floor((it.end_frame - it.start_frame) / 2000));
+      for (let f = it.start_frame; f <= it.end_frame; f += step) {
+        const o = f * B * 7;
+        points.push(new THREE.Vector3(P[o], P[o + 1], P[o + 2]));
+      }
+    }
+    for (const piece of this.rec.header.terrain.pieces) {
+      for (const [x, y] of piece.polygon) {
+        const z = piece.height_at_origin + piece.gradient[0] * x + piece.gradient[1] * y;
+        points.push(new THREE.Vector3(x, y, z));
+      }
+    }
+    return points;
+  }
+
+  /** Camera mode, framing the robot: at t = 0 of the iteration for `fixed`, now for `follow` and
+   *  `top`; the whole iteration for `course`. */
   setCamera(mode) {
     const it = this.playback.iterationInfo;
     const f = mode === 'fixed' && it ? it.start_frame : this.playback.frame;
     this.playback.applyPoses(this.bodies);
-    this.rig.setMode(mode, this.rootPosition(), this.robotPoints(f));
+    const points = mode === 'course' && it ? this.coursePoints(it) : this.robotPoints(f);
+    this.rig.setMode(mode, this.rootPosition(), points);
     this.dirty = true;
   }
 
