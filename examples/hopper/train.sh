@@ -7,7 +7,7 @@
 #   weights.fox    the learned weights (checkpoint; --load it to continue)
 #   training.dysonrec  every iteration recorded at 60 Hz for the viewer (docs/viewer.md):
 #                  `dyson view` it, or `dyson movie` it
-#   last.png       a still of the last iteration from above, rendered by `dyson movie --png`
+#   last.png       the last iteration's path over the course at its end (`dyson movie --png`)
 #   durations.png  the iteration-duration curve (as figure 7.12 draws the biped's)
 #   path.png       the last iteration's path seen from above, against the square
 #   speed.png      the last iteration's hop-by-hop speed against the desired speed
@@ -35,11 +35,10 @@ build/compiler/dyson run examples/hopper/hopper.dnd --dt 0.001 --iterations "$it
   --record "$out/$recording.dysonrec" \
   "${extra[@]}" "$@"
 echo "summary: $out/$name.csv"
-# A still of the last iteration, 20 s in (or at its end, if it fell sooner), seen from above.
+# A still of the last iteration at its end: its whole path over the course, from high up.
 last_duration=$(tail -n 1 "$out/$name.csv" | cut -d, -f2)
-still_time=$(awk -v d="$last_duration" 'BEGIN { print (d < 20 ? d : 20) }')
 if build/compiler/dyson movie "$out/$recording.dysonrec" -o "$out/${pictures}last.png" \
-     --png "$still_time" --camera follow --size 1280x720 > /dev/null; then
+     --png "$last_duration" --camera course --size 1280x720 > /dev/null; then
   echo "still: $out/${pictures}last.png"
 else
   echo "no still: dyson movie failed (is Debian's chromium installed?)"
