@@ -1,9 +1,9 @@
 // What recording costs (issue 11: "recording adds at most 10% to the hopper's simulation time"):
 // the hopper of examples/hopper (its controller as `dyson emit` writes it, its URDF plant and
-// course) simulated from zero weights for up to 3 s at dt = 1 ms, or until it falls (`fell`, as
-// train.sh's iterations end), without a recording and with one at the default 60 Hz (every frame
-// written to the file with its own write(2), as a real run does), in the same run. The figure is
-// BM_HopperRecorded / BM_Hopper.
+// course) simulated from zero weights, learning off, for up to 3 s at dt = 1 ms or until it falls
+// (`fell`, as train.sh's iterations end), without a recording and with one at the default 60 Hz
+// (every frame written to the file with its own write(2), as a real run does), in the same run. The
+// figure is BM_HopperRecorded / BM_Hopper.
 #include <benchmark/benchmark.h>
 
 #include <unistd.h>
@@ -45,6 +45,10 @@ void run_hopper(benchmark::State& state, bool record) {
         recording::RecorderSettings{path, 60.0, true, own, {}, {}, false}, *network,
         simulator.plant(), warnings);
   }
+  // Learning off, so that every iteration is the same trajectory (from zero weights, until the
+  // fall) and the two benchmarks time the same work.
+  simulator.prepare(grid.dt);
+  for (Learner* learner : network->learners()) learner->set_learning(false);
   simulation::StopSignals stop;
   for (const SignalInfo& s : network->signals()) {
     if (std::string_view(s.name) == "fell") stop.fail = static_cast<const bool*>(s.value);
@@ -72,8 +76,9 @@ void BM_HopperRecorded(benchmark::State& state) {
   run_hopper(state, true);
 }
 
-BENCHMARK(BM_Hopper)->Unit(benchmark::kMillisecond)->MinTime(2.0);
-BENCHMARK(BM_HopperRecorded)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+// Interleaved repetitions, so that a change in the machine's load falls on both.
+BENCHMARK(BM_Hopper)->Unit(benchmark::kMillisecond)->MinTime(1.0)->Repetitions(5);
+BENCHMARK(BM_HopperRecorded)->Unit(benchmark::kMillisecond)->MinTime(1.0)->Repetitions(5);
 
 }  // namespace
 
