@@ -65,6 +65,7 @@ add_library(dyson_compiler STATIC
   codegen/cpp_emitter.cpp
   codegen/cpp_fields.cpp
   codegen/cpp_sections.cpp
+  codegen/cpp_text.cpp
   codegen/dot_emitter.cpp
   driver/compilation.cpp
   driver/process.cpp

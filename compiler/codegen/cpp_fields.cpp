@@ -1,5 +1,7 @@
 #include "compiler/codegen/cpp_fields.hpp"
 
+#include "compiler/codegen/cpp_text.hpp"
+
 #include <algorithm>
 
 namespace dyson::compiler::codegen {
@@ -34,7 +36,8 @@ std::string field_structs(const ir::Network& network, const CppNames& names,
   auto declare = [&](const char* heading, int i, ir::Type type, const std::string& name,
                      const SourceLocation& location) {
     fields.push_back((i == 0 ? std::string("  // ") + heading + "\n" : std::string()) + "  " +
-                     cpp_type(type) + " " + name + ";  // " + location.line_string() + "\n");
+                     cpp_type(type) + " " + name + ";  // " +
+                     cpp_comment_text(location.line_string()) + "\n");
   };
   for (std::size_t i = 0; i < network.parameters.size(); ++i) {
     const auto& p = network.parameters[i];

@@ -112,7 +112,12 @@ fs::path cache_directory() {
 }
 
 SimulatorBuild build_simulator(const std::string& cpp, const std::string& system_name) {
-  const fs::path dir = cache_directory();
+  // Absolute, so that no path handed to the compiler starts with '-' or '@' (an option or a
+  // response file to g++) whatever DYSON_CACHE_DIR holds; the commands are argv vectors
+  // (process.cpp: posix_spawnp, no shell), so spaces, quotes, `$()` and backticks are only text.
+  std::error_code absolute_ec;
+  fs::path dir = fs::absolute(cache_directory(), absolute_ec);
+  if (absolute_ec) dir = cache_directory();
   // The key covers everything the executable depends on: the code, the command, the libraries.
   std::string key_text = cpp;
   // (append, not operator+: g++ 12 reports a false -Wrestrict on the latter at -O3)
