@@ -48,6 +48,14 @@ const SourceFile* Compilation::load_file(const fs::path& path, std::string displ
   std::error_code ec;
   const fs::path canonical = fs::weakly_canonical(path, ec);
   if (const SourceFile* existing = sources_.find(ec ? path : canonical)) return existing;
+  // Refused before it is read, so that a huge file cannot exhaust memory (parse() checks too).
+  if (const auto size = fs::file_size(path, ec); !ec && size > parser::kSourceSizeLimit) {
+    diagnostics_.error(imported_from, "'" + path.string() + "' is " + std::to_string(size >> 20) +
+                                          " MiB; DND files are limited to " +
+                                          std::to_string(parser::kSourceSizeLimit >> 20) +
+                                          " MiB (docs/language.md, Limits)");
+    return nullptr;
+  }
   const SourceFile* file = sources_.load(path, std::move(display_name));
   if (!file) {
     diagnostics_.error(imported_from, "cannot read '" + path.string() + "'");

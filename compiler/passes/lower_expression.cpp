@@ -10,6 +10,7 @@
 #include <numbers>
 #include <optional>
 #include <utility>
+#include <vector>
 
 namespace dyson::compiler::passes {
 
@@ -96,6 +97,7 @@ class ExpressionLowering {
       : scope_(scope), target_(target), parameter_limit_(parameter_limit) {}
 
   ExprPtr expression(const ast::Expression& e) {
+    if (!e.rest.empty() && e.rest.front().op == "^") return power_chain(e);
     ExprPtr lhs = operand(e.first);
     for (const auto& operation : e.rest) {
       ExprPtr rhs = operand(operation.operand);
@@ -114,6 +116,23 @@ class ExpressionLowering {
       lhs = ir::binary(op, lhs, rhs, at(operation));
     }
     return lhs;
+  }
+
+  // `a ^ b ^ c` comes from the parser as the flat list [a, ^b, ^c]; `^` groups from the right,
+  // a ^ (b ^ c). Operands are lowered left to right, so diagnostics keep the source's order.
+  ExprPtr power_chain(const ast::Expression& e) {
+    std::vector<ExprPtr> operands{operand(e.first)};
+    bool ok = operands.back() != nullptr;
+    for (const auto& operation : e.rest) {
+      operands.push_back(operand(operation.operand));
+      ok = ok && operands.back() != nullptr;
+    }
+    if (!ok) return nullptr;
+    ExprPtr rhs = operands.back();
+    for (std::size_t i = e.rest.size(); i-- > 0;) {
+      rhs = ir::binary(Op::power, operands[i], rhs, at(e.rest[i]));
+    }
+    return rhs;
   }
 
   // The definition of the target signal: `x = integrate(...)` makes x the state itself.
