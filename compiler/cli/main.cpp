@@ -82,7 +82,14 @@ int write_file(const std::string& path, const std::string& text) {
     std::cerr << "dyson: error: cannot write '" << path << "': " << std::strerror(errno) << "\n";
     return 1;
   }
-  fs::rename(partial, path);
+  std::error_code error;
+  fs::rename(partial, path, error);
+  if (error) {
+    std::cerr << "dyson: error: cannot write '" << path << "' (as '" << partial
+              << "'): " << error.message() << "\n";
+    fs::remove(partial, error);
+    return 1;
+  }
   return 0;
 }
 
@@ -125,7 +132,11 @@ dyson::compiler::SimulatorBuild build(const std::string& cpp, const std::string&
 
 }  // namespace
 
-int main(int argc, char** argv) {
+namespace {
+
+// `activity` says what is being done, for an internal error's message.
+int dyson_main(int argc, char** argv, std::string& activity) {
+  activity = "reading the command line";
   CLI::App app{"Dyson: DND block diagrams compiled into robot simulators", "dyson"};
   app.set_version_flag("--version", std::string("dyson ") + dyson::compiler::kVersion);
   app.require_subcommand(1);
@@ -158,6 +169,10 @@ int main(int argc, char** argv) {
   auto* movie = dyson::cli::add_movie_command(app, movie_options);
 
   CLI11_PARSE(app, argc, argv);
+  for (const CLI::App* command : app.get_subcommands()) {
+    activity = "running `dyson " + command->get_name() +
+               (common.file.empty() ? std::string() : " " + common.file) + "`";
+  }
   if (dynamics->parsed()) {
     return dyson::cli::run_dynamics_command(dynamics_options, std::cout, std::cerr);
   }
@@ -205,6 +220,28 @@ int main(int argc, char** argv) {
     return 1;
   } catch (const dyson::compiler::InternalError& e) {
     std::cerr << "dyson: " << e.what() << "\nPlease report this as a bug in Dyson.\n";
+    return 2;
+  }
+}
+
+}  // namespace
+
+// Nothing escapes: an exception no part of Dyson turned into an error of its own is a bug,
+// reported with what was being done (exit status 2), never std::terminate.
+int main(int argc, char** argv) {
+  std::string activity = "starting";
+  try {
+    return dyson_main(argc, argv, activity);
+  } catch (const dyson::runtime::RunError& e) {
+    std::cerr << "dyson: error: " << e.what() << "\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "dyson: internal error while " << activity << ": " << e.what()
+              << "\nPlease report this as a bug in Dyson.\n";
+    return 2;
+  } catch (...) {
+    std::cerr << "dyson: internal error while " << activity
+              << ": an unknown exception\nPlease report this as a bug in Dyson.\n";
     return 2;
   }
 }

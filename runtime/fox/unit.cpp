@@ -1,12 +1,14 @@
 #include "runtime/fox/unit.hpp"
 
 #include "runtime/fox/slot_loop.hpp"
+#include "runtime/output/number_text.hpp"
 #include "runtime/run_error.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
+#include <string>
 #include <utility>
 
 namespace dyson::runtime::fox {
@@ -89,6 +91,53 @@ FoxUnit::FoxUnit(std::string name, FoxConfig config)
             num_slots_};
   slot_filter_ = {dt_, filter_.c(), filter_.h() * filter_.c(), filter_.drive_gain_xi(),
                   1.0 - filter_.c()};
+}
+
+std::vector<LearnerSetting> FoxUnit::configuration() const {
+  using output::format_double;
+  const auto yes_no = [](bool value) { return std::string(value ? "true" : "false"); };
+  std::vector<LearnerSetting> settings;
+  settings.push_back({"the number of inputs", std::to_string(config_.inputs.size())});
+  for (std::size_t j = 0; j < config_.inputs.size(); ++j) {
+    const FoxInput& input = config_.inputs[j];
+    settings.push_back({"input " + std::to_string(j + 1), "in [" + format_double(input.min) + ", " +
+                                                              format_double(input.max) + "] / " +
+                                                              std::to_string(input.resolution)});
+  }
+  settings.push_back({"n_a", std::to_string(config_.num_association_units)});
+  settings.push_back({"weights", std::to_string(config_.num_weights)});
+  settings.push_back({"seed", std::to_string(config_.seed)});
+  // Given displacements (tests) are recorded by a digest: the permutations themselves can be
+  // thousands of numbers. FNV-1a over the numbers, as checkpoints' checksum.
+  std::string displacements = "drawn from the seed";
+  if (!config_.displacements.empty()) {
+    std::uint64_t hash = 14695981039346656037ULL;
+    for (const std::vector<int>& input : config_.displacements) {
+      for (const int d : input) {
+        for (int byte = 0; byte < 4; ++byte) {
+          hash ^= static_cast<std::uint32_t>(d) >> (8 * byte) & 0xffu;
+          hash *= 1099511628211ULL;
+        }
+      }
+      hash ^= 0xffu;  // the end of an input's permutation
+      hash *= 1099511628211ULL;
+    }
+    displacements = "given (digest " + std::to_string(hash) + ")";
+  }
+  settings.push_back({"displacements", displacements});
+  settings.push_back({"the control period", format_double(config_.dt) + " s"});
+  const bool second = config_.profile == EligibilityProfile::second_order;
+  settings.push_back({"the eligibility", second ? "second order (t_max)" : "first order (tau)"});
+  settings.push_back({second ? "t_max" : "tau", format_double(config_.time_constant) + " s"});
+  settings.push_back({"alpha2", format_double(config_.alpha2)});
+  settings.push_back({"alpha1", format_double(alpha1_)});
+  settings.push_back({"beta", format_double(config_.beta)});
+  settings.push_back({"min", format_double(config_.output_min)});
+  settings.push_back({"max", format_double(config_.output_max)});
+  settings.push_back({"gate_error", yes_no(config_.gating == FoxGating::error)});
+  settings.push_back({"gate_edge", yes_no(config_.gate_trigger == FoxGateTrigger::rising_edge)});
+  settings.push_back({"hold", yes_no(config_.sample_and_hold)});
+  return settings;
 }
 
 void FoxUnit::address(const double* inputs) {

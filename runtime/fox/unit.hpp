@@ -79,6 +79,11 @@ class FoxUnit final : public Learner {
 
   // Learner.
   const char* name() const override { return name_.c_str(); }
+  // The whole FoxConfig in DND's words (docs/fox.md, "Checkpoints"): the number of inputs, each
+  // input's range and resolution, n_a, weights, seed, displacements, the control period, the
+  // eligibility profile and its time constant, alpha2, alpha1 (as used), beta, min, max,
+  // gate_error, gate_edge, hold.
+  std::vector<LearnerSetting> configuration() const override;
   // Brings the lazily accumulated training up to date first (O(traced weights), not per step).
   std::span<double> weights() override;
   // Applies pending training, then clears eligibilities, the held output and the gate's edge

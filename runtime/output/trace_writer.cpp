@@ -39,8 +39,8 @@ TraceWriter::TraceWriter(std::string path, std::span<const SignalInfo> columns,
 
   fd_ = ::open(partial_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd_ < 0) {
-    throw RunError(
-        fmt::format("cannot create trace '{}': {}", partial_path_, std::strerror(errno)));
+    throw RunError(fmt::format("cannot create trace '{}' (as '{}'): {}", path_, partial_path_,
+                               std::strerror(errno)));
   }
   std::memcpy(buffer_.data(), header.data(), header.size());
   used_ = header.size();
@@ -70,6 +70,8 @@ void TraceWriter::write_row(double time) {
   *out++ = '\n';
   used_ = static_cast<std::size_t>(out - buffer_.data());
   ++rows_;
+  last_time_ = time;
+  last_iteration_ = iteration_;
 }
 
 void TraceWriter::flush() {

@@ -5,8 +5,10 @@
 // simulation computed; booleans are 0/1.
 //
 // The file is written as PATH.partial and renamed over PATH only by `commit()`, after everything
-// is flushed and synced: a crash, a full disk or a run stopped by an error never leaves a
-// half-written trace under the final name (the partial file is removed).
+// is flushed and synced: a crash or a full disk never leaves a half-written trace under the final
+// name (a failed write removes the partial file, as does a writer destroyed uncommitted). A run
+// that stops on an error or a signal commits what it has (simulation/run_command): the rows are
+// whole, each one a good step, since the simulator logs a step only after checking it.
 #pragma once
 
 #include <cstddef>
@@ -45,8 +47,12 @@ class TraceWriter {
 
   const std::string& path() const { return path_; }
   std::size_t rows() const { return rows_; }
+  // The time and iteration of the last row written (meaningful when rows() > 0).
+  double last_time() const { return last_time_; }
+  std::int64_t last_iteration() const { return last_iteration_; }
   // Including the time column.
   std::size_t columns() const { return columns_.size() + (iteration_column_ ? 2 : 1); }
+  bool has_iteration_column() const { return iteration_column_; }
 
  private:
   void flush();
@@ -66,6 +72,8 @@ class TraceWriter {
   std::int64_t iteration_ = 1;
   std::int64_t interval_ = 1;
   std::int64_t calls_ = 0;
+  double last_time_ = 0.0;
+  std::int64_t last_iteration_ = 1;
 };
 
 }  // namespace dyson::runtime::output

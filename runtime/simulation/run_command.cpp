@@ -49,6 +49,43 @@ std::vector<SignalInfo> recorded_signals(const Network& network, const RunOption
   return recording::system_signals(network);
 }
 
+// After a run stopped by an error or a signal: commits the trace as it stands (its rows are the
+// good steps before the stop) and closes the recording; says where they are, for the message.
+std::string keep_outputs(output::TraceWriter* trace, recording::Recorder* recorder) {
+  std::string note;
+  if (trace != nullptr) {
+    try {
+      trace->commit();
+      const std::string path = std::filesystem::absolute(trace->path()).string();
+      if (trace->rows() == 0) {
+        note = fmt::format("; trace '{}' kept with its header only", path);
+      } else if (trace->has_iteration_column()) {
+        note =
+            fmt::format("; trace up to iteration {}, t = {} s kept in '{}'",
+                        trace->last_iteration(), output::format_double(trace->last_time()), path);
+      } else {
+        note = fmt::format("; trace up to t = {} s kept in '{}'",
+                           output::format_double(trace->last_time()), path);
+      }
+    } catch (const std::exception& e) {
+      note = fmt::format("; the trace could not be kept: {}", e.what());
+    }
+  }
+  if (recorder != nullptr) {
+    try {
+      recorder->close();
+      if (recorder->frames() > 0) {
+        note +=
+            fmt::format("; recording '{}' kept ({} frames)",
+                        std::filesystem::absolute(recorder->path()).string(), recorder->frames());
+      }
+    } catch (const std::exception& e) {
+      note += fmt::format("; the recording could not be closed: {}", e.what());
+    }
+  }
+  return note;
+}
+
 }  // namespace
 
 void run_command(Network& network, const RunOptions& options, std::ostream& out) {
@@ -89,8 +126,13 @@ void run_command(Network& network, const RunOptions& options, std::ostream& out)
     if (!options.quiet) fmt::print(stderr, "{}", warnings);
   }
   std::FILE* progress = !options.quiet && ::isatty(STDERR_FILENO) != 0 ? stderr : nullptr;
-  const training::TrainingResult training =
-      training::run_training(network, simulator, options, trace.get(), progress, recorder.get());
+  training::TrainingResult training;
+  try {
+    training =
+        training::run_training(network, simulator, options, trace.get(), progress, recorder.get());
+  } catch (...) {
+    rethrow_with_note(keep_outputs(trace.get(), recorder.get()));
+  }
   if (trace) trace->commit();
   if (recorder) recorder->close();
 

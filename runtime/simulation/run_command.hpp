@@ -11,7 +11,11 @@
 namespace dyson::runtime::simulation {
 
 // Throws RunError for bad options, parameters or signals, an unwritable trace or a state that
-// stops being finite; dyson::dynamics::ModelError for a bad plant model.
+// stops being finite, RunStopped for a run stopped by SIGINT or SIGTERM (stop_request.hpp);
+// dyson::dynamics::ModelError for a bad plant model. A run that stops on an error or a signal
+// keeps its trace (committed, up to the last good step) and its recording, and the message ends
+// with where they are ("; trace up to t = 3.48 s kept in '/abs/trace.csv'"); the summary and
+// the checkpoint stand as of the last completed iteration (training/training_run.hpp).
 void run_command(Network& network, const RunOptions& options, std::ostream& out);
 
 }  // namespace dyson::runtime::simulation

@@ -9,6 +9,7 @@
 #include "runtime/output/trace_writer.hpp"
 #include "runtime/run_error.hpp"
 #include "runtime/simulation/name_suggestions.hpp"
+#include "runtime/simulation/stop_request.hpp"
 
 namespace dyson::runtime::simulation {
 namespace {
@@ -280,6 +281,10 @@ RunResult Simulator::run(const StepGrid& grid, output::TraceWriter* trace, StopS
   if (recorder != nullptr) recorder->record(t_, x_);
   if (const auto result = stopped(0)) return *result;
   for (std::int64_t k = 1; k <= grid.steps; ++k) {
+    // A SIGINT or SIGTERM since the last step: the step just logged is the last good one.
+    if (const int signal = stop_requested(); signal != 0) {
+      throw RunStopped(signal, fmt::format("stopped by {} at t = {} s", signal_name(signal), t_));
+    }
     step_to(grid.time(k));
     check_signals();
     if (trace != nullptr) trace->write_row(t_);

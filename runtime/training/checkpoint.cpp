@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <fmt/format.h>
 #include <unistd.h>
+#include <algorithm>
 #include <bit>
 #include <cerrno>
 #include <cstdio>
@@ -92,6 +93,32 @@ class Decoder {
                              std::strerror(error)));
 }
 
+// The first setting in which two configurations differ, as a message ("n_a is 20 in the
+// checkpoint, 16 in this network"), or "" when they are the same.
+std::string first_difference(const std::vector<LearnerSetting>& saved,
+                             const std::vector<LearnerSetting>& current) {
+  const std::size_t common = std::min(saved.size(), current.size());
+  for (std::size_t k = 0; k < common; ++k) {
+    if (saved[k].name != current[k].name) {
+      return fmt::format("the checkpoint has {} = {} where this network has {} = {}", saved[k].name,
+                         saved[k].value, current[k].name, current[k].value);
+    }
+    if (saved[k].value != current[k].value) {
+      return fmt::format("{} is {} in the checkpoint, {} in this network", saved[k].name,
+                         saved[k].value, current[k].value);
+    }
+  }
+  if (saved.size() > common) {
+    return fmt::format("the checkpoint has {} = {}, which this network does not",
+                       saved[common].name, saved[common].value);
+  }
+  if (current.size() > common) {
+    return fmt::format("this network has {} = {}, which the checkpoint does not",
+                       current[common].name, current[common].value);
+  }
+  return "";
+}
+
 }  // namespace
 
 void save_checkpoint(const std::string& path, Network& network, const TrainingProgress& progress) {
@@ -107,6 +134,12 @@ void save_checkpoint(const std::string& path, Network& network, const TrainingPr
   for (Learner* learner : learners) {
     out.text(learner->name());
     out.u64(learner->weights().size());
+    const std::vector<LearnerSetting> settings = learner->configuration();
+    out.u32(static_cast<std::uint32_t>(settings.size()));
+    for (const LearnerSetting& setting : settings) {
+      out.text(setting.name);
+      out.text(setting.value);
+    }
   }
   for (Learner* learner : learners) {
     for (double w : learner->weights()) out.f64(w);
@@ -149,7 +182,7 @@ void save_checkpoint(const std::string& path, Network& network, const TrainingPr
   }
 }
 
-TrainingProgress load_checkpoint(const std::string& path, Network& network) {
+TrainingProgress load_checkpoint(const std::string& path, Network& network, std::string* warning) {
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     throw RunError(fmt::format("cannot read checkpoint '{}': {}", path, std::strerror(errno)));
@@ -163,10 +196,13 @@ TrainingProgress load_checkpoint(const std::string& path, Network& network) {
   const std::span<const unsigned char> all(bytes);
   Decoder header(all.subspan(magic.size()), path);
   const std::uint32_t version = header.u32();
-  if (version != checkpoint_format_version) {
+  // Version 1 differs only by recording no configurations: still read.
+  constexpr std::uint32_t oldest_version = 1;
+  if (version < oldest_version || version > checkpoint_format_version) {
     throw RunError(fmt::format(
-        "checkpoint '{}' has format version {}; this simulator reads version {}{}", path, version,
-        checkpoint_format_version, version > checkpoint_format_version ? " (it is newer)" : ""));
+        "checkpoint '{}' has format version {}; this simulator reads versions {} to {}{}", path,
+        version, oldest_version, checkpoint_format_version,
+        version > checkpoint_format_version ? " (it is newer)" : ""));
   }
   // Truncation or corruption: the checksum covers everything before it.
   constexpr std::size_t checksum_size = 8;
@@ -194,9 +230,17 @@ TrainingProgress load_checkpoint(const std::string& path, Network& network) {
   const std::uint32_t count = in_body.u32();
   std::vector<std::string> names;
   std::vector<std::uint64_t> sizes;
+  std::vector<std::vector<LearnerSetting>> configurations(count);
   for (std::uint32_t i = 0; i < count; ++i) {
     names.push_back(in_body.text());
     sizes.push_back(in_body.u64());
+    if (version < 2) continue;
+    const std::uint32_t settings = in_body.u32();
+    in_body.need(std::uint64_t{settings} * 8);  // each at least two lengths
+    for (std::uint32_t k = 0; k < settings; ++k) {
+      std::string name = in_body.text();
+      configurations[i].push_back({std::move(name), in_body.text()});
+    }
   }
   const auto list = [](const auto& items) {
     std::string text;
@@ -208,6 +252,22 @@ TrainingProgress load_checkpoint(const std::string& path, Network& network) {
   if (names != network_names) {
     throw RunError(fmt::format("checkpoint '{}' has the learners {}; network '{}' has {}", path,
                                list(names), network.name(), list(network_names)));
+  }
+  if (version >= 2) {
+    for (std::size_t i = 0; i < learners.size(); ++i) {
+      const std::string difference =
+          first_difference(configurations[i], learners[i]->configuration());
+      if (!difference.empty()) {
+        throw RunError(
+            fmt::format("checkpoint '{}': learner '{}': {}", path, names[i], difference));
+      }
+    }
+  } else if (warning != nullptr && !learners.empty()) {
+    *warning = fmt::format(
+        "checkpoint '{}' is of format version 1, which records no learner configuration: its "
+        "learners' names and sizes match, the rest (inputs, n_a, seed, ...) is not checked; save "
+        "it again to record it",
+        path);
   }
   std::uint64_t total = 0;
   for (std::size_t i = 0; i < learners.size(); ++i) {

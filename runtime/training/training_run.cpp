@@ -199,46 +199,15 @@ class ProgressLine final : public simulation::StepObserver {
   bool drawn_ = false;
 };
 
-}  // namespace
-
-std::string progress_text(std::int64_t iteration, double duration, double best,
-                          double simulated_per_wall_second) {
-  return fmt::format("iteration {}: {:.1f} s, best {:.1f} s, {:.3g} simulated s per s", iteration,
-                     duration, best, simulated_per_wall_second);
-}
-
-TrainingResult run_training(Network& network, simulation::Simulator& simulator,
-                            const simulation::RunOptions& options, output::TraceWriter* trace,
-                            std::FILE* progress, recording::Recorder* recording) {
-  const simulation::StopSignals stop{stop_signal(network, options.fail_when, "--fail-when"),
-                                     stop_signal(network, options.succeed_when, "--succeed-when")};
-  // Only the signals asked for (select_signals would give all of them for none).
-  const std::vector<SignalInfo> summary_signals =
-      options.summary_signals.empty()
-          ? std::vector<SignalInfo>{}
-          : simulation::select_signals(network, options.summary_signals, "--summary-signals");
-  const simulation::StepGrid grid = simulation::make_step_grid(
-      options.iteration_time > 0.0 ? options.iteration_time : options.until, options.dt);
-
-  TrainingResult result;
+// The iterations from `iteration` on (left at the one that threw, if one does).
+void run_iterations(Network& network, simulation::Simulator& simulator,
+                    const simulation::RunOptions& options, output::TraceWriter* trace,
+                    recording::Recorder* recording, const simulation::StopSignals& stop,
+                    const std::vector<SignalInfo>& summary_signals,
+                    const simulation::StepGrid& grid, SummaryWriter* summary, ProgressLine* line,
+                    std::int64_t& iteration, TrainingResult& result) {
   TrainingProgress& state = result.progress;
-  simulator.prepare(grid.dt);  // the learning blocks exist from here on
-  if (!options.load.empty()) static_cast<void>(load_checkpoint(options.load, network));
-  if (!options.resume.empty()) state = load_checkpoint(options.resume, network);
-  for (Learner* learner : network.learners()) learner->set_learning(!options.no_learning);
-
-  std::unique_ptr<SummaryWriter> summary;
-  if (!options.summary.empty()) {
-    std::string header = "iteration,duration,end";
-    for (const SignalInfo& s : summary_signals) header += std::string(",") + s.name;
-    summary = std::make_unique<SummaryWriter>(options.summary, header, !options.resume.empty(),
-                                              state.iterations_completed);
-  }
-  std::unique_ptr<ProgressLine> line;
-  if (progress != nullptr) line = std::make_unique<ProgressLine>(progress);
-
-  for (auto iteration = static_cast<std::int64_t>(state.iterations_completed) + 1;
-       iteration <= options.iterations; ++iteration) {
+  for (; iteration <= options.iterations; ++iteration) {
     if (options.stop_after_successes > 0 &&
         state.unfailed_streak >= static_cast<std::uint64_t>(options.stop_after_successes)) {
       break;
@@ -249,7 +218,7 @@ TrainingResult run_training(Network& network, simulation::Simulator& simulator,
       line->begin_iteration(iteration, result.simulated_seconds);
       line->set_best(state.best_duration);
     }
-    result.last = simulator.run(grid, trace, stop, line.get(), recording);
+    result.last = simulator.run(grid, trace, stop, line, recording);
     const double duration = result.last.final_time;
     if (recording != nullptr) {
       recording->end_iteration(duration, simulator.state(),
@@ -277,6 +246,83 @@ TrainingResult run_training(Network& network, simulation::Simulator& simulator,
     // summary drops its row then.
     if (!options.save.empty()) save_checkpoint(options.save, network, state);
     if (line) line->end_iteration(duration);
+  }
+}
+
+}  // namespace
+
+std::string progress_text(std::int64_t iteration, double duration, double best,
+                          double simulated_per_wall_second) {
+  return fmt::format("iteration {}: {:.1f} s, best {:.1f} s, {:.3g} simulated s per s", iteration,
+                     duration, best, simulated_per_wall_second);
+}
+
+TrainingResult run_training(Network& network, simulation::Simulator& simulator,
+                            const simulation::RunOptions& options, output::TraceWriter* trace,
+                            std::FILE* progress, recording::Recorder* recording) {
+  const simulation::StopSignals stop{stop_signal(network, options.fail_when, "--fail-when"),
+                                     stop_signal(network, options.succeed_when, "--succeed-when")};
+  // Only the signals asked for (select_signals would give all of them for none).
+  const std::vector<SignalInfo> summary_signals =
+      options.summary_signals.empty()
+          ? std::vector<SignalInfo>{}
+          : simulation::select_signals(network, options.summary_signals, "--summary-signals");
+  const simulation::StepGrid grid = simulation::make_step_grid(
+      options.iteration_time > 0.0 ? options.iteration_time : options.until, options.dt);
+
+  TrainingResult result;
+  TrainingProgress& state = result.progress;
+  simulator.prepare(grid.dt);  // the learning blocks exist from here on
+  const auto load = [&](const std::string& path, const char* option) {
+    std::string warning;
+    try {
+      const TrainingProgress loaded = load_checkpoint(path, network, &warning);
+      if (!warning.empty() && !options.quiet) {
+        std::fputs(fmt::format("warning: {}: {}\n", option, warning).c_str(), stderr);
+      }
+      return loaded;
+    } catch (const RunError& e) {
+      throw RunError(fmt::format("{}: {}", option, e.what()));
+    }
+  };
+  if (!options.load.empty()) static_cast<void>(load(options.load, "--load"));
+  if (!options.resume.empty()) state = load(options.resume, "--resume");
+  for (Learner* learner : network.learners()) learner->set_learning(!options.no_learning);
+
+  std::unique_ptr<SummaryWriter> summary;
+  if (!options.summary.empty()) {
+    std::string header = "iteration,duration,end";
+    for (const SignalInfo& s : summary_signals) header += std::string(",") + s.name;
+    summary = std::make_unique<SummaryWriter>(options.summary, header, !options.resume.empty(),
+                                              state.iterations_completed);
+  }
+  std::unique_ptr<ProgressLine> line;
+  if (progress != nullptr) line = std::make_unique<ProgressLine>(progress);
+
+  std::int64_t iteration = static_cast<std::int64_t>(state.iterations_completed) + 1;
+  try {
+    run_iterations(network, simulator, options, trace, recording, stop, summary_signals, grid,
+                   summary.get(), line.get(), iteration, result);
+  } catch (const RunError&) {
+    // What the failed run leaves: the summary's rows and the checkpoint of the iterations
+    // before this one (they were appended and saved as each ended).
+    std::string note;
+    if (options.iterations > 1 || !options.resume.empty()) {
+      note = fmt::format(" (iteration {})", iteration);
+    }
+    const std::uint64_t done = state.iterations_completed;
+    if (!options.summary.empty()) {
+      note += done > 0
+                  ? fmt::format("; summary '{}' holds iterations 1 to {}", options.summary, done)
+                  : fmt::format("; summary '{}' holds no iteration", options.summary);
+    }
+    if (!options.save.empty()) {
+      note +=
+          result.iterations_run > 0
+              ? fmt::format("; checkpoint '{}' is of iteration {}", options.save, done)
+              : fmt::format("; checkpoint '{}' not written (no iteration completed)", options.save);
+    }
+    rethrow_with_note(note);
   }
   // A run that had nothing left to do (a resumed, finished run) still leaves its checkpoint.
   if (!options.save.empty() && result.iterations_run == 0) {

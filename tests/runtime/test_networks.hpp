@@ -254,6 +254,7 @@ class CountingLearner final : public Learner {
  public:
   CountingLearner(const char* name, std::size_t size) : name_(name), weights_(size, 0.0) {}
   const char* name() const override { return name_.c_str(); }
+  std::vector<LearnerSetting> configuration() const override { return settings; }
   std::span<double> weights() override { return weights_; }
   void begin_iteration() override { ++iterations; }
   void set_learning(bool enabled) override { learning = enabled; }
@@ -263,6 +264,8 @@ class CountingLearner final : public Learner {
 
   int iterations = 0;
   bool learning = true;
+  // What configuration() reports (checkpoints record and compare it).
+  std::vector<LearnerSetting> settings{{"rate", "0.1"}, {"size", "fixed"}};
 
  private:
   std::string name_;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <algorithm>
 #include <cmath>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -15,6 +16,7 @@
 #include "runtime/output/trace_writer.hpp"
 #include "runtime/run_error.hpp"
 #include "runtime/simulation/run_command.hpp"
+#include "runtime/simulation/stop_request.hpp"
 #include "tests/runtime/allocation_counter.hpp"
 #include "tests/runtime/run_support.hpp"
 #include "tests/runtime/scratch_directory.hpp"
@@ -51,6 +53,29 @@ std::vector<std::vector<double>> read_trace(const std::string& path,
   }
   return rows;
 }
+
+// A clock that sends itself a stop request (as SIGTERM's handler does) once it is evaluated at
+// `when` or later.
+class StopsItselfAt final : public testing::PlantlessNetwork {
+ public:
+  explicit StopsItselfAt(double when) : when_(when) {}
+  const char* name() const override { return "stopping"; }
+  std::size_t num_states() const override { return 1; }
+  void initial_state(double* x) const override { x[0] = 0.0; }
+  std::span<const char* const> state_names() const override { return state_names_; }
+  void evaluate(double t, const double* x, PlantIO&) override {
+    clock_ = x[0];
+    if (t >= when_) request_stop(SIGTERM);
+  }
+  void derivatives(double* dxdt) const override { dxdt[0] = 1.0; }
+  std::span<const SignalInfo> signals() const override { return signals_; }
+
+ private:
+  double when_;
+  double clock_ = 0.0;
+  std::array<const char*, 1> state_names_{"clock"};
+  std::array<SignalInfo, 1> signals_{{{"clock", SignalType::real, &clock_, "stop.dnd:2"}}};
+};
 
 // The grid's last time is `until` exactly, also when until is not a multiple of dt.
 TEST(StepGrid, LastTimeIsUntilExactly) {
@@ -139,7 +164,8 @@ TEST(Simulator, UnknownSignalSuggestsNearest) {
       std::string::npos);
 }
 
-// A NaN derivative stops the run with the state's name and the time, and leaves no trace.
+// A NaN derivative stops the run with the state's name and the time; the trace is kept under its
+// name with every good step's row (whole rows, no partial file), and the message says where.
 TEST(Simulator, NanDerivativeStopsRunNamingStateAndTime) {
   ScratchDirectory dir;
   NanAfterQuarterSecond network;
@@ -148,8 +174,46 @@ TEST(Simulator, NanDerivativeStopsRunNamingStateAndTime) {
   options.trace = dir.file("out.csv");
   // The step from 0.2 to 0.3 evaluates at 0.25: the state is first NaN at t = 0.30000000000000004.
   EXPECT_EQ(run_error_of(network, options),
-            "state 'integrator.y' is NaN at t = " + output::format_double(3 * 0.1) + " s");
-  EXPECT_TRUE(std::filesystem::is_empty(dir.path()));
+            "state 'integrator.y' is NaN at t = " + output::format_double(3 * 0.1) +
+                " s; trace up to t = 0.2 s kept in '" + options.trace + "'");
+  EXPECT_EQ(read_text(options.trace), "time\n0\n0.1\n0.2\n");
+  EXPECT_FALSE(std::filesystem::exists(options.trace + ".partial"));
+}
+
+// A stop request (SIGTERM's handler) ends the run between steps with a RunStopped: the trace
+// holds the rows up to the last step before it, all of them whole.
+TEST(Simulator, StopRequestKeepsTraceOfGoodSteps) {
+  ScratchDirectory dir;
+  StopsItselfAt network(0.5);
+  RunOptions options;
+  options.dt = 0.125;
+  options.until = 100.0;
+  options.trace = dir.file("stopped.csv");
+  std::string message;
+  int signal = 0;
+  try {
+    std::ostringstream out;
+    run_command(network, options, out);
+  } catch (const RunStopped& e) {
+    message = e.what();
+    signal = e.signal();
+  }
+  clear_stop_request();
+  EXPECT_EQ(signal, SIGTERM);
+  EXPECT_EQ(message, "stopped by SIGTERM at t = 0.5 s; trace up to t = 0.5 s kept in '" +
+                         options.trace + "'");
+  const std::string text = read_text(options.trace);
+  std::istringstream lines(text);
+  std::string line;
+  std::getline(lines, line);
+  const auto commas = std::count(line.begin(), line.end(), ',');
+  int rows = 0;
+  while (std::getline(lines, line)) {
+    EXPECT_EQ(std::count(line.begin(), line.end(), ','), commas) << line;
+    ++rows;
+  }
+  EXPECT_EQ(rows, 5);  // t = 0, 0.125, ..., 0.5
+  EXPECT_EQ(text.back(), '\n');
 }
 
 // A logged signal that becomes infinite stops the run with its name, location and time.

@@ -9,9 +9,13 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <memory>
+#include <numeric>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "runtime/fox/unit.hpp"
 #include "runtime/run_error.hpp"
 #include "tests/runtime/scratch_directory.hpp"
 #include "tests/runtime/test_networks.hpp"
@@ -37,13 +41,9 @@ std::string load_error(const std::string& path, Network& network) {
   return "";
 }
 
-// A network of two learners, for mismatches of names and sizes.
-class TwoLearners final : public Network {
+// A network of nothing but learners: all a checkpoint sees.
+class LearnersOnly : public Network {
  public:
-  TwoLearners(std::size_t a_size, std::size_t b_size, const char* b_name = "leg.k2",
-              const char* network_name = "toy")
-      : a_("leg.k1", a_size), b_(b_name, b_size), name_(network_name) {}
-  const char* name() const override { return name_; }
   void bind_parameters(ParameterSource&) override {}
   std::size_t num_states() const override { return 0; }
   void initial_state(double*) const override {}
@@ -53,6 +53,15 @@ class TwoLearners final : public Network {
   void evaluate(double, const double*, PlantIO&) override {}
   void derivatives(double*) const override {}
   std::span<const SignalInfo> signals() const override { return {}; }
+};
+
+// A network of two learners, for mismatches of names and sizes.
+class TwoLearners final : public LearnersOnly {
+ public:
+  TwoLearners(std::size_t a_size, std::size_t b_size, const char* b_name = "leg.k2",
+              const char* network_name = "toy")
+      : a_("leg.k1", a_size), b_(b_name, b_size), name_(network_name) {}
+  const char* name() const override { return name_; }
   std::span<Learner* const> learners() override { return learners_; }
   testing::CountingLearner a_, b_;
 
@@ -96,20 +105,68 @@ TEST(Checkpoint, RoundTripIsBitExact) {
   EXPECT_EQ(read_text(dir.file("again.ckpt")), read_text(path));
 }
 
-// The layout is the documented one: magic, version 1, name, little-endian counts.
+// The layout is the documented one: magic, version 2, name, little-endian counts, settings.
 TEST(Checkpoint, LayoutIsAsDocumented) {
   ScratchDirectory dir;
   TrainingToy network(2);
   network.learner().weights()[0] = 1.0;
   save_checkpoint(dir.file("c"), network, {1, 0, 0.5});
   const std::string bytes = read_text(dir.file("c"));
-  // 8 magic + 4 version + 4+3 name + 8+8+8 progress + 4 count + 4+2 name + 8 size + 16 + 8 sum
-  ASSERT_EQ(bytes.size(), 8u + 4 + 7 + 24 + 4 + 6 + 8 + 16 + 8);
+  // 8 magic + 4 version + 4+3 name + 8+8+8 progress + 4 count + 4+2 name + 8 size
+  // + 4 settings + (4+4 "rate" + 4+3 "0.1") + (4+4 "size" + 4+5 "fixed") + 16 + 8 sum
+  ASSERT_EQ(bytes.size(), 8u + 4 + 7 + 24 + 4 + 6 + 8 + 4 + 15 + 17 + 16 + 8);
   EXPECT_EQ(bytes.substr(0, 8), "DYSONCKP");
-  EXPECT_EQ(bytes.substr(8, 4), std::string("\x01\x00\x00\x00", 4));
+  EXPECT_EQ(bytes.substr(8, 4), std::string("\x02\x00\x00\x00", 4));
   EXPECT_EQ(bytes.substr(12, 7), std::string("\x03\x00\x00\x00toy", 7));
+  EXPECT_EQ(bytes.substr(8 + 4 + 7 + 24 + 4 + 6 + 8, 4 + 8 + 7),
+            std::string("\x02\x00\x00\x00\x04\x00\x00\x00rate\x03\x00\x00\x00", 16) + "0.1");
   const std::string one = bytes.substr(bytes.size() - 24, 8);  // weight 0 = 1.0 = 0x3ff0...
   EXPECT_EQ(one, std::string("\x00\x00\x00\x00\x00\x00\xf0\x3f", 8));
+}
+
+// A version 1 checkpoint (no configurations) of the same layout otherwise: written by hand.
+std::string version_one_checkpoint(double weight0) {
+  std::string bytes = "DYSONCKP";
+  const auto integer = [&](std::uint64_t value, int size) {
+    for (int i = 0; i < size; ++i) bytes += static_cast<char>(value >> (8 * i) & 0xff);
+  };
+  integer(1, 4);
+  integer(3, 4);
+  bytes += "toy";
+  integer(5, 8);
+  integer(2, 8);
+  integer(std::bit_cast<std::uint64_t>(1.5), 8);
+  integer(1, 4);
+  integer(2, 4);
+  bytes += "k1";
+  integer(2, 8);
+  integer(std::bit_cast<std::uint64_t>(weight0), 8);
+  integer(0, 8);
+  std::uint64_t hash = 14695981039346656037ULL;  // FNV-1a 64
+  for (const char c : bytes) {
+    hash ^= static_cast<unsigned char>(c);
+    hash *= 1099511628211ULL;
+  }
+  integer(hash, 8);
+  return bytes;
+}
+
+// Version 1 files still load (names and sizes checked), with a warning that the configuration
+// could not be.
+TEST(Checkpoint, VersionOneLoadsWithWarning) {
+  ScratchDirectory dir;
+  const std::string path = dir.file("old.ckpt");
+  write_text(path, version_one_checkpoint(2.5));
+  TrainingToy network(2);
+  std::string warning;
+  EXPECT_EQ(load_checkpoint(path, network, &warning), (TrainingProgress{5, 2, 1.5}));
+  EXPECT_EQ(network.learner().weights()[0], 2.5);
+  EXPECT_NE(warning.find("format version 1, which records no learner configuration"),
+            std::string::npos)
+      << warning;
+  TrainingToy bigger(3);
+  EXPECT_NE(load_error(path, bigger).find("learner 'k1' has 2 weights there, but 3"),
+            std::string::npos);
 }
 
 // Every kind of damage is refused with a message naming the file and the problem, and leaves
@@ -141,8 +198,9 @@ TEST(Checkpoint, DamagedFilesAreRefused) {
   refused("empty.ckpt", "", "not a Dyson checkpoint");
   refused("text.ckpt", "time,x\n0,1\n", "not a Dyson checkpoint");
   std::string future = bytes;
-  future[8] = 2;
-  refused("future.ckpt", future, "format version 2; this simulator reads version 1 (it is newer)");
+  future[8] = 3;
+  refused("future.ckpt", future,
+          "format version 3; this simulator reads versions 1 to 2 (it is newer)");
   EXPECT_NE(load_error(dir.file("absent.ckpt"), saved).find("No such file or directory"),
             std::string::npos);
 }
@@ -171,6 +229,133 @@ TEST(Checkpoint, MismatchedNetworkIsRefused) {
   TrainingToy one_learner(4, "leg.k1");
   EXPECT_NE(load_error(path, one_learner).find("network 'toy' has 'leg.k1'"), std::string::npos)
       << load_error(path, one_learner);
+}
+
+// A network of one FOX unit, 'balance', built from a configuration.
+class FoxNetwork final : public LearnersOnly {
+ public:
+  explicit FoxNetwork(const fox::FoxConfig& config)
+      : unit_(std::make_unique<fox::FoxUnit>("balance", config)) {}
+  const char* name() const override { return "robot"; }
+  std::span<Learner* const> learners() override { return learners_; }
+  fox::FoxUnit& unit() { return *unit_; }
+
+ private:
+  std::unique_ptr<fox::FoxUnit> unit_;
+  std::array<Learner*, 1> learners_{unit_.get()};
+};
+
+fox::FoxConfig balance_config() {
+  fox::FoxConfig config;
+  config.inputs = {{-1.0, 1.0, 100}, {0.0, 2.0, 80}};
+  config.num_weights = 5000;
+  config.dt = 0.01;
+  config.time_constant = 0.4;
+  config.alpha2 = 0.005;
+  config.beta = 1e-5;
+  return config;
+}
+
+// Weights saved by a FOX unit load into one configured the same, bit-exactly.
+TEST(Checkpoint, SameFoxConfigurationLoads) {
+  ScratchDirectory dir;
+  const std::string path = dir.file("w.fox");
+  FoxNetwork saved(balance_config());
+  saved.unit().weights()[17] = 0.25;
+  saved.unit().weights()[4999] = -3.0;
+  save_checkpoint(path, saved, {3, 1, 2.0});
+  FoxNetwork loaded(balance_config());
+  EXPECT_EQ(load_error(path, loaded), "");
+  EXPECT_EQ(loaded.unit().weights()[17], 0.25);
+  EXPECT_EQ(loaded.unit().weights()[4999], -3.0);
+}
+
+// Each kind of difference in a FOX unit's configuration is refused, naming the learner and the
+// first setting that differs, with both values; the weights stay untouched.
+TEST(Checkpoint, OtherFoxConfigurationIsRefused) {
+  ScratchDirectory dir;
+  const std::string path = dir.file("w.fox");
+  FoxNetwork saved(balance_config());
+  saved.unit().weights()[0] = 1.0;
+  save_checkpoint(path, saved, {});
+  using Change = void (*)(fox::FoxConfig&);
+  const std::vector<std::pair<Change, std::string>> cases = {
+      {[](fox::FoxConfig& c) { c.num_association_units = 16; },
+       "n_a is 20 in the checkpoint, 16 in this network"},
+      {[](fox::FoxConfig& c) { c.seed = 7; }, "seed is 1 in the checkpoint, 7 in this network"},
+      {[](fox::FoxConfig& c) { c.inputs[1].resolution = 60; },
+       "input 2 is in [0, 2] / 80 in the checkpoint, in [0, 2] / 60 in this network"},
+      {[](fox::FoxConfig& c) { c.inputs[0].max = 2.0; },
+       "input 1 is in [-1, 1] / 100 in the checkpoint, in [-1, 2] / 100 in this network"},
+      {[](fox::FoxConfig& c) { c.inputs.pop_back(); },
+       "the number of inputs is 2 in the checkpoint, 1 in this network"},
+      {[](fox::FoxConfig& c) { c.num_weights = 4000; },
+       "weights is 5000 in the checkpoint, 4000 in this network"},
+      {[](fox::FoxConfig& c) { c.dt = 0.005; },
+       "the control period is 0.01 s in the checkpoint, 0.005 s in this network"},
+      {[](fox::FoxConfig& c) { c.time_constant = 0.5; },
+       "t_max is 0.4 s in the checkpoint, 0.5 s in this network"},
+      {[](fox::FoxConfig& c) { c.profile = fox::EligibilityProfile::first_order; },
+       "the eligibility is second order (t_max) in the checkpoint, first order (tau) in this "
+       "network"},
+      {[](fox::FoxConfig& c) { c.alpha2 = 0.01; },
+       "alpha2 is 0.005 in the checkpoint, 0.01 in this network"},
+      {[](fox::FoxConfig& c) { c.alpha1 = 0.2; },
+       "alpha1 is 5e-05 in the checkpoint, 0.2 in this network"},
+      {[](fox::FoxConfig& c) { c.beta = 0.0; },
+       "beta is 1e-05 in the checkpoint, 0 in this network"},
+      {[](fox::FoxConfig& c) { c.output_min = -2.0; }, "min is -inf in the checkpoint, -2 in this"},
+      {[](fox::FoxConfig& c) { c.output_max = 3.0; }, "max is inf in the checkpoint, 3 in this"},
+      {[](fox::FoxConfig& c) { c.gating = fox::FoxGating::error; },
+       "gate_error is false in the checkpoint, true in this network"},
+      {[](fox::FoxConfig& c) { c.gate_trigger = fox::FoxGateTrigger::rising_edge; },
+       "gate_edge is false in the checkpoint, true in this network"},
+      {[](fox::FoxConfig& c) { c.sample_and_hold = true; },
+       "hold is false in the checkpoint, true in this network"},
+      {[](fox::FoxConfig& c) {
+         c.displacements.assign(2, std::vector<int>(20));
+         for (auto& d : c.displacements) std::iota(d.begin(), d.end(), 0);
+       },
+       "displacements is drawn from the seed in the checkpoint, given (digest "},
+  };
+  for (const auto& [change, expected] : cases) {
+    fox::FoxConfig config = balance_config();
+    change(config);
+    FoxNetwork target(config);
+    const std::string message = load_error(path, target);
+    EXPECT_NE(message.find("checkpoint '" + path + "': learner 'balance': " + expected),
+              std::string::npos)
+        << message;
+    EXPECT_EQ(target.unit().weights()[0], 0.0) << expected;
+  }
+}
+
+// Any learner's configuration is compared: a value, a setting more or less.
+TEST(Checkpoint, OtherLearnerSettingsAreRefused) {
+  ScratchDirectory dir;
+  const std::string path = dir.file("toy.ckpt");
+  TrainingToy saved(2);
+  save_checkpoint(path, saved, {});
+  TrainingToy faster(2);
+  faster.learner().settings[0].value = "0.2";
+  EXPECT_NE(load_error(path, faster)
+                .find("learner 'k1': rate is 0.1 in the checkpoint, 0.2 in "
+                      "this network"),
+            std::string::npos)
+      << load_error(path, faster);
+  TrainingToy more(2);
+  more.learner().settings.push_back({"extra", "1"});
+  EXPECT_NE(
+      load_error(path, more).find("this network has extra = 1, which the checkpoint does not"),
+      std::string::npos)
+      << load_error(path, more);
+  TrainingToy fewer(2);
+  fewer.learner().settings.pop_back();
+  EXPECT_NE(load_error(path, fewer)
+                .find("the checkpoint has size = fixed, which this network does "
+                      "not"),
+            std::string::npos)
+      << load_error(path, fewer);
 }
 
 // A write that fails (the file-size limit, as a full disk) is a RunError naming the file, and
