@@ -13,10 +13,14 @@ namespace dyson::runtime {
 // One setting of a learner's configuration, both as DND writes them ("n_a", "20"; "input 1",
 // "in [-1, 1] / 100"). A checkpoint records them and loads only into a learner whose settings
 // are the same, text for text (numbers in their shortest round-trip form, so equal text is
-// equal value).
+// equal value). A `learning` setting says how the learner learns (its rates, eligibility,
+// gates), not what its weights mean: `--load` of weights into a learner that learns differently
+// (a user lowering a learning rate) is allowed with a warning; `--resume`, which continues the
+// very same run, still refuses it.
 struct LearnerSetting {
   std::string name;
   std::string value;
+  bool learning = false;
   bool operator==(const LearnerSetting&) const = default;
 };
 

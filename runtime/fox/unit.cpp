@@ -125,18 +125,20 @@ std::vector<LearnerSetting> FoxUnit::configuration() const {
     displacements = "given (digest " + std::to_string(hash) + ")";
   }
   settings.push_back({"displacements", displacements});
-  settings.push_back({"the control period", format_double(config_.dt) + " s"});
+  settings.push_back({"the control period", format_double(config_.dt) + " s", true});
   const bool second = config_.profile == EligibilityProfile::second_order;
-  settings.push_back({"the eligibility", second ? "second order (t_max)" : "first order (tau)"});
-  settings.push_back({second ? "t_max" : "tau", format_double(config_.time_constant) + " s"});
-  settings.push_back({"alpha2", format_double(config_.alpha2)});
-  settings.push_back({"alpha1", format_double(alpha1_)});
-  settings.push_back({"beta", format_double(config_.beta)});
+  settings.push_back(
+      {"the eligibility", second ? "second order (t_max)" : "first order (tau)", true});
+  settings.push_back({second ? "t_max" : "tau", format_double(config_.time_constant) + " s", true});
+  settings.push_back({"alpha2", format_double(config_.alpha2), true});
+  settings.push_back({"alpha1", format_double(alpha1_), true});
+  settings.push_back({"beta", format_double(config_.beta), true});
   settings.push_back({"min", format_double(config_.output_min)});
   settings.push_back({"max", format_double(config_.output_max)});
-  settings.push_back({"gate_error", yes_no(config_.gating == FoxGating::error)});
-  settings.push_back({"gate_edge", yes_no(config_.gate_trigger == FoxGateTrigger::rising_edge)});
-  settings.push_back({"hold", yes_no(config_.sample_and_hold)});
+  settings.push_back({"gate_error", yes_no(config_.gating == FoxGating::error), true});
+  settings.push_back(
+      {"gate_edge", yes_no(config_.gate_trigger == FoxGateTrigger::rising_edge), true});
+  settings.push_back({"hold", yes_no(config_.sample_and_hold), true});
   return settings;
 }
 

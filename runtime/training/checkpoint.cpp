@@ -94,9 +94,12 @@ class Decoder {
 }
 
 // The first setting in which two configurations differ, as a message ("n_a is 20 in the
-// checkpoint, 16 in this network"), or "" when they are the same.
+// checkpoint, 16 in this network"), or "" when they are the same. With `learning_changes`, a
+// differing learning setting (LearnerSetting::learning) is no difference: it is added to it
+// instead, one message each.
 std::string first_difference(const std::vector<LearnerSetting>& saved,
-                             const std::vector<LearnerSetting>& current) {
+                             const std::vector<LearnerSetting>& current,
+                             std::vector<std::string>* learning_changes) {
   const std::size_t common = std::min(saved.size(), current.size());
   for (std::size_t k = 0; k < common; ++k) {
     if (saved[k].name != current[k].name) {
@@ -104,8 +107,10 @@ std::string first_difference(const std::vector<LearnerSetting>& saved,
                          saved[k].value, current[k].name, current[k].value);
     }
     if (saved[k].value != current[k].value) {
-      return fmt::format("{} is {} in the checkpoint, {} in this network", saved[k].name,
-                         saved[k].value, current[k].value);
+      std::string message = fmt::format("{} is {} in the checkpoint, {} in this network",
+                                        saved[k].name, saved[k].value, current[k].value);
+      if (learning_changes == nullptr || !current[k].learning) return message;
+      learning_changes->push_back(std::move(message));
     }
   }
   if (saved.size() > common) {
@@ -182,7 +187,8 @@ void save_checkpoint(const std::string& path, Network& network, const TrainingPr
   }
 }
 
-TrainingProgress load_checkpoint(const std::string& path, Network& network, std::string* warning) {
+TrainingProgress load_checkpoint(const std::string& path, Network& network, std::string* warning,
+                                 bool weights_only) {
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     throw RunError(fmt::format("cannot read checkpoint '{}': {}", path, std::strerror(errno)));
@@ -254,13 +260,26 @@ TrainingProgress load_checkpoint(const std::string& path, Network& network, std:
                                list(names), network.name(), list(network_names)));
   }
   if (version >= 2) {
+    std::vector<std::string> changes;
     for (std::size_t i = 0; i < learners.size(); ++i) {
-      const std::string difference =
-          first_difference(configurations[i], learners[i]->configuration());
+      const std::size_t before = changes.size();
+      const std::string difference = first_difference(
+          configurations[i], learners[i]->configuration(), weights_only ? &changes : nullptr);
       if (!difference.empty()) {
         throw RunError(
             fmt::format("checkpoint '{}': learner '{}': {}", path, names[i], difference));
       }
+      for (std::size_t k = before; k < changes.size(); ++k) {
+        changes[k] = fmt::format("learner '{}': {}", names[i], changes[k]);
+      }
+    }
+    if (!changes.empty() && warning != nullptr) {
+      std::string joined;
+      for (const std::string& change : changes) joined += (joined.empty() ? "" : "; ") + change;
+      *warning = fmt::format(
+          "checkpoint '{}': the weights load, but they were learnt with other learning settings: "
+          "{}",
+          path, joined);
     }
   } else if (warning != nullptr && !learners.empty()) {
     *warning = fmt::format(

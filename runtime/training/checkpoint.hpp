@@ -51,8 +51,11 @@ void save_checkpoint(const std::string& path, Network& network, const TrainingPr
 
 // Checks `path` against `network` and, only if everything matches, copies the weights into the
 // network's learners. Returns the progress recorded in it. A version 1 checkpoint sets
-// `*warning` (if not null) to what could not be checked; otherwise it is left empty.
+// `*warning` (if not null) to what could not be checked. With `weights_only` (--load: the
+// weights, not the run, are taken over), learners that differ only in learning settings
+// (LearnerSetting::learning) load too, and `*warning` lists the differences; otherwise (--resume)
+// every setting must match. Otherwise `*warning` is left empty.
 TrainingProgress load_checkpoint(const std::string& path, Network& network,
-                                 std::string* warning = nullptr);
+                                 std::string* warning = nullptr, bool weights_only = false);
 
 }  // namespace dyson::runtime::training

@@ -276,7 +276,8 @@ TrainingResult run_training(Network& network, simulation::Simulator& simulator,
   const auto load = [&](const std::string& path, const char* option) {
     std::string warning;
     try {
-      const TrainingProgress loaded = load_checkpoint(path, network, &warning);
+      const bool weights_only = std::string_view(option) == "--load";
+      const TrainingProgress loaded = load_checkpoint(path, network, &warning, weights_only);
       if (!warning.empty() && !options.quiet) {
         std::fputs(fmt::format("warning: {}: {}\n", option, warning).c_str(), stderr);
       }

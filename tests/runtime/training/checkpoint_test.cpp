@@ -330,6 +330,36 @@ TEST(Checkpoint, OtherFoxConfigurationIsRefused) {
   }
 }
 
+// --load takes weights into a unit that learns differently (another rate, eligibility or gate)
+// with a warning that names each difference; what gives the weights their meaning (inputs, n_a,
+// the seed, the outputs' range) must still match. --resume (weights_only false) refuses both.
+TEST(Checkpoint, LoadOfWeightsAllowsOtherLearningSettingsWithAWarning) {
+  ScratchDirectory dir;
+  const std::string path = dir.file("w.fox");
+  FoxNetwork saved(balance_config());
+  saved.unit().weights()[3] = 0.5;
+  save_checkpoint(path, saved, {});
+  fox::FoxConfig slower = balance_config();
+  slower.alpha2 = 0.001;
+  slower.time_constant = 0.8;
+  FoxNetwork target(slower);
+  std::string warning;
+  EXPECT_NO_THROW(load_checkpoint(path, target, &warning, true));
+  EXPECT_EQ(target.unit().weights()[3], 0.5);
+  EXPECT_NE(warning.find("learner 'balance': t_max is 0.4 s in the checkpoint, 0.8 s in this "
+                         "network; learner 'balance': alpha2 is 0.005 in the checkpoint, 0.001 "
+                         "in this network"),
+            std::string::npos)
+      << warning;
+  FoxNetwork resumed(slower);
+  EXPECT_THROW(load_checkpoint(path, resumed, &warning, false), RunError);
+  fox::FoxConfig other = balance_config();
+  other.num_association_units = 16;
+  FoxNetwork structural(other);
+  EXPECT_THROW(load_checkpoint(path, structural, &warning, true), RunError);
+  EXPECT_EQ(structural.unit().weights()[3], 0.0);
+}
+
 // Any learner's configuration is compared: a value, a setting more or less.
 TEST(Checkpoint, OtherLearnerSettingsAreRefused) {
   ScratchDirectory dir;
