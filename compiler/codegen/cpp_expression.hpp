@@ -19,7 +19,6 @@ class CppExpression {
   std::string emit(const ir::Expr& e) const;
 
  private:
-  std::string emit(const ir::Expr& e, int context_precedence, bool right_side) const;
   std::string emit_ref(const ir::Expr& e) const;
 
   const CppNames& names_;

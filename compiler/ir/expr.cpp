@@ -40,6 +40,23 @@ std::string_view op_spelling(Op op) {
   return "?";
 }
 
+Expr::~Expr() {
+  if (operands.empty()) return;
+  std::vector<ExprPtr> pending = std::move(operands);
+  while (!pending.empty()) {
+    ExprPtr node = std::move(pending.back());
+    pending.pop_back();
+    // Only the last owner may take the operands away; every Expr is made by make_shared<Expr>,
+    // never as a const object, so the const_cast is sound (and nothing else can see the node).
+    if (node && node.use_count() == 1) {
+      auto& children = const_cast<Expr&>(*node).operands;
+      for (auto& c : children) pending.push_back(std::move(c));
+      children.clear();
+    }
+    // `node` is released here with no operands left, so its destructor returns at once.
+  }
+}
+
 namespace {
 std::shared_ptr<Expr> make(ExprKind kind, Type type, SourceLocation where) {
   auto e = std::make_shared<Expr>();

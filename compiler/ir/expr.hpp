@@ -100,6 +100,13 @@ struct Expr {
   Op op = Op::add;                    // unary, binary
   Function function = Function::sin;  // call
   std::vector<ExprPtr> operands;      // unary: 1, binary: 2, select: condition, then, else
+
+  Expr() = default;
+  Expr(const Expr&) = default;
+  Expr& operator=(const Expr&) = delete;
+  // Releases the operands with a worklist, not recursively, so that a chain of a million terms
+  // (a left-leaning tree a million levels deep) cannot overflow the stack when it is destroyed.
+  ~Expr();
 };
 
 bool is_unary(Op op);
@@ -118,25 +125,57 @@ ExprPtr binary(Op op, ExprPtr lhs, ExprPtr rhs, SourceLocation where);
 ExprPtr select(ExprPtr condition, ExprPtr if_true, ExprPtr if_false, SourceLocation where);
 ExprPtr call(Function function, std::vector<ExprPtr> arguments, SourceLocation where);
 
-// Rebuilds `e` with every reference replaced by `map(ref)` (which returns a new expression):
-// elaboration uses it to move module-level expressions into the flat network.
-template <typename Map>
-ExprPtr substitute(const ExprPtr& e, const Map& map);
-
-// Calls `visit(ref)` for every reference in `e`.
-template <typename Visit>
-void for_each_ref(const Expr& e, const Visit& visit) {
-  if (e.kind == ExprKind::ref) visit(e.ref);
-  for (const auto& o : e.operands) for_each_ref(*o, visit);
-}
-
+// Rebuilds `e` with every reference replaced by `map(ref, node)` (which returns a new
+// expression), calling `map` in left-to-right order; nodes without references below them are
+// copied too. Elaboration uses it to move module-level expressions into the flat network.
+// Iterative (an explicit stack), so that arbitrarily deep trees cannot overflow the stack.
 template <typename Map>
 ExprPtr substitute(const ExprPtr& e, const Map& map) {
-  if (e->kind == ExprKind::ref) return map(e->ref, *e);
-  if (e->operands.empty()) return e;
-  auto copy = std::make_shared<Expr>(*e);
-  for (auto& o : copy->operands) o = substitute(o, map);
-  return copy;
+  struct Pending {
+    std::shared_ptr<Expr> copy;
+    std::size_t next = 0;  // the operand to rebuild next
+  };
+  std::vector<Pending> stack;
+  ExprPtr result;
+  const ExprPtr* visit = &e;
+  for (;;) {
+    if (visit) {
+      const ExprPtr& node = *visit;
+      visit = nullptr;
+      if (node->kind == ExprKind::ref) {
+        result = map(node->ref, *node);
+      } else if (node->operands.empty()) {
+        result = node;
+      } else {
+        stack.push_back({std::make_shared<Expr>(*node), 0});
+        visit = &stack.back().copy->operands[0];
+        continue;
+      }
+    }
+    if (stack.empty()) return result;
+    Pending& top = stack.back();
+    top.copy->operands[top.next++] = std::move(result);
+    if (top.next < top.copy->operands.size()) {
+      // The copy still holds the original operand here, which is what gets rebuilt.
+      visit = &top.copy->operands[top.next];
+      continue;
+    }
+    result = std::move(top.copy);
+    stack.pop_back();
+  }
+}
+
+// Calls `visit(ref)` for every reference in `e`, in left-to-right order. Iterative.
+template <typename Visit>
+void for_each_ref(const Expr& e, const Visit& visit) {
+  std::vector<const Expr*> stack{&e};
+  while (!stack.empty()) {
+    const Expr* node = stack.back();
+    stack.pop_back();
+    if (node->kind == ExprKind::ref) visit(node->ref);
+    for (auto o = node->operands.rbegin(); o != node->operands.rend(); ++o)
+      stack.push_back(o->get());
+  }
 }
 
 }  // namespace dyson::compiler::ir

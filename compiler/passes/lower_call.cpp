@@ -387,24 +387,50 @@ class CallLowering {
     return total;
   }
 
-  // The value of a constant expression of numbers (no parameters), or nullopt.
-  static std::optional<double> fold(const ir::Expr& e) {
-    if (e.kind == ir::ExprKind::constant) return e.value;
-    if (e.kind == ir::ExprKind::unary && e.op == Op::negate) {
-      if (auto v = fold(*e.operands[0])) return -*v;
-    }
-    if (e.kind == ir::ExprKind::binary) {
-      const auto a = fold(*e.operands[0]), b = fold(*e.operands[1]);
-      if (!a || !b) return std::nullopt;
+  // The value of a constant expression of numbers (no parameters), or nullopt. Post-order
+  // over an explicit stack, so arbitrarily deep trees cannot overflow the stack.
+  static std::optional<double> fold(const ir::Expr& root) {
+    struct Visit {
+      const ir::Expr* e;
+      bool operands_done;
+    };
+    std::vector<Visit> stack{{&root, false}};
+    std::vector<double> values;
+    while (!stack.empty()) {
+      const Visit v = stack.back();
+      stack.pop_back();
+      const ir::Expr& e = *v.e;
+      if (e.kind == ir::ExprKind::constant) {
+        values.push_back(e.value);
+        continue;
+      }
+      const bool negation = e.kind == ir::ExprKind::unary && e.op == Op::negate;
+      const bool arithmetic =
+          e.kind == ir::ExprKind::binary &&
+          (e.op == Op::add || e.op == Op::subtract || e.op == Op::multiply || e.op == Op::divide);
+      if (!negation && !arithmetic) return std::nullopt;
+      if (!v.operands_done) {
+        stack.push_back({&e, true});
+        for (auto o = e.operands.rbegin(); o != e.operands.rend(); ++o) {
+          stack.push_back({o->get(), false});
+        }
+        continue;
+      }
+      if (negation) {
+        values.back() = -values.back();
+        continue;
+      }
+      const double b = values.back();
+      values.pop_back();
+      double& a = values.back();
       switch (e.op) {
-        case Op::add: return *a + *b;
-        case Op::subtract: return *a - *b;
-        case Op::multiply: return *a * *b;
-        case Op::divide: return *a / *b;
-        default: return std::nullopt;
+        case Op::add: a = a + b; break;
+        case Op::subtract: a = a - b; break;
+        case Op::multiply: a = a * b; break;
+        default: a = a / b; break;
       }
     }
-    return std::nullopt;
+    return values.back();
   }
 
   // lookup(x, [x0, x1, ...], [y0, y1, ...]): piecewise-linear interpolation over breakpoints

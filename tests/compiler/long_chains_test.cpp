@@ -1,0 +1,142 @@
+// Long flat input through every pass after the parser: a million-term chain of `+`, `*`, `and`
+// and `^` is a tree a million levels deep, and a hundred thousand signals in a chain are a
+// schedule a hundred thousand deep; lowering, elaboration, scheduling, both code generators,
+// the IR printer and the destructors must handle both without recursion (issue 12, class 1).
+// Everything runs on a 2 MiB stack, a quarter of the usual 8 MiB.
+#include "compiler/driver/compilation.hpp"
+
+#include <gtest/gtest.h>
+#include <pthread.h>
+
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+using dyson::compiler::Compilation;
+
+constexpr std::size_t kSmallStack = std::size_t{2} << 20;
+
+std::string repeated(const std::string& piece, int n) {
+  std::string out;
+  out.reserve(piece.size() * static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) out += piece;
+  return out;
+}
+
+// Runs `body` on a thread with a stack of `bytes`: a pass that recursed over the depth of the
+// input would overflow it.
+void on_small_stack(std::size_t bytes, const std::function<void()>& body) {
+  pthread_attr_t attributes;
+  ASSERT_EQ(pthread_attr_init(&attributes), 0);
+  ASSERT_EQ(pthread_attr_setstacksize(&attributes, bytes), 0);
+  pthread_t thread;
+  auto run = [](void* f) -> void* {
+    (*static_cast<const std::function<void()>*>(f))();
+    return nullptr;
+  };
+  ASSERT_EQ(pthread_create(&thread, &attributes, run, const_cast<std::function<void()>*>(&body)),
+            0);
+  pthread_join(thread, nullptr);
+  pthread_attr_destroy(&attributes);
+}
+
+struct Output {
+  std::string first_error;  // empty when check, emit and graph all succeeded
+  std::string cpp;
+  std::string dot;
+};
+
+// Loads, checks (which emits too), elaborates, emits C++ and the graph; everything, the
+// compilation's destruction included, on a small stack.
+Output compile_on_small_stack(const std::string& name, const std::string& text) {
+  const fs::path dir = fs::path(DYSON_TEST_WORK_DIR) / "long_chains";
+  fs::create_directories(dir);
+  const fs::path path = dir / name;
+  std::ofstream(path) << text;
+  Output out;
+  on_small_stack(kSmallStack, [&] {
+    Compilation c({dyson::compiler::default_library_path(), ""});
+    if (c.load(path) && c.check()) {
+      if (auto network = c.network()) {
+        out.cpp = c.emit(*network);
+        out.dot = c.emit_graph(*network);
+      }
+    }
+    const auto& all = c.diagnostics().all();
+    if (!all.empty()) out.first_error = dyson::compiler::format_diagnostic(all.front());
+    if (out.cpp.empty() && out.first_error.empty()) out.first_error = "no code";
+  });
+  return out;
+}
+
+std::string system_with(const std::string& expression, const std::string& type = "real") {
+  return "system S(a: real = 1) {\n  output x: " + type + " = " + expression + ";\n}\n";
+}
+
+// A million terms of each chain check and emit; the C++ keeps the chain's left-to-right
+// grouping without parentheses (and `^`, which groups from the right, as nested calls).
+TEST(LongChains, MillionTermChainsCheckAndEmit) {
+  const int n = 1000000;
+  struct Chain {
+    const char* name;
+    std::string text;
+    std::string emitted_start;
+  };
+  const std::vector<Chain> chains{
+      {"sum", system_with("a" + repeated(" + a", n - 1)), "x = a + a + a + a"},
+      {"product", system_with("a" + repeated(" * a", n - 1)), "x = a * a * a * a"},
+      {"and", system_with("a > 0" + repeated(" and a > 0", n - 1), "bool"),
+       "x = a > 0.0 && a > 0.0 && a > 0.0"},
+      {"power", system_with("a" + repeated(" ^ a", n - 1)),
+       "x = std::pow(a, std::pow(a, std::pow(a, "},
+  };
+  for (const auto& chain : chains) {
+    const Output out = compile_on_small_stack(std::string(chain.name) + ".dnd", chain.text);
+    EXPECT_EQ(out.first_error, "") << chain.name;
+    EXPECT_NE(out.cpp.find(chain.emitted_start), std::string::npos) << chain.name;
+    EXPECT_GT(out.cpp.size(), static_cast<std::size_t>(n) * 4) << chain.name;
+    EXPECT_NE(out.dot.find("digraph"), std::string::npos) << chain.name;
+  }
+}
+
+// A hundred thousand signals, each reading the one before, declared last to first so that the
+// schedule has to reverse them: check, emit and the graph succeed, in data-flow order.
+TEST(LongChains, HundredThousandSignalChainChecksEmitsAndGraphs) {
+  const int n = 100000;
+  std::string text =
+      "system S(a: real = 1) {\n  output y: real = s" + std::to_string(n - 1) + ";\n";
+  for (int i = n - 1; i > 0; --i) {
+    text += "  signal s" + std::to_string(i) + ": real = s" + std::to_string(i - 1) + " + 1;\n";
+  }
+  text += "  signal s0: real = a;\n}\n";
+  const Output out = compile_on_small_stack("signal_chain.dnd", text);
+  ASSERT_EQ(out.first_error, "");
+  const auto first = out.cpp.find("s1 = s0 + 1.0;");
+  const auto last = out.cpp.find("s99999 = s99998 + 1.0;");
+  ASSERT_NE(first, std::string::npos);
+  ASSERT_NE(last, std::string::npos);
+  EXPECT_LT(out.cpp.find("s0 = a;"), first);
+  EXPECT_LT(first, last);
+  EXPECT_NE(out.dot.find("digraph"), std::string::npos);
+  EXPECT_NE(out.dot.find("-> s"), std::string::npos);
+}
+
+// A loop through a hundred thousand signals is reported, once, on a small stack.
+TEST(LongChains, HundredThousandSignalLoopIsReported) {
+  const int n = 100000;
+  std::string text = "system S(a: real = 1) {\n  output y: real = s0;\n";
+  for (int i = 0; i < n; ++i) {
+    text +=
+        "  signal s" + std::to_string(i) + ": real = s" + std::to_string((i + 1) % n) + " + 1;\n";
+  }
+  text += "}\n";
+  const Output out = compile_on_small_stack("signal_loop.dnd", text);
+  EXPECT_NE(out.first_error.find("instantaneous loop"), std::string::npos)
+      << out.first_error.substr(0, 200);
+}
+
+}  // namespace
