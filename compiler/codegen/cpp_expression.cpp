@@ -1,6 +1,7 @@
 #include "compiler/codegen/cpp_expression.hpp"
 
 #include "compiler/diagnostics.hpp"
+#include "compiler/ir/text_walk.hpp"
 
 #include <charconv>
 #include <cmath>
@@ -92,108 +93,87 @@ std::string cpp_real_literal(double value) {
 }
 
 std::string CppExpression::emit(const ir::Expr& root) const {
-  // Top down with an explicit worklist, appending to one string: whether a node needs
-  // parentheses depends only on its own operator and its context, so it is known before its
-  // operands are printed. No recursion, so arbitrarily deep trees (a million-term sum is a
-  // left-leaning tree a million levels deep) cannot overflow the stack, and no text is copied
-  // from level to level.
-  struct Item {
-    const ir::Expr* e;  // an expression to print, or
-    const char* text;   // text to append as it is
-    int context;        // the precedence of the operator around `e`
-    bool right_side;    // `e` is that operator's right operand
-  };
-  auto piece = [](const char* text) { return Item{nullptr, text, 0, false}; };
-  auto operand = [](const ir::Expr& e, int context, bool right_side) {
-    return Item{&e, nullptr, context, right_side};
-  };
-  std::string out;
-  std::vector<Item> stack{operand(root, 0, false)};
-  std::vector<Item> parts;  // one node's pieces, in reading order
-  while (!stack.empty()) {
-    const Item item = stack.back();
-    stack.pop_back();
-    if (!item.e) {
-      out += item.text;
-      continue;
-    }
-    const ir::Expr& e = *item.e;
-    const auto needs = [&](int own) {
-      return own < item.context || (item.right_side && own == item.context);
-    };
-    parts.clear();
-    switch (e.kind) {
-      case ir::ExprKind::constant:
-        if (e.type == ir::Type::boolean) {
-          out += e.value != 0 ? "true" : "false";
-        } else if (e.value < 0 && needs(kUnary)) {
-          out += "(" + cpp_real_literal(e.value) + ")";
-        } else {
-          out += cpp_real_literal(e.value);
+  // Without recursion (ir/text_walk.hpp), so that arbitrarily deep trees can be printed.
+  using Piece = ir::TextPiece;
+  const auto piece = Piece::literal;
+  const auto operand = Piece::operand;
+  return ir::print_top_down(
+      root, [&](const Piece& item, std::string& out, std::vector<Piece>& parts) {
+        const ir::Expr& e = *item.e;
+        const auto needs = [&](int own) {
+          return own < item.context || (item.right_side && own == item.context);
+        };
+        switch (e.kind) {
+          case ir::ExprKind::constant:
+            if (e.type == ir::Type::boolean) {
+              out += e.value != 0 ? "true" : "false";
+            } else if (e.value < 0 && needs(kUnary)) {
+              out += "(" + cpp_real_literal(e.value) + ")";
+            } else {
+              out += cpp_real_literal(e.value);
+            }
+            return;
+          case ir::ExprKind::ref: out += emit_ref(e); return;
+          case ir::ExprKind::unary: {
+            // Unary operands print at the next level up, so "- -x" comes out as "-(-x)".
+            const bool wrap = needs(kUnary);
+            if (wrap) parts.push_back(piece("("));
+            parts.push_back(piece(cpp_operator(e.op)));
+            parts.push_back(operand(*e.operands[0], kUnary, true));
+            if (wrap) parts.push_back(piece(")"));
+            break;
+          }
+          case ir::ExprKind::binary: {
+            const auto& a = *e.operands[0];
+            const auto& b = *e.operands[1];
+            if (e.op == Op::modulo || e.op == Op::power) {
+              parts.push_back(piece(e.op == Op::modulo ? "std::fmod(" : "std::pow("));
+              parts.push_back(operand(a, 0, false));
+              parts.push_back(piece(", "));
+              parts.push_back(operand(b, 0, false));
+              parts.push_back(piece(")"));
+              break;
+            }
+            const int own = precedence(e.op);
+            // Comparisons do not chain in DND, and `and` inside `or` reads better bracketed: both
+            // get parentheses around such operands, as -Wparentheses would ask of hand-written
+            // code.
+            int operand_context = own;
+            if (ir::is_comparison(e.op)) operand_context = kAdditive;
+            if (e.op == Op::logical_or) operand_context = kAnd + 1;
+            const bool wrap = needs(own);
+            if (wrap) parts.push_back(piece("("));
+            parts.push_back(operand(a, operand_context, false));
+            parts.push_back(piece(" "));
+            parts.push_back(piece(cpp_operator(e.op)));
+            parts.push_back(piece(" "));
+            parts.push_back(operand(b, operand_context, true));
+            if (wrap) parts.push_back(piece(")"));
+            break;
+          }
+          case ir::ExprKind::select: {
+            const bool wrap = needs(kTernary);
+            if (wrap) parts.push_back(piece("("));
+            parts.push_back(operand(*e.operands[0], kTernary + 1, false));
+            parts.push_back(piece(" ? "));
+            parts.push_back(operand(*e.operands[1], kTernary + 1, false));
+            parts.push_back(piece(" : "));
+            parts.push_back(operand(*e.operands[2], kTernary + 1, false));
+            if (wrap) parts.push_back(piece(")"));
+            break;
+          }
+          case ir::ExprKind::call:
+            parts.push_back(piece(cpp_function(e.function)));
+            parts.push_back(piece("("));
+            for (std::size_t i = 0; i < e.operands.size(); ++i) {
+              if (i) parts.push_back(piece(", "));
+              parts.push_back(operand(*e.operands[i], 0, false));
+            }
+            parts.push_back(piece(")"));
+            break;
+          default: throw InternalError("unknown expression kind");
         }
-        continue;
-      case ir::ExprKind::ref: out += emit_ref(e); continue;
-      case ir::ExprKind::unary: {
-        // Unary operands print at the next level up, so "- -x" comes out as "-(-x)".
-        const bool wrap = needs(kUnary);
-        if (wrap) parts.push_back(piece("("));
-        parts.push_back(piece(cpp_operator(e.op)));
-        parts.push_back(operand(*e.operands[0], kUnary, true));
-        if (wrap) parts.push_back(piece(")"));
-        break;
-      }
-      case ir::ExprKind::binary: {
-        const auto& a = *e.operands[0];
-        const auto& b = *e.operands[1];
-        if (e.op == Op::modulo || e.op == Op::power) {
-          parts.push_back(piece(e.op == Op::modulo ? "std::fmod(" : "std::pow("));
-          parts.push_back(operand(a, 0, false));
-          parts.push_back(piece(", "));
-          parts.push_back(operand(b, 0, false));
-          parts.push_back(piece(")"));
-          break;
-        }
-        const int own = precedence(e.op);
-        // Comparisons do not chain in DND, and `and` inside `or` reads better bracketed: both
-        // get parentheses around such operands, as -Wparentheses would ask of hand-written code.
-        int operand_context = own;
-        if (ir::is_comparison(e.op)) operand_context = kAdditive;
-        if (e.op == Op::logical_or) operand_context = kAnd + 1;
-        const bool wrap = needs(own);
-        if (wrap) parts.push_back(piece("("));
-        parts.push_back(operand(a, operand_context, false));
-        parts.push_back(piece(" "));
-        parts.push_back(piece(cpp_operator(e.op)));
-        parts.push_back(piece(" "));
-        parts.push_back(operand(b, operand_context, true));
-        if (wrap) parts.push_back(piece(")"));
-        break;
-      }
-      case ir::ExprKind::select: {
-        const bool wrap = needs(kTernary);
-        if (wrap) parts.push_back(piece("("));
-        parts.push_back(operand(*e.operands[0], kTernary + 1, false));
-        parts.push_back(piece(" ? "));
-        parts.push_back(operand(*e.operands[1], kTernary + 1, false));
-        parts.push_back(piece(" : "));
-        parts.push_back(operand(*e.operands[2], kTernary + 1, false));
-        if (wrap) parts.push_back(piece(")"));
-        break;
-      }
-      case ir::ExprKind::call:
-        parts.push_back(piece(cpp_function(e.function)));
-        parts.push_back(piece("("));
-        for (std::size_t i = 0; i < e.operands.size(); ++i) {
-          if (i) parts.push_back(piece(", "));
-          parts.push_back(operand(*e.operands[i], 0, false));
-        }
-        parts.push_back(piece(")"));
-        break;
-      default: throw InternalError("unknown expression kind");
-    }
-    stack.insert(stack.end(), parts.rbegin(), parts.rend());
-  }
-  return out;
+      });
 }
 
 std::string CppExpression::emit_ref(const ir::Expr& e) const {

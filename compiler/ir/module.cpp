@@ -16,6 +16,18 @@ std::span<const char* const> initial_settings(JointKind kind) {
 }
 
 int Module::find_signal(std::string_view n) const {
+  if (indexed_signals_ > signals.size()) {
+    signal_index_.clear();
+    indexed_signals_ = 0;
+  }
+  for (; indexed_signals_ < signals.size(); ++indexed_signals_) {
+    // The first signal of a name wins, as a search in declaration order would find it.
+    signal_index_.emplace(signals[indexed_signals_].name, static_cast<int>(indexed_signals_));
+  }
+  const auto it = signal_index_.find(std::string(n));
+  if (it == signal_index_.end()) return -1;
+  if (signals[static_cast<std::size_t>(it->second)].name == n) return it->second;
+  // Renamed since it was indexed (nothing does that today): search in declaration order.
   for (std::size_t i = 0; i < signals.size(); ++i) {
     if (signals[i].name == n) return static_cast<int>(i);
   }

@@ -7,6 +7,7 @@
 #include <memory>
 #include <span>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 namespace dyson::compiler::ir {
@@ -170,6 +171,12 @@ struct Module {
   const VectorSignal* find_vector(std::string_view n) const;
   const VectorSignal* vector_of(int signal) const;  // the vector a signal is an element of
   std::vector<int> inputs() const;                  // signal indices, in declaration order
+
+ private:
+  // find_signal's index by name, brought up to date with `signals` on each call (lowering only
+  // ever appends signals), so that a module of a hundred thousand signals lowers in linear time.
+  mutable std::unordered_map<std::string, int> signal_index_;
+  mutable std::size_t indexed_signals_ = 0;
 };
 
 // A file-level `const`: a named constant expression (of constants), visible in every module.

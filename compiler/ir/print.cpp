@@ -1,6 +1,7 @@
 #include "compiler/ir/print.hpp"
 
 #include "compiler/diagnostics.hpp"
+#include "compiler/ir/text_walk.hpp"
 
 #include <charconv>
 #include <vector>
@@ -63,72 +64,54 @@ class Printer {
  public:
   explicit Printer(const Network& network) : network_(network) {}
 
-  // Top down with an explicit worklist, appending to one string (whether a node is bracketed
-  // depends only on its own precedence and its context), so arbitrarily deep trees cannot
-  // overflow the stack.
+  // Without recursion (ir/text_walk.hpp), so that arbitrarily deep trees can be printed.
   std::string print(const Expr& root) const {
-    struct Item {
-      const Expr* e;     // an expression to print, or
-      const char* text;  // text to append as it is
-      int context;       // the precedence `e` must reach to go without parentheses
-    };
-    auto piece = [](const char* text) { return Item{nullptr, text, 0}; };
-    auto operand = [](const Expr& e, int context) { return Item{&e, nullptr, context}; };
-    std::string out;
-    std::vector<Item> stack{operand(root, 0)};
-    std::vector<Item> parts;  // one node's pieces, in reading order
-    while (!stack.empty()) {
-      const Item item = stack.back();
-      stack.pop_back();
-      if (!item.e) {
-        out += item.text;
-        continue;
-      }
-      const Expr& e = *item.e;
-      const int own = precedence(e);
-      const bool wrap = own < item.context;
-      parts.clear();
-      if (wrap) parts.push_back(piece("("));
-      switch (e.kind) {
-        case ExprKind::constant:
-        case ExprKind::ref:
-          out += wrap ? "(" : "";
-          out += e.kind == ExprKind::constant ? constant(e) : name(e.ref);
-          out += wrap ? ")" : "";
-          continue;
-        case ExprKind::unary:
-          parts.push_back(piece(e.op == Op::logical_not ? "not " : "-"));
-          parts.push_back(operand(*e.operands[0], e.op == Op::logical_not ? own : own + 1));
-          break;
-        case ExprKind::binary:
-          parts.push_back(operand(*e.operands[0], own));
-          parts.push_back(piece(" "));
-          parts.push_back(piece(op_spelling(e.op).data()));
-          parts.push_back(piece(" "));
-          parts.push_back(operand(*e.operands[1], own + 1));
-          break;
-        case ExprKind::select:
-          parts.push_back(piece("if "));
-          parts.push_back(operand(*e.operands[0], 0));
-          parts.push_back(piece(" then "));
-          parts.push_back(operand(*e.operands[1], 0));
-          parts.push_back(piece(" else "));
-          parts.push_back(operand(*e.operands[2], 0));
-          break;
-        case ExprKind::call:
-          parts.push_back(piece(function_name(e.function)));
-          parts.push_back(piece("("));
-          for (std::size_t i = 0; i < e.operands.size(); ++i) {
-            if (i) parts.push_back(piece(", "));
-            parts.push_back(operand(*e.operands[i], 0));
+    const auto piece = TextPiece::literal;
+    const auto operand = [](const Expr& e, int context) { return TextPiece::operand(e, context); };
+    return print_top_down(
+        root, [&](const TextPiece& item, std::string& out, std::vector<TextPiece>& parts) {
+          const Expr& e = *item.e;
+          const int own = precedence(e);
+          const bool wrap = own < item.context;
+          if (wrap) parts.push_back(piece("("));
+          switch (e.kind) {
+            case ExprKind::constant:
+            case ExprKind::ref:
+              out += wrap ? "(" : "";
+              out += e.kind == ExprKind::constant ? constant(e) : name(e.ref);
+              out += wrap ? ")" : "";
+              return;
+            case ExprKind::unary:
+              parts.push_back(piece(e.op == Op::logical_not ? "not " : "-"));
+              parts.push_back(operand(*e.operands[0], e.op == Op::logical_not ? own : own + 1));
+              break;
+            case ExprKind::binary:
+              parts.push_back(operand(*e.operands[0], own));
+              parts.push_back(piece(" "));
+              parts.push_back(piece(op_spelling(e.op).data()));
+              parts.push_back(piece(" "));
+              parts.push_back(operand(*e.operands[1], own + 1));
+              break;
+            case ExprKind::select:
+              parts.push_back(piece("if "));
+              parts.push_back(operand(*e.operands[0], 0));
+              parts.push_back(piece(" then "));
+              parts.push_back(operand(*e.operands[1], 0));
+              parts.push_back(piece(" else "));
+              parts.push_back(operand(*e.operands[2], 0));
+              break;
+            case ExprKind::call:
+              parts.push_back(piece(function_name(e.function)));
+              parts.push_back(piece("("));
+              for (std::size_t i = 0; i < e.operands.size(); ++i) {
+                if (i) parts.push_back(piece(", "));
+                parts.push_back(operand(*e.operands[i], 0));
+              }
+              parts.push_back(piece(")"));
+              break;
           }
-          parts.push_back(piece(")"));
-          break;
-      }
-      if (wrap) parts.push_back(piece(")"));
-      stack.insert(stack.end(), parts.rbegin(), parts.rend());
-    }
-    return out;
+          if (wrap) parts.push_back(piece(")"));
+        });
   }
 
  private:

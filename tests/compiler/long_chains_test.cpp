@@ -4,9 +4,9 @@
 // the IR printer and the destructors must handle both without recursion (issue 12, class 1).
 // Everything runs on a 2 MiB stack, a quarter of the usual 8 MiB.
 #include "compiler/driver/compilation.hpp"
+#include "tests/compiler/small_stack.hpp"
 
 #include <gtest/gtest.h>
-#include <pthread.h>
 
 #include <filesystem>
 #include <fstream>
@@ -17,31 +17,15 @@ namespace {
 
 namespace fs = std::filesystem;
 using dyson::compiler::Compilation;
+using dyson::compiler::testing::on_small_stack;
 
-constexpr std::size_t kSmallStack = std::size_t{2} << 20;
+using dyson::compiler::testing::kSmallStack;
 
 std::string repeated(const std::string& piece, int n) {
   std::string out;
   out.reserve(piece.size() * static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) out += piece;
   return out;
-}
-
-// Runs `body` on a thread with a stack of `bytes`: a pass that recursed over the depth of the
-// input would overflow it.
-void on_small_stack(std::size_t bytes, const std::function<void()>& body) {
-  pthread_attr_t attributes;
-  ASSERT_EQ(pthread_attr_init(&attributes), 0);
-  ASSERT_EQ(pthread_attr_setstacksize(&attributes, bytes), 0);
-  pthread_t thread;
-  auto run = [](void* f) -> void* {
-    (*static_cast<const std::function<void()>*>(f))();
-    return nullptr;
-  };
-  ASSERT_EQ(pthread_create(&thread, &attributes, run, const_cast<std::function<void()>*>(&body)),
-            0);
-  pthread_join(thread, nullptr);
-  pthread_attr_destroy(&attributes);
 }
 
 struct Output {

@@ -4,9 +4,9 @@
 #include "compiler/parser/grammar.hpp"
 
 #include "compiler/driver/compilation.hpp"
+#include "tests/compiler/small_stack.hpp"
 
 #include <gtest/gtest.h>
-#include <pthread.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -22,6 +22,7 @@ using dyson::compiler::parser::kNestingLimit;
 using dyson::compiler::parser::kSourceSizeLimit;
 using dyson::compiler::parser::parse;
 using dyson::compiler::parser::ParseResult;
+using dyson::compiler::testing::on_small_stack;
 
 const std::string kPrefix = "system S(a: real = 1) {\n  output x: real = ";
 
@@ -64,23 +65,6 @@ std::string compile_text(const std::string& name, const std::string& text) {
   }
   const auto& all = c.diagnostics().all();
   return all.empty() ? std::string() : dyson::compiler::format_diagnostic(all.front());
-}
-
-// Runs `body` on a thread with a stack of `bytes`: a parse that recursed past its bound would
-// overflow it.
-void on_small_stack(std::size_t bytes, const std::function<void()>& body) {
-  pthread_attr_t attributes;
-  ASSERT_EQ(pthread_attr_init(&attributes), 0);
-  ASSERT_EQ(pthread_attr_setstacksize(&attributes, bytes), 0);
-  pthread_t thread;
-  auto run = [](void* f) -> void* {
-    (*static_cast<const std::function<void()>*>(f))();
-    return nullptr;
-  };
-  ASSERT_EQ(pthread_create(&thread, &attributes, run, const_cast<std::function<void()>*>(&body)),
-            0);
-  pthread_join(thread, nullptr);
-  pthread_attr_destroy(&attributes);
 }
 
 // At the limit, each kind of nesting parses, checks and emits.
