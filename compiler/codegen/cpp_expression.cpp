@@ -3,8 +3,10 @@
 #include "compiler/diagnostics.hpp"
 #include "compiler/ir/text_walk.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <unordered_map>
 #include <vector>
 
 namespace dyson::compiler::codegen {
@@ -93,6 +95,57 @@ std::string cpp_real_literal(double value) {
 }
 
 std::string CppExpression::emit(const ir::Expr& root) const {
+  // g++ recurses over an expression's depth and crashes on a sum of 100,000 terms written out
+  // as one expression. A tree deeper than kSplitDepth is therefore cut, bottom up, into
+  // temporaries of at most that depth in an immediately called lambda:
+  //   [&] { const volatile auto t0 = a + ... + a; const volatile auto t1 = t0 + ... + a;
+  //         return t1 + ... + a; }()
+  // `auto` keeps each part's C++ type, so values, and the order in which floating-point
+  // operations happen, are exactly those of the single expression. `volatile` keeps g++'s
+  // optimiser from joining the parts back into one chain of SSA definitions, which crashes it
+  // at -O2 as the single expression does. Only parts that are always evaluated are cut out,
+  // never an operand that && || ?: may skip. Shallower trees, all hand-written ones, print as
+  // one expression.
+  constexpr int kSplitDepth = 200;
+  struct Visit {
+    const ir::Expr* e;
+    bool conditional;  // under an operand that && || ?: may skip
+    std::size_t next = 0;
+    int height = 0;  // of the operands seen so far, cut-out parts counting as leaves
+  };
+  std::unordered_map<const ir::Expr*, std::string> names;
+  std::string statements;
+  std::vector<Visit> stack{{&root, false}};
+  int child_height = 0;
+  while (!stack.empty()) {
+    Visit& top = stack.back();
+    if (top.next > 0) top.height = std::max(top.height, child_height);
+    if (top.next < top.e->operands.size() && !names.count(top.e)) {
+      const std::size_t k = top.next++;
+      const bool skippable =
+          (top.e->kind == ir::ExprKind::binary &&
+           (top.e->op == Op::logical_and || top.e->op == Op::logical_or) && k == 1) ||
+          (top.e->kind == ir::ExprKind::select && k > 0);
+      const ir::Expr* child = top.e->operands[k].get();
+      stack.push_back({child, top.conditional || skippable});
+      continue;
+    }
+    const Visit done = top;
+    stack.pop_back();
+    child_height = names.count(done.e) ? 0 : done.height + 1;
+    if (child_height >= kSplitDepth && !done.conditional && !stack.empty()) {
+      const std::string name = "t" + std::to_string(names.size());
+      statements += "const volatile auto " + name + " = " + emit_tree(*done.e, names) + "; ";
+      names.emplace(done.e, name);
+      child_height = 0;
+    }
+  }
+  if (names.empty()) return emit_tree(root, names);
+  return "[&] { " + statements + "return " + emit_tree(root, names) + "; }()";
+}
+
+std::string CppExpression::emit_tree(
+    const ir::Expr& root, const std::unordered_map<const ir::Expr*, std::string>& names) const {
   // Without recursion (ir/text_walk.hpp), so that arbitrarily deep trees can be printed.
   using Piece = ir::TextPiece;
   const auto piece = Piece::literal;
@@ -100,6 +153,12 @@ std::string CppExpression::emit(const ir::Expr& root) const {
   return ir::print_top_down(
       root, [&](const Piece& item, std::string& out, std::vector<Piece>& parts) {
         const ir::Expr& e = *item.e;
+        if (&e != &root) {
+          if (const auto named = names.find(&e); named != names.end()) {
+            out += named->second;
+            return;
+          }
+        }
         const auto needs = [&](int own) {
           return own < item.context || (item.right_side && own == item.context);
         };

@@ -5,6 +5,7 @@
 #include "compiler/ir/expr.hpp"
 
 #include <string>
+#include <unordered_map>
 
 namespace dyson::compiler::codegen {
 
@@ -19,6 +20,9 @@ class CppExpression {
   std::string emit(const ir::Expr& e) const;
 
  private:
+  // `e` with the subtrees in `names` (not `e` itself) printed as those names.
+  std::string emit_tree(const ir::Expr& e,
+                        const std::unordered_map<const ir::Expr*, std::string>& names) const;
   std::string emit_ref(const ir::Expr& e) const;
 
   const CppNames& names_;

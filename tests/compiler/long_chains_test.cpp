@@ -62,7 +62,8 @@ std::string system_with(const std::string& expression, const std::string& type =
 }
 
 // A million terms of each chain check and emit; the C++ keeps the chain's left-to-right
-// grouping without parentheses (and `^`, which groups from the right, as nested calls).
+// grouping without parentheses (and `^`, which groups from the right, as nested calls), cut
+// into temporaries a few hundred levels deep so that g++ can compile it.
 TEST(LongChains, MillionTermChainsCheckAndEmit) {
   const int n = 1000000;
   struct Chain {
@@ -71,17 +72,19 @@ TEST(LongChains, MillionTermChainsCheckAndEmit) {
     std::string emitted_start;
   };
   const std::vector<Chain> chains{
-      {"sum", system_with("a" + repeated(" + a", n - 1)), "x = a + a + a + a"},
-      {"product", system_with("a" + repeated(" * a", n - 1)), "x = a * a * a * a"},
+      {"sum", system_with("a" + repeated(" + a", n - 1)), "t0 = a + a + a + a"},
+      {"product", system_with("a" + repeated(" * a", n - 1)), "t0 = a * a * a * a"},
       {"and", system_with("a > 0" + repeated(" and a > 0", n - 1), "bool"),
-       "x = a > 0.0 && a > 0.0 && a > 0.0"},
-      {"power", system_with("a" + repeated(" ^ a", n - 1)),
-       "x = std::pow(a, std::pow(a, std::pow(a, "},
+       "t0 = a > 0.0 && a > 0.0 && a > 0.0"},
+      {"power", system_with("a" + repeated(" ^ a", n - 1)), "t0 = std::pow(a, std::pow(a, "},
   };
   for (const auto& chain : chains) {
     const Output out = compile_on_small_stack(std::string(chain.name) + ".dnd", chain.text);
     EXPECT_EQ(out.first_error, "") << chain.name;
-    EXPECT_NE(out.cpp.find(chain.emitted_start), std::string::npos) << chain.name;
+    EXPECT_NE(out.cpp.find("x = [&] { const volatile auto " + chain.emitted_start),
+              std::string::npos)
+        << chain.name;
+    EXPECT_NE(out.cpp.find("t4000 = "), std::string::npos) << chain.name;
     EXPECT_GT(out.cpp.size(), static_cast<std::size_t>(n) * 4) << chain.name;
     EXPECT_NE(out.dot.find("digraph"), std::string::npos) << chain.name;
   }
