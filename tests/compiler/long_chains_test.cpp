@@ -4,10 +4,13 @@
 // the IR printer and the destructors must handle both without recursion (issue 12, class 1).
 // Everything runs on a 2 MiB stack, a quarter of the usual 8 MiB.
 #include "compiler/driver/compilation.hpp"
+#include "compiler/driver/simulator_build.hpp"
 #include "tests/compiler/small_stack.hpp"
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -88,6 +91,25 @@ TEST(LongChains, MillionTermChainsCheckAndEmit) {
     EXPECT_GT(out.cpp.size(), static_cast<std::size_t>(n) * 4) << chain.name;
     EXPECT_NE(out.dot.find("digraph"), std::string::npos) << chain.name;
   }
+}
+
+// g++ compiles the C++ of a 100,000-term sum, and the simulator adds left to right as the
+// DND reads: 0.1 added 100,000 times in that order is 10000.000000018848, not 10000.
+TEST(LongChains, HundredThousandTermSumBuildsAndAddsLeftToRight) {
+  const int n = 100000;
+  const Output out =
+      compile_on_small_stack("sum_build.dnd", system_with("a" + repeated(" + a", n - 1)));
+  ASSERT_EQ(out.first_error, "");
+  ASSERT_EQ(setenv("DYSON_CACHE_DIR", DYSON_TEST_CACHE_DIR, 1), 0);
+  const auto build = dyson::compiler::build_simulator(out.cpp, "S");
+  const std::string command = build.executable.string() + " --until 0.001 --set a=0.1 2>&1";
+  std::string printed;
+  if (FILE* pipe = popen(command.c_str(), "r")) {
+    char buffer[4096];
+    while (std::fgets(buffer, sizeof buffer, pipe)) printed += buffer;
+    EXPECT_EQ(pclose(pipe), 0) << printed;
+  }
+  EXPECT_NE(printed.find("x = 10000.000000018848"), std::string::npos) << printed;
 }
 
 // A hundred thousand signals, each reading the one before, declared last to first so that the
