@@ -8,6 +8,16 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
+# Sanitize: AddressSanitizer + UndefinedBehaviorSanitizer on all of Dyson's code, any UB fatal
+# (`BUILD_TYPE=Sanitize bash scripts/test.sh` builds it in build-sanitize/ and runs the suite).
+# Simulators that `dyson build` compiles get the same -fsanitize flags (compiler/CMakeLists.txt).
+set(DYSON_SANITIZER_FLAGS -fsanitize=address,undefined -fno-omit-frame-pointer
+                          -fno-sanitize-recover=undefined)
+string(JOIN " " sanitizer_flags ${DYSON_SANITIZER_FLAGS})
+set(CMAKE_CXX_FLAGS_SANITIZE "-O1 -g ${sanitizer_flags}" CACHE STRING "" FORCE)
+foreach(kind EXE SHARED MODULE)
+  set(CMAKE_${kind}_LINKER_FLAGS_SANITIZE "${sanitizer_flags}" CACHE STRING "" FORCE)
+endforeach()
 # Part libraries are shared so that `dyson build` links a simulator in a fraction of a second.
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 set(CMAKE_BUILD_RPATH_USE_ORIGIN OFF)

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian packages Dyson needs (only those missing), then configures and builds it
-# (CMake, Ninja, Release unless BUILD_TYPE says otherwise) in ./build. MuJoCo is for the tests
+# (CMake, Ninja, Release unless BUILD_TYPE says otherwise) in ./build; BUILD_TYPE=Sanitize
+# (AddressSanitizer + UBSan, no benchmarks) builds in ./build-sanitize instead. MuJoCo is for the tests
 # and benchmarks only (a second engine to check the dynamics against); Graphviz draws
 # `dyson graph`; gnuplot the quick start's plot; Chromium and ffmpeg render `dyson movie` (and
 # run the viewer's browser tests); Node.js bundles the viewer from viewer/package-lock.json.
@@ -39,5 +40,11 @@ if [ "$(cat "$root/viewer/node_modules/.dyson-lock-sha256" 2>/dev/null)" != "$lo
   echo "$lock_sum" > "$root/viewer/node_modules/.dyson-lock-sha256"
 fi
 
-cmake -S "$root" -B "$root/build" -G Ninja -DCMAKE_BUILD_TYPE="${BUILD_TYPE:-Release}"
-cmake --build "$root/build" -j "$(nproc)"
+build_dir="$root/build"
+extra=()
+if [ "${BUILD_TYPE:-}" = Sanitize ]; then
+  build_dir="$root/build-sanitize"
+  extra=(-DDYSON_BUILD_BENCHMARKS=OFF)
+fi
+cmake -S "$root" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE="${BUILD_TYPE:-Release}" "${extra[@]}"
+cmake --build "$build_dir" -j "$(nproc)"

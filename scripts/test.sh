@@ -1,7 +1,14 @@
 #!/usr/bin/env bash
 # Sets up and builds Dyson, then runs the whole test suite (CTest + GoogleTest).
-# Exits non-zero on any failure.
+# Exits non-zero on any failure. BUILD_TYPE=Sanitize runs it under AddressSanitizer and
+# UndefinedBehaviorSanitizer, built in build-sanitize/ (scripts/setup.sh).
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 "$root/scripts/setup.sh"
-ctest --test-dir "$root/build" --output-on-failure -j "$(nproc)"
+build_dir="$root/build"
+if [ "${BUILD_TYPE:-}" = Sanitize ]; then
+  build_dir="$root/build-sanitize"
+  export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1}"
+  export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1}"
+fi
+ctest --test-dir "$build_dir" --output-on-failure -j "$(nproc)"

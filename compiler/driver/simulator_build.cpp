@@ -57,6 +57,7 @@ std::vector<std::string> compiler_and_flags() {
   } else {
     cmd.insert(cmd.end(), std::begin(kGeneratedCodeFlags), std::end(kGeneratedCodeFlags));
   }
+  cmd.insert(cmd.end(), kSanitizerFlags.begin(), kSanitizerFlags.end());
   cmd.insert(cmd.end(), {"-w",  // generated code is Dyson's responsibility, not the user's
                          "-I" + std::string(kSourceRoot)});
   return cmd;
@@ -85,6 +86,7 @@ std::vector<std::vector<std::string>> build_commands(const fs::path& source, std
   }
   const char* cxx = std::getenv("DYSON_CXX");
   std::vector<std::string> link{cxx && *cxx ? cxx : kCxxCompiler};
+  link.insert(link.end(), kSanitizerFlags.begin(), kSanitizerFlags.end());
   for (std::size_t k = 0; k < sections; ++k) {
     const fs::path object = output.parent_path() / ("section" + std::to_string(k) + object_suffix);
     auto cmd = compiler_and_flags();
@@ -118,7 +120,8 @@ SimulatorBuild build_simulator(const std::string& cpp, const std::string& system
   std::error_code absolute_ec;
   fs::path dir = fs::absolute(cache_directory(), absolute_ec);
   if (absolute_ec) dir = cache_directory();
-  // The key covers everything the executable depends on: the code, the command, the libraries.
+  // The key covers everything the executable depends on: the code, the commands (so the
+  // compiler, its flags and kSanitizerFlags), the libraries.
   std::string key_text = cpp;
   // (append, not operator+: g++ 12 reports a false -Wrestrict on the latter at -O3)
   const std::size_t sections = codegen::section_count(cpp);
