@@ -18,6 +18,12 @@ void put(std::byte* at, T value) {
   std::memcpy(at, &value, sizeof value);
 }
 
+// The floats of `values` at `at`; none for an empty vector, whose data() may be null (which
+// memcpy must not be given, even for zero bytes: a plant without contact points).
+void put_floats(std::byte* at, const std::vector<float>& values) {
+  if (!values.empty()) std::memcpy(at, values.data(), sizeof(float) * values.size());
+}
+
 std::unique_ptr<SignalDrivenModel> display_model(const RecorderSettings& settings,
                                                  const Network& network,
                                                  const plant::PlantModel* plant) {
@@ -146,13 +152,13 @@ void Recorder::write_frame(double t, std::span<const double> x) {
   if (plant_ != nullptr) {
     const double* q = x.data() + network_states_;
     plant_->record_frame(q, q + nq_, bodies_.data(), contacts_.data());
-    std::memcpy(frame + FrameLayout::poses_offset, bodies_.data(), 4 * bodies_.size());
-    std::memcpy(frame + layout_.contacts_offset(), contacts_.data(), 4 * contacts_.size());
+    put_floats(frame + FrameLayout::poses_offset, bodies_);
+    put_floats(frame + layout_.contacts_offset(), contacts_);
     std::byte* positions = frame + layout_.positions_offset();
     for (std::size_t i = 0; i < nq_; ++i) put(positions + 4 * i, static_cast<float>(q[i]));
   } else if (display_) {
     display_->pose(display_q_.data(), bodies_.data());
-    std::memcpy(frame + FrameLayout::poses_offset, bodies_.data(), 4 * bodies_.size());
+    put_floats(frame + FrameLayout::poses_offset, bodies_);
     std::byte* positions = frame + layout_.positions_offset();
     for (std::size_t i = 0; i < display_q_.size(); ++i) {
       put(positions + 4 * i, static_cast<float>(display_q_[i]));

@@ -10,7 +10,12 @@
 
 namespace dyson::compiler::testing {
 
+#if defined(__SANITIZE_ADDRESS__)
+// AddressSanitizer's redzones make frames about three times larger: the same depth, in proportion.
+constexpr std::size_t kSmallStack = std::size_t{6} << 20;
+#else
 constexpr std::size_t kSmallStack = std::size_t{2} << 20;  // a quarter of the usual 8 MiB
+#endif
 
 inline void on_small_stack(std::size_t bytes, const std::function<void()>& body) {
   pthread_attr_t attributes;

@@ -2,7 +2,8 @@
 // allocation_counter.cpp interposes malloc and friends (glibc's __libc_* entry points do the real
 // work) for the whole test executable: Eigen's dynamic storage goes through std::malloc, not
 // operator new, and libstdc++'s operator new ends in malloc too, so both routes are seen, also
-// from inside libdyson_dynamics. Only one interposer may exist per executable: link this file
+// from inside libdyson_dynamics (under AddressSanitizer, which owns malloc, ASan's allocation
+// hooks count the same calls). Only one interposer may exist per executable: link this file
 // pair once and use AllocationCounter from every test that needs it.
 #pragma once
 

@@ -43,7 +43,10 @@ void write_body(const Model& model, const std::vector<std::vector<int>>& childre
   const Body& body = model.bodies[i];
   // X_tree = jointframe_X_parent: E maps parent coordinates into joint-frame coordinates, so the
   // body's orientation in its parent (MuJoCo's quat, x_parent = R x_body) is E^T.
-  const Eigen::Quaterniond quat(Eigen::Matrix3d(body.X_tree.E.transpose()));
+  // (a copy transposed in place: GCC 12 with -fsanitize warns wrongly on Matrix3d(E.transpose()))
+  Eigen::Matrix3d R_parent_body = body.X_tree.E;
+  R_parent_body.transposeInPlace();
+  const Eigen::Quaterniond quat(R_parent_body);
   const double wxyz[4] = {quat.w(), quat.x(), quat.y(), quat.z()};
   // The principal axes are computed here, not by MuJoCo from fullinertia: its eig3 iteration
   // leaves errors of 1e-8 in the inertia, enough to miss the 1e-8 agreement in qacc.
