@@ -10,17 +10,20 @@
 
 namespace dyson::compiler::testing {
 
-#if defined(__SANITIZE_ADDRESS__)
-// AddressSanitizer's redzones make frames about three times larger: the same depth, in proportion.
-constexpr std::size_t kSmallStack = std::size_t{6} << 20;
-#else
 constexpr std::size_t kSmallStack = std::size_t{2} << 20;  // a quarter of the usual 8 MiB
+
+// AddressSanitizer's redzones and its -O1 make frames several times larger (the parser's X3
+// frames about eightfold): under ASan the stacks grow by that factor, the same depth in proportion.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr std::size_t kSanitizerStackFactor = 8;
+#else
+constexpr std::size_t kSanitizerStackFactor = 1;
 #endif
 
 inline void on_small_stack(std::size_t bytes, const std::function<void()>& body) {
   pthread_attr_t attributes;
   ASSERT_EQ(pthread_attr_init(&attributes), 0);
-  ASSERT_EQ(pthread_attr_setstacksize(&attributes, bytes), 0);
+  ASSERT_EQ(pthread_attr_setstacksize(&attributes, bytes * kSanitizerStackFactor), 0);
   pthread_t thread;
   auto run = [](void* f) -> void* {
     (*static_cast<const std::function<void()>*>(f))();
