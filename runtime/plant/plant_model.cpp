@@ -6,7 +6,6 @@
 #include "runtime/run_error.hpp"
 
 #include <Eigen/Core>
-#include <Eigen/Geometry>
 #include <algorithm>
 #include <vector>
 
@@ -17,6 +16,7 @@
 #include "dynamics/step.hpp"
 #include "dynamics/terrain.hpp"
 #include "dynamics/urdf_loader.hpp"
+#include "runtime/recording/pose_floats.hpp"
 
 namespace dyson::runtime::plant {
 
@@ -91,14 +91,7 @@ class RigidBodyPlant final : public PlantModel {
   void record_frame(const double* q, const double* v, float* bodies, float* contacts) override {
     const Eigen::Map<const Eigen::VectorXd> q_map(q, model_.nq), v_map(v, model_.nv);
     dynamics::update_kinematics(system_, workspace_, q_map, v_map);
-    for (int i = 0; i < model_.num_bodies(); ++i) {
-      const dynamics::Pose& pose = workspace_.data.oMi[i];
-      const Eigen::Quaterniond rotation(pose.rotation);
-      const double values[7] = {pose.translation.x(), pose.translation.y(), pose.translation.z(),
-                                rotation.x(),         rotation.y(),         rotation.z(),
-                                rotation.w()};
-      for (int k = 0; k < 7; ++k) bodies[7 * i + k] = static_cast<float>(values[k]);
-    }
+    recording::write_pose_floats(workspace_.data, model_.num_bodies(), bodies);
     if (contacts_.num_points() == 0) return;
     contacts_.forces(workspace_.data, contact_state_, workspace_.contact);
     for (int c = 0; c < contacts_.num_points(); ++c) {

@@ -2,13 +2,13 @@
 
 #include <fmt/format.h>
 
-#include <Eigen/Geometry>
 
 #include "dynamics/configuration.hpp"
 #include "dynamics/data.hpp"
 #include "dynamics/kinematics.hpp"
 #include "dynamics/model.hpp"
 #include "dynamics/urdf_loader.hpp"
+#include "runtime/recording/pose_floats.hpp"
 #include "runtime/run_error.hpp"
 #include "runtime/simulation/name_suggestions.hpp"
 
@@ -66,14 +66,7 @@ void SignalDrivenModel::pose(double* q, float* bodies) {
                                                                 : 0.0;
   }
   dynamics::forward_kinematics(*model_, *data_, Eigen::Map<const Eigen::VectorXd>(q, model_->nq));
-  for (int i = 0; i < model_->num_bodies(); ++i) {
-    const dynamics::Pose& pose = data_->oMi[i];
-    const Eigen::Quaterniond rotation(pose.rotation);
-    const double values[7] = {pose.translation.x(), pose.translation.y(), pose.translation.z(),
-                              rotation.x(),         rotation.y(),         rotation.z(),
-                              rotation.w()};
-    for (int k = 0; k < 7; ++k) bodies[7 * i + k] = static_cast<float>(values[k]);
-  }
+  write_pose_floats(*data_, model_->num_bodies(), bodies);
 }
 
 }  // namespace dyson::runtime::recording
