@@ -13,6 +13,15 @@ endif()
 # Simulators that `dyson build` compiles get the same -fsanitize flags (compiler/CMakeLists.txt).
 set(DYSON_SANITIZER_FLAGS -fsanitize=address,undefined -fno-omit-frame-pointer
                           -fno-sanitize-recover=undefined)
+# DYSON_FUZZ (clang only, with Sanitize): libFuzzer's coverage instrumentation on all of Dyson's
+# code, and the fuzz targets of tests/fuzz/ built as libFuzzer programs (scripts/fuzz.sh).
+option(DYSON_FUZZ "Build the libFuzzer targets (clang, Sanitize build type)" OFF)
+if(DYSON_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang" OR NOT CMAKE_BUILD_TYPE STREQUAL "Sanitize")
+    message(FATAL_ERROR "DYSON_FUZZ needs clang and CMAKE_BUILD_TYPE=Sanitize (scripts/fuzz.sh)")
+  endif()
+  list(APPEND DYSON_SANITIZER_FLAGS -fsanitize=fuzzer-no-link)
+endif()
 string(JOIN " " sanitizer_flags ${DYSON_SANITIZER_FLAGS})
 set(CMAKE_CXX_FLAGS_SANITIZE "-O1 -g ${sanitizer_flags}" CACHE STRING "" FORCE)
 foreach(kind EXE SHARED MODULE)

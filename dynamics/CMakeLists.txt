@@ -25,5 +25,8 @@ target_include_directories(dyson_dynamics PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dyson_dynamics
   PUBLIC Eigen3::Eigen
   PRIVATE urdfdom::urdfdom_model tinyxml2::tinyxml2 nlohmann_json::nlohmann_json dyson_warnings)
-# Catch missing template instantiations (e.g. a forgotten Eigen module header) at library link time.
-target_link_options(dyson_dynamics PRIVATE -Wl,--no-undefined)
+# Catch missing template instantiations (e.g. a forgotten Eigen module header) at library link time;
+# not under clang's sanitizers, whose runtime is linked into the executable, not the library.
+if(NOT (CMAKE_CXX_COMPILER_ID STREQUAL "Clang" AND CMAKE_BUILD_TYPE STREQUAL "Sanitize"))
+  target_link_options(dyson_dynamics PRIVATE -Wl,--no-undefined)
+endif()

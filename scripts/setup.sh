@@ -4,7 +4,8 @@
 # (AddressSanitizer + UBSan, no benchmarks) builds in ./build-sanitize instead. MuJoCo is for the tests
 # and benchmarks only (a second engine to check the dynamics against); Graphviz draws
 # `dyson graph`; gnuplot the quick start's plot; Chromium and ffmpeg render `dyson movie` (and
-# run the viewer's browser tests); Node.js bundles the viewer from viewer/package-lock.json.
+# run the viewer's browser tests); Node.js bundles the viewer from viewer/package-lock.json;
+# clang 14 and its libFuzzer build the fuzz targets (scripts/fuzz.sh).
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 
@@ -16,6 +17,7 @@ packages=(
   libmujoco-dev
   gnuplot-nox graphviz
   chromium ffmpeg
+  clang-14 libclang-rt-14-dev
 )
 # Node.js and npm: the machine's own if it has them (a newer Node.js than Debian's), else Debian's.
 command -v node >/dev/null && command -v npm >/dev/null || packages+=(nodejs npm)

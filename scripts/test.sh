@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Sets up and builds Dyson, then runs the whole test suite (CTest + GoogleTest).
-# Exits non-zero on any failure. BUILD_TYPE=Sanitize runs it under AddressSanitizer and
-# UndefinedBehaviorSanitizer, built in build-sanitize/ (scripts/setup.sh).
+# Exits non-zero on any failure. Then a short run of each fuzz target (scripts/fuzz.sh, built
+# with clang in build-fuzz/). BUILD_TYPE=Sanitize runs the suite under AddressSanitizer and
+# UndefinedBehaviorSanitizer instead, built in build-sanitize/ (scripts/setup.sh).
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 "$root/scripts/setup.sh"
@@ -12,3 +13,4 @@ if [ "${BUILD_TYPE:-}" = Sanitize ]; then
   export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1}"
 fi
 ctest --test-dir "$build_dir" --output-on-failure -j "$(nproc)"
+[ "${BUILD_TYPE:-}" = Sanitize ] || "$root/scripts/fuzz.sh"

@@ -1,6 +1,11 @@
-# tests/ mirrors the source tree: one folder per part, one *_test.cpp per source file pair.
+# tests/ mirrors the source tree: one folder per part, one *_test.cpp per source file pair;
+# fuzz/ holds the libFuzzer targets, which a fuzz build (DYSON_FUZZ) builds alone.
 include(GoogleTest)
-foreach(part dynamics runtime compiler examples viewer)
+set(test_parts dynamics runtime compiler examples viewer fuzz)
+if(DYSON_FUZZ)
+  set(test_parts fuzz)
+endif()
+foreach(part ${test_parts})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()

@@ -15,6 +15,15 @@ std::string size_limit_message(std::size_t size) {
          " MiB (docs/language.md, Limits): split it into files that import each other";
 }
 
+// What a parse that stopped at a byte above 127 says: UTF-8 (or anything else) can only be in
+// strings and comments, and a name copied from a word processor is easier fixed once named so.
+std::string not_ascii_message(unsigned char byte) {
+  constexpr char kHex[] = "0123456789abcdef";
+  return std::string("a character that is not ASCII (a byte 0x") + kHex[byte >> 4] +
+         kHex[byte & 15] +
+         "): outside strings and comments, DND is written in ASCII (names: letters, digits, '_')";
+}
+
 // Where a block comment opens that is never closed, read as the skipper reads the text: `/*`
 // in a line comment or in a string opens nothing (strings end at their line's end).
 std::optional<std::size_t> find_unterminated_comment(const std::string& text) {
@@ -82,6 +91,10 @@ ParseResult parse(const std::string& text) {
   } else {
     result.error_offset = static_cast<std::size_t>(first - text.begin());
     result.error_message = "expected 'module', 'system', 'const' or 'import'";
+  }
+  if (result.error_offset < text.size()) {
+    const auto byte = static_cast<unsigned char>(text[result.error_offset]);
+    if (byte > 127) result.error_message = not_ascii_message(byte);
   }
   return result;
 }

@@ -19,8 +19,6 @@
 
 namespace dyson::compiler::parser::grammar {
 
-using x3::alnum;
-using x3::alpha;
 using x3::char_;
 using x3::eoi;
 using x3::eol;
@@ -152,11 +150,18 @@ constexpr auto nesting(Opener const& opener) {
 // A block comment that reaches the end of the file is a comment to its end here, so that the
 // skipper never throws (it runs where no rule could catch what it throws); parse() reports it
 // at its `/*` (find_unterminated_comment).
+// ASCII character sets, not X3's alnum/alpha/space: those hand each byte to std::isalnum and
+// friends, whose behaviour is undefined for the bytes above 127 that UTF-8 text (in a comment, a
+// string, or mistyped anywhere) is made of (a Boost assertion in a debug build: found by fuzzing).
+const auto alpha = char_("a-zA-Z");
+const auto alnum = char_("a-zA-Z0-9");
+const auto blank = char_(" \t\n\r\f\v");
+
 struct comment_class;
 const x3::rule<comment_class> comment = "comment";
 const auto comment_def = lexeme["//" >> *(char_ - eol) >> (eol | eoi)] |
                          lexeme["/*" >> *(char_ - "*/") >> "*/"] | lexeme["/*" >> *char_ >> eoi];
-const auto skipper = x3::space | comment;
+const auto skipper = blank | comment;
 
 inline auto keyword(const char* word) {
   return lexeme[lit(word) >> !(alnum | '_')];
