@@ -103,9 +103,12 @@ std::string CppExpression::emit(const ir::Expr& root) const {
   // `auto` keeps each part's C++ type, so values, and the order in which floating-point
   // operations happen, are exactly those of the single expression. `volatile` keeps g++'s
   // optimiser from joining the parts back into one chain of SSA definitions, which crashes it
-  // at -O2 as the single expression does. Only parts that are always evaluated are cut out,
-  // never an operand that && || ?: may skip. Shallower trees, all hand-written ones, print as
-  // one expression.
+  // at -O2 as the single expression does. A part under an operand that && || ?: may skip must
+  // stay unevaluated until its operand is: it becomes a lambda, defined in the same flat list
+  // and called where the part was,
+  //   const auto f0 = [&] { const volatile auto v = b + ... + b; return v; };
+  //   return c ? f0() + ... + b : 0.0;
+  // Shallower trees, all hand-written ones, print as one expression.
   constexpr int kSplitDepth = 200;
   struct Visit {
     const ir::Expr* e;
@@ -133,10 +136,17 @@ std::string CppExpression::emit(const ir::Expr& root) const {
     const Visit done = top;
     stack.pop_back();
     child_height = names.count(done.e) ? 0 : done.height + 1;
-    if (child_height >= kSplitDepth && !done.conditional && !stack.empty()) {
-      const std::string name = "t" + std::to_string(names.size());
-      statements += "const volatile auto " + name + " = " + emit_tree(*done.e, names) + "; ";
-      names.emplace(done.e, name);
+    if (child_height >= kSplitDepth && !stack.empty()) {
+      const std::string number = std::to_string(names.size());
+      const std::string part = emit_tree(*done.e, names);
+      if (done.conditional) {
+        statements += "const auto f" + number + " = [&] { const volatile auto v = " + part +
+                      "; return v; }; ";
+        names.emplace(done.e, "f" + number + "()");
+      } else {
+        statements += "const volatile auto t" + number + " = " + part + "; ";
+        names.emplace(done.e, "t" + number);
+      }
       child_height = 0;
     }
   }
