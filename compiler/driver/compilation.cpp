@@ -11,6 +11,7 @@
 
 #include <cstdlib>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 
 namespace dyson::compiler {
@@ -44,7 +45,8 @@ std::vector<fs::path> default_library_path() {
 Compilation::Compilation(CompileOptions options) : options_(std::move(options)) {}
 
 const SourceFile* Compilation::load_file(const fs::path& path, std::string display_name,
-                                         SourceLocation imported_from) {
+                                         SourceLocation imported_from,
+                                         std::vector<PendingImport>& imports) {
   std::error_code ec;
   const fs::path canonical = fs::weakly_canonical(path, ec);
   if (const SourceFile* existing = sources_.find(ec ? path : canonical)) return existing;
@@ -55,36 +57,37 @@ const SourceFile* Compilation::load_file(const fs::path& path, std::string displ
                                           std::to_string(parser::kSourceSizeLimit >> 20) +
                                           " MiB (docs/language.md, Limits)");
     return nullptr;
+  } else if (!ec && loaded_bytes_ + size > kProgramSizeLimit) {
+    diagnostics_.error(imported_from, "importing '" + path.string() + "' takes the program past " +
+                                          std::to_string(kProgramSizeLimit >> 20) +
+                                          " MiB of DND in all (docs/language.md, Limits)");
+    return nullptr;
   }
   const SourceFile* file = sources_.load(path, std::move(display_name));
   if (!file) {
     diagnostics_.error(imported_from, "cannot read '" + path.string() + "'");
     return nullptr;
   }
+  loaded_bytes_ += file->text().size();
   auto parsed = parser::parse(file->text());
   if (!parsed.file) {
     diagnostics_.error(file->location(parsed.error_offset), parsed.error_message);
     return file;
   }
   files_.push_back({file, std::move(*parsed.file)});
-  // Imports after the file itself, so that files_ holds every file once, main file first.
-  std::vector<std::pair<std::string, SourceLocation>> imports;
   for (const auto& item : files_.back().syntax.items) {
-    if (const auto* imp = boost::get<ast::Import>(&item)) {
-      imports.emplace_back(imp->path.text,
-                           file->location(static_cast<std::size_t>(imp->path.id_first)));
-    }
-  }
-  for (const auto& [name, where] : imports) {
-    auto resolved = resolve_import(*file, name);
+    const auto* imp = boost::get<ast::Import>(&item);
+    if (!imp) continue;
+    const SourceLocation where = file->location(static_cast<std::size_t>(imp->path.id_first));
+    auto resolved = resolve_import(*file, imp->path.text);
     if (!resolved) {
       std::string places = display_path(file->path().parent_path());
       for (const auto& dir : options_.library_path) places += ", " + display_path(dir);
-      diagnostics_.error(where, "cannot find '" + name + "' (looked in " + places + ")");
+      diagnostics_.error(where, "cannot find '" + imp->path.text + "' (looked in " + places + ")");
       continue;
     }
     // Shown relative to the working directory where possible, as compilers do.
-    load_file(*resolved, display_path(*resolved), where);
+    imports.push_back({*resolved, display_path(*resolved), where});
   }
   return file;
 }
@@ -102,7 +105,23 @@ std::optional<fs::path> Compilation::resolve_import(const SourceFile& from,
 }
 
 bool Compilation::load(const fs::path& main_file) {
-  main_ = load_file(main_file, main_file.string(), SourceLocation{});
+  // Each file, then its imports in the order written, depth first, so that files_ holds every
+  // file once, the main file first; with a stack, not recursion, so that a chain of files that
+  // each import the next may be of any length.
+  std::vector<PendingImport> stack{{main_file, main_file.string(), SourceLocation{}}};
+  std::vector<PendingImport> imports;
+  bool is_main = true;
+  while (!stack.empty()) {
+    PendingImport next = std::move(stack.back());
+    stack.pop_back();
+    imports.clear();
+    const SourceFile* file =
+        load_file(next.path, std::move(next.display_name), next.imported_from, imports);
+    if (is_main) main_ = file;
+    is_main = false;
+    stack.insert(stack.end(), std::make_move_iterator(imports.rbegin()),
+                 std::make_move_iterator(imports.rend()));
+  }
   return main_ && !diagnostics_.has_errors();
 }
 

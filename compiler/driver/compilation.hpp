@@ -16,6 +16,9 @@
 
 namespace dyson::compiler {
 
+// Documented limit (docs/language.md, Limits): the DND of a program, its imports included, in all.
+inline constexpr std::size_t kProgramSizeLimit = std::size_t{256} << 20;
+
 struct CompileOptions {
   // Where `import "x.dnd"` looks after the importing file's folder: then $DYSON_PATH, then the
   // block library (lib/).
@@ -46,8 +49,15 @@ class Compilation {
   const ir::Program& program() const { return program_; }
 
  private:
+  struct PendingImport {
+    std::filesystem::path path;
+    std::string display_name;
+    SourceLocation imported_from;
+  };
+  // Reads and parses one file (once: a file loaded before is returned as it is) and appends
+  // the files it imports to `imports`.
   const SourceFile* load_file(const std::filesystem::path& path, std::string display_name,
-                              SourceLocation imported_from);
+                              SourceLocation imported_from, std::vector<PendingImport>& imports);
   std::optional<std::filesystem::path> resolve_import(const SourceFile& from,
                                                       const std::string& name) const;
 
@@ -56,6 +66,7 @@ class Compilation {
   Diagnostics diagnostics_;
   std::vector<passes::ParsedFile> files_;
   const SourceFile* main_ = nullptr;
+  std::size_t loaded_bytes_ = 0;  // of all files read, against kProgramSizeLimit
   ir::Program program_;
 };
 

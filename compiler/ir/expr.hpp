@@ -178,4 +178,17 @@ void for_each_ref(const Expr& e, const Visit& visit) {
   }
 }
 
+// The number of nodes in `e` (shared subtrees counted each time they are reached). Iterative.
+inline std::size_t node_count(const Expr& e) {
+  std::size_t count = 0;
+  std::vector<const Expr*> stack{&e};
+  while (!stack.empty()) {
+    const Expr* node = stack.back();
+    stack.pop_back();
+    ++count;
+    for (const auto& o : node->operands) stack.push_back(o.get());
+  }
+  return count;
+}
+
 }  // namespace dyson::compiler::ir

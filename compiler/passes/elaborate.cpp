@@ -28,8 +28,13 @@ class Elaboration {
   Elaboration(ir::Network& network, Diagnostics& diagnostics)
       : network_(network), diagnostics_(diagnostics) {}
 
-  bool allocate(Frame& frame) {
+  // Lays out the flat network's blocks for `frame`, `depth` instances below the system, and
+  // for the instances within it.
+  bool allocate(Frame& frame, int depth = 0) {
     const ir::Module& m = *frame.module;
+    size_ += m.parameters.size() + m.signals.size() + m.states.size() + m.machines.size() +
+             m.foxes.size() + m.discrete_states.size() + m.instances.size();
+    if (size_ > kNetworkSizeLimit) return size_limit_error(frame);
     for (const auto& p : m.parameters) {
       frame.parameters.push_back(static_cast<int>(network_.parameters.size()));
       network_.parameters.push_back({frame.prefix + p.name, p.type, nullptr, p.location});
@@ -67,6 +72,13 @@ class Elaboration {
       frame.tick = frame.parent->tick;
     }
     for (const auto& inst : m.instances) {
+      if (depth >= kInstanceDepthLimit) {
+        diagnostics_.error(inst.location,
+                           "instances nested more than " + std::to_string(kInstanceDepthLimit) +
+                               " deep (docs/language.md, Limits): instance '" + inst.name +
+                               "' of module " + inst.module->name + " is one level too many");
+        return false;
+      }
       for (const Frame* f = &frame; f; f = f->parent) {
         if (f->module == inst.module) {
           diagnostics_.error(inst.location, "module " + inst.module->name +
@@ -80,13 +92,14 @@ class Elaboration {
       child->instance = &inst;
       child->parent = &frame;
       child->prefix = frame.prefix + inst.name + ".";
-      if (!allocate(*child)) return false;
       frame.children.push_back(std::move(child));
+      if (!allocate(*frame.children.back(), depth + 1)) return false;
     }
     return true;
   }
 
-  void fill(const Frame& frame) {
+  // Moves `frame`'s definitions into the flat network, and those of the instances within it.
+  bool fill(const Frame& frame) {
     const ir::Module& m = *frame.module;
     for (std::size_t i = 0; i < m.parameters.size(); ++i) {
       auto& flat = network_.parameters[static_cast<std::size_t>(frame.parameters[i])];
@@ -149,11 +162,19 @@ class Elaboration {
       flat.tick = frame.tick;
       flat.period = frame.period;
     }
-    for (const auto& child : frame.children) fill(*child);
+    if (size_ > kNetworkSizeLimit) return size_limit_error(frame);
+    for (const auto& child : frame.children) {
+      if (!fill(*child)) return false;
+    }
+    return true;
   }
 
   // Moves a module-level expression into the flat network, as seen from `frame`.
-  ir::ExprPtr rewrite(const ir::ExprPtr& e, const Frame& frame) const {
+  ir::ExprPtr rewrite(const ir::ExprPtr& e, const Frame& frame) {
+    if (!e) return e;
+    // Counted before the copy, which is as big, so that the limit stops it in time.
+    size_ += ir::node_count(*e);
+    if (size_ > kNetworkSizeLimit) return e;
     return ir::substitute(e, [&](const ir::Ref& r, const ir::Expr& node) -> ir::ExprPtr {
       ir::Ref flat = r;
       switch (r.kind) {
@@ -186,6 +207,16 @@ class Elaboration {
   }
 
  private:
+  bool size_limit_error(const Frame& frame) {
+    const SourceLocation where = frame.instance ? frame.instance->location : frame.module->location;
+    diagnostics_.error(where, "the system's flat network grows past " +
+                                  std::to_string(kNetworkSizeLimit / 1'000'000) +
+                                  " million blocks and expression terms here (docs/language.md, "
+                                  "Limits): each instance copies its module's blocks and "
+                                  "expressions; instantiate fewer or smaller modules");
+    return false;
+  }
+
   // A module's clock: `rate.due`, the time of its next tick, and `rate.tick`, true at the first
   // step boundary at or after each multiple of the period (with half a nanosecond of slack, as
   // `after`, so that a period of ten steps is exactly ten steps).
@@ -216,6 +247,7 @@ class Elaboration {
 
   ir::Network& network_;
   Diagnostics& diagnostics_;
+  std::size_t size_ = 0;  // blocks and expression terms so far, against kNetworkSizeLimit
 };
 
 }  // namespace
@@ -227,8 +259,7 @@ ir::Network elaborate(const ir::Module& system, Diagnostics& diagnostics) {
   Elaboration elaboration(network, diagnostics);
   Frame top;
   top.module = &system;
-  if (!elaboration.allocate(top)) return network;
-  elaboration.fill(top);
+  if (!elaboration.allocate(top) || !elaboration.fill(top)) return network;
   // derivatives() sees only fields and update() fields and time, not the plant's sensors or
   // the state vector: an expression there that reads more gets a signal of its own, computed in
   // evaluate().

@@ -1,13 +1,24 @@
-// Pass 2: expands a system's instances, recursively, into one flat network with qualified
-// names ("hold.force"). Instance parameters and inputs become flat parameters and signals of
-// their own, so the generated code and the trace show every block's ports.
+// Pass 2: expands a system's instances, recursively (kInstanceDepthLimit deep at most), into one
+// flat network with qualified names ("hold.force"). Instance parameters and inputs become flat
+// parameters and signals of their own, so the generated code and the trace show every block's
+// ports.
 #pragma once
 
 #include "compiler/diagnostics.hpp"
 #include "compiler/ir/module.hpp"
 #include "compiler/ir/network.hpp"
 
+#include <cstddef>
+
 namespace dyson::compiler::passes {
+
+// Documented limits (docs/language.md, Limits), each a located error: instances within
+// instances at most this deep, so that the expansion's recursion is bounded ...
+inline constexpr int kInstanceDepthLimit = 256;
+// ... and at most this many blocks (parameters, signals, states, FOX units, machines) and
+// expression terms in the flat network, so that a few lines instantiating big modules many times
+// over (each instance copies its module) cannot exhaust the machine's memory.
+inline constexpr std::size_t kNetworkSizeLimit = 4'000'000;
 
 // Precondition: `program` was lowered without errors and `system.is_system`.
 ir::Network elaborate(const ir::Module& system, Diagnostics& diagnostics);
