@@ -51,6 +51,17 @@ inline constexpr const char* kBuildViewerDir = \"${DYSON_VIEWER_BUILD_DIR}\";
 }  // namespace dyson::compiler
 ")
 
+# The macros a generated simulator sees, listed by the compiler that builds simulators from the
+# runtime headers the generated code includes (codegen/macro_names.cmake), rebuilt when they change.
+set(macro_names_header ${CMAKE_CURRENT_BINARY_DIR}/generated/compiler/generated_code_macros.hpp)
+file(GLOB_RECURSE runtime_headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/runtime/*.hpp)
+add_custom_command(
+  OUTPUT ${macro_names_header}
+  COMMAND ${CMAKE_COMMAND} -DCOMPILER=${CMAKE_CXX_COMPILER} -DSOURCE_ROOT=${PROJECT_SOURCE_DIR}
+          -DOUTPUT=${macro_names_header} -P ${CMAKE_CURRENT_SOURCE_DIR}/codegen/macro_names.cmake
+  DEPENDS codegen/macro_names.cmake ${runtime_headers}
+  COMMENT "Listing the macros generated simulators see")
+
 # The X3 grammar is one heavy translation unit; keep it in a library of its own so that it
 # recompiles only when the grammar changes.
 add_library(dyson_parser STATIC parser/grammar.cpp)
@@ -74,6 +85,7 @@ add_library(dyson_compiler STATIC
   passes/elaborate.cpp
   passes/schedule.cpp
   codegen/cpp_names.cpp
+  ${macro_names_header}
   codegen/cpp_expression.cpp
   codegen/cpp_emitter.cpp
   codegen/cpp_fields.cpp

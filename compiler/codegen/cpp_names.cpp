@@ -1,5 +1,7 @@
 #include "compiler/codegen/cpp_names.hpp"
 
+#include "compiler/generated_code_macros.hpp"
+
 #include <string_view>
 
 namespace dyson::compiler::codegen {
@@ -7,40 +9,35 @@ namespace dyson::compiler::codegen {
 namespace {
 
 const std::set<std::string, std::less<>>& reserved() {
-  static const std::set<std::string, std::less<>> words{
-      // C++20 keywords and alternative tokens
-      "alignas", "alignof", "and", "and_eq", "asm", "auto", "bitand", "bitor", "bool", "break",
-      "case", "catch", "char", "char8_t", "char16_t", "char32_t", "class", "compl", "concept",
-      "const", "consteval", "constexpr", "constinit", "const_cast", "continue", "co_await",
-      "co_return", "co_yield", "decltype", "default", "delete", "do", "double", "dynamic_cast",
-      "else", "enum", "explicit", "export", "extern", "false", "float", "for", "friend", "goto",
-      "if", "inline", "int", "long", "mutable", "namespace", "new", "noexcept", "not", "not_eq",
-      "nullptr", "operator", "or", "or_eq", "private", "protected", "public", "register",
-      "reinterpret_cast", "requires", "return", "short", "signed", "sizeof", "static",
-      "static_assert", "static_cast", "struct", "switch", "template", "this", "thread_local",
-      "throw", "true", "try", "typedef", "typeid", "typename", "union", "unsigned", "using",
-      "virtual", "void", "volatile", "wchar_t", "while", "xor", "xor_eq",
-      // GNU spellings g++ accepts as keywords in any mode
-      "typeof", "asm", "restrict",
-      // macros of the C library headers the generated code includes (<cmath>, <cerrno>,
-      // <cstdio>, <cassert>, <climits>, <cstdint>, <cstddef>)
-      "NULL", "EOF", "NAN", "INFINITY", "HUGE_VAL", "HUGE_VALF", "HUGE_VALL", "FP_NAN",
-      "FP_INFINITE", "FP_ZERO", "FP_SUBNORMAL", "FP_NORMAL", "FP_ILOGB0", "FP_ILOGBNAN",
-      "MATH_ERRNO", "MATH_ERREXCEPT", "math_errhandling", "M_E", "M_LOG2E", "M_LOG10E", "M_LN2",
-      "M_LN10", "M_PI", "M_PI_2", "M_PI_4", "M_1_PI", "M_2_PI", "M_2_SQRTPI", "M_SQRT2",
-      "M_SQRT1_2", "errno", "EDOM", "ERANGE", "EILSEQ", "assert", "offsetof", "stdin", "stdout",
-      "stderr", "BUFSIZ", "FILENAME_MAX", "FOPEN_MAX", "SEEK_SET", "SEEK_CUR", "SEEK_END",
-      "TMP_MAX", "CHAR_BIT", "CHAR_MIN", "CHAR_MAX", "INT_MIN", "INT_MAX", "UINT_MAX", "LONG_MIN",
-      "LONG_MAX", "ULONG_MAX", "LLONG_MIN", "LLONG_MAX", "ULLONG_MAX", "SIZE_MAX", "EXIT_SUCCESS",
-      "EXIT_FAILURE", "RAND_MAX", "MB_CUR_MAX", "unix", "linux", "i386",
-      // names the generated class and its file use themselves
-      "name", "bind_parameters", "num_states", "initial_state", "state_names", "plant",
-      "initial_plant_state", "evaluate", "derivatives", "signals", "std", "dyson", "SignalInfo",
-      "SignalType", "kPlant", "kPlantModel", "kTerrain", "kMeasurements", "kNames", "kReal",
-      "kBool", "kEntries", "Entry", "dyson_make_network", "dyson_generated", "Network", "reset",
-      "update", "set_control_period", "learners", "learners_", "control_period_", "signals_",
-      "started_", "changed_", "next_", "config_", "t_", "x_", "q_", "v_", "io_", "p_", "dxdt_",
-      "periodic_"};
+  static const std::set<std::string, std::less<>> words = [] {
+    std::set<std::string, std::less<>> w{
+        // C++20 keywords and alternative tokens
+        "alignas", "alignof", "and", "and_eq", "asm", "auto", "bitand", "bitor", "bool", "break",
+        "case", "catch", "char", "char8_t", "char16_t", "char32_t", "class", "compl", "concept",
+        "const", "consteval", "constexpr", "constinit", "const_cast", "continue", "co_await",
+        "co_return", "co_yield", "decltype", "default", "delete", "do", "double", "dynamic_cast",
+        "else", "enum", "explicit", "export", "extern", "false", "float", "for", "friend", "goto",
+        "if", "inline", "int", "long", "mutable", "namespace", "new", "noexcept", "not", "not_eq",
+        "nullptr", "operator", "or", "or_eq", "private", "protected", "public", "register",
+        "reinterpret_cast", "requires", "return", "short", "signed", "sizeof", "static",
+        "static_assert", "static_cast", "struct", "switch", "template", "this", "thread_local",
+        "throw", "true", "try", "typedef", "typeid", "typename", "union", "unsigned", "using",
+        "virtual", "void", "volatile", "wchar_t", "while", "xor", "xor_eq",
+        // GNU spellings g++ accepts as keywords in any mode
+        "typeof", "asm", "restrict",
+        // names the generated class and its file use themselves
+        "name", "bind_parameters", "num_states", "initial_state", "state_names", "plant",
+        "initial_plant_state", "evaluate", "derivatives", "signals", "std", "dyson", "SignalInfo",
+        "SignalType", "kPlant", "kPlantModel", "kTerrain", "kMeasurements", "kNames", "kReal",
+        "kBool", "kEntries", "Entry", "dyson_make_network", "dyson_generated", "Network", "reset",
+        "update", "set_control_period", "learners", "learners_", "control_period_", "signals_",
+        "started_", "changed_", "next_", "config_", "t_", "x_", "q_", "v_", "io_", "p_", "dxdt_",
+        "periodic_"};
+    // And every macro the generated code's includes define (`errno`, `M_PI`, `assert`, ...),
+    // listed at build time by the C++ compiler that builds simulators (macro_names.cmake).
+    w.insert(kGeneratedCodeMacros.begin(), kGeneratedCodeMacros.end());
+    return w;
+  }();
   return words;
 }
 
