@@ -103,7 +103,9 @@ int draw_graph(const std::string& dot, const std::string& output) {
   int status = 0;
   try {
     status = dyson::compiler::run_process(
-        {"dot", "-T" + (format.empty() ? std::string("svg") : format), source, "-o", output});
+        // Absolute paths: a file name that starts with '-' must not read as one of dot's options.
+        {"dot", "-T" + (format.empty() ? std::string("svg") : format),
+         fs::absolute(source).string(), "-o" + fs::absolute(output).string()});
   } catch (const dyson::compiler::ProcessError&) {
     std::cerr << "dyson: error: Graphviz's `dot` is not installed (Debian: apt-get install "
                  "graphviz); `-o "

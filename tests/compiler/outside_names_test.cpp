@@ -101,4 +101,20 @@ TEST(OutsideNames, HostilePathsAreOnlyPaths) {
   }
 }
 
+// A graph whose file name starts with '-' is drawn into that file: Graphviz's `dot` is handed
+// absolute paths, so neither the name nor its `.dot.partial` reads as one of dot's options.
+TEST(OutsideNames, GraphFileNamedLikeAnOptionIsAFile) {
+  WorkDirectory work;
+  std::string command = "cd ";
+  command += dyson::test_support::shell_quote(work.file("").string());
+  command += " && ";
+  command += dyson::test_support::shell_quote(DYSON_EXECUTABLE);
+  command += " graph ";
+  command += dyson::test_support::shell_quote(std::string(DYSON_SOURCE_DIR) +
+                                              "/examples/pendulum/pendulum.dnd");
+  command += " -o -Tpng.svg 2>&1";
+  ASSERT_EQ(std::system(command.c_str()), 0);
+  EXPECT_NE(read_text(work.file("-Tpng.svg")).find("<svg"), std::string::npos);
+}
+
 }  // namespace
