@@ -457,6 +457,24 @@ void Scope::define(int signal) {
   element = outer_element;
   in_progress_.erase(signal);
   done_.insert(signal);
+  // An untyped signal that reads itself was read as real before its type was known: right only
+  // when its definition is real (`signal x = integrate(-x);`), else the two would disagree.
+  if (untyped.count(signal) && provisional_reads_.count(signal) &&
+      (!value || value->type != Type::real)) {
+    const std::string& name = module_.signals[static_cast<std::size_t>(signal)].name;
+    std::string message = "signal '" + name +
+                          "' reads itself in its own definition, so its type cannot be taken "
+                          "from that definition: write its type";
+    if (value) {
+      message +=
+          ", e.g. 'signal " + name + ": " + std::string(ir::type_name(value->type)) + " = ...;'";
+    }
+    if (value) {
+      diagnostics_.error(it->second.location, message);
+      return;
+    }
+    diagnostics_.note(it->second.location, message);  // its definition's error came first
+  }
   // A vector's elements share one definition: its first error is reported once, not per element.
   const ir::VectorSignal* vector = module_.vector_of(signal);
   if (vector && !value) vector_sizes_ok_[vector->first] = false;
@@ -527,7 +545,11 @@ bool Scope::check_size(int signal, const PendingDefinition& pending) {
 Type Scope::signal_type(int signal) {
   // An untyped signal's type comes from its definition; inside a cycle of untyped signals the
   // provisional real stands (the cycle itself is reported by passes/schedule).
-  if (untyped.count(signal)) define(signal);
+  if (untyped.count(signal)) {
+    define(signal);
+    // Read inside its own definition (through pre or integrate): its type is not known yet.
+    if (in_progress_.count(signal)) provisional_reads_.insert(signal);
+  }
   return module_.signals[static_cast<std::size_t>(signal)].type;
 }
 

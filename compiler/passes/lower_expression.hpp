@@ -85,6 +85,7 @@ class Scope {
   bool check_size(int signal, const PendingDefinition& pending);
 
   std::set<int> in_progress_;
+  std::set<int> provisional_reads_;      // untyped signals read inside their own definitions
   std::map<int, bool> vector_sizes_ok_;  // per vector (its first signal): its definition's size
   std::set<int> done_;
   std::map<int, int> derivative_signals_;  // continuous state -> its `x.der` signal
