@@ -241,10 +241,15 @@ void run_iterations(Network& network, simulation::Simulator& simulator,
                                                             : "time_limit");
       for (const SignalInfo& s : summary_signals) row += "," + value_text(s);
       summary->append(row + '\n');
+      result.summarized_iteration = state.iterations_completed;
     }
     // After the summary row: a crash in between repeats this iteration on resume, and the
     // summary drops its row then.
-    if (!options.save.empty()) save_checkpoint(options.save, network, state);
+    if (!options.save.empty()) {
+      save_checkpoint(options.save, network, state);
+      result.saved_iteration = state.iterations_completed;
+      result.saved = true;
+    }
     if (line) line->end_iteration(duration);
   }
 }
@@ -287,7 +292,14 @@ TrainingResult run_training(Network& network, simulation::Simulator& simulator,
     }
   };
   if (!options.load.empty()) static_cast<void>(load(options.load, "--load"));
-  if (!options.resume.empty()) state = load(options.resume, "--resume");
+  if (!options.resume.empty()) {
+    state = load(options.resume, "--resume");
+    result.summarized_iteration = state.iterations_completed;
+    if (options.save == options.resume) {
+      result.saved_iteration = state.iterations_completed;
+      result.saved = true;
+    }
+  }
   for (Learner* learner : network.learners()) learner->set_learning(!options.no_learning);
 
   std::unique_ptr<SummaryWriter> summary;
@@ -311,17 +323,18 @@ TrainingResult run_training(Network& network, simulation::Simulator& simulator,
     if (options.iterations > 1 || !options.resume.empty()) {
       note = fmt::format(" (iteration {})", iteration);
     }
-    const std::uint64_t done = state.iterations_completed;
+    // As the files stand: a write that failed (a full disk) left the one before.
+    const std::uint64_t summarized = result.summarized_iteration;
     if (!options.summary.empty()) {
-      note += done > 0
-                  ? fmt::format("; summary '{}' holds iterations 1 to {}", options.summary, done)
-                  : fmt::format("; summary '{}' holds no iteration", options.summary);
+      note += summarized > 0 ? fmt::format("; summary '{}' holds iterations 1 to {}",
+                                           options.summary, summarized)
+                             : fmt::format("; summary '{}' holds no iteration", options.summary);
     }
     if (!options.save.empty()) {
-      note +=
-          result.iterations_run > 0
-              ? fmt::format("; checkpoint '{}' is of iteration {}", options.save, done)
-              : fmt::format("; checkpoint '{}' not written (no iteration completed)", options.save);
+      note += result.saved
+                  ? fmt::format("; checkpoint '{}' is of iteration {}", options.save,
+                                result.saved_iteration)
+                  : fmt::format("; checkpoint '{}' not written (no iteration saved)", options.save);
     }
     rethrow_with_note(note);
   }

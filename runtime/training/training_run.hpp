@@ -39,6 +39,11 @@ struct TrainingResult {
   double simulated_seconds = 0.0;   // of those, in all
   simulation::RunResult last;       // the last iteration's
   TrainingProgress progress;        // after the last iteration, as checkpointed
+  // What is on disk, for the message of a run that fails: the last iteration the summary has a
+  // row for and the checkpoint file holds (0: none), which a failed write leaves behind.
+  std::uint64_t summarized_iteration = 0;
+  std::uint64_t saved_iteration = 0;
+  bool saved = false;  // whether this run, or the one it resumes, wrote the checkpoint file
 };
 
 // Runs the iterations `options` asks for on `simulator` (built for `network`, parameters bound):

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -151,6 +152,27 @@ TEST(TrainingRun, ResumeContinuesNumberingSummaryAndWeights) {
   EXPECT_EQ(read_text(resumed.summary), read_text(straight.summary));
   EXPECT_EQ(read_text(resumed.save), read_text(straight.save));
   EXPECT_EQ(resumed_network.learner().weights()[0], straight_network.learner().weights()[0]);
+}
+
+// A checkpoint that cannot be written stops the run, and the message says what the files hold:
+// the summary has the iteration's row, the checkpoint was never written (before, the message
+// said it was of that iteration).
+TEST(TrainingRun, FailedCheckpointWriteSaysWhatTheFilesHold) {
+  ScratchDirectory dir;
+  simulation::RunOptions options = training_options(dir, 3);
+  options.save = dir.file("weights.ckpt");
+  std::filesystem::create_directory(options.save + ".partial");  // where the write goes first
+  TrainingToy network;
+  const std::string error = run_error_of(network, options);
+  EXPECT_NE(error.find("cannot create checkpoint"), std::string::npos) << error;
+  EXPECT_NE(error.find("summary '" + options.summary + "' holds iterations 1 to 1"),
+            std::string::npos)
+      << error;
+  EXPECT_NE(error.find("checkpoint '" + options.save + "' not written (no iteration saved)"),
+            std::string::npos)
+      << error;
+  EXPECT_EQ(read_summary(options.summary).size(), 1u);
+  EXPECT_FALSE(std::filesystem::exists(options.save));
 }
 
 // --load takes the weights but starts the numbering and the summary afresh.
