@@ -2,6 +2,8 @@
 file(GLOB compiler_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp
                                                   ${CMAKE_CURRENT_SOURCE_DIR}/*/*_test.cpp)
 add_executable(compiler_tests ${compiler_test_sources})
+# generated_programs_test.cpp draws its programs from the fuzz targets' generator.
+target_sources(compiler_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/fuzz/dnd_generator.cpp)
 target_link_libraries(compiler_tests PRIVATE dyson_compiler dyson_view GTest::gtest_main dyson_warnings)
 target_compile_definitions(compiler_tests PRIVATE
   DYSON_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
