@@ -25,6 +25,7 @@ TraceWriter::TraceWriter(std::string path, std::span<const SignalInfo> columns,
     : path_(std::move(path)),
       partial_path_(path_ + ".partial"),
       columns_(columns.begin(), columns.end()),
+      skipped_(columns_.size()),
       iteration_column_(iteration_column) {
   // Each value: at most max_double_chars, plus a separator; then the newline; and an iteration
   // number of at most 20 characters with its separator.
@@ -51,7 +52,36 @@ TraceWriter::~TraceWriter() {
 }
 
 void TraceWriter::write_row(double time) {
-  if (calls_++ % interval_ != 0) return;
+  if (calls_++ % interval_ != 0) {
+    // Skipped, but kept aside (copies, no formatting): if the run stops on an error before the
+    // next row, keep_last_row() writes this one, the last good step.
+    last_time_skipped_ = time;
+    for (std::size_t c = 0; c < columns_.size(); ++c) {
+      const SignalInfo& column = columns_[c];
+      skipped_[c] = column.type == SignalType::boolean
+                        ? (*static_cast<const bool*>(column.value) ? 1.0 : 0.0)
+                        : *static_cast<const double*>(column.value);
+    }
+    has_skipped_ = true;
+    return;
+  }
+  has_skipped_ = false;
+  append_row(time, [&](std::size_t c) {
+    const SignalInfo& column = columns_[c];
+    return column.type == SignalType::boolean
+               ? (*static_cast<const bool*>(column.value) ? 1.0 : 0.0)
+               : *static_cast<const double*>(column.value);
+  });
+}
+
+void TraceWriter::keep_last_row() {
+  if (!has_skipped_) return;
+  has_skipped_ = false;
+  append_row(last_time_skipped_, [&](std::size_t c) { return skipped_[c]; });
+}
+
+template <typename Value>
+void TraceWriter::append_row(double time, const Value& value) {
   if (buffer_.size() - used_ < row_capacity_) flush();
   char* out = buffer_.data() + used_;
   if (iteration_column_) {
@@ -59,12 +89,13 @@ void TraceWriter::write_row(double time) {
     *out++ = ',';
   }
   out = write_double(out, time);
-  for (const SignalInfo& column : columns_) {
+  for (std::size_t c = 0; c < columns_.size(); ++c) {
     *out++ = ',';
-    if (column.type == SignalType::boolean) {
-      *out++ = *static_cast<const bool*>(column.value) ? '1' : '0';
+    const double v = value(c);
+    if (columns_[c].type == SignalType::boolean) {
+      *out++ = v != 0.0 ? '1' : '0';
     } else {
-      out = write_double(out, *static_cast<const double*>(column.value));
+      out = write_double(out, v);
     }
   }
   *out++ = '\n';

@@ -34,10 +34,14 @@ class TraceWriter {
   // Appends the columns' current values as one row (only every `interval`-th call since the
   // iteration began, the first included: long training traces stay small). Allocates nothing.
   void write_row(double time);
+  // With an interval, writes the last row skipped since the last one written, if any: a run
+  // that stops on an error keeps its last good step (simulation/run_command).
+  void keep_last_row();
   // The `iteration` column's value in the following rows; the interval counts from here.
   void set_iteration(std::int64_t iteration) {
     iteration_ = iteration;
     calls_ = 0;
+    has_skipped_ = false;
   }
   // Log every `steps`-th row (>= 1; 1, the default: every row).
   void set_interval(std::int64_t steps) { interval_ = steps < 1 ? 1 : steps; }
@@ -55,6 +59,9 @@ class TraceWriter {
   bool has_iteration_column() const { return iteration_column_; }
 
  private:
+  // Appends one row: `value(c)` is column c's value (a boolean as 0 or 1).
+  template <typename Value>
+  void append_row(double time, const Value& value);
   void flush();
   [[noreturn]] void fail(const char* what, int error);
   void discard();
@@ -62,6 +69,9 @@ class TraceWriter {
   std::string path_;
   std::string partial_path_;
   std::vector<SignalInfo> columns_;
+  std::vector<double> skipped_;  // the values of the last row skipped, per column
+  double last_time_skipped_ = 0.0;
+  bool has_skipped_ = false;
   std::vector<char> buffer_;
   std::size_t used_ = 0;
   std::size_t row_capacity_ = 0;  // the most characters one row can take

@@ -50,11 +50,13 @@ std::vector<SignalInfo> recorded_signals(const Network& network, const RunOption
 }
 
 // After a run stopped by an error or a signal: commits the trace as it stands (its rows are the
-// good steps before the stop) and closes the recording; says where they are, for the message.
+// good steps before the stop, the last good one included even when --trace-every skipped it)
+// and closes the recording; says where they are, for the message.
 std::string keep_outputs(output::TraceWriter* trace, recording::Recorder* recorder) {
   std::string note;
   if (trace != nullptr) {
     try {
+      trace->keep_last_row();
       trace->commit();
       const std::string path = std::filesystem::absolute(trace->path()).string();
       if (trace->rows() == 0) {

@@ -94,17 +94,20 @@ class ClockWithFlag final : public PlantlessNetwork {
 // y' = 1 until t = 0.25, then y' = NaN: a derivative that blows up mid-run.
 class NanAfterQuarterSecond final : public PlantlessNetwork {
  public:
+  // The time from which the rate is NaN: a quarter of a second unless given.
+  explicit NanAfterQuarterSecond(double nan_after = 0.25) : nan_after_(nan_after) {}
   const char* name() const override { return "nan"; }
   std::size_t num_states() const override { return 1; }
   void initial_state(double* x) const override { x[0] = 0.0; }
   std::span<const char* const> state_names() const override { return state_names_; }
   void evaluate(double t, const double*, PlantIO&) override {
-    rate_ = t < 0.25 ? 1.0 : std::numeric_limits<double>::quiet_NaN();
+    rate_ = t < nan_after_ ? 1.0 : std::numeric_limits<double>::quiet_NaN();
   }
   void derivatives(double* dxdt) const override { dxdt[0] = rate_; }
   std::span<const SignalInfo> signals() const override { return {}; }
 
  private:
+  double nan_after_;
   double rate_ = 0.0;
   std::array<const char*, 1> state_names_{"integrator.y"};
 };

@@ -180,6 +180,23 @@ TEST(Simulator, NanDerivativeStopsRunNamingStateAndTime) {
   EXPECT_FALSE(std::filesystem::exists(options.trace + ".partial"));
 }
 
+// With --trace-every, the kept trace still ends at the last good step: rows at 0 and 0.3 by the
+// interval, then 0.5, the step before the NaN at 0.6, which the interval had skipped.
+TEST(Simulator, NanRunWithTraceIntervalKeepsTheLastGoodStep) {
+  ScratchDirectory dir;
+  NanAfterQuarterSecond network(0.55);
+  RunOptions options;
+  options.dt = 0.1;
+  options.trace = dir.file("every.csv");
+  options.trace_every = 3;
+  EXPECT_EQ(run_error_of(network, options),
+            "state 'integrator.y' is NaN at t = " + output::format_double(6 * 0.1) +
+                " s; trace up to t = " + output::format_double(5 * 0.1) + " s kept in '" +
+                options.trace + "'");
+  EXPECT_EQ(read_text(options.trace), "time\n0\n" + output::format_double(3 * 0.1) + "\n" +
+                                          output::format_double(5 * 0.1) + "\n");
+}
+
 // A stop request (SIGTERM's handler) ends the run between steps with a RunStopped: the trace
 // holds the rows up to the last step before it, all of them whole.
 TEST(Simulator, StopRequestKeepsTraceOfGoodSteps) {
