@@ -16,36 +16,19 @@ std::span<const char* const> initial_settings(JointKind kind) {
 }
 
 int Module::find_signal(std::string_view n) const {
-  if (indexed_signals_ > signals.size()) {
-    signal_index_.clear();
-    indexed_signals_ = 0;
-  }
-  for (; indexed_signals_ < signals.size(); ++indexed_signals_) {
-    // The first signal of a name wins, as a search in declaration order would find it.
-    signal_index_.emplace(signals[indexed_signals_].name, static_cast<int>(indexed_signals_));
-  }
-  const auto it = signal_index_.find(std::string(n));
-  if (it == signal_index_.end()) return -1;
-  if (signals[static_cast<std::size_t>(it->second)].name == n) return it->second;
-  // Renamed since it was indexed (nothing does that today): search in declaration order.
-  for (std::size_t i = 0; i < signals.size(); ++i) {
-    if (signals[i].name == n) return static_cast<int>(i);
-  }
-  return -1;
+  return signal_index_.find(signals, n,
+                            [](const Signal& s) -> const std::string& { return s.name; });
 }
 
 int Module::find_parameter(std::string_view n) const {
-  for (std::size_t i = 0; i < parameters.size(); ++i) {
-    if (parameters[i].name == n) return static_cast<int>(i);
-  }
-  return -1;
+  return parameter_index_.find(parameters, n,
+                               [](const Parameter& p) -> const std::string& { return p.name; });
 }
 
 const VectorSignal* Module::find_vector(std::string_view n) const {
-  for (const auto& v : vectors) {
-    if (v.name == n) return &v;
-  }
-  return nullptr;
+  const int i = vector_index_.find(
+      vectors, n, [](const VectorSignal& v) -> const std::string& { return v.name; });
+  return i < 0 ? nullptr : &vectors[static_cast<std::size_t>(i)];
 }
 
 const VectorSignal* Module::vector_of(int signal) const {
@@ -64,17 +47,16 @@ std::vector<int> Module::inputs() const {
 }
 
 const Module* Program::find(std::string_view name) const {
-  for (const auto& m : modules) {
-    if (m->name == name) return m.get();
-  }
-  return nullptr;
+  const int i = module_index_.find(
+      modules, name,
+      [](const std::unique_ptr<Module>& m) -> const std::string& { return m->name; });
+  return i < 0 ? nullptr : modules[static_cast<std::size_t>(i)].get();
 }
 
 const Constant* Program::find_constant(std::string_view name) const {
-  for (const auto& c : constants) {
-    if (c.name == name) return &c;
-  }
-  return nullptr;
+  const int i = constant_index_.find(
+      constants, name, [](const Constant& c) -> const std::string& { return c.name; });
+  return i < 0 ? nullptr : &constants[static_cast<std::size_t>(i)];
 }
 
 }  // namespace dyson::compiler::ir

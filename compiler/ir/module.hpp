@@ -3,6 +3,7 @@
 #pragma once
 
 #include "compiler/ir/expr.hpp"
+#include "compiler/ir/name_index.hpp"
 
 #include <memory>
 #include <span>
@@ -173,10 +174,7 @@ struct Module {
   std::vector<int> inputs() const;                  // signal indices, in declaration order
 
  private:
-  // find_signal's index by name, brought up to date with `signals` on each call (lowering only
-  // ever appends signals), so that a module of a hundred thousand signals lowers in linear time.
-  mutable std::unordered_map<std::string, int> signal_index_;
-  mutable std::size_t indexed_signals_ = 0;
+  NameIndex signal_index_, parameter_index_, vector_index_;
 };
 
 // A file-level `const`: a named constant expression (of constants), visible in every module.
@@ -191,6 +189,9 @@ struct Program {
   std::vector<Constant> constants;
   const Module* find(std::string_view name) const;
   const Constant* find_constant(std::string_view name) const;
+
+ private:
+  NameIndex module_index_, constant_index_;
 };
 
 }  // namespace dyson::compiler::ir

@@ -32,9 +32,9 @@ class Elaboration {
   // for the instances within it.
   bool allocate(Frame& frame, int depth = 0) {
     const ir::Module& m = *frame.module;
-    size_ += m.parameters.size() + m.signals.size() + m.states.size() + m.machines.size() +
-             m.foxes.size() + m.discrete_states.size() + m.instances.size();
-    if (size_ > kNetworkSizeLimit) return size_limit_error(frame);
+    blocks_ += m.parameters.size() + m.signals.size() + m.states.size() + m.machines.size() +
+               m.foxes.size() + m.discrete_states.size() + m.instances.size();
+    if (blocks_ > kNetworkBlockLimit) return size_limit_error(frame);
     for (const auto& p : m.parameters) {
       frame.parameters.push_back(static_cast<int>(network_.parameters.size()));
       network_.parameters.push_back({frame.prefix + p.name, p.type, nullptr, p.location});
@@ -162,7 +162,7 @@ class Elaboration {
       flat.tick = frame.tick;
       flat.period = frame.period;
     }
-    if (size_ > kNetworkSizeLimit) return size_limit_error(frame);
+    if (terms_ > kNetworkTermLimit) return size_limit_error(frame);
     for (const auto& child : frame.children) {
       if (!fill(*child)) return false;
     }
@@ -173,8 +173,8 @@ class Elaboration {
   ir::ExprPtr rewrite(const ir::ExprPtr& e, const Frame& frame) {
     if (!e) return e;
     // Counted before the copy, which is as big, so that the limit stops it in time.
-    size_ += ir::node_count(*e);
-    if (size_ > kNetworkSizeLimit) return e;
+    terms_ += ir::node_count(*e);
+    if (terms_ > kNetworkTermLimit) return e;
     return ir::substitute(e, [&](const ir::Ref& r, const ir::Expr& node) -> ir::ExprPtr {
       ir::Ref flat = r;
       switch (r.kind) {
@@ -209,11 +209,14 @@ class Elaboration {
  private:
   bool size_limit_error(const Frame& frame) {
     const SourceLocation where = frame.instance ? frame.instance->location : frame.module->location;
-    diagnostics_.error(where, "the system's flat network grows past " +
-                                  std::to_string(kNetworkSizeLimit / 1'000'000) +
-                                  " million blocks and expression terms here (docs/language.md, "
-                                  "Limits): each instance copies its module's blocks and "
-                                  "expressions; instantiate fewer or smaller modules");
+    const bool blocks = blocks_ > kNetworkBlockLimit;
+    diagnostics_.error(
+        where, "the system's flat network grows past " +
+                   std::to_string((blocks ? kNetworkBlockLimit : kNetworkTermLimit) / 1'000'000) +
+                   (blocks ? " million blocks" : " million expression terms") +
+                   " here (docs/language.md, Limits): each instance copies its "
+                   "module's blocks and expressions; instantiate fewer or smaller "
+                   "modules");
     return false;
   }
 
@@ -247,7 +250,8 @@ class Elaboration {
 
   ir::Network& network_;
   Diagnostics& diagnostics_;
-  std::size_t size_ = 0;  // blocks and expression terms so far, against kNetworkSizeLimit
+  std::size_t blocks_ = 0;  // so far, against kNetworkBlockLimit
+  std::size_t terms_ = 0;   // so far, against kNetworkTermLimit
 };
 
 }  // namespace

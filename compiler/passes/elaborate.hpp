@@ -15,10 +15,11 @@ namespace dyson::compiler::passes {
 // Documented limits (docs/language.md, Limits), each a located error: instances within
 // instances at most this deep, so that the expansion's recursion is bounded ...
 inline constexpr int kInstanceDepthLimit = 256;
-// ... and at most this many blocks (parameters, signals, states, FOX units, machines) and
-// expression terms in the flat network, so that a few lines instantiating big modules many times
-// over (each instance copies its module) cannot exhaust the machine's memory.
-inline constexpr std::size_t kNetworkSizeLimit = 4'000'000;
+// ... and at most this many blocks (parameters, signals, states, FOX units, machines,
+// instances) and expression terms in the flat network, so that a few lines instantiating big
+// modules many times over (each instance copies its module) cannot exhaust the machine's memory.
+inline constexpr std::size_t kNetworkBlockLimit = 1'000'000;
+inline constexpr std::size_t kNetworkTermLimit = 16'000'000;
 
 // Precondition: `program` was lowered without errors and `system.is_system`.
 ir::Network elaborate(const ir::Module& system, Diagnostics& diagnostics);

@@ -1,7 +1,7 @@
 // Elaboration's documented limits (docs/language.md, Limits; issue 12, class 1): instances
 // within instances up to kInstanceDepthLimit deep elaborate, one more level is a located error;
 // a few lines that instantiate modules within modules many times over stop at
-// kNetworkSizeLimit with an error, quickly, instead of exhausting memory.
+// kNetworkBlockLimit with an error, quickly, instead of exhausting memory.
 #include "compiler/passes/elaborate.hpp"
 #include "compiler/driver/compilation.hpp"
 #include "tests/compiler/small_stack.hpp"
@@ -82,11 +82,27 @@ TEST(Elaborate, ExponentialInstancesStopAtTheNetworkSizeLimit) {
   const auto start = std::chrono::steady_clock::now();
   const Result r = elaborate("exponential.dnd", text);
   EXPECT_FALSE(r.elaborated);
-  EXPECT_NE(r.first_error.find("error: the system's flat network grows past 4 million blocks "
-                               "and expression terms here (docs/language.md, Limits)"),
+  EXPECT_NE(r.first_error.find("error: the system's flat network grows past 1 million blocks "
+                               "here (docs/language.md, Limits)"),
             std::string::npos)
       << r.first_error;
   EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(120));
+}
+
+// 200 instances of a module whose output is a 100,000-term sum: 20 million terms in the flat
+// network, stopped at the 16 million of kNetworkTermLimit (about 2.2 GB at that point).
+TEST(Elaborate, ManyCopiesOfABigExpressionStopAtTheTermLimit) {
+  std::string text = "module Big {\n  input u: real;\n  output y: real = u";
+  for (int i = 1; i < 100000; ++i) text += " + u";
+  text += ";\n}\nsystem S(a: real = 1) {\n";
+  for (int i = 0; i < 200; ++i) text += "  instance b" + std::to_string(i) + " = Big(a);\n";
+  text += "  output x: real = b0.y;\n}\n";
+  const Result r = elaborate("terms.dnd", text);
+  EXPECT_FALSE(r.elaborated);
+  EXPECT_NE(r.first_error.find("error: the system's flat network grows past 16 million "
+                               "expression terms here (docs/language.md, Limits)"),
+            std::string::npos)
+      << r.first_error;
 }
 
 }  // namespace
