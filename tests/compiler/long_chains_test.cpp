@@ -5,6 +5,7 @@
 // Everything runs on a 2 MiB stack, a quarter of the usual 8 MiB.
 #include "compiler/driver/compilation.hpp"
 #include "compiler/driver/simulator_build.hpp"
+#include "compiler/toolchain_paths.hpp"
 #include "tests/compiler/small_stack.hpp"
 
 #include <gtest/gtest.h>
@@ -95,8 +96,15 @@ TEST(LongChains, MillionTermChainsCheckAndEmit) {
 
 // g++ compiles the C++ of a 100,000-term sum, and the simulator adds left to right as the
 // DND reads: 0.1 added 100,000 times in that order is 10000.000000018848, not 10000.
+// The Sanitize build compiles simulators with -fsanitize=undefined, whose checks on each of the
+// sum's member reads make g++'s time grow quadratically (10,000 terms 23 s, 20,000 terms 104 s,
+// so 100,000 terms about 40 min): there the sum has 10,000 terms, still cut into temporaries,
+// and 0.1 added 10,000 times left to right is 1000.0000000001588.
 TEST(LongChains, HundredThousandTermSumBuildsAndAddsLeftToRight) {
-  const int n = 100000;
+  constexpr bool sanitized_simulators = !dyson::compiler::kSanitizerFlags.empty();
+  const int n = sanitized_simulators ? 10000 : 100000;
+  const std::string expected =
+      sanitized_simulators ? "x = 1000.0000000001588" : "x = 10000.000000018848";
   const Output out =
       compile_on_small_stack("sum_build.dnd", system_with("a" + repeated(" + a", n - 1)));
   ASSERT_EQ(out.first_error, "");
@@ -109,7 +117,7 @@ TEST(LongChains, HundredThousandTermSumBuildsAndAddsLeftToRight) {
     while (std::fgets(buffer, sizeof buffer, pipe)) printed += buffer;
     EXPECT_EQ(pclose(pipe), 0) << printed;
   }
-  EXPECT_NE(printed.find("x = 10000.000000018848"), std::string::npos) << printed;
+  EXPECT_NE(printed.find(expected), std::string::npos) << printed;
 }
 
 // A hundred thousand signals, each reading the one before, declared last to first so that the
