@@ -32,9 +32,10 @@ class KinematicsCache {
 
  private:
   static bool same(const Eigen::Ref<const Eigen::VectorXd>& a, const Eigen::VectorXd& b) {
+    // An empty vector's data() may be null, which memcmp must not be given even for 0 bytes.
     return a.size() == b.size() &&
-           std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<std::size_t>(a.size())) ==
-               0;
+           (a.size() == 0 || std::memcmp(a.data(), b.data(),
+                                         sizeof(double) * static_cast<std::size_t>(a.size())) == 0);
   }
   Eigen::VectorXd q_, v_;
   bool valid_ = false;

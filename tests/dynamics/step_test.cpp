@@ -140,5 +140,23 @@ TEST(Step, ReusedKinematicsGiveTheSameTrajectoryBitForBit) {
   }
 }
 
+// A model without joints (a URDF of one link, welded to the world) steps, both methods: its
+// empty q and v are compared by the kinematics cache without touching their null data (found by
+// tests/fuzz/urdf_fuzz.cpp: memcmp(nullptr, nullptr, 0) is undefined; UBSan reports it).
+TEST(Step, ModelWithoutJointsSteps) {
+  Model model;
+  const Terrain terrain;
+  const ContactModel contacts(model, terrain.ground);
+  const MultibodySystem system{model, terrain, contacts, {}};
+  for (const IntegratorKind method : {IntegratorKind::semi_implicit_euler, IntegratorKind::rk4}) {
+    StepWorkspace workspace(system);
+    MultibodyState state = make_state(system, workspace);
+    step(system, workspace, state, Eigen::VectorXd::Zero(0), 1e-3, method);
+    step(system, workspace, state, Eigen::VectorXd::Zero(0), 1e-3, method);
+    EXPECT_EQ(state.q.size(), 0);
+    EXPECT_DOUBLE_EQ(state.t, 2e-3);
+  }
+}
+
 }  // namespace
 }  // namespace dyson::dynamics

@@ -41,7 +41,9 @@ dyson_fuzz_target(dnd_text LIBRARIES dyson_compiler)
 dyson_fuzz_target(dnd_programs SOURCES dnd_generator.cpp LIBRARIES dyson_compiler)
 dyson_fuzz_target(urdf LIBRARIES dyson_dynamics)
 dyson_fuzz_target(terrain LIBRARIES dyson_dynamics)
-dyson_fuzz_target(dynamics_state LIBRARIES dyson_compiler)
+# `dyson dynamics` is compiled into the dyson executable, not a library: the target compiles it.
+dyson_fuzz_target(dynamics_state SOURCES ${PROJECT_SOURCE_DIR}/compiler/cli/dynamics_command.cpp
+                  LIBRARIES dyson_dynamics CLI11::CLI11 nlohmann_json::nlohmann_json)
 dyson_fuzz_target(checkpoint LIBRARIES dyson_runtime)
 dyson_fuzz_target(recording LIBRARIES dyson_runtime)
 dyson_fuzz_target(run_options LIBRARIES dyson_runtime CLI11::CLI11)
