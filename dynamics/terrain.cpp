@@ -200,6 +200,34 @@ class TerrainReader {
   std::string_view source_;
 };
 
+// The documented limits (terrain.hpp), which keep every vertex, height and normal finite.
+void check_ramp_limits(const TerrainReader& r, const std::string& field, const Ramp& ramp) {
+  const auto within = [&](const std::string& name, double value) {
+    if (std::abs(value) > kTerrainMaxExtent) {
+      std::ostringstream text;
+      text << "must be at most " << kTerrainMaxExtent << " m in size, got " << value;
+      r.fail(field + "." + name, text.str());
+    }
+  };
+  within("start", ramp.start.x());
+  within("start", ramp.start.y());
+  within("width", ramp.width);
+  within("rise", ramp.rise);
+  within("up_length", ramp.up_length);
+  within("top_length", ramp.top_length);
+  within("down_length", ramp.down_length);
+  for (const auto& [name, length] :
+       {std::pair{"up_length", ramp.up_length}, std::pair{"down_length", ramp.down_length}}) {
+    if (length > 0.0 && ramp.rise > kTerrainMaxSlope * length) {
+      std::ostringstream text;
+      text << "a slope rising " << ramp.rise << " m over " << length
+           << " m is steeper than the limit " << kTerrainMaxSlope
+           << " (a length of 0 makes a vertical side)";
+      r.fail(field + "." + name, text.str());
+    }
+  }
+}
+
 }  // namespace
 
 Terrain load_terrain(std::string_view json_text, std::string_view source_name) {
@@ -209,6 +237,9 @@ Terrain load_terrain(std::string_view json_text, std::string_view source_name) {
   } catch (const json::parse_error& e) {
     throw TerrainError(std::string(source_name) + ":" + json_line_col(json_text, e.byte) +
                        ": error: " + e.what());
+  } catch (const json::out_of_range& e) {
+    // A number beyond a double's range ("1e400"): the parser reports no position for it.
+    throw TerrainError(std::string(source_name) + ": error: " + e.what());
   }
   const TerrainReader r(source_name);
   r.check_keys(document, "", {"ground", "ramps"});
@@ -264,7 +295,12 @@ Terrain load_terrain(std::string_view json_text, std::string_view source_name) {
       if (ramp.up_length + ramp.top_length + ramp.down_length <= 0.0) {
         r.fail(field, "up_length, top_length and down_length are all zero");
       }
-      terrain.add_ramp(ramp);
+      check_ramp_limits(r, field, ramp);
+      try {
+        terrain.add_ramp(ramp);
+      } catch (const std::invalid_argument& e) {
+        r.fail(field, e.what());  // a ramp too thin or too short to have an area
+      }
     }
   }
   return terrain;

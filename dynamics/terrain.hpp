@@ -30,6 +30,10 @@
 //       "down_length": 3.0
 //     }]
 //   }
+// Limits: a ramp's start coordinates, width, rise and total length are at most
+// kTerrainMaxExtent (1e6 m) in magnitude, and its slopes (rise over up_length or down_length)
+// at most kTerrainMaxSlope (1e6; a length of 0 is a vertical side), so that every vertex, height
+// and normal is finite.
 // Errors throw TerrainError "<source>: error: <field>: <what>", e.g.
 // "course.json: error: ramps[1].width: must be positive, got -2"; malformed JSON reads
 // "<source>:<line>:<col>: error: <parser message>".
@@ -46,6 +50,9 @@
 #include "dynamics/contact_parameters.hpp"
 
 namespace dyson::dynamics {
+
+inline constexpr double kTerrainMaxExtent = 1e6;  // m
+inline constexpr double kTerrainMaxSlope = 1e6;   // rise over run
 
 class TerrainError : public std::runtime_error {
  public:

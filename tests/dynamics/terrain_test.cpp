@@ -143,5 +143,37 @@ TEST(TerrainFile, ErrorsNameFileAndField) {
   EXPECT_EQ(parse.rfind("course.json:2:", 0), 0u) << parse;
 }
 
+// A number too large for a double is a TerrainError naming it, not nlohmann's out_of_range
+// escaping (found by tests/fuzz/terrain_fuzz.cpp).
+TEST(TerrainFile, NumberBeyondADoubleIsAnError) {
+  EXPECT_EQ(load_error(R"({"ground": {"gravity": 1e400}})"),
+            "course.json: error: [json.exception.out_of_range.406] number overflow parsing "
+            "'1e400'");
+}
+
+// Ramps too thin to have an area, too large for doubles or too steep for a finite normal are
+// TerrainErrors naming the ramp's field, not std::invalid_argument escaping or a terrain whose
+// queries give infinities (found with tests/fuzz/terrain_fuzz.cpp).
+TEST(TerrainFile, DegenerateHugeAndSteepRampsAreErrors) {
+  EXPECT_EQ(load_error(R"({"ramps": [{"start": [0, 0], "width": 1e-200, "rise": 1e-200,
+                                      "up_length": 1e-200, "top_length": 0,
+                                      "down_length": 0}]})"),
+            "course.json: error: ramps[0]: terrain piece 'ramps[0].up': degenerate polygon or "
+            "plane");
+  EXPECT_EQ(load_error(R"({"ramps": [{"start": [1e300, 0]}]})"),
+            "course.json: error: ramps[0].start: must be at most 1e+06 m in size, got 1e+300");
+  EXPECT_EQ(load_error(R"({"ramps": [{"start": [0, 0], "width": 1e7}]})"),
+            "course.json: error: ramps[0].width: must be at most 1e+06 m in size, got 1e+07");
+  EXPECT_EQ(load_error(R"({"ramps": [{"start": [0, 0], "rise": 1, "up_length": 1e-7}]})"),
+            "course.json: error: ramps[0].up_length: a slope rising 1 m over 1e-07 m is steeper "
+            "than the limit 1e+06 (a length of 0 makes a vertical side)");
+  // At the limits a ramp loads and its surface is finite.
+  const Terrain steep = load_terrain(
+      R"({"ramps": [{"start": [-1e5, 0], "width": 1e6, "rise": 1, "up_length": 2e-6}]})", "c.json");
+  const Eigen::Vector3d normal = steep.normal(-1e5 + 1e-6, 0.0);
+  EXPECT_NEAR(normal.norm(), 1.0, 1e-12);
+  EXPECT_LT(normal.z(), 1e-5);  // the slope was found: nearly horizontal normal
+}
+
 }  // namespace
 }  // namespace dyson::dynamics
