@@ -234,6 +234,9 @@ TrainingProgress load_checkpoint(const std::string& path, Network& network, std:
   progress.best_duration = in_body.f64();
   const std::span<Learner* const> learners = network.learners();
   const std::uint32_t count = in_body.u32();
+  // Each learner takes at least its name's length and its weight count (and, from version 2,
+  // its setting count): a count the file cannot hold is refused before it sizes anything.
+  in_body.need(std::uint64_t{count} * (version < 2 ? 12 : 16));
   std::vector<std::string> names;
   std::vector<std::uint64_t> sizes;
   std::vector<std::vector<LearnerSetting>> configurations(count);

@@ -205,6 +205,34 @@ TEST(Checkpoint, DamagedFilesAreRefused) {
             std::string::npos);
 }
 
+// A learner count, or a setting count, larger than the file could hold is refused as truncated
+// before anything is allocated for it, however well the checksum matches (found by
+// tests/fuzz/checkpoint_fuzz.cpp: 2^32 - 1 learners made it allocate 100 GB).
+TEST(Checkpoint, CountsBeyondTheFileAreRefusedBeforeAllocating) {
+  ScratchDirectory dir;
+  const std::string good = dir.file("good.ckpt");
+  TrainingToy saved(3);
+  save_checkpoint(good, saved, {});
+  const std::string bytes = read_text(good);
+  // The learner count follows magic, version, the name "toy" and the progress.
+  constexpr std::size_t count_at = 8 + 4 + 4 + 3 + 24;
+  ASSERT_EQ(bytes.substr(count_at, 4), std::string("\x01\x00\x00\x00", 4));
+  std::string huge = bytes;
+  huge.replace(count_at, 4, "\xff\xff\xff\xff");
+  std::uint64_t hash = 14695981039346656037ULL;  // FNV-1a 64 of all but the checksum
+  for (std::size_t i = 0; i + 8 < huge.size(); ++i) {
+    hash ^= static_cast<unsigned char>(huge[i]);
+    hash *= 1099511628211ULL;
+  }
+  for (int i = 0; i < 8; ++i) {
+    huge[huge.size() - 8 + static_cast<std::size_t>(i)] = static_cast<char>(hash >> (8 * i));
+  }
+  write_text(dir.file("huge.ckpt"), huge);
+  TrainingToy target(3);
+  EXPECT_NE(load_error(dir.file("huge.ckpt"), target).find("is truncated"), std::string::npos)
+      << load_error(dir.file("huge.ckpt"), target);
+}
+
 // A checkpoint of another network, other learner names or other sizes is refused.
 TEST(Checkpoint, MismatchedNetworkIsRefused) {
   ScratchDirectory dir;
