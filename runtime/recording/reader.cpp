@@ -4,6 +4,7 @@
 #include <cstring>
 #include <fstream>
 #include <iterator>
+#include <limits>
 
 #include <nlohmann/json.hpp>
 
@@ -58,6 +59,13 @@ Recording Recording::read(const std::filesystem::path& path) {
     r.layout_.contacts = header.at("contacts").size();
     r.layout_.positions = header.at("nq").get<std::size_t>();
     r.layout_.signals = r.signal_names_.size();
+    // A frame is one record, whose length is a u32: a larger nq cannot be read, and would
+    // overflow the offsets (the lists' lengths are bounded by the header's).
+    constexpr std::size_t max_record = std::numeric_limits<std::uint32_t>::max();
+    if (r.layout_.positions > max_record / 4) {
+      throw fail(fmt::format("nq {}: more joint coordinates than a frame record holds",
+                             r.layout_.positions));
+    }
     if (header.at("frame_bytes").get<std::size_t>() != r.layout_.frame_bytes()) {
       throw fail(fmt::format("frame_bytes {} disagrees with the header's lists ({} bytes)",
                              header.at("frame_bytes").get<std::size_t>(), r.layout_.frame_bytes()));

@@ -312,5 +312,37 @@ TEST(Recorder, FutureVersionAndForeignFilesAreRefusedClearly) {
       RecordingError);
 }
 
+// A header whose nq makes the frame layout overflow (4 nq wraps to 0, so that frame_bytes 16
+// "agrees") is refused, instead of frames of 16 bytes read as 2^62 coordinates (found by
+// tests/fuzz/recording_fuzz.cpp: a heap read out of bounds).
+TEST(Recorder, HeaderWithMoreCoordinatesThanAFrameHoldsIsRefused) {
+  ScratchDirectory dir;
+  std::string header =
+      R"({"system": "s", "training": false, "bodies": [], "signals": [], "contacts": [],)"
+      R"( "nq": 4611686018427387904, "frame_bytes": 16})";
+  header.resize((header.size() + 7) / 8 * 8, ' ');
+  std::string bytes = "DYSONREC";
+  const auto u32 = [&](std::uint32_t value) {
+    for (int i = 0; i < 4; ++i) bytes += static_cast<char>(value >> (8 * i) & 0xff);
+  };
+  u32(1);
+  u32(static_cast<std::uint32_t>(header.size()));
+  bytes += header;
+  u32(1);  // a frame record of 16 bytes: time and iteration
+  u32(16);
+  bytes += std::string(16, '\0');
+  const std::string path = dir.file("overflow.dysonrec");
+  std::ofstream(path, std::ios::binary) << bytes;
+  try {
+    Recording::read(path);
+    ADD_FAILURE() << "no error";
+  } catch (const RecordingError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              path +
+                  ": error: nq 4611686018427387904: more joint coordinates than a frame "
+                  "record holds");
+  }
+}
+
 }  // namespace
 }  // namespace dyson::runtime::recording
