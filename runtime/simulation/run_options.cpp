@@ -2,7 +2,9 @@
 
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "runtime/output/number_text.hpp"
 #include "runtime/run_error.hpp"
@@ -150,6 +152,17 @@ void validate(const RunOptions& options) {
   if (options.record.empty() && (!options.record_signals.empty() || !options.record_model.empty() ||
                                  !options.record_joints.empty())) {
     throw RunError("--record-signals, --record-model and --record-joint need --record");
+  }
+  // An empty value would not survive to_arguments(): CLI11 reads "--set=" as no value and takes
+  // the next word instead, so `dyson run` would hand its simulator other options.
+  for (const auto& [name, values] :
+       {std::pair{"--set", &options.set}, std::pair{"--signals", &options.signals},
+        std::pair{"--record-signals", &options.record_signals},
+        std::pair{"--record-joint", &options.record_joints},
+        std::pair{"--summary-signals", &options.summary_signals}}) {
+    if (std::find(values->begin(), values->end(), "") != values->end()) {
+      throw RunError(fmt::format("{}: an empty value (each names something)", name));
+    }
   }
   if (!options.load.empty() && !options.resume.empty()) {
     throw RunError("--load and --resume exclude each other (--resume also loads the weights)");

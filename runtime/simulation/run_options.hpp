@@ -69,7 +69,7 @@ void add_run_options(CLI::App& app, RunOptions& options);
 
 // Throws RunError unless dt > 0, until >= 0, both finite; the solver is known; rtol, atol > 0;
 // control_dt >= 0; iterations >= 1; iteration_time >= 0; --summary-signals only with --summary;
-// --load and --resume not both.
+// no empty value in a list option (--set, --signals, ...); --load and --resume not both.
 void validate(const RunOptions& options);
 
 // The argv words that make `add_run_options` reproduce `options` exactly (doubles in their

@@ -129,6 +129,26 @@ TEST(RunOptions, RecordingOptionsRoundTripAndNeedRecord) {
   });
 }
 
+// An empty value in a list option is refused: to_arguments() would write it as "--record-joint="
+// and CLI11 would take the next word for it, so the simulator would see other options (found by
+// tests/fuzz/run_options_fuzz.cpp).
+TEST(RunOptions, EmptyListValuesAreRefused) {
+  RunOptions options;
+  options.record = "r.dysonrec";
+  options.record_joints = {"cart=x", ""};
+  options.quiet = true;
+  EXPECT_NE(parse(to_arguments(options)), options);  // why: the round trip loses it
+  try {
+    validate(options);
+    ADD_FAILURE() << "no error";
+  } catch (const RunError& e) {
+    EXPECT_EQ(std::string(e.what()), "--record-joint: an empty value (each names something)");
+  }
+  RunOptions set;
+  set.set = {""};
+  EXPECT_THROW(validate(set), RunError);
+}
+
 // Bad solver names, tolerances, counts and combinations are refused.
 TEST(RunOptions, ValidateRejectsBadTrainingOptions) {
   const auto refused = [](auto change) {
