@@ -23,11 +23,7 @@ namespace {
 using json = nlohmann::ordered_json;
 namespace dyn = dyson::dynamics;
 
-// A user error already worded "file[:line:col]: error: message".
-class CommandError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+using CommandError = DynamicsCommandError;
 
 std::string read_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -64,11 +60,10 @@ struct State {
   Eigen::VectorXd q, v, tau;
 };
 
-State read_state(const std::string& file, const dyn::Model& model) {
+State read_state(const std::string& file, std::string_view text, const dyn::Model& model) {
   State s{dyn::neutral_configuration(model), Eigen::VectorXd::Zero(model.nv),
           Eigen::VectorXd::Zero(model.nv)};
   if (file.empty()) return s;
-  const std::string text = read_file(file);
   json state;
   try {
     state = json::parse(text);
@@ -79,6 +74,13 @@ State read_state(const std::string& file, const dyn::Model& model) {
     const auto colon = what.find(": ", what.find("parse error"));
     throw CommandError(file + ":" + dyn::json_line_col(text, e.byte) + ": error: malformed JSON" +
                        (colon == std::string::npos ? "" : what.substr(colon)));
+  } catch (const nlohmann::json::out_of_range& e) {
+    // A number beyond a double's range ("1e400"): the parser reports no position for it.
+    // e.what() is "[json.exception.out_of_range.406] number overflow parsing '1e400'".
+    const std::string what = e.what();
+    const auto bracket = what.find("] ");
+    throw CommandError(file + ": error: malformed JSON: " +
+                       (bracket == std::string::npos ? what : what.substr(bracket + 2)));
   }
   if (!state.is_object())
     throw CommandError(file +
@@ -106,6 +108,16 @@ State read_state(const std::string& file, const dyn::Model& model) {
   return s;
 }
 
+// qdd as JSON, or the error that it is not finite: a finite but huge state (v = 1e300) overflows,
+// and JSON would print null for it.
+json accelerations_json(const Eigen::VectorXd& qdd, const std::string& state_file) {
+  if (!qdd.allFinite())
+    throw CommandError((state_file.empty() ? std::string("dyson") : state_file) +
+                       ": error: the accelerations at this state are not finite (a number in "
+                       "q, v or tau is too large)");
+  return json(std::vector<double>(qdd.data(), qdd.data() + qdd.size()));
+}
+
 json vector_json(const Eigen::Ref<const Eigen::VectorXd>& x) {
   return json(std::vector<double>(x.data(), x.data() + x.size()));
 }
@@ -125,16 +137,16 @@ json joints_json(const dyn::Model& model) {
   return joints;
 }
 
-json run(const DynamicsCommandOptions& options) {
-  const dyn::Model model = dyn::load_urdf_file(options.model_file);
-  const State s = read_state(options.state_file, model);
+json run(const dyn::Model& model, const std::string& state_file, std::string_view state_text,
+         bool with_contacts) {
+  const State s = read_state(state_file, state_text, model);
   json result = {{"model", model.name}, {"nq", model.nq}, {"nv", model.nv}};
   result["joints"] = joints_json(model);
-  if (!options.contacts) {
+  if (!with_contacts) {
     dyn::Data data(model);
     dyn::aba(model, data, s.q, s.v, s.tau);
     result["forces"] = "tau only (no joint limits, friction or contacts)";
-    result["qdd"] = vector_json(data.qdd);
+    result["qdd"] = accelerations_json(data.qdd, state_file);
     return result;
   }
   const dyn::Terrain terrain;  // the ground plane, table 7.1
@@ -147,7 +159,7 @@ json run(const DynamicsCommandOptions& options) {
   dyn::commit_contacts(system, workspace, state);
   dyn::accelerations(system, workspace, state.contact, state.q, state.v, s.tau);
   result["forces"] = "tau, joint limits and friction, contacts on the ground plane";
-  result["qdd"] = vector_json(workspace.data.qdd);
+  result["qdd"] = accelerations_json(workspace.data.qdd, state_file);
   json points = json::array();
   for (int i = 0; i < contacts.num_points(); ++i) {
     const dyn::ContactOutput::Point& p = workspace.contact.points[i];
@@ -165,6 +177,11 @@ json run(const DynamicsCommandOptions& options) {
 
 }  // namespace
 
+std::string dynamics_report(const dynamics::Model& model, const std::string& state_file,
+                            std::string_view state_text, bool contacts) {
+  return run(model, state_file, state_text, contacts).dump(2);
+}
+
 CLI::App* add_dynamics_command(CLI::App& app, DynamicsCommandOptions& options) {
   auto* cmd = app.add_subcommand(
       "dynamics", "print a robot model's joint accelerations (and contact forces) as JSON");
@@ -180,7 +197,10 @@ CLI::App* add_dynamics_command(CLI::App& app, DynamicsCommandOptions& options) {
 int run_dynamics_command(const DynamicsCommandOptions& options, std::ostream& out,
                          std::ostream& err) {
   try {
-    out << run(options).dump(2) << "\n";
+    const dyn::Model model = dyn::load_urdf_file(options.model_file);
+    const std::string state_text =
+        options.state_file.empty() ? std::string() : read_file(options.state_file);
+    out << dynamics_report(model, options.state_file, state_text, options.contacts) << "\n";
     return 0;
   } catch (const CommandError& e) {
     err << e.what() << "\n";

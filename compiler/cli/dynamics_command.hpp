@@ -12,11 +12,21 @@
 #pragma once
 
 #include <iosfwd>
+#include <stdexcept>
 #include <string>
+#include <string_view>
 
 #include <CLI/CLI.hpp>
 
+#include "dynamics/model.hpp"
+
 namespace dyson::cli {
+
+// A user error of the command, already worded "file[:line:col]: error: message".
+class DynamicsCommandError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 struct DynamicsCommandOptions {
   std::string model_file;
@@ -27,6 +37,13 @@ struct DynamicsCommandOptions {
 // Registers the `dynamics` subcommand on `app`, writing its arguments into `options`; returns it
 // so that main() can test ->parsed() and call run_dynamics_command().
 CLI::App* add_dynamics_command(CLI::App& app, DynamicsCommandOptions& options);
+
+// The JSON the command prints for a loaded `model` at the state `state_text` read from
+// `state_file` (empty: no state file, neutral at rest; the text is then unused). Throws
+// DynamicsCommandError for a bad state. run_dynamics_command() is this after loading the files;
+// the fuzz target (tests/fuzz/dynamics_state_fuzz.cpp) calls it with a model loaded once.
+std::string dynamics_report(const dynamics::Model& model, const std::string& state_file,
+                            std::string_view state_text, bool contacts);
 
 // Runs the command: JSON on `out`, diagnostics on `err`. Returns the exit status (0 or 1).
 int run_dynamics_command(const DynamicsCommandOptions& options, std::ostream& out,
