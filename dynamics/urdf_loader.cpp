@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include <tinyxml2.h>
 #include <urdf_model/model.h>
 #include <urdf_parser/urdf_parser.h>
 #include <Eigen/Eigenvalues>
@@ -30,6 +31,7 @@ class UrdfConverter {
   explicit UrdfConverter(std::string_view source) : source_(source) {}
 
   Model convert(std::string_view text) {
+    check_joints_form_no_loop(text);
     urdf::ModelInterfaceSharedPtr urdf_model;
     try {
       urdf_model = urdf::parseURDF(std::string(text));
@@ -76,6 +78,61 @@ class UrdfConverter {
   static constexpr double kDefaultLimitDamping = 10.0;
 
  private:
+  // urdfdom links parent to child with shared pointers as it reads the joints: a joint that
+  // makes a link its own ancestor (its own parent, or a loop through several joints) leaks the
+  // model that urdfdom then refuses (found by fuzzing). Such a joint is refused first, by name.
+  // Iterative depth-first search over the joints' parent -> child edges.
+  void check_joints_form_no_loop(std::string_view text) const {
+    tinyxml2::XMLDocument document;
+    if (document.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS) return;  // urdfdom says
+    const tinyxml2::XMLElement* robot = document.FirstChildElement("robot");
+    if (robot == nullptr) return;
+    struct Edge {
+      std::string child, joint;
+    };
+    std::map<std::string, std::vector<Edge>> children;
+    for (const auto* joint = robot->FirstChildElement("joint"); joint != nullptr;
+         joint = joint->NextSiblingElement("joint")) {
+      const auto* parent = joint->FirstChildElement("parent");
+      const auto* child = joint->FirstChildElement("child");
+      const char* parent_link = parent ? parent->Attribute("link") : nullptr;
+      const char* child_link = child ? child->Attribute("link") : nullptr;
+      if (parent_link == nullptr || child_link == nullptr) continue;  // urdfdom says why
+      const char* name = joint->Attribute("name");
+      children[parent_link].push_back({child_link, name ? name : ""});
+    }
+    enum class Mark { on_path, done };
+    std::map<std::string, Mark> marks;
+    for (const auto& [start, unused] : children) {
+      if (marks.count(start)) continue;
+      struct Visit {
+        const std::string* link;
+        std::size_t next = 0;
+      };
+      std::vector<Visit> path{{&start}};
+      marks[start] = Mark::on_path;
+      while (!path.empty()) {
+        Visit& top = path.back();
+        const auto edges = children.find(*top.link);
+        if (edges == children.end() || top.next == edges->second.size()) {
+          marks[*top.link] = Mark::done;
+          path.pop_back();
+          continue;
+        }
+        const Edge& edge = edges->second[top.next++];
+        const auto mark = marks.find(edge.child);
+        if (mark == marks.end()) {
+          marks[edge.child] = Mark::on_path;
+          path.push_back({&edge.child});
+        } else if (mark->second == Mark::on_path) {
+          fail_at("joint", edge.joint,
+                  "makes link '" + edge.child +
+                      "' its own ancestor: the joints of a URDF must form a tree, not a loop");
+        }
+      }
+    }
+  }
+
   [[noreturn]] void fail(const std::string& message) const {
     throw ModelError(source_ + ": error: " + message);
   }

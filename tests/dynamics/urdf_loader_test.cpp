@@ -154,6 +154,34 @@ TEST(UrdfLoader, ErrorsNameSourceAndCulprit) {
   }
 }
 
+// Joints that make a link its own ancestor are refused by name before urdfdom reads them:
+// urdfdom leaked such a model (its parent-to-child shared pointers formed a cycle; found by
+// fuzzing, tests/fuzz/corpus/urdf/found-joint-loop-leak). Under LeakSanitizer a leak here fails.
+TEST(UrdfLoader, JointLoopsAreRefusedByName) {
+  const std::string links = "<link name='base'/>" + link("a", 1, "0 0 0") + link("b", 1, "0 0 0");
+  const std::string axis = "<axis xyz='0 0 1'/>";
+  const struct {
+    std::string text, expected;
+  } cases[] = {
+      {robot(links + joint("ja", "continuous", "base", "a", axis) +
+             joint("self", "continuous", "a", "a", axis)),
+       "joint 'self': makes link 'a' its own ancestor"},
+      {robot(links + joint("ja", "continuous", "base", "a", axis) +
+             joint("jb", "continuous", "a", "b", axis) +
+             joint("back", "continuous", "b", "a", axis)),
+       "joint 'back': makes link 'a' its own ancestor"},
+  };
+  for (const auto& c : cases) {
+    try {
+      load_urdf(c.text, "loop.urdf");
+      ADD_FAILURE() << "no error for: " << c.text;
+    } catch (const ModelError& e) {
+      EXPECT_NE(std::string(e.what()).find("loop.urdf: error: " + c.expected), std::string::npos)
+          << e.what();
+    }
+  }
+}
+
 // A visual on a link welded by a fixed joint moves with the parent's body: its placement is the
 // fixed joint's origin composed with the visual's, the same composition that places a contact
 // point given at the same spot of the welded link (a second route to the same numbers).
