@@ -1,16 +1,20 @@
 #!/usr/bin/env bash
-# Sets up and builds Dyson, then runs the whole test suite (CTest + GoogleTest).
-# Exits non-zero on any failure. Then a short run of each fuzz target (scripts/fuzz.sh, built
-# with clang in build-fuzz/). BUILD_TYPE=Sanitize runs the suite under AddressSanitizer and
-# UndefinedBehaviorSanitizer instead, built in build-sanitize/ (scripts/setup.sh).
+# The whole test suite, as CI runs it; exits non-zero on the first stage that fails:
+#   1. sets up and builds Dyson (build/), runs CTest there (GoogleTest, end-to-end runs, the
+#      viewer in headless Chromium, the fuzz corpora replayed);
+#   2. a short run of each libFuzzer target (scripts/fuzz.sh, clang, build-fuzz/);
+#   3. the suite again under AddressSanitizer + UndefinedBehaviorSanitizer (build-sanitize/).
+# `bash scripts/test.sh --no-sanitize` stops after stage 2; `BUILD_TYPE=Sanitize bash
+# scripts/test.sh` runs stage 3 alone.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-"$root/scripts/setup.sh"
-build_dir="$root/build"
-if [ "${BUILD_TYPE:-}" = Sanitize ]; then
-  build_dir="$root/build-sanitize"
-  export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1}"
-  export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1}"
+if [ "${BUILD_TYPE:-}" != Sanitize ]; then
+  "$root/scripts/setup.sh"
+  ctest --test-dir "$root/build" --output-on-failure -j "$(nproc)"
+  "$root/scripts/fuzz.sh"
+  [ "${1:-}" != --no-sanitize ] || exit 0
 fi
-ctest --test-dir "$build_dir" --output-on-failure -j "$(nproc)"
-[ "${BUILD_TYPE:-}" = Sanitize ] || "$root/scripts/fuzz.sh"
+BUILD_TYPE=Sanitize "$root/scripts/setup.sh"
+export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1}"
+export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1}"
+ctest --test-dir "$root/build-sanitize" --output-on-failure -j "$(nproc)"

@@ -12,5 +12,10 @@ target_compile_definitions(examples_tests PRIVATE
   DYSON_TEST_CACHE_DIR="${CMAKE_BINARY_DIR}/dyson-cache")
 target_include_directories(examples_tests PRIVATE ${PROJECT_SOURCE_DIR})
 add_dependencies(examples_tests dyson)
-# A test's first run compiles a simulator (about a second of g++ each).
-gtest_discover_tests(examples_tests PROPERTIES TIMEOUT 300)
+# A test's first run compiles a simulator (about a second of g++ each). Under the sanitizers the
+# simulators run about 15 times slower: the hopper's 12 learning runs take about 11 minutes.
+if(CMAKE_BUILD_TYPE STREQUAL "Sanitize")
+  gtest_discover_tests(examples_tests PROPERTIES TIMEOUT 1800)
+else()
+  gtest_discover_tests(examples_tests PROPERTIES TIMEOUT 300)
+endif()
