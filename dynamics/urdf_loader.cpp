@@ -31,6 +31,9 @@ class UrdfConverter {
   explicit UrdfConverter(std::string_view source) : source_(source) {}
 
   Model convert(std::string_view text) {
+    // Strict XML first (tinyxml2: a located error), and no joint loops, before urdfdom reads the
+    // text with its more lenient TinyXML: what it accepts and then refuses can leak.
+    extension_ = parse_urdf_extension(text, source_);
     check_joints_form_no_loop(text);
     urdf::ModelInterfaceSharedPtr urdf_model;
     try {
@@ -41,7 +44,6 @@ class UrdfConverter {
     if (!urdf_model || !urdf_model->getRoot())
       fail("cannot parse URDF (malformed XML or not a valid robot tree; urdfdom logged why)");
 
-    extension_ = parse_urdf_extension(text, source_);
     check_extension_names(*urdf_model);
 
     urdf_model_ = urdf_model;
@@ -84,7 +86,8 @@ class UrdfConverter {
   // Iterative depth-first search over the joints' parent -> child edges.
   void check_joints_form_no_loop(std::string_view text) const {
     tinyxml2::XMLDocument document;
-    if (document.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS) return;  // urdfdom says
+    if (document.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS)
+      return;  // refused before
     const tinyxml2::XMLElement* robot = document.FirstChildElement("robot");
     if (robot == nullptr) return;
     struct Edge {

@@ -118,14 +118,16 @@ TEST(UrdfLoader, ReadsDampingAndFriction) {
   EXPECT_TRUE(vectors_near(model.joint_friction, Eigen::Vector2d(0.1, 0.0), 0.0));
 }
 
-// Each bad description throws ModelError whose message starts with the source and names the
-// culprit.
+// Each bad description throws ModelError whose message starts with the source (and the line,
+// for XML errors) and names the culprit.
 TEST(UrdfLoader, ErrorsNameSourceAndCulprit) {
   const std::string base = "<link name='base'/>" + link("arm", 1, "0 0 0");
   const struct {
     std::string text, expected;
   } cases[] = {
-      {"<robot name='r'><link name='base'>", "cannot parse URDF"},
+      {"<robot name='r'><link name='base'>", "cannot parse XML"},
+      // TinyXML, which urdfdom reads with, accepts this; the loader refuses it first.
+      {robot(base + "<\bdyson:friction joint='j'/>"), "bad.urdf:1: error: cannot parse XML"},
       {robot(base + joint("j", "floating", "base", "arm")), "joint 'j': floating"},
       {robot(base + joint("j", "planar", "base", "arm", "<axis xyz='0 0 1'/>")),
        "joint 'j': planar"},
@@ -148,7 +150,12 @@ TEST(UrdfLoader, ErrorsNameSourceAndCulprit) {
       ADD_FAILURE() << "no error for: " << c.text;
     } catch (const ModelError& e) {
       const std::string message = e.what();
-      EXPECT_EQ(message.rfind("bad.urdf: error: ", 0), 0u) << message;
+      // "bad.urdf: error: ...", or "bad.urdf:LINE: error: ..." where the XML says where.
+      const bool located =
+          message.rfind("bad.urdf: error: ", 0) == 0 ||
+          (message.rfind("bad.urdf:", 0) == 0 &&
+           message.find(": error: ") == message.find_first_not_of("0123456789", 9));
+      EXPECT_TRUE(located) << message;
       EXPECT_NE(message.find(c.expected), std::string::npos) << message;
     }
   }
