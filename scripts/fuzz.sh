@@ -16,7 +16,7 @@ fuzz_dir="$build_dir/tests/fuzz"
 # scripts/setup.sh installs clang 14 and libFuzzer with the rest, the first time.
 for package in clang-14 libclang-rt-14-dev; do
   dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" ||
-    { "$root/scripts/setup.sh"; break; }
+    { bash "$root/scripts/setup.sh"; break; }
 done
 cmake -S "$root" -B "$build_dir" -G Ninja -DCMAKE_CXX_COMPILER=clang++-14 \
   -DCMAKE_BUILD_TYPE=Sanitize -DDYSON_FUZZ=ON -DDYSON_BUILD_BENCHMARKS=OFF \

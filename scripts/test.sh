@@ -9,12 +9,12 @@
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 if [ "${BUILD_TYPE:-}" != Sanitize ]; then
-  "$root/scripts/setup.sh"
+  bash "$root/scripts/setup.sh"
   ctest --test-dir "$root/build" --output-on-failure -j "$(nproc)"
-  "$root/scripts/fuzz.sh"
+  bash "$root/scripts/fuzz.sh"
   [ "${1:-}" != --no-sanitize ] || exit 0
 fi
-BUILD_TYPE=Sanitize "$root/scripts/setup.sh"
+BUILD_TYPE=Sanitize bash "$root/scripts/setup.sh"
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1}"
 ctest --test-dir "$root/build-sanitize" --output-on-failure -j "$(nproc)"
