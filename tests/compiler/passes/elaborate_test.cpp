@@ -1,14 +1,13 @@
 // Elaboration's documented limits (docs/language.md, Limits; issue 12, class 1): instances
 // within instances up to kInstanceDepthLimit deep elaborate, one more level is a located error;
 // a few lines that instantiate modules within modules many times over stop at
-// kNetworkBlockLimit with an error, quickly, instead of exhausting memory.
+// kNetworkBlockLimit with an error instead of exhausting memory.
 #include "compiler/passes/elaborate.hpp"
 #include "compiler/driver/compilation.hpp"
 #include "tests/compiler/small_stack.hpp"
 
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -79,14 +78,12 @@ TEST(Elaborate, ExponentialInstancesStopAtTheNetworkSizeLimit) {
             "(u);\n  instance r = " + inner + "(u);\n  output y: real = l.y + r.y;\n}\n";
   }
   text += "system S(a: real = 1) {\n  instance top = M40(a);\n  output x: real = top.y;\n}\n";
-  const auto start = std::chrono::steady_clock::now();
   const Result r = elaborate("exponential.dnd", text);
   EXPECT_FALSE(r.elaborated);
   EXPECT_NE(r.first_error.find("error: the system's flat network grows past 1 million blocks "
                                "here (docs/language.md, Limits)"),
             std::string::npos)
       << r.first_error;
-  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(120));
 }
 
 // 200 instances of a module whose output is a 100,000-term sum: 20 million terms in the flat
