@@ -2,7 +2,6 @@
 
 #include <fmt/format.h>
 
-
 #include "dynamics/configuration.hpp"
 #include "dynamics/data.hpp"
 #include "dynamics/kinematics.hpp"
