@@ -465,15 +465,14 @@ void Scope::define(int signal) {
     std::string message = "signal '" + name +
                           "' reads itself in its own definition, so its type cannot be taken "
                           "from that definition: write its type";
-    if (value) {
-      message +=
-          ", e.g. 'signal " + name + ": " + std::string(ir::type_name(value->type)) + " = ...;'";
-    }
-    if (value) {
-      diagnostics_.error(it->second.location, message);
+    if (!value) {
+      diagnostics_.note(it->second.location, message);  // its definition's error came first
+    } else {
+      diagnostics_.error(it->second.location, message + ", e.g. 'signal " + name + ": " +
+                                                  std::string(ir::type_name(value->type)) +
+                                                  " = ...;'");
       return;
     }
-    diagnostics_.note(it->second.location, message);  // its definition's error came first
   }
   // A vector's elements share one definition: its first error is reported once, not per element.
   const ir::VectorSignal* vector = module_.vector_of(signal);

@@ -14,6 +14,12 @@
 namespace dyson::runtime::output {
 namespace {
 
+// A column's current value, a boolean as 0 or 1.
+double value_of(const SignalInfo& column) {
+  return column.type == SignalType::boolean ? (*static_cast<const bool*>(column.value) ? 1.0 : 0.0)
+                                            : *static_cast<const double*>(column.value);
+}
+
 // Rows are batched into one write(2) per megabyte: a 10 s run at 1 kHz with a handful of signals
 // is a few writes.
 constexpr std::size_t buffer_size = std::size_t{1} << 20;
@@ -52,26 +58,17 @@ TraceWriter::~TraceWriter() {
 }
 
 void TraceWriter::write_row(double time) {
+  const auto current = [&](std::size_t c) { return value_of(columns_[c]); };
   if (calls_++ % interval_ != 0) {
     // Skipped, but kept aside (copies, no formatting): if the run stops on an error before the
     // next row, keep_last_row() writes this one, the last good step.
     last_time_skipped_ = time;
-    for (std::size_t c = 0; c < columns_.size(); ++c) {
-      const SignalInfo& column = columns_[c];
-      skipped_[c] = column.type == SignalType::boolean
-                        ? (*static_cast<const bool*>(column.value) ? 1.0 : 0.0)
-                        : *static_cast<const double*>(column.value);
-    }
+    for (std::size_t c = 0; c < columns_.size(); ++c) skipped_[c] = current(c);
     has_skipped_ = true;
     return;
   }
   has_skipped_ = false;
-  append_row(time, [&](std::size_t c) {
-    const SignalInfo& column = columns_[c];
-    return column.type == SignalType::boolean
-               ? (*static_cast<const bool*>(column.value) ? 1.0 : 0.0)
-               : *static_cast<const double*>(column.value);
-  });
+  append_row(time, current);
 }
 
 void TraceWriter::keep_last_row() {
