@@ -5,6 +5,7 @@
 #include <fstream>
 #include <iterator>
 #include <limits>
+#include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
@@ -22,6 +23,17 @@ std::vector<std::string> names(const nlohmann::json& list) {
   std::vector<std::string> out;
   for (const nlohmann::json& entry : list) out.push_back(entry.at("name").get<std::string>());
   return out;
+}
+
+// nlohmann converts a float to an integer by a cast, which is undefined beyond the integer's
+// range: a count must be written as a non-negative integer.
+std::size_t count(const nlohmann::json& header, const char* key) {
+  const nlohmann::json& value = header.at(key);
+  if (!value.is_number_unsigned()) {
+    throw std::invalid_argument(fmt::format("'{}' is {}, not a non-negative integer", key,
+                                            value.dump().substr(0, 40)));
+  }
+  return value.get<std::size_t>();
 }
 
 }  // namespace
@@ -57,7 +69,7 @@ Recording Recording::read(const std::filesystem::path& path) {
     r.signal_names_ = names(header.at("signals"));
     r.layout_.bodies = r.body_names_.size();
     r.layout_.contacts = header.at("contacts").size();
-    r.layout_.positions = header.at("nq").get<std::size_t>();
+    r.layout_.positions = count(header, "nq");
     r.layout_.signals = r.signal_names_.size();
     // A frame is one record, whose length is a u32: a larger nq cannot be read, and would
     // overflow the offsets (the lists' lengths are bounded by the header's).
@@ -66,13 +78,16 @@ Recording Recording::read(const std::filesystem::path& path) {
       throw fail(fmt::format("nq {}: more joint coordinates than a frame record holds",
                              r.layout_.positions));
     }
-    if (header.at("frame_bytes").get<std::size_t>() != r.layout_.frame_bytes()) {
+    const std::size_t frame_bytes = count(header, "frame_bytes");
+    if (frame_bytes != r.layout_.frame_bytes()) {
       throw fail(fmt::format("frame_bytes {} disagrees with the header's lists ({} bytes)",
-                             header.at("frame_bytes").get<std::size_t>(), r.layout_.frame_bytes()));
+                             frame_bytes, r.layout_.frame_bytes()));
     }
   } catch (const nlohmann::json::exception& e) {
     throw fail(
         fmt::format("the header is not a version-{} recording header: {}", version, e.what()));
+  } catch (const std::invalid_argument& e) {
+    throw fail(fmt::format("the recording header's {}", e.what()));
   }
 
   std::size_t at = kPreambleBytes + header_bytes;

@@ -5,6 +5,9 @@
 # - Any other build links them with replay_main.cpp, and CTest feeds them the committed corpus
 #   (test fuzz.<name>.corpus), so every input that once broke Dyson stays a regression test.
 set(DYSON_FUZZ_SECONDS 20 CACHE STRING "Length in seconds of CTest's short run of each fuzz target")
+# A fixed seed makes CTest's short runs reproducible: a failure in CI recurs on any machine that
+# gets as far. Campaigns (scripts/fuzz.sh TARGET SECONDS) draw a new seed each time, to explore.
+set(DYSON_FUZZ_SEED 1 CACHE STRING "libFuzzer seed of CTest's short runs")
 add_custom_target(dyson_fuzzers)
 
 function(dyson_fuzz_target name)
@@ -25,7 +28,7 @@ function(dyson_fuzz_target name)
     set(artifacts ${CMAKE_CURRENT_BINARY_DIR}/artifacts/${name})
     file(MAKE_DIRECTORY ${work} ${artifacts})
     add_test(NAME fuzz.${name}
-             COMMAND fuzz_${name} -max_total_time=${DYSON_FUZZ_SECONDS} -timeout=5
+             COMMAND fuzz_${name} -seed=${DYSON_FUZZ_SEED} -max_total_time=${DYSON_FUZZ_SECONDS} -timeout=5
                      -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix=${artifacts}/
                      ${work} ${corpus})
     set_tests_properties(fuzz.${name} PROPERTIES LABELS fuzz
