@@ -114,6 +114,24 @@ target_link_libraries(dyson_view PUBLIC dyson_runtime nlohmann_json::nlohmann_js
                                  PRIVATE Boost::headers fmt::fmt dyson_warnings)
 add_dependencies(dyson_view dyson_viewer)
 
-add_executable(dyson cli/main.cpp cli/dynamics_command.cpp cli/view_command.cpp)
-target_link_libraries(dyson PRIVATE dyson_compiler dyson_view CLI11::CLI11
+# `dyson sweep`: grids of training runs on every core and, under mpirun or srun, on every rank.
+# Open MPI's C API (Debian: libopenmpi-dev), from C++ without the deprecated C++ bindings; only
+# sweep/dispatch.cpp sees it.
+set(MPI_CXX_SKIP_MPICXX ON)
+find_package(MPI REQUIRED COMPONENTS CXX)
+add_library(dyson_sweep STATIC
+  sweep/cell_runner.cpp
+  sweep/dispatch.cpp
+  sweep/grid.cpp
+  sweep/results_file.cpp
+  sweep/success_table.cpp
+  sweep/sweep.cpp)
+target_include_directories(dyson_sweep PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(dyson_sweep PUBLIC dyson_compiler dyson_runtime
+                                  PRIVATE MPI::MPI_CXX fmt::fmt nlohmann_json::nlohmann_json
+                                          dyson_warnings)
+
+add_executable(dyson cli/main.cpp cli/dynamics_command.cpp cli/sweep_command.cpp
+                     cli/view_command.cpp)
+target_link_libraries(dyson PRIVATE dyson_compiler dyson_sweep dyson_view CLI11::CLI11
                                     nlohmann_json::nlohmann_json fmt::fmt dyson_warnings)

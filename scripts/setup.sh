@@ -5,7 +5,8 @@
 # and benchmarks only (a second engine to check the dynamics against); Graphviz draws
 # `dyson graph`; gnuplot the quick start's plot; Chromium and ffmpeg render `dyson movie` (and
 # run the viewer's browser tests); Node.js bundles the viewer from viewer/package-lock.json;
-# clang 14 and its libFuzzer build the fuzz targets (scripts/fuzz.sh).
+# clang 14 and its libFuzzer build the fuzz targets (scripts/fuzz.sh); Open MPI runs `dyson sweep`
+# across ranks (docs/sweeps.md).
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 
@@ -18,6 +19,7 @@ packages=(
   gnuplot-nox graphviz
   chromium ffmpeg
   clang-14 libclang-rt-14-dev
+  libopenmpi-dev openmpi-bin
 )
 # Node.js and npm: the machine's own if it has them (a newer Node.js than Debian's), else Debian's.
 command -v node >/dev/null && command -v npm >/dev/null || packages+=(nodejs npm)

@@ -1,5 +1,6 @@
 // `dyson`: the command-line tool. check, emit, build and run a DND file.
 #include "compiler/cli/dynamics_command.hpp"
+#include "compiler/cli/sweep_command.hpp"
 #include "compiler/cli/view_command.hpp"
 #include "compiler/driver/compilation.hpp"
 #include "compiler/driver/process.hpp"
@@ -8,6 +9,7 @@
 #include "runtime/run_error.hpp"
 #include "runtime/simulation/run_options.hpp"
 
+#include <fmt/format.h>
 #include <unistd.h>
 #include <CLI/CLI.hpp>
 
@@ -48,7 +50,7 @@ enum class Output { cpp, graph };
 // Parses, checks, elaborates; prints diagnostics. Returns the generated C++ (or the DOT graph)
 // of the system, or "" for a file without one when `need_system` is false.
 std::optional<std::string> compile(const CommonOptions& o, bool need_system,
-                                   Output kind = Output::cpp) {
+                                   Output kind = Output::cpp, bool report = true) {
   Compilation c(compile_options(o));
   bool ok = c.load(o.file) && c.check();
   std::optional<std::string> cpp;
@@ -64,7 +66,7 @@ std::optional<std::string> compile(const CommonOptions& o, bool need_system,
       cpp = std::string();
     }
   }
-  c.diagnostics().print(std::cerr);
+  if (report) c.diagnostics().print(std::cerr);
   if (c.diagnostics().has_errors()) return std::nullopt;
   return cpp;
 }
@@ -163,6 +165,10 @@ int dyson_main(int argc, char** argv, std::string& activity) {
   add_common(*run, common);
   dyson::runtime::simulation::add_run_options(*run, run_options);
 
+  dyson::cli::SweepCommandOptions sweep_options;
+  auto* sweep = dyson::cli::add_sweep_command(app, sweep_options);
+  add_common(*sweep, common);
+
   dyson::cli::DynamicsCommandOptions dynamics_options;
   auto* dynamics = dyson::cli::add_dynamics_command(app, dynamics_options);
   dyson::cli::ViewCommandOptions view_options;
@@ -183,6 +189,16 @@ int dyson_main(int argc, char** argv, std::string& activity) {
 
   try {
     if (check->parsed()) return compile(common, false) ? 0 : 1;
+    if (sweep->parsed()) {
+      const auto compile_network = [&](bool report) -> std::optional<dyson::cli::CompiledNetwork> {
+        const auto cpp = compile(common, true, Output::cpp, report);
+        if (!cpp) return std::nullopt;
+        return dyson::cli::CompiledNetwork{build(*cpp, common.file).executable,
+                                           fmt::format("{:016x}", std::hash<std::string>{}(*cpp)),
+                                           common.file};
+      };
+      return dyson::cli::run_sweep_command(sweep_options, compile_network, std::cout, std::cerr);
+    }
     if (graph->parsed()) {
       auto dot = compile(common, true, Output::graph);
       return dot ? draw_graph(*dot, output) : 1;

@@ -1,0 +1,223 @@
+#include "compiler/sweep/success_table.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <ostream>
+
+#include "compiler/driver/process.hpp"
+
+namespace dyson::compiler::sweep {
+namespace {
+
+std::string join(const std::vector<std::string>& parts, std::string_view separator) {
+  std::string out;
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    if (i > 0) out += separator;
+    out += parts[i];
+  }
+  return out;
+}
+
+std::string median_text(const TableRow& row) {
+  return row.median_first_success ? fmt::format("{:g}", *row.median_first_success) : "-";
+}
+
+}  // namespace
+
+Interval wilson_interval(std::size_t successes, std::size_t trials) {
+  if (trials == 0) return {0.0, 1.0};
+  constexpr double z = 1.959963984540054;  // the normal's 97.5% quantile
+  const double n = static_cast<double>(trials);
+  const double p = static_cast<double>(successes) / n;
+  const double centre = (p + z * z / (2 * n)) / (1 + z * z / n);
+  const double half = z / (1 + z * z / n) * std::sqrt(p * (1 - p) / n + z * z / (4 * n * n));
+  return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
+}
+
+SuccessTable success_table(const std::vector<Grid>& grids,
+                           const std::vector<std::string>& replicates,
+                           const std::vector<CellResult>& results) {
+  SuccessTable table;
+  std::vector<std::size_t> row_grids;
+  for (std::size_t g = 0; g < grids.size(); ++g) {
+    if (std::find(replicates.begin(), replicates.end(), grids[g].name) == replicates.end()) {
+      row_grids.push_back(g);
+      table.columns.push_back(grids[g].name);
+    }
+  }
+  // Rows in the order of the grids' values (the cells' order), whatever order results came in.
+  std::vector<CellResult> sorted = results;
+  std::sort(sorted.begin(), sorted.end(),
+            [](const CellResult& a, const CellResult& b) { return a.cell < b.cell; });
+  std::map<std::vector<std::string>, std::size_t> row_of;
+  std::vector<std::vector<double>> firsts;
+  for (const CellResult& r : sorted) {
+    std::vector<std::string> key;
+    for (const std::size_t g : row_grids) key.push_back(r.values[g]);
+    auto [it, added] = row_of.emplace(key, table.rows.size());
+    if (added) {
+      TableRow row;
+      row.values = key;
+      table.rows.push_back(std::move(row));
+      firsts.emplace_back();
+    }
+    TableRow& row = table.rows[it->second];
+    ++row.cells;
+    row.failed_runs += r.status == "ok" ? 0 : 1;
+    if (r.first_success) {
+      ++row.learned;
+      firsts[it->second].push_back(static_cast<double>(*r.first_success));
+    }
+  }
+  // Cells are numbered with the last grid fastest, so rows sort by their first cell already
+  // unless a replicate grid comes before a row grid: order rows by their values' positions.
+  std::vector<std::size_t> order(table.rows.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  const auto position = [&](const TableRow& row) {
+    std::vector<std::size_t> at;
+    for (std::size_t k = 0; k < row_grids.size(); ++k) {
+      const auto& values = grids[row_grids[k]].values;
+      at.push_back(static_cast<std::size_t>(std::find(values.begin(), values.end(), row.values[k]) -
+                                            values.begin()));
+    }
+    return at;
+  };
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return position(table.rows[a]) < position(table.rows[b]);
+  });
+  SuccessTable ordered{table.columns, {}};
+  for (const std::size_t i : order) {
+    TableRow row = table.rows[i];
+    row.interval = wilson_interval(row.learned, row.cells);
+    auto& f = firsts[i];
+    if (!f.empty()) {
+      std::sort(f.begin(), f.end());
+      const std::size_t n = f.size();
+      row.median_first_success = n % 2 == 1 ? f[n / 2] : (f[n / 2 - 1] + f[n / 2]) / 2;
+    }
+    ordered.rows.push_back(std::move(row));
+  }
+  return ordered;
+}
+
+void print_table(const SuccessTable& table, std::ostream& out) {
+  std::vector<std::vector<std::string>> lines;
+  std::vector<std::string> header = table.columns;
+  if (header.empty()) header.emplace_back("all cells");
+  for (const char* title : {"cells", "learned", "rate", "95% interval", "median first", "failed"}) {
+    header.emplace_back(title);
+  }
+  lines.push_back(header);
+  for (const TableRow& row : table.rows) {
+    std::vector<std::string> line = row.values;
+    if (table.columns.empty()) line.emplace_back("");
+    line.push_back(std::to_string(row.cells));
+    line.push_back(std::to_string(row.learned));
+    line.push_back(
+        fmt::format("{:.2f}", static_cast<double>(row.learned) /
+                                  static_cast<double>(std::max<std::size_t>(row.cells, 1))));
+    line.push_back(fmt::format("[{:.2f}, {:.2f}]", row.interval.low, row.interval.high));
+    line.push_back(median_text(row));
+    line.push_back(std::to_string(row.failed_runs));
+    lines.push_back(std::move(line));
+  }
+  std::vector<std::size_t> widths(header.size(), 0);
+  for (const auto& line : lines) {
+    for (std::size_t c = 0; c < line.size(); ++c) widths[c] = std::max(widths[c], line[c].size());
+  }
+  for (const auto& line : lines) {
+    std::string text;
+    for (std::size_t c = 0; c < line.size(); ++c) {
+      text += fmt::format("{:<{}}", line[c], widths[c] + (c + 1 < line.size() ? 2 : 0));
+    }
+    while (!text.empty() && text.back() == ' ') text.pop_back();
+    out << text << '\n';
+  }
+}
+
+void write_table_csv(const SuccessTable& table, const std::filesystem::path& path) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  std::vector<std::string> header = table.columns;
+  for (const char* column :
+       {"cells", "learned", "rate", "low95", "high95", "median_first_success", "failed_runs"}) {
+    header.emplace_back(column);
+  }
+  out << join(header, ",") << '\n';
+  for (const TableRow& row : table.rows) {
+    std::vector<std::string> fields = row.values;
+    fields.push_back(std::to_string(row.cells));
+    fields.push_back(std::to_string(row.learned));
+    fields.push_back(
+        fmt::format("{:.6g}", static_cast<double>(row.learned) /
+                                  static_cast<double>(std::max<std::size_t>(row.cells, 1))));
+    fields.push_back(fmt::format("{:.6g}", row.interval.low));
+    fields.push_back(fmt::format("{:.6g}", row.interval.high));
+    fields.push_back(row.median_first_success ? fmt::format("{:g}", *row.median_first_success)
+                                              : std::string());
+    fields.push_back(std::to_string(row.failed_runs));
+    out << join(fields, ",") << '\n';
+  }
+}
+
+bool draw_table(const SuccessTable& table, const std::filesystem::path& directory,
+                std::ostream& errors) {
+  const std::size_t k = table.columns.size();  // the CSV's columns: values..., cells, learned,
+                                               // rate, low95, high95 (1-based: k + 3 ... k + 5)
+  // A single numeric grid is an x axis; anything else is one labelled position per row.
+  const bool numeric_x = k == 1;
+  const std::string x = numeric_x ? "1" : "0";
+  const std::string label = k == 0      ? "'all cells'"
+                            : numeric_x ? fmt::format("'{}'", table.columns[0])
+                                        : fmt::format("'{}'", join(table.columns, ", "));
+  std::string labels;
+  if (!numeric_x && k > 0) {
+    // Row labels from the CSV itself: values are data, never part of the script.
+    std::vector<std::string> parts;
+    for (std::size_t c = 1; c <= k; ++c) parts.push_back(fmt::format("strcol({})", c));
+    labels = fmt::format(":xticlabels({})", join(parts, ".' '."));
+  }
+  const std::filesystem::path script = directory / "table.gnuplot";
+  {
+    std::ofstream out(script, std::ios::binary | std::ios::trunc);
+    out << "# Written by `dyson sweep`: the success rates of table.csv with their Wilson 95%\n"
+           "# intervals. Run `gnuplot table.gnuplot` in this folder to draw table.png again.\n"
+        << "set terminal pngcairo size 900,500 noenhanced\n"
+        << "set output 'table.png'\n"
+        << "set datafile separator ','\n"
+        << "set key outside bottom center horizontal\nset grid\nset yrange [0:1.05]\nset offsets "
+           "graph 0.05, graph 0.05\n"
+        << "set xlabel " << label << "\n"
+        << (k == 0 ? "set xrange [-1:1]\nset xtics ('all cells' 0)\n" : "")
+        << "set ylabel 'cells that learned (rate, Wilson 95% interval)'\n"
+        << "set title 'dyson sweep: success rate'\n"
+        << "set y2label 'median iteration of the first success'\nset y2tics\nset ytics nomirror\n"
+        << "set y2range [0:*]\n"
+        << fmt::format(
+               "plot 'table.csv' skip 1 using {0}:{1}:{2}:{3}{4} with yerrorbars pt 7 lw 2 "
+               "title 'rate', '' skip 1 using {0}:{1} with lines dt 2 notitle, "
+               "'' skip 1 using {0}:{5} axes x1y2 with points pt 4 ps 1.5 "
+               "title 'median first success'\n",
+               x, k + 3, k + 4, k + 5, labels, k + 6);
+  }
+  try {
+    // The folder is the shell's argument, not part of its script.
+    const int status = run_process(
+        {"sh", "-c", "cd \"$1\" && exec gnuplot table.gnuplot", "sh", directory.string()});
+    if (status != 0) {
+      errors << "dyson sweep: gnuplot could not draw " << (directory / "table.png").string()
+             << " (exit status " << status
+             << "; is gnuplot installed? Debian: apt-get install gnuplot-nox)\n";
+      return false;
+    }
+  } catch (const ProcessError& e) {
+    errors << "dyson sweep: no picture: " << e.what() << "\n";
+    return false;
+  }
+  return true;
+}
+
+}  // namespace dyson::compiler::sweep
