@@ -108,7 +108,8 @@ void print_table(const SuccessTable& table, std::ostream& out) {
   std::vector<std::vector<std::string>> lines;
   std::vector<std::string> header = table.columns;
   if (header.empty()) header.emplace_back("all cells");
-  for (const char* title : {"cells", "learned", "rate", "95% interval", "median first", "failed"}) {
+  for (const char* title :
+       {"cells", "learned", "success", "95% interval", "median first", "failed"}) {
     header.emplace_back(title);
   }
   lines.push_back(header);

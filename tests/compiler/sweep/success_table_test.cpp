@@ -58,9 +58,9 @@ TEST(SweepSuccessTable, RowsPerValueOfTheGridsThatAreNotReplicates) {
   std::ostringstream text;
   print_table(table, text);
   EXPECT_EQ(text.str(),
-            "k1    cells  learned  rate  95% interval  median first  failed\n"
-            "0.15  3      1        0.33  [0.06, 0.79]  12            0\n"
-            "0.17  3      2        0.67  [0.21, 0.94]  6.5           1\n");
+            "k1    cells  learned  success  95% interval  median first  failed\n"
+            "0.15  3      1        0.33     [0.06, 0.79]  12            0\n"
+            "0.17  3      2        0.67     [0.21, 0.94]  6.5           1\n");
 
   // Every grid a replicate: one row over all cells.
   const SuccessTable all = success_table(grids, {"k1", "seed"}, results);
