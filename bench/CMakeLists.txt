@@ -45,3 +45,6 @@ if(TARGET dynamics_bench)
   target_link_libraries(dynamics_bench PRIVATE dyson_mujoco)
   target_compile_definitions(dynamics_bench PRIVATE DYSON_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 endif()
+# sweep_bench runs `dyson sweep`'s engine on the hopper, which it compiles as `dyson` would.
+target_link_libraries(sweep_bench PRIVATE dyson_compiler dyson_sweep)
+target_compile_definitions(sweep_bench PRIVATE DYSON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

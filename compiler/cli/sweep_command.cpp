@@ -27,19 +27,25 @@ bool is_seed(const std::string& name) {
   return name == "seed" || (name.size() > 5 && name.compare(name.size() - 5, 5, ".seed") == 0);
 }
 
-// Runs the simulator once per value position with --list-parameters, so that a misspelt grid
-// or a value the network refuses is one error now, not one per cell.
+// Runs the simulator with --list-parameters on the first cell, and on a cell of each grid's first
+// value that is not an integer (an int parameter refuses those), so that a misspelt grid or a
+// value the network refuses is one error now, not one per cell. Grid values are finite numbers
+// already (grid.cpp): nothing else about a value can be refused.
 bool check_grid_values(const sweep::CellCommand& command, const std::vector<sweep::Grid>& grids,
                        std::ostream& err) {
   sweep::CellCommand check = command;
   check.run_arguments.push_back("--list-parameters");
   check.keep = false;
-  std::size_t longest = 0;
-  for (const auto& grid : grids) longest = std::max(longest, grid.values.size());
-  for (std::size_t i = 0; i < longest; ++i) {
-    std::vector<std::string> values;
-    for (const auto& grid : grids)
-      values.push_back(grid.values[std::min(i, grid.values.size() - 1)]);
+  std::vector<std::string> first, fractional;
+  for (const auto& grid : grids) {
+    first.push_back(grid.values.front());
+    const auto it = std::find_if(grid.values.begin(), grid.values.end(), [](const std::string& v) {
+      return v.find_first_of(".eE") != std::string::npos;
+    });
+    fractional.push_back(it == grid.values.end() ? grid.values.front() : *it);
+  }
+  for (const auto& values : {first, fractional}) {
+    if (&values == &fractional && fractional == first) break;
     const auto result = sweep::run_cell(check, 0, values);
     if (result && result->status != "ok") {
       err << "dyson sweep: error: a cell's options are refused: " << result->message << "\n";

@@ -182,6 +182,9 @@ bool draw_table(const SuccessTable& table, const std::filesystem::path& director
     labels = fmt::format(":xticlabels({})", join(parts, ".' '."));
   }
   const std::filesystem::path script = directory / "table.gnuplot";
+  const bool medians = std::any_of(table.rows.begin(), table.rows.end(), [](const TableRow& row) {
+    return row.median_first_success.has_value();
+  });
   {
     std::ofstream out(script, std::ios::binary | std::ios::trunc);
     out << "# Written by `dyson sweep`: the success rates of table.csv with their Wilson 95%\n"
@@ -195,14 +198,21 @@ bool draw_table(const SuccessTable& table, const std::filesystem::path& director
         << (k == 0 ? "set xrange [-1:1]\nset xtics ('all cells' 0)\n" : "")
         << "set ylabel 'cells that learned (rate, Wilson 95% interval)'\n"
         << "set title 'dyson sweep: success rate'\n"
-        << "set y2label 'median iteration of the first success'\nset y2tics\nset ytics nomirror\n"
-        << "set y2range [0:*]\n"
+        << (medians ? "set y2label 'median iteration of the first success'\nset y2tics\n"
+                      "set ytics nomirror\nset y2range [0:*]\n"
+                    : "")
         << fmt::format(
                "plot 'table.csv' skip 1 using {0}:{1}:{2}:{3}{4} with yerrorbars pt 7 lw 2 "
-               "title 'rate', '' skip 1 using {0}:{1} with lines dt 2 notitle, "
-               "'' skip 1 using {0}:{5} axes x1y2 with points pt 4 ps 1.5 "
-               "title 'median first success'\n",
-               x, k + 3, k + 4, k + 5, labels, k + 6);
+               "title 'rate', '' skip 1 using {0}:{1} with lines dt 2 notitle",
+               x, k + 3, k + 4, k + 5, labels);
+    // gnuplot refuses a series without a single point: the medians only when a cell learned.
+    if (medians) {
+      out << fmt::format(
+          ", '' skip 1 using {}:{} axes x1y2 with points pt 4 ps 1.5 "
+          "title 'median first success'",
+          x, k + 6);
+    }
+    out << "\n";
   }
   try {
     // The folder is the shell's argument, not part of its script.
