@@ -7,6 +7,7 @@
 //    of a sweep with one worker. The figure is the cost per cell beyond its run,
 //    (time(sweep) - time(direct)) / 32 (goal: under 50 ms): the cell's folder, its summary read
 //    back, its row appended and synced, the check of the grids' values before the first cell.
+//  * BM_ResultsAppend: what rank 0 does alone per cell (a row parsed, appended, synced).
 // All in wall-clock time, each once per run (a sweep is seconds long).
 #include <benchmark/benchmark.h>
 
@@ -21,6 +22,7 @@
 #include "compiler/driver/compilation.hpp"
 #include "compiler/driver/process.hpp"
 #include "compiler/driver/simulator_build.hpp"
+#include "compiler/sweep/results_file.hpp"
 #include "compiler/sweep/sweep.hpp"
 
 namespace {
@@ -119,6 +121,29 @@ void BM_SweepCells(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_SweepCells)->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// What rank 0 does per cell for every rank, and alone: parse the row a worker sent, append it to
+// sweep.csv and sync it. Its inverse bounds the cells per second a sweep can finish, whatever the
+// number of ranks (docs/sweeps.md: the scaling limit).
+void BM_ResultsAppend(benchmark::State& state) {
+  const fs::path dir = scratch("append");
+  fs::create_directories(dir);
+  const sweep::ResultsLayout layout{{"learn.seed"}, {"laps", "k1"}};
+  sweep::ResultsFile file(dir / "sweep.csv", layout, false);
+  sweep::CellResult result;
+  result.values = {"1"};
+  result.status = "ok";
+  result.iterations = 7;
+  result.first_success = 7;
+  result.final_values = {"3", "0.17"};
+  std::size_t cell = 0;
+  for (auto _ : state) {
+    result.cell = ++cell;
+    const std::string row = layout.row(result);
+    file.append(layout.parse_row(std::string_view(row).substr(0, row.size() - 1)));
+  }
+}
+BENCHMARK(BM_ResultsAppend)->Unit(benchmark::kMicrosecond)->UseRealTime();
 
 // Prints the two figures after the table.
 class FigureReporter : public benchmark::ConsoleReporter {
