@@ -13,7 +13,8 @@ target_compile_definitions(examples_tests PRIVATE
 target_include_directories(examples_tests PRIVATE ${PROJECT_SOURCE_DIR})
 add_dependencies(examples_tests dyson)
 # A test's first run compiles a simulator (about a second of g++ each). Under the sanitizers the
-# simulators run about 15 times slower: the hopper's 12 learning runs take about 11 minutes.
+# simulators run about 15 times slower: the hopper's 12 learning runs took about 11 minutes for
+# 4,993 simulated seconds; since issue 13 they simulate 1,854 s (about 4 minutes, by that ratio).
 if(CMAKE_BUILD_TYPE STREQUAL "Sanitize")
   gtest_discover_tests(examples_tests PROPERTIES TIMEOUT 1800)
 else()

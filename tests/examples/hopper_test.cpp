@@ -2,10 +2,12 @@
 // first hops three laps of the square course over the ramp without falling within 20
 // iterations; with learning off the same controller falls before it finishes the first lap.
 //
-// The hopping is chaotic: a rounding-level change to the physics changes which iteration
-// succeeds, and for some seeds whether one does. So the bound is checked over kSeeds fixed
-// seeds (each drawing the CMACs' tables), as a rate: a single seed's pass or fail would say more
-// about the build's rounding than about the learning. docs/hopper.md has the measured rates.
+// The hopping is chaotic over a minute: a rounding-level change to the physics could change
+// which iteration succeeds, and for some seed whether one does. So the bound is checked over
+// kSeeds fixed seeds (each drawing the CMACs' tables), as a rate: a single seed's pass or fail
+// would say more about the build's rounding than about the learning. docs/hopper.md has the
+// measured rates (64 of 64 seeds, each at its fourth iteration); the bound leaves one seed of
+// margin.
 #include <gtest/gtest.h>
 
 #include <sstream>
@@ -72,7 +74,7 @@ std::vector<Iteration> train(WorkDirectory& work, const std::string& summary, in
 // The untrained hopper falls within seconds; for at least kMinSuccesses of kSeeds seeds, one of
 // the first 20 iterations does three laps (and training stops there).
 TEST(Hopper, LearnsThreeLapsWithinTwentyIterationsForMostSeeds) {
-  constexpr int kSeeds = 12, kMinSuccesses = 7;
+  constexpr int kSeeds = 12, kMinSuccesses = 11;
   int successes = 0;
   std::string record;
   for (int seed = 1; seed <= kSeeds; ++seed) {
