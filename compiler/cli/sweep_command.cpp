@@ -23,6 +23,9 @@ constexpr const char* kCellOwnedOptions[] = {
     "--record-signals", "--record-model", "--record-joint", "--list-signals", "--list-parameters",
     "--quiet",          "--summary",      "--save",         "--resume"};
 
+// More workers than this in one process is a typo, not a machine (a thread and a process each).
+constexpr std::size_t kJobLimit = 4096;
+
 bool is_seed(const std::string& name) {
   return name == "seed" || (name.size() > 5 && name.compare(name.size() - 5, 5, ".seed") == 0);
 }
@@ -108,6 +111,10 @@ int run_sweep_command(const SweepCommandOptions& options,
                                      [&](const sweep::Grid& g) { return g.name == name; });
       if (!known)
         throw sweep::GridError(fmt::format("--replicate {}: no --grid of that name", name));
+    }
+    if (options.jobs > kJobLimit) {
+      throw sweep::GridError(
+          fmt::format("--jobs {}: at most {} cells at once per process", options.jobs, kJobLimit));
     }
     // --summary-signals needs a --summary: every cell gets its own.
     auto checked = options.run;

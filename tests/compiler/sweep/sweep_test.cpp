@@ -330,6 +330,8 @@ TEST(Sweep, ErrorsAUserMeetsFirst) {
   };
   expect_error({"--grid", "seed=1:0:1", "--out", dir.string()},
                "--grid seed: STEP 1 does not lead from 1 to 0");
+  expect_error({"--grid", "seed=1,2", "--out", dir.string(), "--jobs", "100000"},
+               "--jobs 100000: at most 4096 cells at once per process");
   expect_error({"--grid", "sed=1,2", "--out", dir.string()},
                "a cell's options are refused: error: unknown parameter 'sed'; did you mean "
                "'seed'?");
