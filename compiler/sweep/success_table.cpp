@@ -196,6 +196,7 @@ bool draw_table(const SuccessTable& table, const std::filesystem::path& director
            "graph 0.05, graph 0.05\n"
         << "set xlabel " << label << "\n"
         << (k == 0 ? "set xrange [-1:1]\nset xtics ('all cells' 0)\n" : "")
+        << (k > 1 ? "set xtics rotate by 45 right\n" : "")
         << "set ylabel 'cells that learned (rate, Wilson 95% interval)'\n"
         << "set title 'dyson sweep: success rate'\n"
         << (medians ? "set y2label 'median iteration of the first success'\nset y2tics\n"
