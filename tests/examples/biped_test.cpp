@@ -1,0 +1,90 @@
+// The walking biped's first rungs (issue 14; examples/biped/biped.dnd, docs/biped.md): its LLJCs
+// with the ankle's tilt feedback hold it standing, without that feedback it falls, and the
+// motion sequencer alone makes it fall within a few steps (thesis figure 7.13).
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "tests/support/dyson_run.hpp"
+
+namespace dyson::examples {
+namespace {
+
+using test_support::read_text;
+using test_support::read_trace;
+using test_support::WorkDirectory;
+
+constexpr const char* kBiped = "examples/biped/biped.dnd";
+
+std::vector<std::string> standing(const WorkDirectory& work, std::vector<std::string> extra = {}) {
+  std::vector<std::string> args{"--until",       "5",
+                                "--dt",          "0.0005",
+                                "--set",         "sequencer=0",
+                                "--trace",       work.file("stand.csv").string(),
+                                "--signals",     "z,y,tilt_back,lean_right,left_touch,right_touch",
+                                "--trace-every", "20"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  return args;
+}
+
+TEST(Biped, LljcsHoldItStandingForFiveSeconds) {
+  WorkDirectory work;
+  const auto run = work.run(kBiped, standing(work));
+  ASSERT_EQ(run.exit_code, 0) << run.stderr_text;
+  const auto trace = read_trace(work.file("stand.csv"));
+  const auto z = trace.column("z"), y = trace.column("y"), tilt = trace.column("tilt_back"),
+             lean = trace.column("lean_right"), left = trace.column("left_touch"),
+             right = trace.column("right_touch"), time = trace.column("time");
+  ASSERT_NEAR(time.back(), 5.0, 1e-9);
+  for (std::size_t i = 0; i < time.size(); ++i) {
+    // Landed from 5 mm, the pelvis settles about 9 mm below its standing height of 0.92 m.
+    EXPECT_GT(z[i], 0.9) << time[i];
+    EXPECT_LT(std::abs(tilt[i]), 0.03) << time[i];
+    EXPECT_LT(std::abs(lean[i]), 1e-6) << time[i];
+    EXPECT_LT(std::abs(y[i]), 0.02) << time[i];
+    if (time[i] >= 0.1) {
+      EXPECT_EQ(left[i], 1.0) << time[i];
+      EXPECT_EQ(right[i], 1.0) << time[i];
+    }
+  }
+  // At rest by the end: the last second moves the pelvis by less than a tenth of a millimetre.
+  const std::size_t one_second = 40;  // rows: 20 steps of 0.5 ms each
+  EXPECT_LT(std::abs(z.back() - z[z.size() - 1 - one_second]), 1e-4);
+  EXPECT_LT(std::abs(tilt.back() - tilt[tilt.size() - 1 - one_second]), 1e-4);
+}
+
+TEST(Biped, WithoutTheAnkleTiltFeedbackItFallsBackwards) {
+  // On table 7.1's ground the feet's four points each are too soft a base for the stiff LLJCs
+  // alone: the whole robot tips back on its heels (docs/biped.md).
+  WorkDirectory work;
+  const auto run = work.run(
+      kBiped, standing(work, {"--set", "ankle_tilt=0", "--set", "ankle_tilt_rate=0", "--fail-when",
+                              "fell", "--summary", work.file("s.csv").string()}));
+  ASSERT_EQ(run.exit_code, 0) << run.stderr_text;
+  const auto summary = read_text(work.file("s.csv"));
+  EXPECT_NE(summary.find(",failed"), std::string::npos) << summary;
+  const auto tilt = read_trace(work.file("stand.csv")).column("tilt_back");
+  // Backwards (positive), to near max_tilt = 0.8, where the iteration ends.
+  EXPECT_GT(*std::max_element(tilt.begin(), tilt.end()), 0.6);
+  EXPECT_GT(*std::min_element(tilt.begin(), tilt.end()), -0.01);
+}
+
+TEST(Biped, TheSequencerAloneFallsWithinFiveSeconds) {
+  WorkDirectory work;
+  const auto run = work.run(kBiped, {"--until", "5", "--dt", "0.0005", "--fail-when", "fell",
+                                     "--summary", work.file("s.csv").string()});
+  ASSERT_EQ(run.exit_code, 0) << run.stderr_text;
+  const auto rows = read_text(work.file("s.csv"));
+  // iteration,duration,end: one iteration, ended by the fall well before the 5 s.
+  const std::string row = rows.substr(rows.find('\n') + 1);
+  const double duration = std::stod(row.substr(row.find(',') + 1));
+  EXPECT_NE(row.find(",failed"), std::string::npos) << rows;
+  EXPECT_LT(duration, 5.0);
+  EXPECT_GT(duration, 0.5);  // it steps before it falls, it does not collapse at once
+}
+
+}  // namespace
+}  // namespace dyson::examples
