@@ -231,16 +231,33 @@ std::vector<std::string> slow_cells(const fs::path& out) {
               training("0.0001", "1000"));
 }
 
+// The slow sweep run to its end in "reference", and started again in "killed" in the background,
+// with a cell running (0 if none came).
+struct Interrupted {
+  Outcome reference;
+  fs::path dir;
+  pid_t sweep = 0;
+  pid_t cell = 0;
+};
+
+Interrupted start_and_wait_for_a_cell(WorkDirectory& work) {
+  Interrupted run;
+  run.reference = sweep(work, slow_cells(work.file("reference")));
+  run.dir = work.file("killed");
+  run.sweep = start_sweep(work, slow_cells(run.dir));
+  run.cell = running_cell(run.sweep);
+  return run;
+}
+
 TEST(Sweep, KillOfAWorkerThenResumeRunsOnlyTheMissingCell) {
   WorkDirectory work;
-  const Outcome reference = sweep(work, slow_cells(work.file("reference")));
+  const Interrupted run = start_and_wait_for_a_cell(work);
+  const Outcome& reference = run.reference;
+  const fs::path& dir = run.dir;
+  const pid_t pid = run.sweep;
   ASSERT_EQ(reference.exit_code, 0) << reference.err;
-
-  const auto dir = work.file("killed");
-  const pid_t pid = start_sweep(work, slow_cells(dir));
-  const pid_t cell = running_cell(pid);
-  ASSERT_GT(cell, 0) << read_text(work.file("background.txt"));
-  ASSERT_EQ(::kill(cell, SIGKILL), 0);
+  ASSERT_GT(run.cell, 0) << read_text(work.file("background.txt"));
+  ASSERT_EQ(::kill(run.cell, SIGKILL), 0);
   EXPECT_EQ(wait_status(pid), 3) << read_text(work.file("background.txt"));
   const std::string log = read_text(work.file("background.txt"));
   EXPECT_NE(log.find("3 of 4 cells have results; 1 interrupted"), std::string::npos) << log;
@@ -259,13 +276,11 @@ TEST(Sweep, KillOfAWorkerThenResumeRunsOnlyTheMissingCell) {
 
 TEST(Sweep, KillOfTheWholeSweepLeavesNoCellRunningAndResumes) {
   WorkDirectory work;
-  const Outcome reference = sweep(work, slow_cells(work.file("reference")));
-  ASSERT_EQ(reference.exit_code, 0) << reference.err;
-
-  const auto dir = work.file("killed");
-  const pid_t pid = start_sweep(work, slow_cells(dir));
-  const pid_t cell = running_cell(pid);
-  ASSERT_GT(cell, 0) << read_text(work.file("background.txt"));
+  const Interrupted run = start_and_wait_for_a_cell(work);
+  const fs::path& dir = run.dir;
+  const pid_t pid = run.sweep;
+  ASSERT_EQ(run.reference.exit_code, 0) << run.reference.err;
+  ASSERT_GT(run.cell, 0) << read_text(work.file("background.txt"));
   const auto cells = children_of(pid);
   ASSERT_EQ(::kill(pid, SIGKILL), 0);
   EXPECT_EQ(wait_status(pid), 128 + SIGKILL);
