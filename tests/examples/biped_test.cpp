@@ -19,13 +19,26 @@ using test_support::WorkDirectory;
 
 constexpr const char* kBiped = "examples/biped/biped.dnd";
 
+// The sequencer stopped, learning off, and the stance ankles' walking set point (table 7.4's
+// -0.12, a forward lean) at 0.
 std::vector<std::string> standing(const WorkDirectory& work, std::vector<std::string> extra = {}) {
-  std::vector<std::string> args{"--until",       "5",
-                                "--dt",          "0.0005",
-                                "--set",         "sequencer=0",
-                                "--trace",       work.file("stand.csv").string(),
-                                "--signals",     "z,y,tilt_back,lean_right,left_touch,right_touch",
-                                "--trace-every", "20"};
+  std::vector<std::string> args{"--until",
+                                "5",
+                                "--dt",
+                                "0.0005",
+                                "--set",
+                                "sequencer=0",
+                                "--no-learning",
+                                "--set",
+                                "left.ankle_bias=0",
+                                "--set",
+                                "right.ankle_bias=0",
+                                "--trace",
+                                work.file("stand.csv").string(),
+                                "--signals",
+                                "z,y,phi,theta,left_touch,right_touch",
+                                "--trace-every",
+                                "20"};
   args.insert(args.end(), extra.begin(), extra.end());
   return args;
 }
@@ -35,8 +48,8 @@ TEST(Biped, LljcsHoldItStandingForFiveSeconds) {
   const auto run = work.run(kBiped, standing(work));
   ASSERT_EQ(run.exit_code, 0) << run.stderr_text;
   const auto trace = read_trace(work.file("stand.csv"));
-  const auto z = trace.column("z"), y = trace.column("y"), tilt = trace.column("tilt_back"),
-             lean = trace.column("lean_right"), left = trace.column("left_touch"),
+  const auto z = trace.column("z"), y = trace.column("y"), tilt = trace.column("phi"),
+             lean = trace.column("theta"), left = trace.column("left_touch"),
              right = trace.column("right_touch"), time = trace.column("time");
   ASSERT_NEAR(time.back(), 5.0, 1e-9);
   for (std::size_t i = 0; i < time.size(); ++i) {
@@ -61,12 +74,13 @@ TEST(Biped, WithoutTheAnkleTiltFeedbackItFallsBackwards) {
   // alone: the whole robot tips back on its heels (docs/biped.md).
   WorkDirectory work;
   const auto run = work.run(
-      kBiped, standing(work, {"--set", "ankle_tilt=0", "--set", "ankle_tilt_rate=0", "--fail-when",
-                              "fell", "--summary", work.file("s.csv").string()}));
+      kBiped, standing(work, {"--set", "left.ankle_tilt=0", "--set", "left.ankle_tilt_rate=0",
+                              "--set", "right.ankle_tilt=0", "--set", "right.ankle_tilt_rate=0",
+                              "--fail-when", "fell", "--summary", work.file("s.csv").string()}));
   ASSERT_EQ(run.exit_code, 0) << run.stderr_text;
   const auto summary = read_text(work.file("s.csv"));
   EXPECT_NE(summary.find(",failed"), std::string::npos) << summary;
-  const auto tilt = read_trace(work.file("stand.csv")).column("tilt_back");
+  const auto tilt = read_trace(work.file("stand.csv")).column("phi");
   // Backwards (positive), to near max_tilt = 0.8, where the iteration ends.
   EXPECT_GT(*std::max_element(tilt.begin(), tilt.end()), 0.6);
   EXPECT_GT(*std::min_element(tilt.begin(), tilt.end()), -0.01);
@@ -74,8 +88,10 @@ TEST(Biped, WithoutTheAnkleTiltFeedbackItFallsBackwards) {
 
 TEST(Biped, TheSequencerAloneFallsWithinFiveSeconds) {
   WorkDirectory work;
-  const auto run = work.run(kBiped, {"--until", "5", "--dt", "0.0005", "--fail-when", "fell",
-                                     "--summary", work.file("s.csv").string()});
+  // modules = 0: every term of table 7.4 but the sequencer's off, as in figure 7.13.
+  const auto run =
+      work.run(kBiped, {"--until", "5", "--dt", "0.0005", "--set", "modules=0", "--no-learning",
+                        "--fail-when", "fell", "--summary", work.file("s.csv").string()});
   ASSERT_EQ(run.exit_code, 0) << run.stderr_text;
   const auto rows = read_text(work.file("s.csv"));
   // iteration,duration,end: one iteration, ended by the fall well before the 5 s.
