@@ -15,12 +15,7 @@ declare -A rate=([f1]=0.0005 [f2]=0.005 [f3]=0.005 [f4]=0.0002 [f5]=0.00005 [f6]
 scaled() { awk -v r="$1" -v m="$mult" 'BEGIN { printf "%.10g", r * m }'; }
 for unit in f1 f2 f3 f4 f5 f6 f7 f8 G1 G2; do
   args=()
-  for u in f1 f2 f3 f4 f5 f6 f7 f8; do
-    r=0
-    [ "$u" = "$unit" ] && r=$(scaled "${rate[$u]}")
-    args+=(--set "left.rate_$u=$r" --set "right.rate_$u=$r")
-  done
-  for u in G1 G2; do
+  for u in "${!rate[@]}"; do
     r=0
     [ "$u" = "$unit" ] && r=$(scaled "${rate[$u]}")
     args+=(--set "rate_$u=$r")
