@@ -1,4 +1,5 @@
-// `dyson`: the command-line tool. check, emit, build and run a DND file.
+// `dyson`: the command-line tool. check, emit, build, run, graph and sweep a DND file; dynamics,
+// view and movie.
 #include "compiler/cli/dynamics_command.hpp"
 #include "compiler/cli/sweep_command.hpp"
 #include "compiler/cli/view_command.hpp"
