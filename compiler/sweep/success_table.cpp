@@ -55,6 +55,7 @@ SuccessTable success_table(const std::vector<Grid>& grids,
             [](const CellResult& a, const CellResult& b) { return a.cell < b.cell; });
   std::map<std::vector<std::string>, std::size_t> row_of;
   std::vector<std::vector<double>> firsts;
+  std::vector<std::pair<double, double>> totals;  // per row: simulated seconds, iterations
   for (const CellResult& r : sorted) {
     std::vector<std::string> key;
     for (const std::size_t g : row_grids) key.push_back(r.values[g]);
@@ -64,10 +65,13 @@ SuccessTable success_table(const std::vector<Grid>& grids,
       row.values = key;
       table.rows.push_back(std::move(row));
       firsts.emplace_back();
+      totals.emplace_back(0.0, 0.0);
     }
     TableRow& row = table.rows[it->second];
     ++row.cells;
     row.failed_runs += r.status == "ok" ? 0 : 1;
+    totals[it->second].first += r.simulated_seconds;
+    totals[it->second].second += static_cast<double>(r.iterations);
     if (r.first_success) {
       ++row.learned;
       firsts[it->second].push_back(static_cast<double>(*r.first_success));
@@ -93,6 +97,7 @@ SuccessTable success_table(const std::vector<Grid>& grids,
   for (const std::size_t i : order) {
     TableRow row = table.rows[i];
     row.interval = wilson_interval(row.learned, row.cells);
+    if (totals[i].second > 0) row.mean_iteration_seconds = totals[i].first / totals[i].second;
     auto& f = firsts[i];
     if (!f.empty()) {
       std::sort(f.begin(), f.end());
@@ -108,8 +113,8 @@ void print_table(const SuccessTable& table, std::ostream& out) {
   std::vector<std::vector<std::string>> lines;
   std::vector<std::string> header = table.columns;
   if (header.empty()) header.emplace_back("all cells");
-  for (const char* title :
-       {"cells", "learned", "success", "95% interval", "median first", "failed"}) {
+  for (const char* title : {"cells", "learned", "success", "95% interval", "median first", "failed",
+                            "mean iteration"}) {
     header.emplace_back(title);
   }
   lines.push_back(header);
@@ -124,6 +129,7 @@ void print_table(const SuccessTable& table, std::ostream& out) {
     line.push_back(fmt::format("[{:.2f}, {:.2f}]", row.interval.low, row.interval.high));
     line.push_back(median_text(row));
     line.push_back(std::to_string(row.failed_runs));
+    line.push_back(fmt::format("{:.3g} s", row.mean_iteration_seconds));
     lines.push_back(std::move(line));
   }
   std::vector<std::size_t> widths(header.size(), 0);
@@ -143,8 +149,8 @@ void print_table(const SuccessTable& table, std::ostream& out) {
 void write_table_csv(const SuccessTable& table, const std::filesystem::path& path) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   std::vector<std::string> header = table.columns;
-  for (const char* column :
-       {"cells", "learned", "rate", "low95", "high95", "median_first_success", "failed_runs"}) {
+  for (const char* column : {"cells", "learned", "rate", "low95", "high95", "median_first_success",
+                             "failed_runs", "mean_iteration_s"}) {
     header.emplace_back(column);
   }
   out << join(header, ",") << '\n';
@@ -160,6 +166,7 @@ void write_table_csv(const SuccessTable& table, const std::filesystem::path& pat
     fields.push_back(row.median_first_success ? fmt::format("{:g}", *row.median_first_success)
                                               : std::string());
     fields.push_back(std::to_string(row.failed_runs));
+    fields.push_back(fmt::format("{:.6g}", row.mean_iteration_seconds));
     out << join(fields, ",") << '\n';
   }
 }

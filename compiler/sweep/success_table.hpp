@@ -1,6 +1,7 @@
 // What a sweep's results say at a glance: per value of the grids that are not replicates (a
 // replicate grid, such as a seed, is what the rate is taken over), how many cells learned, the
-// success rate with its Wilson 95% interval, and the median iteration of the first success. As
+// success rate with its Wilson 95% interval, the median iteration of the first success, and the
+// mean iteration's simulated duration. As
 // text for stdout, as CSV (DIR/table.csv) and as a gnuplot picture (DIR/table.png).
 #pragma once
 
@@ -31,6 +32,9 @@ struct TableRow {
   std::size_t failed_runs = 0;      // of those, status error or crashed
   Interval interval;
   std::optional<double> median_first_success;
+  // Simulated seconds per iteration over the row's cells (0 when none ran an iteration): how
+  // far a training got, when too few cells learn for the rate to tell rows apart.
+  double mean_iteration_seconds = 0.0;
 };
 
 struct SuccessTable {

@@ -31,6 +31,8 @@ CellResult cell(std::size_t number, std::vector<std::string> values,
   r.values = std::move(values);
   r.first_success = first;
   r.status = std::move(status);
+  r.iterations = 10;
+  r.simulated_seconds = 10.0 * static_cast<double>(number);  // cell N's iterations last N s
   return r;
 }
 
@@ -58,9 +60,10 @@ TEST(SweepSuccessTable, RowsPerValueOfTheGridsThatAreNotReplicates) {
   std::ostringstream text;
   print_table(table, text);
   EXPECT_EQ(text.str(),
-            "k1    cells  learned  success  95% interval  median first  failed\n"
-            "0.15  3      1        0.33     [0.06, 0.79]  12            0\n"
-            "0.17  3      2        0.67     [0.21, 0.94]  6.5           1\n");
+            "k1    cells  learned  success  95% interval  median first  failed  mean iteration\n"
+            "0.15  3      1        0.33     [0.06, 0.79]  12            0       2 s\n"
+            "0.17  3      2        0.67     [0.21, 0.94]  6.5           1       5 s\n");
+  EXPECT_DOUBLE_EQ(table.rows[1].mean_iteration_seconds, 5.0);  // cells 4, 5, 6
 
   // Every grid a replicate: one row over all cells.
   const SuccessTable all = success_table(grids, {"k1", "seed"}, results);
