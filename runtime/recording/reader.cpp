@@ -30,8 +30,8 @@ std::vector<std::string> names(const nlohmann::json& list) {
 std::size_t count(const nlohmann::json& header, const char* key) {
   const nlohmann::json& value = header.at(key);
   if (!value.is_number_unsigned()) {
-    throw std::invalid_argument(fmt::format("'{}' is {}, not a non-negative integer", key,
-                                            value.dump().substr(0, 40)));
+    throw std::invalid_argument(
+        fmt::format("'{}' is {}, not a non-negative integer", key, value.dump().substr(0, 40)));
   }
   return value.get<std::size_t>();
 }
