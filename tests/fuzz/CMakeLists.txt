@@ -50,3 +50,4 @@ dyson_fuzz_target(dynamics_state SOURCES ${PROJECT_SOURCE_DIR}/compiler/cli/dyna
 dyson_fuzz_target(checkpoint LIBRARIES dyson_runtime)
 dyson_fuzz_target(recording LIBRARIES dyson_runtime)
 dyson_fuzz_target(run_options LIBRARIES dyson_runtime CLI11::CLI11)
+dyson_fuzz_target(sweep_results LIBRARIES dyson_sweep)
