@@ -7,7 +7,6 @@
 #include <ostream>
 #include <thread>
 
-#include "compiler/sweep/cell_runner.hpp"
 #include "compiler/sweep/sweep.hpp"
 #include "runtime/run_error.hpp"
 
@@ -34,21 +33,21 @@ bool is_seed(const std::string& name) {
 // value that is not an integer (an int parameter refuses those), so that a misspelt grid or a
 // value the network refuses is one error now, not one per cell. Grid values are finite numbers
 // already (grid.cpp): nothing else about a value can be refused.
-bool check_grid_values(const sweep::CellCommand& command, const std::vector<sweep::Grid>& grids,
-                       std::ostream& err) {
-  sweep::CellCommand check = command;
+bool check_grid_values(const sweep::SweepPlan& plan, std::ostream& err) {
+  sweep::CellCommand check = sweep::cell_command(plan);
   check.run_arguments.push_back("--list-parameters");
   check.keep = false;
   std::vector<std::string> first, fractional;
-  for (const auto& grid : grids) {
+  for (const auto& grid : plan.grids) {
     first.push_back(grid.values.front());
     const auto it = std::find_if(grid.values.begin(), grid.values.end(), [](const std::string& v) {
       return v.find_first_of(".eE") != std::string::npos;
     });
     fractional.push_back(it == grid.values.end() ? grid.values.front() : *it);
   }
-  for (const auto& values : {first, fractional}) {
-    if (&values == &fractional && fractional == first) break;
+  std::vector<std::vector<std::string>> checks{first};
+  if (fractional != first) checks.push_back(fractional);
+  for (const auto& values : checks) {
     const auto result = sweep::run_cell(check, 0, values);
     if (result && result->status != "ok") {
       err << "dyson sweep: error: a cell's options are refused: " << result->message << "\n";
@@ -159,14 +158,9 @@ int run_sweep_command(const SweepCommandOptions& options,
                                : std::max(1u, std::thread::hardware_concurrency());
   plan.resume = options.resume;
   plan.keep = options.keep;
-  plan.save_weights = options.keep;
 
   if (rank0) {
-    sweep::CellCommand command{
-        plan.simulator, plan.run_arguments,  {}, plan.out / "cells", false, false,
-        false,          plan.summary_signals};
-    for (const auto& grid : plan.grids) command.grids.push_back(grid.name);
-    const bool ok = check_grid_values(command, plan.grids, err);
+    const bool ok = check_grid_values(plan, err);
     if (mpi != nullptr && mpi->broadcast(ok ? 0 : 1) != 0) return 1;
     if (!ok) return 1;
   } else if (mpi->broadcast(0) != 0) {

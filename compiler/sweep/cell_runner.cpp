@@ -60,12 +60,13 @@ int run_child(const std::vector<std::string>& argv, const fs::path& output,
   if (pid == 0) {
     ::prctl(PR_SET_PDEATHSIG, SIGKILL);
     if (::getppid() != parent) ::_exit(kCannotRun);  // the sweep died before prctl
-    const int out = ::open(output.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    const int err = ::open(errors.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    // O_CLOEXEC: the simulator gets the copies on 1 and 2, not these descriptors as well.
+    const int out = ::open(output.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    const int err = ::open(errors.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
     if (out < 0 || err < 0 || ::dup2(out, STDOUT_FILENO) < 0 || ::dup2(err, STDERR_FILENO) < 0) {
       ::_exit(kCannotRun);
     }
-    const int null = ::open("/dev/null", O_RDONLY);
+    const int null = ::open("/dev/null", O_RDONLY | O_CLOEXEC);
     if (null >= 0) ::dup2(null, STDIN_FILENO);
     ::execv(args[0], args.data());
     const char* reason = std::strerror(errno);
@@ -81,6 +82,8 @@ int run_child(const std::vector<std::string>& argv, const fs::path& output,
   return status;
 }
 
+// Killed by one of these, or exiting 128 + SIGINT or SIGTERM (the simulator's own handlers), a
+// run was stopped from outside.
 bool interrupted_from_outside(int signal) {
   return signal == SIGKILL || signal == SIGTERM || signal == SIGINT || signal == SIGHUP;
 }
@@ -111,7 +114,10 @@ void read_iteration_summary(const fs::path& summary, const CellCommand& command,
     const bool learned = command.success_needs_succeeded ? f[2] == "succeeded" : !failed;
     if (learned && !result.first_success) {
       std::int64_t iteration = 0;
-      std::from_chars(f[0].data(), f[0].data() + f[0].size(), iteration);
+      const auto [end, error] = std::from_chars(f[0].data(), f[0].data() + f[0].size(), iteration);
+      if (error != std::errc() || end != f[0].data() + f[0].size()) {
+        throw ResultsError(fmt::format("{}: iteration '{}'", summary.string(), f[0]));
+      }
       result.first_success = iteration;
     }
     result.final_values.assign(f.begin() + 3, f.end());
@@ -134,7 +140,7 @@ std::optional<CellResult> run_cell(const CellCommand& command, std::size_t cell,
   }
   argv.push_back("--summary");
   argv.push_back(summary.string());
-  if (command.keep && command.save_weights) {
+  if (command.keep) {
     argv.push_back("--save");
     argv.push_back((directory / "weights.fox").string());
   }
@@ -147,16 +153,21 @@ std::optional<CellResult> run_cell(const CellCommand& command, std::size_t cell,
   result.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
+  // A run stopped from outside is no result: the cell stays to be run.
+  const bool interrupted =
+      (status >= 0 && WIFSIGNALED(status) && interrupted_from_outside(WTERMSIG(status))) ||
+      (status >= 0 && WIFEXITED(status) &&
+       (WEXITSTATUS(status) == 128 + SIGINT || WEXITSTATUS(status) == 128 + SIGTERM));
+  if (interrupted) {
+    fs::remove_all(directory, ignored);
+    return std::nullopt;
+  }
   if (status < 0) {
     result.status = "crashed";
     result.exit_status = kCannotRun;
     result.message = fmt::format("cannot start the simulator: {}", std::strerror(-status));
   } else if (WIFSIGNALED(status)) {
     const int signal = WTERMSIG(status);
-    if (interrupted_from_outside(signal)) {
-      fs::remove_all(directory, ignored);
-      return std::nullopt;
-    }
     result.status = "crashed";
     result.exit_status = 128 + signal;
     result.message = fmt::format("killed by signal {} ({})", signal, ::strsignal(signal));
@@ -164,11 +175,6 @@ std::optional<CellResult> run_cell(const CellCommand& command, std::size_t cell,
     if (!errors.empty()) result.message += "; " + errors;
   } else {
     result.exit_status = WEXITSTATUS(status);
-    // The simulator's own handlers exit 128 + SIGINT or SIGTERM when stopped from outside.
-    if (result.exit_status == 128 + SIGINT || result.exit_status == 128 + SIGTERM) {
-      fs::remove_all(directory, ignored);
-      return std::nullopt;
-    }
     result.status = result.exit_status == 0 ? "ok" : result.exit_status == 1 ? "error" : "crashed";
     if (result.exit_status != 0) result.message = message_of(directory / "errors.txt");
   }

@@ -19,8 +19,7 @@ struct CellCommand {
   std::vector<std::string> run_arguments;  // the run options as argv words
   std::vector<std::string> grids;          // the grids' parameter names
   std::filesystem::path cells_directory;   // DIR/cells
-  bool keep = false;                       // keep DIR/cells/N/ (summary, checkpoint, output)
-  bool save_weights = false;               // with keep: --save DIR/cells/N/weights.fox
+  bool keep = false;  // keep DIR/cells/N/ (summary, checkpoint --save'd there, output)
   // An iteration learned when it succeeded (--succeed-when given), else when it did not fail.
   bool success_needs_succeeded = false;
   std::vector<std::string> summary_signals;

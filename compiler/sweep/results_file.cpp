@@ -16,7 +16,6 @@
 namespace dyson::compiler::sweep {
 namespace {
 
-constexpr const char* kLeadingColumns[] = {"cell"};
 constexpr const char* kResultColumns[] = {"status", "exit_status", "iterations", "first_success",
                                           "falls",  "simulated_s", "wall_s"};
 
@@ -97,7 +96,7 @@ std::optional<std::vector<std::string>> split_csv(std::string_view line) {
 }
 
 std::string ResultsLayout::header() const {
-  std::vector<std::string> columns(std::begin(kLeadingColumns), std::end(kLeadingColumns));
+  std::vector<std::string> columns{"cell"};
   columns.insert(columns.end(), grids.begin(), grids.end());
   columns.insert(columns.end(), std::begin(kResultColumns), std::end(kResultColumns));
   columns.insert(columns.end(), summary_signals.begin(), summary_signals.end());
@@ -183,7 +182,11 @@ std::vector<CellResult> read_results(const std::filesystem::path& path,
     }
     at = end + 1;
   }
-  if (text.empty()) throw ResultsError(fmt::format("{}: error: the file is empty", path.string()));
+  // A file whose header is cut short (a full disk when the sweep began) is not one to append to.
+  if (at == 0) {
+    throw ResultsError(
+        fmt::format("{}: error: no header (the file is empty or cut short)", path.string()));
+  }
   return results;
 }
 
@@ -215,6 +218,7 @@ ResultsFile::~ResultsFile() {
 }
 
 void ResultsFile::append(const CellResult& result) {
+  if (fd_ < 0) throw ResultsError("'" + path_.string() + "' was rewritten: no more rows go to it");
   // One write: O_APPEND puts it whole at the end.
   write_all(fd_, layout_.row(result), path_);
   if (::fsync(fd_) != 0) throw ResultsError(system_error("cannot sync '" + path_.string() + "'"));
@@ -234,13 +238,16 @@ void ResultsFile::rewrite_sorted(std::vector<CellResult> results) {
       throw ResultsError(system_error("cannot sync '" + partial.string() + "'"));
   } catch (...) {
     ::close(fd);
-    std::filesystem::remove(partial);
+    std::error_code ignored;
+    std::filesystem::remove(partial, ignored);
     throw;
   }
   ::close(fd);
   if (std::rename(partial.c_str(), path_.c_str()) != 0) {
     throw ResultsError(system_error("cannot rename '" + partial.string() + "'"));
   }
+  ::close(fd_);  // the file open for appending is the one just replaced
+  fd_ = -1;
 }
 
 }  // namespace dyson::compiler::sweep

@@ -69,7 +69,8 @@ class ResultsFile {
   const ResultsLayout& layout() const { return layout_; }
   // Appends and syncs one row. Throws ResultsError (the disk is full, ...).
   void append(const CellResult& result);
-  // Rewrites the file with `results` in cell order (through a temporary file and a rename).
+  // Rewrites the file with `results` in cell order (through a temporary file and a rename); it
+  // takes no appends after that.
   void rewrite_sorted(std::vector<CellResult> results);
 
  private:

@@ -49,64 +49,48 @@ SuccessTable success_table(const std::vector<Grid>& grids,
       table.columns.push_back(grids[g].name);
     }
   }
-  // Rows in the order of the grids' values (the cells' order), whatever order results came in.
-  std::vector<CellResult> sorted = results;
-  std::sort(sorted.begin(), sorted.end(),
-            [](const CellResult& a, const CellResult& b) { return a.cell < b.cell; });
-  std::map<std::vector<std::string>, std::size_t> row_of;
-  std::vector<std::vector<double>> firsts;
-  std::vector<std::pair<double, double>> totals;  // per row: simulated seconds, iterations
-  for (const CellResult& r : sorted) {
-    std::vector<std::string> key;
-    for (const std::size_t g : row_grids) key.push_back(r.values[g]);
-    auto [it, added] = row_of.emplace(key, table.rows.size());
-    if (added) {
-      TableRow row;
-      row.values = key;
-      table.rows.push_back(std::move(row));
-      firsts.emplace_back();
-      totals.emplace_back(0.0, 0.0);
+  struct Accumulator {
+    TableRow row;
+    std::vector<double> firsts;
+    double seconds = 0.0;
+    double iterations = 0.0;
+  };
+  // Keyed by the positions of the row's values in their grids: the map holds the rows in the
+  // grids' order, whatever order the results came in.
+  std::map<std::vector<std::size_t>, Accumulator> rows;
+  for (const CellResult& r : results) {
+    std::vector<std::size_t> position;
+    for (const std::size_t g : row_grids) {
+      const auto& values = grids[g].values;
+      position.push_back(static_cast<std::size_t>(
+          std::find(values.begin(), values.end(), r.values[g]) - values.begin()));
     }
-    TableRow& row = table.rows[it->second];
-    ++row.cells;
-    row.failed_runs += r.status == "ok" ? 0 : 1;
-    totals[it->second].first += r.simulated_seconds;
-    totals[it->second].second += static_cast<double>(r.iterations);
+    Accumulator& a = rows[position];
+    if (a.row.cells == 0) {
+      for (const std::size_t g : row_grids) a.row.values.push_back(r.values[g]);
+    }
+    ++a.row.cells;
+    a.row.failed_runs += r.status == "ok" ? 0 : 1;
+    a.seconds += r.simulated_seconds;
+    a.iterations += static_cast<double>(r.iterations);
     if (r.first_success) {
-      ++row.learned;
-      firsts[it->second].push_back(static_cast<double>(*r.first_success));
+      ++a.row.learned;
+      a.firsts.push_back(static_cast<double>(*r.first_success));
     }
   }
-  // Cells are numbered with the last grid fastest, so rows sort by their first cell already
-  // unless a replicate grid comes before a row grid: order rows by their values' positions.
-  std::vector<std::size_t> order(table.rows.size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  const auto position = [&](const TableRow& row) {
-    std::vector<std::size_t> at;
-    for (std::size_t k = 0; k < row_grids.size(); ++k) {
-      const auto& values = grids[row_grids[k]].values;
-      at.push_back(static_cast<std::size_t>(std::find(values.begin(), values.end(), row.values[k]) -
-                                            values.begin()));
-    }
-    return at;
-  };
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    return position(table.rows[a]) < position(table.rows[b]);
-  });
-  SuccessTable ordered{table.columns, {}};
-  for (const std::size_t i : order) {
-    TableRow row = table.rows[i];
+  for (auto& [position, a] : rows) {
+    TableRow& row = a.row;
     row.interval = wilson_interval(row.learned, row.cells);
-    if (totals[i].second > 0) row.mean_iteration_seconds = totals[i].first / totals[i].second;
-    auto& f = firsts[i];
-    if (!f.empty()) {
+    if (a.iterations > 0) row.mean_iteration_seconds = a.seconds / a.iterations;
+    if (!a.firsts.empty()) {
+      std::vector<double>& f = a.firsts;
       std::sort(f.begin(), f.end());
       const std::size_t n = f.size();
       row.median_first_success = n % 2 == 1 ? f[n / 2] : (f[n / 2 - 1] + f[n / 2]) / 2;
     }
-    ordered.rows.push_back(std::move(row));
+    table.rows.push_back(std::move(row));
   }
-  return ordered;
+  return table;
 }
 
 void print_table(const SuccessTable& table, std::ostream& out) {

@@ -9,7 +9,6 @@
 #include <set>
 #include <thread>
 
-#include "compiler/sweep/cell_runner.hpp"
 #include "compiler/sweep/results_file.hpp"
 #include "compiler/sweep/success_table.hpp"
 
@@ -103,20 +102,25 @@ std::string describe(const CellResult& r, const std::vector<Grid>& grids) {
 
 }  // namespace
 
+CellCommand cell_command(const SweepPlan& plan) {
+  CellCommand command;
+  command.simulator = plan.simulator;
+  command.run_arguments = plan.run_arguments;
+  for (const Grid& grid : plan.grids) command.grids.push_back(grid.name);
+  command.cells_directory = plan.out / "cells";
+  command.keep = plan.keep;
+  command.success_needs_succeeded = plan.success_needs_succeeded;
+  command.summary_signals = plan.summary_signals;
+  return command;
+}
+
 int run_sweep(const SweepPlan& plan, const MpiSession* mpi, std::ostream& out,
               std::ostream& errors) {
   const Cells cells(plan.grids);
   ResultsLayout layout;
   for (const Grid& grid : plan.grids) layout.grids.push_back(grid.name);
   layout.summary_signals = plan.summary_signals;
-  CellCommand command{plan.simulator,
-                      plan.run_arguments,
-                      layout.grids,
-                      plan.out / "cells",
-                      plan.keep,
-                      plan.save_weights,
-                      plan.success_needs_succeeded,
-                      plan.summary_signals};
+  const CellCommand command = cell_command(plan);
   const CellWork work = [&](std::size_t cell) {
     return run_cell(command, cell, cells.values(cell));
   };

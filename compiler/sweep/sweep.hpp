@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "compiler/sweep/cell_runner.hpp"
 #include "compiler/sweep/dispatch.hpp"
 #include "compiler/sweep/grid.hpp"
 
@@ -29,8 +30,10 @@ struct SweepPlan {
   std::size_t jobs = 1;  // workers in this process
   bool resume = false;
   bool keep = false;
-  bool save_weights = false;  // the network has learners: --keep keeps weights
 };
+
+// How each cell of `plan` is run (cell_runner.hpp).
+CellCommand cell_command(const SweepPlan& plan);
 
 // Exit statuses: 0 when every cell has a result (some may be `error` or `crashed`: the table
 // counts them); 1 for a user's error (DIR holds another sweep, ...); 3 when cells were

@@ -5,7 +5,6 @@
 #include <fstream>
 #include <iterator>
 #include <limits>
-#include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
@@ -25,22 +24,21 @@ std::vector<std::string> names(const nlohmann::json& list) {
   return out;
 }
 
-// nlohmann converts a float to an integer by a cast, which is undefined beyond the integer's
-// range: a count must be written as a non-negative integer.
-std::size_t count(const nlohmann::json& header, const char* key) {
-  const nlohmann::json& value = header.at(key);
-  if (!value.is_number_unsigned()) {
-    throw std::invalid_argument(
-        fmt::format("'{}' is {}, not a non-negative integer", key, value.dump().substr(0, 40)));
-  }
-  return value.get<std::size_t>();
-}
-
 }  // namespace
 
 Recording Recording::read(const std::filesystem::path& path) {
   const auto fail = [&](const std::string& what) -> RecordingError {
     return RecordingError(fmt::format("{}: error: {}", path.string(), what));
+  };
+  // nlohmann converts a float to an integer by a cast, which is undefined beyond the integer's
+  // range: a count must be written as a non-negative integer.
+  const auto count = [&](const nlohmann::json& header, const char* key) {
+    const nlohmann::json& value = header.at(key);
+    if (!value.is_number_unsigned()) {
+      throw fail(fmt::format("the recording header's '{}' is {}, not a non-negative integer", key,
+                             value.dump().substr(0, 40)));
+    }
+    return value.get<std::size_t>();
   };
   std::ifstream in(path, std::ios::binary);
   if (!in) throw fail("cannot open the file");
@@ -86,8 +84,6 @@ Recording Recording::read(const std::filesystem::path& path) {
   } catch (const nlohmann::json::exception& e) {
     throw fail(
         fmt::format("the header is not a version-{} recording header: {}", version, e.what()));
-  } catch (const std::invalid_argument& e) {
-    throw fail(fmt::format("the recording header's {}", e.what()));
   }
 
   std::size_t at = kPreambleBytes + header_bytes;

@@ -82,6 +82,27 @@ TEST(SweepResultsFile, AppendsAndResumesPastARowCutShort) {
                                  layout().row(result(3)));
 }
 
+TEST(SweepResultsFile, RefusesAHeaderCutShortAndAppendsAfterTheRewrite) {
+  WorkDirectory work;
+  const auto path = work.file("sweep.csv");
+  std::ofstream(path) << "cell,learn.se";  // a full disk while the sweep began
+  try {
+    read_results(path, layout());
+    FAIL();
+  } catch (const ResultsError& e) {
+    EXPECT_NE(std::string(e.what()).find("no header (the file is empty or cut short)"),
+              std::string::npos)
+        << e.what();
+  }
+  std::filesystem::remove(path);
+  ResultsFile file(path, layout(), false);
+  file.append(result(1));
+  file.rewrite_sorted({result(1)});
+  // The descriptor open for appending is the replaced file's: a row sent there would be lost.
+  EXPECT_THROW(file.append(result(2)), ResultsError);
+  EXPECT_EQ(read_results(path, layout()).size(), 1u);
+}
+
 TEST(SweepResultsFile, RefusesAnotherSweepsFile) {
   WorkDirectory work;
   const auto path = work.file("sweep.csv");

@@ -312,14 +312,10 @@ TEST(Recorder, FutureVersionAndForeignFilesAreRefusedClearly) {
       RecordingError);
 }
 
-// A header whose nq makes the frame layout overflow (4 nq wraps to 0, so that frame_bytes 16
-// "agrees") is refused, instead of frames of 16 bytes read as 2^62 coordinates (found by
-// tests/fuzz/recording_fuzz.cpp: a heap read out of bounds).
-TEST(Recorder, HeaderWithMoreCoordinatesThanAFrameHoldsIsRefused) {
-  ScratchDirectory dir;
-  std::string header =
-      R"({"system": "s", "training": false, "bodies": [], "signals": [], "contacts": [],)"
-      R"( "nq": 4611686018427387904, "frame_bytes": 16})";
+// A recording file of `header` (padded to 8 bytes) and one frame record of 16 bytes (time and
+// iteration); its path.
+std::string recording_with_header(ScratchDirectory& dir, const std::string& name,
+                                  std::string header) {
   header.resize((header.size() + 7) / 8 * 8, ' ');
   std::string bytes = "DYSONREC";
   const auto u32 = [&](std::uint32_t value) {
@@ -328,20 +324,50 @@ TEST(Recorder, HeaderWithMoreCoordinatesThanAFrameHoldsIsRefused) {
   u32(1);
   u32(static_cast<std::uint32_t>(header.size()));
   bytes += header;
-  u32(1);  // a frame record of 16 bytes: time and iteration
+  u32(1);
   u32(16);
   bytes += std::string(16, '\0');
-  const std::string path = dir.file("overflow.dysonrec");
+  const std::string path = dir.file(name);
   std::ofstream(path, std::ios::binary) << bytes;
+  return path;
+}
+
+// What Recording::read says of `path` ("no error" if it reads).
+std::string read_error(const std::string& path) {
   try {
     Recording::read(path);
-    ADD_FAILURE() << "no error";
   } catch (const RecordingError& e) {
-    EXPECT_EQ(std::string(e.what()),
-              path +
-                  ": error: nq 4611686018427387904: more joint coordinates than a frame "
-                  "record holds");
+    return e.what();
   }
+  return "no error";
+}
+
+// A header whose nq makes the frame layout overflow (4 nq wraps to 0, so that frame_bytes 16
+// "agrees") is refused, instead of frames of 16 bytes read as 2^62 coordinates (found by
+// tests/fuzz/recording_fuzz.cpp: a heap read out of bounds).
+TEST(Recorder, HeaderWithMoreCoordinatesThanAFrameHoldsIsRefused) {
+  ScratchDirectory dir;
+  const std::string path = recording_with_header(
+      dir, "overflow.dysonrec",
+      R"({"system": "s", "training": false, "bodies": [], "signals": [], "contacts": [],)"
+      R"( "nq": 4611686018427387904, "frame_bytes": 16})");
+  EXPECT_EQ(read_error(path),
+            path +
+                ": error: nq 4611686018427387904: more joint coordinates than a frame "
+                "record holds");
+}
+
+// A count written as a number beyond size_t's range (a float in JSON) is refused, not cast
+// (undefined: found by CI's run of tests/fuzz/recording_fuzz.cpp).
+TEST(Recorder, HeaderCountWrittenAsAFloatIsRefused) {
+  ScratchDirectory dir;
+  const std::string path = recording_with_header(
+      dir, "float.dysonrec",
+      R"({"system": "s", "training": false, "bodies": [], "signals": [], "contacts": [],)"
+      R"( "nq": 23058430092136939152, "frame_bytes": 16})");
+  EXPECT_EQ(read_error(path), path +
+                                  ": error: the recording header's 'nq' is 2.305843009213694e+19, "
+                                  "not a non-negative integer");
 }
 
 }  // namespace
