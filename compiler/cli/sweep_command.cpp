@@ -49,7 +49,11 @@ bool check_grid_values(const sweep::SweepPlan& plan, std::ostream& err) {
   if (fractional != first) checks.push_back(fractional);
   for (const auto& values : checks) {
     const auto result = sweep::run_cell(check, 0, values);
-    if (result && result->status != "ok") {
+    if (!result) {
+      err << "dyson sweep: error: the check of the cells' options was stopped from outside\n";
+      return false;
+    }
+    if (result->status != "ok") {
       err << "dyson sweep: error: a cell's options are refused: " << result->message << "\n";
       return false;
     }

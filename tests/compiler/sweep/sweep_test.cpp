@@ -205,13 +205,22 @@ pid_t start_sweep(WorkDirectory& work, const std::vector<std::string>& args) {
   return pid;
 }
 
-// Waits until `pid` has a child (a cell's simulator) that has run for a moment; returns it.
+// Whether `child` is a cell's simulator: the word `--summary` in its argv (NUL-separated), which
+// neither the check of the options before the first cell (it has --list-parameters) nor a child
+// not yet past exec (the sweep's own argv has only --summary-signals) has alone.
+bool is_cell(pid_t child) {
+  const std::string argv = read_text(fs::path("/proc") / std::to_string(child) / "cmdline");
+  return argv.find("--list-parameters") == std::string::npos &&
+         argv.find(std::string("\0--summary\0", 11)) != std::string::npos;
+}
+
+// Waits until `pid` has a child that is a cell's simulator and has run for a moment; returns it.
 pid_t running_cell(pid_t pid) {
   for (int attempt = 0; attempt < 6000 && running(pid); ++attempt) {
-    const auto children = children_of(pid);
-    if (!children.empty()) {
+    for (const pid_t child : children_of(pid)) {
+      if (!is_cell(child)) continue;
       std::this_thread::sleep_for(std::chrono::milliseconds(100));
-      if (running(children.front())) return children.front();
+      if (running(child) && is_cell(child)) return child;
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
