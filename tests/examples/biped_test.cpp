@@ -1,6 +1,7 @@
 // The walking biped's first rungs (issue 14; examples/biped/biped.dnd, docs/biped.md): its LLJCs
-// with the ankle's tilt feedback hold it standing, without that feedback it falls, and the
-// motion sequencer alone makes it fall within a few steps (thesis figure 7.13).
+// with the ankle's tilt feedback hold it standing, without that feedback it falls, the motion
+// sequencer alone makes it fall within a few steps (thesis figure 7.13), and world-frame balance
+// keeps it stepping.
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -100,6 +101,34 @@ TEST(Biped, TheSequencerAloneFallsWithinFiveSeconds) {
   EXPECT_NE(row.find(",failed"), std::string::npos) << rows;
   EXPECT_LT(duration, 5.0);
   EXPECT_GT(duration, 0.5);  // it steps before it falls, it does not collapse at once
+}
+
+// Every module with learning off: table 7.4 as written falls at the first single support; with
+// world-frame balance (SIMBICON's rules, docs/biped.md) the same modules step on. The window is
+// 15 s: over the default and 10% away from it in each balance parameter, the first fall came
+// after 21-30 s.
+double first_iteration(WorkDirectory& work, std::vector<std::string> extra) {
+  std::vector<std::string> args{"--until",
+                                "15",
+                                "--dt",
+                                "0.0005",
+                                "--no-learning",
+                                "--fail-when",
+                                "fell",
+                                "--summary",
+                                work.file("s.csv").string()};
+  args.insert(args.end(), extra.begin(), extra.end());
+  const auto run = work.run(kBiped, args);
+  EXPECT_EQ(run.exit_code, 0) << run.stderr_text;
+  const auto rows = read_text(work.file("s.csv"));
+  const std::string row = rows.substr(rows.find('\n') + 1);
+  return std::stod(row.substr(row.find(',') + 1));
+}
+
+TEST(Biped, WorldFrameBalanceStepsWhereTheTableAsWrittenFalls) {
+  WorkDirectory work;
+  EXPECT_LT(first_iteration(work, {}), 2.5);
+  EXPECT_NEAR(first_iteration(work, {"--set", "world_frame=1", "--set", "ramp=5"}), 15.0, 1e-9);
 }
 
 }  // namespace
