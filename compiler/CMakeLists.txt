@@ -83,6 +83,7 @@ add_library(dyson_compiler STATIC
   passes/lower_machine.cpp
   passes/lower_plant.cpp
   passes/elaborate.cpp
+  passes/events.cpp
   passes/schedule.cpp
   codegen/cpp_names.cpp
   ${macro_names_header}

@@ -23,6 +23,13 @@ inline double clamp(double x, double lo, double hi) {
   return x < lo ? lo : (x > hi ? hi : x);
 }
 
+// A comparison that is a zero crossing (runtime/network.hpp): `forced` is 0, and the value is the
+// comparison's, except at an event the solver located on it, where it is +1 (true) or -1 (false),
+// the comparison's value just past the crossing.
+inline bool crossing(int forced, bool value) {
+  return forced == 0 ? value : forced > 0;
+}
+
 // A floating base's initial coordinates (dynamics/joint.hpp: q = (p, w, x, y, z), v = [omega;
 // v_origin] in body coordinates) from the plant settings: position, Z-Y-X Euler angles (rad) and
 // a world-frame linear velocity, at zero angular velocity.

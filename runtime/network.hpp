@@ -94,8 +94,10 @@ class Network {
   // the network; their outputs hold still during a step (zero-order hold). `reset()` sets that
   // state to its initial values (after `bind_parameters()`). At every step boundary, after
   // `evaluate()` there, `update(t, x)` advances the discrete state from the signals just computed,
-  // and may clamp continuous states (integrator limits). It returns true when anything changed,
-  // so the caller must evaluate again before using the signals.
+  // and may set continuous states (integrator limits and resets). It returns true when anything
+  // the continuous part reads changed (the derivatives, the actuators, the zero crossings, a
+  // state), so the caller must evaluate again before integrating; signals that only the discrete
+  // blocks and the trace read may be stale until the next `evaluate()`.
   virtual void reset() {}
   // The period at which `update()` will be called (the step, or the control period), set once
   // before the first `reset()`: learning blocks are built for it.
@@ -112,11 +114,18 @@ class Network {
 
   virtual std::span<const SignalInfo> signals() const = 0;
 
-  // Events for a variable-step solver: functions of the signals of the last `evaluate()` whose
-  // sign changes mark a threshold crossing (an edge of `x > c`, a machine guard); CVODE's root
+  // Events for a variable-step solver: functions of the last `evaluate()` (its time, states,
+  // sensors and signals) whose sign changes mark a threshold crossing (an edge of `x > c`, a
+  // machine guard: `lhs - rhs` of each comparison that feeds a discrete block); CVODE's root
   // finding locates them, and the runtime then calls `update()` at that instant.
   virtual std::size_t num_zero_crossings() const { return 0; }
   virtual void zero_crossings(double* g) const { static_cast<void>(g); }
+  // At an event the solver located: per zero crossing, +1 if it rose through zero, -1 if it fell,
+  // 0 if it did not cross. The solver stops at or just past a root, where a comparison may still
+  // read its old value (at g == 0, `x > c` is false): until the next call, each comparison that
+  // crossed evaluates as just past its crossing, in `evaluate()` and `update()` alike. nullptr:
+  // no event, every comparison as computed. Allocates nothing.
+  virtual void set_crossing_directions(const int* directions) { static_cast<void>(directions); }
 
   // The network's learning blocks, for training runs and checkpoints. Generated FOX units are
   // built at the first reset(), so before it the entries may be null.

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <sstream>
+#include <unordered_map>
 
 namespace dyson::compiler::codegen {
 
@@ -30,6 +31,16 @@ class Emitter {
   Emitter(const ir::Network& network, const EmitOptions& options)
       : network_(network), options_(options), names_(network), expressions_(names_) {
     expressions_.set_plant(network.plant);
+    for (std::size_t k = 0; k < network.crossings.size(); ++k) {
+      crossing_index_.emplace(network.crossings[k].comparison.get(), static_cast<int>(k));
+      for (const auto& copy : network.crossings[k].copies) {
+        crossing_index_.emplace(copy.get(), static_cast<int>(k));
+      }
+    }
+    if (!crossing_index_.empty()) expressions_.set_crossings(&crossing_index_);
+    for (std::size_t i = 0; i < network.states.size(); ++i) {
+      if (network.states[i].reset) reset_slots_.push_back(static_cast<int>(i));
+    }
   }
 
   std::string run() {
@@ -41,6 +52,7 @@ class Emitter {
     plant();
     evaluate();
     derivatives();
+    zero_crossings();
     discrete_update();
     const auto sections = plan_sections(definitions_, options_.section_cost);
     header(sections.size() > 1);
@@ -126,6 +138,12 @@ class Emitter {
          << "  void evaluate(double t_, const double* x_, dyson::runtime::PlantIO& io_) "
             "override;\n"
          << "  void derivatives(double* dxdt_) const override;\n";
+    if (!network_.crossings.empty()) {
+      out_ << "  std::size_t num_zero_crossings() const override { return "
+           << network_.crossings.size() << "; }\n"
+           << "  void zero_crossings(double* g_) const override;\n"
+           << "  void set_crossing_directions(const int* directions_) override;\n";
+    }
     if (has_discrete_time()) {
       out_ << "  void reset() override;\n"
            << "  bool update(double t_, double* x_, bool periodic_) override;\n";
@@ -145,6 +163,19 @@ class Emitter {
         out_ << "  double next_[" << network_.discrete_states.size()
              << "] = {};  // update()'s new discrete states, before they are stored\n";
       }
+    }
+    if (!reset_slots_.empty()) {
+      out_ << "  // update()'s integrator resets, decided before any is stored.\n"
+           << "  bool reset_[" << reset_slots_.size() << "] = {};\n"
+           << "  double reset_to_[" << reset_slots_.size() << "] = {};\n";
+    }
+    if (!network_.crossings.empty()) {
+      out_ << "  // Zero crossings: each comparison's value forced at an event (0: as computed),\n"
+           << "  // and the inputs of the last evaluate(), which zero_crossings() reads.\n"
+           << "  int crossing_[" << network_.crossings.size() << "] = {};\n"
+           << "  double last_t_ = 0.0;\n"
+           << "  const double* last_x_ = nullptr;\n"
+           << "  dyson::runtime::PlantIO last_io_;\n";
     }
     if (!network_.foxes.empty()) {
       out_ << "  // FOX units: built at the first reset (the control period is known then), kept\n"
@@ -347,6 +378,9 @@ class Emitter {
                             "t_, x_, io_", false, statements, unused);
     out_ << "void " << names_.class_name()
          << "::evaluate(double t_, const double* x_, dyson::runtime::PlantIO& io_) {\n";
+    if (!network_.crossings.empty()) {
+      out_ << "  last_t_ = t_;\n  last_x_ = x_;\n  last_io_ = io_;\n";
+    }
     for (const auto& line : body) out_ << line;
     for (const auto& a : network_.actuators) {
       out_ << "  io_.tau[" << a.coordinate << "] = " << expressions_.emit(*a.value) << ";  // "
@@ -372,6 +406,46 @@ class Emitter {
     if (network_.states.empty()) out_ << "  static_cast<void>(dxdt_);\n";
     out_ << "}\n\n";
     end_definition();
+  }
+
+  // zero_crossings(): lhs - rhs of each crossing comparison, at the last evaluate()'s inputs;
+  // set_crossing_directions(): a crossing's forced value is true where its comparison holds
+  // just past the root (rising for > and >=, falling for < and <=).
+  void zero_crossings() {
+    if (network_.crossings.empty()) return;
+    const std::string& cls = names_.class_name();
+    std::vector<std::string> statements;
+    for (std::size_t k = 0; k < network_.crossings.size(); ++k) {
+      const auto& c = network_.crossings[k];
+      const ir::Expr& e = *c.comparison;
+      const auto g = ir::binary(ir::Op::subtract, e.operands[0], e.operands[1], e.location);
+      statements.push_back("  g_[" + std::to_string(k) + "] = " + expressions_.emit(*g) + ";  // " +
+                           cpp_comment_text(c.signal) + ": " + std::string(ir::op_spelling(e.op)) +
+                           ", " + where(e.location) + "\n");
+    }
+    const std::string unused =
+        "  static_cast<void>(t_);\n  static_cast<void>(x_);\n  static_cast<void>(io_);\n";
+    const auto body = split("zero_crossings",
+                            "double t_, const double* x_, const dyson::runtime::PlantIO& io_, "
+                            "double* g_",
+                            "t_, x_, io_, g_", true, statements, unused);
+    out_ << "void " << cls << "::zero_crossings(double* g_) const {\n"
+         << "  const double t_ = last_t_;\n  const double* x_ = last_x_;\n"
+         << "  const dyson::runtime::PlantIO& io_ = last_io_;\n";
+    for (const auto& line : body) out_ << line;
+    out_ << unused << "}\n\n";
+    end_definition();
+    out_ << "void " << cls << "::set_crossing_directions(const int* directions_) {\n"
+         << "  static constexpr int kRising[] = {";
+    for (std::size_t k = 0; k < network_.crossings.size(); ++k) {
+      const ir::Op op = network_.crossings[k].comparison->op;
+      out_ << (k ? ", " : "") << (op == ir::Op::greater || op == ir::Op::greater_equal ? 1 : -1);
+    }
+    out_ << "};\n"
+         << "  for (std::size_t k_ = 0; k_ < std::size(crossing_); ++k_) {\n"
+         << "    crossing_[k_] = directions_ != nullptr ? kRising[k_] * directions_[k_] : 0;\n"
+         << "  }\n}\n\n";
+    end_definition(kTableLines);
   }
 
   // The FoxConfig of a unit, from its (constant) settings.
@@ -421,7 +495,7 @@ class Emitter {
   }
 
   bool has_discrete_time() const {
-    if (!network_.discrete_states.empty()) return true;
+    if (!network_.discrete_states.empty() || !reset_slots_.empty()) return true;
     for (const auto& s : network_.states) {
       if (s.lower || s.upper) return true;
     }
@@ -480,6 +554,15 @@ class Emitter {
                       (d.when ? expressions_.emit(*d.when) + " ? " + next + " : " + name : next) +
                       ";  // " + where(d.location) + "\n");
     }
+    // Each integrator reset, decided from this boundary's signals like every discrete block.
+    for (std::size_t j = 0; j < reset_slots_.size(); ++j) {
+      const auto& st = network_.states[static_cast<std::size_t>(reset_slots_[j])];
+      const std::string slot = std::to_string(j);
+      steps.push_back("  reset_[" + slot + "] = " + expressions_.emit(*st.reset) + ";  // " +
+                      cpp_comment_text(st.name) + " reset, " + where(st.location) +
+                      "\n  if (reset_[" + slot + "]) reset_to_[" + slot +
+                      "] = " + expressions_.emit(*st.reset_to) + ";\n");
+    }
     // Then each FOX unit learns from this boundary's error, under its gate: on the control
     // grid only (an event between its instants would train it at a rate it was not set for).
     for (std::size_t k = 0; k < network_.foxes.size(); ++k) {
@@ -495,9 +578,16 @@ class Emitter {
       const std::string slot = "next_[" + std::to_string(i) + "]";
       const std::string value = d.type == Type::boolean ? "(" + slot + " != 0.0)" : slot;
       // `|=`, not `||`: straight-line code, which g++ optimises in a fraction of the time a
-      // branch per discrete state takes it (the comparison has no side effects).
-      steps.push_back("  changed_ |= " + value + " != " + name + ";\n  " + name + " = " + value +
-                      ";\n");
+      // branch per discrete state takes it (the comparison has no side effects). A state the
+      // continuous part does not read changes nothing the solver needs evaluated again.
+      steps.push_back(
+          (d.read_by_solver ? "  changed_ |= " + value + " != " + name + ";\n" : std::string()) +
+          "  " + name + " = " + value + ";\n");
+    }
+    for (std::size_t j = 0; j < reset_slots_.size(); ++j) {
+      const std::string slot = std::to_string(j);
+      steps.push_back("  if (reset_[" + slot + "]) {\n    x_[" + std::to_string(reset_slots_[j]) +
+                      "] = reset_to_[" + slot + "];\n    changed_ = true;\n  }\n");
     }
     for (std::size_t i = 0; i < network_.states.size(); ++i) {
       const auto& st = network_.states[i];
@@ -552,6 +642,8 @@ class Emitter {
   std::vector<std::string> part_declarations_;  // of the parts large bodies were split into
   std::vector<std::string> field_structs_;      // the names of the structs of fields
   std::vector<Definition> definitions_;         // the functions, in order
+  std::unordered_map<const ir::Expr*, int> crossing_index_;  // comparison -> crossing
+  std::vector<int> reset_slots_;                             // the states with a reset, in order
 };
 
 }  // namespace

@@ -160,89 +160,96 @@ std::string CppExpression::emit_tree(
   using Piece = ir::TextPiece;
   const auto piece = Piece::literal;
   const auto operand = Piece::operand;
-  return ir::print_top_down(
-      root, [&](const Piece& item, std::string& out, std::vector<Piece>& parts) {
-        const ir::Expr& e = *item.e;
-        if (&e != &root) {
-          if (const auto named = names.find(&e); named != names.end()) {
-            out += named->second;
-            return;
-          }
+  return ir::print_top_down(root, [&](const Piece& item, std::string& out,
+                                      std::vector<Piece>& parts) {
+    const ir::Expr& e = *item.e;
+    if (&e != &root) {
+      if (const auto named = names.find(&e); named != names.end()) {
+        out += named->second;
+        return;
+      }
+    }
+    const auto needs = [&](int own) {
+      return own < item.context || (item.right_side && own == item.context);
+    };
+    switch (e.kind) {
+      case ir::ExprKind::constant:
+        if (e.type == ir::Type::boolean) {
+          out += e.value != 0 ? "true" : "false";
+        } else if (e.value < 0 && needs(kUnary)) {
+          out += "(" + cpp_real_literal(e.value) + ")";
+        } else {
+          out += cpp_real_literal(e.value);
         }
-        const auto needs = [&](int own) {
-          return own < item.context || (item.right_side && own == item.context);
-        };
-        switch (e.kind) {
-          case ir::ExprKind::constant:
-            if (e.type == ir::Type::boolean) {
-              out += e.value != 0 ? "true" : "false";
-            } else if (e.value < 0 && needs(kUnary)) {
-              out += "(" + cpp_real_literal(e.value) + ")";
-            } else {
-              out += cpp_real_literal(e.value);
-            }
-            return;
-          case ir::ExprKind::ref: out += emit_ref(e); return;
-          case ir::ExprKind::unary: {
-            // Unary operands print at the next level up, so "- -x" comes out as "-(-x)".
-            const bool wrap = needs(kUnary);
-            if (wrap) parts.push_back(piece("("));
-            parts.push_back(piece(cpp_operator(e.op)));
-            parts.push_back(operand(*e.operands[0], kUnary, true));
-            if (wrap) parts.push_back(piece(")"));
-            break;
-          }
-          case ir::ExprKind::binary: {
-            const auto& a = *e.operands[0];
-            const auto& b = *e.operands[1];
-            if (e.op == Op::modulo || e.op == Op::power) {
-              parts.push_back(piece(e.op == Op::modulo ? "std::fmod(" : "std::pow("));
-              parts.push_back(operand(a, 0, false));
-              parts.push_back(piece(", "));
-              parts.push_back(operand(b, 0, false));
-              parts.push_back(piece(")"));
-              break;
-            }
-            const int own = precedence(e.op);
-            // Comparisons do not chain in DND, and `and` inside `or` reads better bracketed: both
-            // get parentheses around such operands, as -Wparentheses would ask of hand-written
-            // code.
-            int operand_context = own;
-            if (ir::is_comparison(e.op)) operand_context = kAdditive;
-            if (e.op == Op::logical_or) operand_context = kAnd + 1;
-            const bool wrap = needs(own);
-            if (wrap) parts.push_back(piece("("));
-            parts.push_back(operand(a, operand_context, false));
-            parts.push_back(piece(" "));
-            parts.push_back(piece(cpp_operator(e.op)));
-            parts.push_back(piece(" "));
-            parts.push_back(operand(b, operand_context, true));
-            if (wrap) parts.push_back(piece(")"));
-            break;
-          }
-          case ir::ExprKind::select: {
-            const bool wrap = needs(kTernary);
-            if (wrap) parts.push_back(piece("("));
-            parts.push_back(operand(*e.operands[0], kTernary + 1, false));
-            parts.push_back(piece(" ? "));
-            parts.push_back(operand(*e.operands[1], kTernary + 1, false));
-            parts.push_back(piece(" : "));
-            parts.push_back(operand(*e.operands[2], kTernary + 1, false));
-            if (wrap) parts.push_back(piece(")"));
-            break;
-          }
-          case ir::ExprKind::call:
-            parts.push_back(piece(cpp_function(e.function)));
-            parts.push_back(piece("("));
-            for (std::size_t i = 0; i < e.operands.size(); ++i) {
-              if (i) parts.push_back(piece(", "));
-              parts.push_back(operand(*e.operands[i], 0, false));
-            }
-            parts.push_back(piece(")"));
-            break;
-          default: throw InternalError("unknown expression kind");
+        return;
+      case ir::ExprKind::ref: out += emit_ref(e); return;
+      case ir::ExprKind::unary: {
+        // Unary operands print at the next level up, so "- -x" comes out as "-(-x)".
+        const bool wrap = needs(kUnary);
+        if (wrap) parts.push_back(piece("("));
+        parts.push_back(piece(cpp_operator(e.op)));
+        parts.push_back(operand(*e.operands[0], kUnary, true));
+        if (wrap) parts.push_back(piece(")"));
+        break;
+      }
+      case ir::ExprKind::binary: {
+        const auto& a = *e.operands[0];
+        const auto& b = *e.operands[1];
+        if (e.op == Op::modulo || e.op == Op::power) {
+          parts.push_back(piece(e.op == Op::modulo ? "std::fmod(" : "std::pow("));
+          parts.push_back(operand(a, 0, false));
+          parts.push_back(piece(", "));
+          parts.push_back(operand(b, 0, false));
+          parts.push_back(piece(")"));
+          break;
         }
-      });
+        const int own = precedence(e.op);
+        // Comparisons do not chain in DND, and `and` inside `or` reads better bracketed: both
+        // get parentheses around such operands, as -Wparentheses would ask of hand-written
+        // code.
+        int operand_context = own;
+        if (ir::is_comparison(e.op)) operand_context = kAdditive;
+        if (e.op == Op::logical_or) operand_context = kAnd + 1;
+        const bool is_crossing = crossings_ != nullptr && crossings_->count(&e) != 0;
+        // A crossing is a call, which needs no parentheses around it.
+        const bool wrap = !is_crossing && needs(own);
+        if (wrap) parts.push_back(piece("("));
+        // Appended at once: it comes before every piece of this node's text.
+        if (is_crossing) {
+          out += "dyson::runtime::crossing(crossing_[" + std::to_string(crossings_->at(&e)) + "], ";
+        }
+        parts.push_back(operand(a, operand_context, false));
+        parts.push_back(piece(" "));
+        parts.push_back(piece(cpp_operator(e.op)));
+        parts.push_back(piece(" "));
+        parts.push_back(operand(b, operand_context, true));
+        if (is_crossing) parts.push_back(piece(")"));
+        if (wrap) parts.push_back(piece(")"));
+        break;
+      }
+      case ir::ExprKind::select: {
+        const bool wrap = needs(kTernary);
+        if (wrap) parts.push_back(piece("("));
+        parts.push_back(operand(*e.operands[0], kTernary + 1, false));
+        parts.push_back(piece(" ? "));
+        parts.push_back(operand(*e.operands[1], kTernary + 1, false));
+        parts.push_back(piece(" : "));
+        parts.push_back(operand(*e.operands[2], kTernary + 1, false));
+        if (wrap) parts.push_back(piece(")"));
+        break;
+      }
+      case ir::ExprKind::call:
+        parts.push_back(piece(cpp_function(e.function)));
+        parts.push_back(piece("("));
+        for (std::size_t i = 0; i < e.operands.size(); ++i) {
+          if (i) parts.push_back(piece(", "));
+          parts.push_back(operand(*e.operands[i], 0, false));
+        }
+        parts.push_back(piece(")"));
+        break;
+      default: throw InternalError("unknown expression kind");
+    }
+  });
 }
 
 std::string CppExpression::emit_ref(const ir::Expr& e) const {

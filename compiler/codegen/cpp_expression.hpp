@@ -16,6 +16,12 @@ class CppExpression {
  public:
   explicit CppExpression(const CppNames& names) : names_(names) {}
   void set_plant(const ir::Plant* plant) { plant_ = plant; }
+  // The comparisons that are zero crossings, by node, each with its index: printed as
+  // `dyson::runtime::crossing(crossing_[k], a > b)`, so that an event can force their value
+  // (runtime/network.hpp, set_crossing_directions).
+  void set_crossings(const std::unordered_map<const ir::Expr*, int>* crossings) {
+    crossings_ = crossings;
+  }
 
   std::string emit(const ir::Expr& e) const;
 
@@ -27,6 +33,7 @@ class CppExpression {
 
   const CppNames& names_;
   const ir::Plant* plant_ = nullptr;
+  const std::unordered_map<const ir::Expr*, int>* crossings_ = nullptr;
 };
 
 }  // namespace dyson::compiler::codegen

@@ -4,6 +4,7 @@
 #include "compiler/codegen/dot_emitter.hpp"
 #include "compiler/parser/grammar.hpp"
 #include "compiler/passes/elaborate.hpp"
+#include "compiler/passes/events.hpp"
 #include "compiler/passes/schedule.hpp"
 #include "compiler/version.hpp"
 #include "dynamics/terrain.hpp"
@@ -163,6 +164,7 @@ std::optional<ir::Network> Compilation::network() {
   ir::Network network = passes::elaborate(*chosen, diagnostics_);
   if (diagnostics_.has_errors()) return std::nullopt;
   if (!passes::schedule(network, diagnostics_)) return std::nullopt;
+  passes::find_events(network);
   return network;
 }
 

@@ -38,6 +38,9 @@ struct State {
   ExprPtr initial;       // parameters and constants only
   ExprPtr lower, upper;  // optional limits (constants): the state is held inside them
   SourceLocation location;
+  // Optional, together: at a step boundary (or located event) where `reset` holds, the state
+  // becomes `reset_to` (over signals, time and discrete states), with the discrete blocks.
+  ExprPtr reset = nullptr, reset_to = nullptr;
 };
 
 // The state of a discrete block (pre, an edge's memory, hold, a timer's last event, a state

@@ -25,6 +25,9 @@ struct FlatSignal {
   SourceLocation location;  // the equation that defines it
   std::string module;       // the module it belongs to, for messages ("LLJC")
   std::string instance;     // the instance path it belongs to: "" (the system), "hold.", "a.b."
+  // A module sample rate's `rate.tick`: it steps on the simulation grid, so it is no zero
+  // crossing (passes/events).
+  bool sample_clock = false;
 };
 
 struct FlatState {
@@ -33,6 +36,7 @@ struct FlatState {
   ExprPtr derivative;
   ExprPtr lower, upper;  // optional limits
   SourceLocation location;
+  ExprPtr reset = nullptr, reset_to = nullptr;  // optional: State::reset, State::reset_to
 };
 
 struct FlatDiscreteState {
@@ -41,6 +45,20 @@ struct FlatDiscreteState {
   ExprPtr initial, next, when;
   SourceLocation location;
   int fox = -1;  // >= 0: the output of that FOX unit
+  // Whether the continuous part (the derivatives, the actuators, a zero crossing) reads it, so
+  // that its change at a step boundary needs a fresh evaluation; set by passes/events.
+  bool read_by_solver = true;
+};
+
+// A threshold crossing that drives a discrete block: a comparison `lhs OP rhs` of numbers whose
+// operands vary between step boundaries. Its zero-crossing function is lhs - rhs (CVODE locates
+// its roots); set by passes/events.
+struct Crossing {
+  ExprPtr comparison;  // a binary node with Op less, less_equal, greater or greater_equal
+  // The same comparison elsewhere (an edge's condition is read by its signal and by its
+  // memory's next value): one crossing, one root function.
+  std::vector<ExprPtr> copies;
+  std::string signal;  // where it appears first: the signal, state or discrete block
 };
 
 // A FOX unit with flat names; its expressions read only fields (sensors are hoisted).
@@ -68,6 +86,7 @@ struct Network {
   std::vector<FlatActuator> actuators;
   std::vector<FlatMachine> machines;  // for the graph only
   std::vector<int> evaluation_order;  // signal indices; set by passes/schedule
+  std::vector<Crossing> crossings;    // set by passes/events
 };
 
 }  // namespace dyson::compiler::ir

@@ -134,6 +134,15 @@ class Elaboration {
       flat.derivative = rewrite(m.states[i].derivative, frame);
       if (m.states[i].lower) flat.lower = rewrite(m.states[i].lower, frame);
       if (m.states[i].upper) flat.upper = rewrite(m.states[i].upper, frame);
+      if (m.states[i].reset) {
+        flat.reset = rewrite(m.states[i].reset, frame);
+        flat.reset_to = rewrite(m.states[i].reset_to, frame);
+        // Under a sample rate the reset, like every discrete block, happens at ticks only.
+        if (frame.tick) {
+          flat.reset =
+              ir::binary(ir::Op::logical_and, frame.tick, flat.reset, m.states[i].location);
+        }
+      }
     }
     for (std::size_t i = 0; i < m.discrete_states.size(); ++i) {
       auto& flat = network_.discrete_states[static_cast<std::size_t>(frame.discrete_states[i])];
@@ -234,7 +243,7 @@ class Elaboration {
     const int tick = static_cast<int>(network_.signals.size());
     network_.signals.push_back({prefix + "rate.tick", ir::Type::boolean,
                                 ir::binary(ir::Op::greater_equal, now, due_ref, where), where,
-                                m.name, prefix});
+                                m.name, prefix, true});
     const auto tick_ref = ir::reference({RefKind::signal, tick, 0}, ir::Type::boolean, where);
     const auto next = ir::binary(
         ir::Op::multiply,
@@ -279,7 +288,11 @@ ir::Network elaborate(const ir::Module& system, Diagnostics& diagnostics) {
     network.signals.push_back({name, e->type, e, e->location, system.name, ""});
     e = ir::reference({ir::RefKind::signal, index, 0}, e->type, e->location);
   };
-  for (auto& state : network.states) hoist(state.derivative, state.name + ".rate", true);
+  for (auto& state : network.states) {
+    hoist(state.derivative, state.name + ".rate", true);
+    hoist(state.reset, state.name + ".reset", false);
+    hoist(state.reset_to, state.name + ".to", false);
+  }
   for (auto& d : network.discrete_states) {
     hoist(d.next, d.name + ".next", false);
     hoist(d.when, d.name + ".when", false);

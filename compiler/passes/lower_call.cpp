@@ -123,9 +123,9 @@ class CallLowering {
   static const BlockSignature* find_block(std::string_view name) {
     static const std::vector<BlockSignature> blocks{
         {"integrate",
-         {"input", "init", "min", "max"},
+         {"input", "init", "min", "max", "reset", "to"},
          1,
-         "integrate(u, init = 0, min = .., max = ..)"},
+         "integrate(u, init = 0, min = .., max = .., reset = event, to = value)"},
         {"pre", {"input", "init"}, 1, "pre(x, init = 0)"},
         {"rising", {"input"}, 1, "rising(condition)"},
         {"falling", {"input"}, 1, "falling(condition)"},
@@ -213,7 +213,23 @@ class CallLowering {
       ExprPtr lower = (*args)[2] ? constant_or(2, nullptr) : nullptr;
       ExprPtr upper = (*args)[3] ? constant_or(3, nullptr) : nullptr;
       if (!input || !initial || ((*args)[2] && !lower) || ((*args)[3] && !upper)) return nullptr;
-      return integrate(input, initial, lower, upper, signal, where);
+      // reset = event, to = value: both or neither (Modelica's reinit, Zelus' reset).
+      if (((*args)[4] != nullptr) != ((*args)[5] != nullptr)) {
+        const bool has_reset = (*args)[4] != nullptr;
+        diagnostics().error(located(scope_.file_, *(*args)[has_reset ? 4 : 5]),
+                            has_reset ? "integrate() has a 'reset' event but no 'to' value: "
+                                        "integrate(u, reset = event, to = value)"
+                                      : "integrate() has a 'to' value but no 'reset' event: "
+                                        "integrate(u, reset = event, to = value)");
+        return nullptr;
+      }
+      ExprPtr reset, reset_to;
+      if ((*args)[4]) {
+        reset = boolean(4);
+        reset_to = expression(*(*args)[5]);
+        if (!reset || !reset_to) return nullptr;
+      }
+      return integrate(input, initial, lower, upper, reset, reset_to, signal, where);
     }
     if (name == "gate") {
       ExprPtr input = expression(*(*args)[0]);
@@ -553,14 +569,15 @@ class CallLowering {
     return ir::reference({RefKind::signal, index, 0}, value->type, value->location);
   }
 
-  // integrate(u, init, min, max): a continuous state with derivative u. As the whole definition
-  // of a signal it is that signal; elsewhere it gets a hidden signal of its own.
-  ExprPtr integrate(ExprPtr derivative, ExprPtr initial, ExprPtr lower, ExprPtr upper, int signal,
-                    SourceLocation where) {
+  // integrate(u, init, min, max, reset, to): a continuous state with derivative u, set to `to`
+  // where `reset` holds. As the whole definition of a signal it is that signal; elsewhere it
+  // gets a hidden signal of its own.
+  ExprPtr integrate(ExprPtr derivative, ExprPtr initial, ExprPtr lower, ExprPtr upper,
+                    ExprPtr reset, ExprPtr reset_to, int signal, SourceLocation where) {
     ir::Module& m = scope_.module_;
     const std::string name = state_name("integral", signal);
     const int state = static_cast<int>(m.states.size());
-    m.states.push_back({name, derivative, initial, lower, upper, where});
+    m.states.push_back({name, derivative, initial, lower, upper, where, reset, reset_to});
     ExprPtr value = ir::reference({RefKind::state, state, 0}, Type::real, where);
     ExprPtr output = signal >= 0 ? ir::reference({RefKind::signal, signal, 0}, Type::real, where)
                                  : hidden_signal(name, value);

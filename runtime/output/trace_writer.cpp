@@ -71,6 +71,12 @@ void TraceWriter::write_row(double time) {
   append_row(time, current);
 }
 
+void TraceWriter::write_event_row(double time) {
+  // A row skipped before the event is older than this one: keep_last_row() no longer needs it.
+  has_skipped_ = false;
+  append_row(time, [&](std::size_t c) { return value_of(columns_[c]); });
+}
+
 void TraceWriter::keep_last_row() {
   if (!has_skipped_) return;
   has_skipped_ = false;

@@ -34,6 +34,9 @@ class TraceWriter {
   // Appends the columns' current values as one row (only every `interval`-th call since the
   // iteration began, the first included: long training traces stay small). Allocates nothing.
   void write_row(double time);
+  // Appends a row at an event located between grid times (simulation/simulator), whatever the
+  // interval, without counting it as one of the interval's rows. Allocates nothing.
+  void write_event_row(double time);
   // With an interval, writes the last row skipped since the last one written, if any: a run
   // that stops on an error keeps its last good step (simulation/run_command).
   void keep_last_row();

@@ -101,7 +101,8 @@ void run_command(Network& network, const RunOptions& options, std::ostream& out)
 
   const SimulatorSettings settings{
       {solver::parse_solver(options.solver), options.rtol, options.atol},
-      control_period_steps(options.control_dt, options.dt)};
+      control_period_steps(options.control_dt, options.dt),
+      !options.no_event_rows};
   const std::vector<SignalInfo> logged = select_signals(network, options.signals);
   Simulator simulator(network, settings);
   // A run of several iterations traces them all, told apart by a first column `iteration`.

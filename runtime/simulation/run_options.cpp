@@ -66,6 +66,8 @@ void add_run_options(CLI::App& app, RunOptions& options) {
                  "Sample period of the discrete blocks, a multiple of --dt (0: every step)")
       ->capture_default_str()
       ->type_name("SECONDS");
+  app.add_flag("--no-event-rows", options.no_event_rows,
+               "CVODE: no trace row at the events located between grid times");
 
   app.add_option("--iterations", options.iterations,
                  "Training iterations in all (a resumed run counts those already done)")
@@ -203,6 +205,7 @@ std::vector<std::string> to_arguments(const RunOptions& options) {
   if (options.control_dt != defaults.control_dt) {
     words.push_back("--control-dt=" + output::format_double(options.control_dt));
   }
+  if (options.no_event_rows) words.push_back("--no-event-rows");
   if (options.iterations != defaults.iterations) {
     words.push_back("--iterations=" + std::to_string(options.iterations));
   }

@@ -37,6 +37,8 @@ struct RunOptions {
   double rtol = 1e-6;
   double atol = 1e-9;
   double control_dt = 0.0;
+  // CVODE only: the trace gets no row at the events located between grid times.
+  bool no_event_rows = false;
 
   // Training runs (training/training_run.hpp): a run is `iterations` iterations (the total,
   // counting those a resumed checkpoint already did), each ending as failed when the boolean

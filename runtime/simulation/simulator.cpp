@@ -180,6 +180,8 @@ void Simulator::position_derivative(const double* q, const double* v, double* dq
 
 void Simulator::reset() {
   t_ = 0.0;
+  if (event_pending_) network_.set_crossing_directions(nullptr);
+  event_pending_ = false;
   steps_ = 0;
   last_update_time_ = -1.0;
   network_.initial_state(x_.data());
@@ -202,11 +204,17 @@ void Simulator::reset() {
 }
 
 bool Simulator::update_discrete_state(bool periodic) {
-  // An event located exactly at a grid time has already updated there: a second update() would
-  // advance pre() and the timers twice at one instant.
-  if (t_ == last_update_time_) return false;
+  // One update() per instant: a second would advance pre() and the timers twice.
+  const bool again = t_ == last_update_time_;
   last_update_time_ = t_;
-  if (!network_.update(t_, x_.data(), periodic)) return false;
+  bool changed = !again && network_.update(t_, x_.data(), periodic);
+  if (event_pending_) {
+    // The event's instant is past: its comparisons read as computed again.
+    network_.set_crossing_directions(nullptr);
+    event_pending_ = false;
+    changed = true;
+  }
+  if (!changed) return false;
   // The discrete outputs (and so f) or the states jumped: evaluate again, restart the integrator.
   rhs(t_, x_.data(), dxdt_.data());
   integrator_->reset(t_, x_.data());
@@ -220,10 +228,23 @@ void Simulator::end_plant_step() {
   plant_->end_step(q, q + nq_);
 }
 
+bool Simulator::stop_signalled() const {
+  return (stop_.fail != nullptr && *stop_.fail) || (stop_.succeed != nullptr && *stop_.succeed);
+}
+
+bool Simulator::log_event() {
+  check_signals();
+  // A stop here ends the run at this instant, and run() logs its row.
+  if (stop_signalled()) return true;
+  if (trace_ != nullptr && settings_.event_rows) trace_->write_event_row(t_);
+  return false;
+}
+
 void Simulator::step_to(double t1) {
   // The signals at t_ have been seen (logged); now the discrete blocks step on them, if this
-  // step starts a control period.
-  if (steps_ % settings_.control_period == 0) update_discrete_state(true);
+  // step starts a control period or an event was located at its start.
+  const bool control_instant = steps_ % settings_.control_period == 0;
+  if (control_instant || event_pending_) update_discrete_state(control_instant);
   ++steps_;
   while (true) {
     // dxdt_ is f(t_, x_) from the last evaluation: RK4's k1.
@@ -232,12 +253,17 @@ void Simulator::step_to(double t1) {
     if (plant_) plant_->normalize_configuration(x_.data() + num_network_states_);
     check_state();
     end_plant_step();
+    if (end.event) {
+      // A zero crossing located inside the step (or at its end): the signals there read each
+      // comparison that crossed as just past its crossing, and the discrete blocks step on them.
+      ++events_;
+      event_pending_ = true;
+      network_.set_crossing_directions(end.roots);
+    }
     rhs(t_, x_.data(), dxdt_.data());
-    if (!end.event) break;
-    // A zero crossing located inside the step (or at its end): the discrete blocks see it now.
-    ++events_;
+    if (!end.event || t_ >= t1) break;
+    if (log_event()) return;
     if (!update_discrete_state(false)) integrator_->reset(t_, x_.data());
-    if (t_ >= t1) break;
   }
 }
 
@@ -275,6 +301,8 @@ RunResult Simulator::run(const StepGrid& grid, output::TraceWriter* trace, StopS
     return std::nullopt;
   };
   network_.set_control_period(static_cast<double>(settings_.control_period) * grid.dt);
+  trace_ = trace;
+  stop_ = stop;
   reset();
   check_signals();
   if (trace != nullptr) trace->write_row(t_);

@@ -77,6 +77,9 @@ struct SimulatorSettings {
   // The discrete blocks' sample period in steps of the grid: update() runs at the start of every
   // control_period-th step (t = 0, T, 2T, ...), and at every located event. 1: every step.
   std::int64_t control_period = 1;
+  // The trace gets a row at each event located between grid times (CVODE), showing the signals
+  // there before the discrete blocks step.
+  bool event_rows = true;
 };
 
 // The control period in steps: --control-dt over --dt, which must be a whole number (up to
@@ -107,22 +110,25 @@ class Simulator final : private solver::OdeSystem {
   // One step of the grid from the current time to t1: update() first if a control instant is due,
   // then the integration, then an evaluation at (t1, x), so that afterwards the network's signals
   // are those at t1. With CVODE, every event located inside the step stops the integration
-  // there: the network is evaluated and update()d at the event time, the plant ends its step, and
-  // CVODE is re-initialised before it goes on to t1. Throws RunError naming the first non-finite
-  // state. Allocates nothing.
+  // there: the plant ends its step, the network is evaluated at the event time with the
+  // comparisons that crossed just past their crossing (Network::set_crossing_directions), the
+  // trace gets a row there (run(), SimulatorSettings::event_rows), and update() steps the
+  // discrete blocks before CVODE is re-initialised and goes on to t1. Should a stop signal of
+  // run() hold at the event, the step ends there. An event at t1 itself is update()d at the start
+  // of the next step, like a grid time. Throws RunError naming the first non-finite state.
+  // Allocates nothing.
   void step_to(double t1);
 
   // Tells the network its control period, reset(), then steps over the grid, logging at t = 0 and
   // after every step (to `trace` if not null; the trace's columns are read through their pointers).
   // Stops with a RunError if a state or any real signal of the network is not finite (the states
   // are checked after every step and every event, the signals at every grid time). The run stops
-  // at the first grid time where a stop signal is true (that row is still logged; failure wins
-  // when both are). `observer`, if not null, is told the time after every step (a progress
-  // display).
-  // `recorder`, if not null, is told the state where the trace logs a row (before the trace's
-  // own --trace-every thinning) and decides itself which instants it keeps.
-  // A stop request (stop_request.hpp: SIGINT, SIGTERM) is polled before every step and ends the
-  // run with a RunStopped; the rows and records up to then are the last good step's.
+  // at the first grid time or located event where a stop signal is true (that row is still
+  // logged; failure wins when both are). `observer`, if not null, is told the time after every step
+  // (a progress display). `recorder`, if not null, is told the state where the trace logs a row
+  // (before the trace's own --trace-every thinning) and decides itself which instants it keeps. A
+  // stop request (stop_request.hpp: SIGINT, SIGTERM) is polled before every step and ends the run
+  // with a RunStopped; the rows and records up to then are the last good step's.
   RunResult run(const StepGrid& grid, output::TraceWriter* trace, StopSignals stop = {},
                 StepObserver* observer = nullptr, StateRecorder* recorder = nullptr);
 
@@ -149,6 +155,9 @@ class Simulator final : private solver::OdeSystem {
   // update() at the current time, unless it already ran at this very time (an event at a grid
   // time); re-evaluates and re-initialises the integrator if anything changed.
   bool update_discrete_state(bool periodic);
+  // At an event: the trace row there (when asked for), and whether a stop signal holds.
+  bool log_event();
+  bool stop_signalled() const;
   void check_state() const;
   void check_signals() const;
   void end_plant_step();
@@ -170,6 +179,10 @@ class Simulator final : private solver::OdeSystem {
   std::int64_t steps_ = 0;          // steps since reset(): which of them are control instants
   double last_update_time_ = -1.0;  // the time of the last update(), < 0: none yet
   std::int64_t events_ = 0;
+  bool event_pending_ = false;  // an event located, its comparisons forced, not yet update()d
+  // What run() logs to and stops on, for the rows and stops at events inside a step.
+  output::TraceWriter* trace_ = nullptr;
+  StopSignals stop_;
 };
 
 }  // namespace dyson::runtime::simulation

@@ -7,9 +7,11 @@
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -23,6 +25,9 @@ struct CvodeIntegrator::Solver {
   OdeSystem& system;
   SolverKind kind;
   std::size_t n;
+  // CVODE needs one state at least: a system of none that has event functions (time events of a
+  // network without integrators) is integrated as one constant dummy state.
+  std::size_t vector_size;
   SUNContext context = nullptr;
   N_Vector y = nullptr;
   void* cvode = nullptr;
@@ -39,7 +44,8 @@ struct CvodeIntegrator::Solver {
   double bad_time = 0.0;
   bool bad_derivative = false;
 
-  Solver(OdeSystem& s, SolverKind k) : system(s), kind(k), n(s.size()) {}
+  Solver(OdeSystem& s, SolverKind k)
+      : system(s), kind(k), n(s.size()), vector_size(n > 0 ? n : 1) {}
   ~Solver() {
     // The reverse of creation (cvRoberts_dns.c's cleanup).
     if (cvode != nullptr) CVodeFree(&cvode);
@@ -83,6 +89,10 @@ using Solver = CvodeIntegrator::Solver;
 int cvode_rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user_data) {
   auto& solver = *static_cast<Solver*>(user_data);
   double* dxdt = N_VGetArrayPointer(ydot);
+  if (solver.n == 0) {
+    dxdt[0] = 0.0;  // the dummy state
+    return 0;
+  }
   solver.system.rhs(t, N_VGetArrayPointer(y), dxdt);
   for (std::size_t i = 0; i < solver.n; ++i) {
     if (!std::isfinite(dxdt[i])) {
@@ -118,12 +128,13 @@ CvodeIntegrator::CvodeIntegrator(OdeSystem& system, const SolverSettings& settin
     : solver_(std::make_unique<Solver>(system, settings.kind)) {
   Solver& s = *solver_;
   s.last_x.assign(s.n, 0.0);
-  if (s.n == 0) return;  // nothing to integrate: advance only moves time
+  // Nothing to integrate and nothing to locate: advance only moves time.
+  if (s.n == 0 && system.num_roots() == 0) return;
   if (!(settings.rtol > 0.0) || !(settings.atol > 0.0)) {
     throw RunError(fmt::format("{}: --rtol and --atol must be positive (got {} and {})",
                                solver_name(s.kind), settings.rtol, settings.atol));
   }
-  const auto n = static_cast<sunindextype>(s.n);
+  const auto n = static_cast<sunindextype>(s.vector_size);
 
   s.check(SUNContext_Create(nullptr, &s.context), "SUNContext_Create", 0.0);
   s.y = N_VNew_Serial(n, s.context);
@@ -169,19 +180,30 @@ CvodeIntegrator::~CvodeIntegrator() = default;
 void CvodeIntegrator::reset(double t0, const double* x0) {
   Solver& s = *solver_;
   s.last_time = t0;
-  if (s.n == 0) return;
-  std::memcpy(N_VGetArrayPointer(s.y), x0, s.n * sizeof(double));
-  std::memcpy(s.last_x.data(), x0, s.n * sizeof(double));
+  if (s.cvode == nullptr) return;
+  N_VConst(0.0, s.y);
+  if (s.n > 0) {
+    std::memcpy(N_VGetArrayPointer(s.y), x0, s.n * sizeof(double));
+    std::memcpy(s.last_x.data(), x0, s.n * sizeof(double));
+  }
   s.bad_derivative = false;
   s.check(CVodeReInit(s.cvode, t0, s.y), "CVodeReInit", t0);
 }
 
 StepEnd CvodeIntegrator::advance(double t0, double t1, double* x, const double* /*dxdt_t0*/) {
   Solver& s = *solver_;
-  if (s.n == 0) return {t1, false};
+  if (s.cvode == nullptr) return {t1, false};
   // The caller moved the state (a clamp, a renormalised quaternion) or the time: restart there.
-  if (t0 != s.last_time || std::memcmp(x, s.last_x.data(), s.n * sizeof(double)) != 0) {
+  if (t0 != s.last_time ||
+      (s.n > 0 && std::memcmp(x, s.last_x.data(), s.n * sizeof(double)) != 0)) {
     reset(t0, x);
+  }
+  // An event located a few ulps before t1 leaves an interval CVODE refuses (CV_TOO_CLOSE); the
+  // state cannot move in it beyond rounding.
+  if (t1 - t0 <=
+      4 * std::numeric_limits<double>::epsilon() * std::max(std::abs(t0), std::abs(t1))) {
+    s.last_time = t1;
+    return {t1, false};
   }
   double t_reached = t0;
   const int retval = CVode(s.cvode, t1, s.y, &t_reached, CV_NORMAL);
@@ -193,10 +215,12 @@ StepEnd CvodeIntegrator::advance(double t0, double t1, double* x, const double* 
   } else {
     t_reached = t1;  // CV_NORMAL interpolates to t1 exactly; keep the grid time bit-exact
   }
-  std::memcpy(x, N_VGetArrayPointer(s.y), s.n * sizeof(double));
-  std::memcpy(s.last_x.data(), x, s.n * sizeof(double));
+  if (s.n > 0) {
+    std::memcpy(x, N_VGetArrayPointer(s.y), s.n * sizeof(double));
+    std::memcpy(s.last_x.data(), x, s.n * sizeof(double));
+  }
   s.last_time = t_reached;
-  return {t_reached, event};
+  return {t_reached, event, event ? s.roots_found.data() : nullptr};
 }
 
 long CvodeIntegrator::steps_taken() const {

@@ -50,6 +50,9 @@ class OdeSystem {
 struct StepEnd {
   double time = 0.0;
   bool event = false;
+  // At an event: per event function, +1 if it rose through zero, -1 if it fell, 0 if it has no
+  // root here (CVodeGetRootInfo); valid until the next `advance` or `reset`.
+  const int* roots = nullptr;
 };
 
 // Advances the state between consecutive output times of a fixed grid. A one-step method (RK4)

@@ -97,6 +97,8 @@ std::vector<std::string> checkable_lines(const std::string& cpp) {
     const bool function = line.rfind("void ", 0) == 0 || line.rfind("bool ", 0) == 0;
     if (function && (line.find("::evaluate(") != std::string::npos ||
                      line.find("::derivatives(") != std::string::npos ||
+                     line.find("::zero_crossings(") != std::string::npos ||
+                     line.find("::set_crossing_directions(") != std::string::npos ||
                      line.find("::initial_state(") != std::string::npos ||
                      (has_plant && line.find("::initial_plant_state(") != std::string::npos) ||
                      line.find("::bind_parameters(") != std::string::npos ||

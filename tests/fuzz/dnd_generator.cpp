@@ -913,6 +913,13 @@ class Generator {
     if (limits)
       text += std::string(", min = -") + pick_text({"1", "2", "0.5"}) +
               ", max = " + pick_text({"1", "3"});
+    // reset = event, to = value: an event of time (a zero crossing under CVODE).
+    if (c_.one_in(4)) {
+      text +=
+          std::string(", reset = ") +
+          pick_text({"rising(time > 0.05)", "falling(sin(40 * time) > 0)", "edge(time >= 0.1)"}) +
+          ", to = " + constant(Base::real, 1).text;
+    }
     return {text + ")", Base::real, kPrimary};
   }
 

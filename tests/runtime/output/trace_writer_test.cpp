@@ -69,6 +69,27 @@ TEST(TraceWriter, IntervalKeepsEveryNthRowFromEachIterationsStart) {
   EXPECT_EQ(trace.rows(), 4u);
 }
 
+// An event's row is written whatever the interval and does not count as one of its rows.
+TEST(TraceWriter, EventRowsAreKeptAndNotCountedByTheInterval) {
+  ScratchDirectory dir;
+  double a = 0.0;
+  const SignalInfo columns[] = {{"a", SignalType::real, &a, "t.dnd:1"}};
+  TraceWriter trace(dir.file("out.csv"), columns);
+  trace.set_interval(2);
+  for (int k = 0; k < 4; ++k) {
+    a = k;
+    trace.write_row(k);
+    if (k == 0) {
+      a = 0.5;
+      trace.write_event_row(0.5);
+    }
+  }
+  // A row skipped after the event (t = 3) is still what keep_last_row() writes.
+  trace.keep_last_row();
+  trace.commit();
+  EXPECT_EQ(read_text(dir.file("out.csv")), "time,a\n0,0\n0.5,0.5\n2,2\n3,3\n");
+}
+
 // Parsing the written numbers gives back bit-identical doubles.
 TEST(TraceWriter, NumbersRoundTripBitExactly) {
   ScratchDirectory dir;

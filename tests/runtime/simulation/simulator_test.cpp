@@ -132,6 +132,47 @@ TEST(Simulator, IdenticalRunsGiveByteIdenticalTraces) {
   EXPECT_EQ(traces[0], traces[1]);
 }
 
+// Under CVODE the trace gets a row at each located impact, between the grid's rows, showing the
+// ball there (h = 0) before update() reflects it; --no-event-rows leaves them out.
+TEST(Simulator, EventRowsAtLocatedImpacts) {
+  ScratchDirectory dir;
+  for (const bool event_rows : {true, false}) {
+    testing::BouncingBall ball;
+    RunOptions options;
+    options.until = 1.5;
+    options.dt = 0.01;
+    options.solver = "cvode-bdf";
+    options.rtol = 1e-10;
+    options.atol = 1e-12;
+    options.no_event_rows = !event_rows;
+    options.quiet = true;
+    options.trace = dir.file(event_rows ? "rows.csv" : "grid.csv");
+    std::ostringstream out;
+    run_command(ball, options, out);
+    const auto rows = read_trace(options.trace);
+    std::vector<double> off_grid;
+    for (const auto& row : rows) {
+      if (std::abs(row[0] * 100 - std::round(row[0] * 100)) > 1e-6) off_grid.push_back(row[0]);
+    }
+    if (!event_rows) {
+      EXPECT_EQ(rows.size(), 151u);
+      EXPECT_TRUE(off_grid.empty());
+      continue;
+    }
+    // Each impact's row, and perhaps one an instant later: the reflected ball rising through
+    // h = 0 from the rounding below it.
+    EXPECT_EQ(rows.size(), 151u + off_grid.size());
+    std::vector<int> rows_per_impact(2, 0);
+    for (const double t : off_grid) {
+      const std::size_t k = t < 1.0 ? 0 : 1;
+      EXPECT_NEAR(t, testing::BouncingBall::impact_time(k), 1e-9) << "t = " << t;
+      ++rows_per_impact[k];
+    }
+    EXPECT_GE(rows_per_impact[0], 1);
+    EXPECT_GE(rows_per_impact[1], 1);
+  }
+}
+
 // --signals selects and orders the columns; booleans are logged as 0/1 and switch when expected.
 TEST(Simulator, SelectedSignalsWithBooleanColumn) {
   ScratchDirectory dir;
