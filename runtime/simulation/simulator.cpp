@@ -301,6 +301,14 @@ RunResult Simulator::run(const StepGrid& grid, output::TraceWriter* trace, StopS
     return std::nullopt;
   };
   network_.set_control_period(static_cast<double>(settings_.control_period) * grid.dt);
+  // step_to() logs and stops at events through these, for this run only.
+  struct Detach {
+    Simulator& simulator;
+    ~Detach() {
+      simulator.trace_ = nullptr;
+      simulator.stop_ = {};
+    }
+  } detach{*this};
   trace_ = trace;
   stop_ = stop;
   reset();

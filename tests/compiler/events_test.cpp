@@ -18,15 +18,24 @@ using dyson::test_support::WorkDirectory;
 
 const std::vector<std::string> kSolvers{"cvode-bdf", "cvode-adams"};
 
-// `dyson run FILE --solver SOLVER ARGS... --trace`, its trace read back.
+// `dyson run tests/compiler/trace/FILE --solver SOLVER ARGS... --trace`, its trace read back.
 Trace run_traced(WorkDirectory& work, const std::string& file, const std::string& solver,
                  std::vector<std::string> args) {
   const auto trace_file = work.file(solver + ".csv");
   args.insert(args.end(), {"--solver", solver, "--trace", trace_file.string()});
-  const auto run = work.run(file, args);
+  const auto run = work.run("tests/compiler/trace/" + file, args);
   EXPECT_EQ(run.exit_code, 0) << run.stderr_text;
   return read_trace(trace_file);
 }
+
+// The same on a grid of 0.01 s up to `until`.
+Trace run_on_grid(WorkDirectory& work, const std::string& file, const std::string& solver,
+                  const std::string& until) {
+  return run_traced(work, file, solver, {"--until", until, "--dt", "0.01"});
+}
+
+// Where the ramp x = 0.37 t crosses 0.5.
+constexpr double kRampCrossing = 0.5 / 0.37;
 
 // The times of the rows where a bool column is true.
 std::vector<double> times_when(const Trace& trace, const std::string& column) {
@@ -43,13 +52,11 @@ std::vector<double> times_when(const Trace& trace, const std::string& column) {
 TEST(Events, RampCrossingLocatedBetweenGridTimes) {
   for (const auto& solver : kSolvers) {
     WorkDirectory work;
-    const auto trace = run_traced(work, "tests/compiler/trace/events_ramp.dnd", solver,
-                                  {"--until", "2", "--dt", "0.01"});
-    const double crossing = 0.5 / 0.37;
-    EXPECT_NEAR(trace.column("crossed_at").back(), crossing, 1e-9) << solver;
+    const auto trace = run_on_grid(work, "events_ramp.dnd", solver, "2");
+    EXPECT_NEAR(trace.column("crossed_at").back(), kRampCrossing, 1e-9) << solver;
     const auto ups = times_when(trace, "up");
     ASSERT_EQ(ups.size(), 1u) << solver;
-    EXPECT_NEAR(ups[0], crossing, 1e-9) << solver;
+    EXPECT_NEAR(ups[0], kRampCrossing, 1e-9) << solver;
     // 201 grid rows and the event's.
     EXPECT_EQ(trace.rows.size(), 202u) << solver;
   }
@@ -58,10 +65,10 @@ TEST(Events, RampCrossingLocatedBetweenGridTimes) {
 // --no-event-rows keeps the trace on the grid; the event is located all the same.
 TEST(Events, NoEventRowsLeavesTheGridRowsOnly) {
   WorkDirectory work;
-  const auto trace = run_traced(work, "tests/compiler/trace/events_ramp.dnd", "cvode-bdf",
+  const auto trace = run_traced(work, "events_ramp.dnd", "cvode-bdf",
                                 {"--until", "2", "--dt", "0.01", "--no-event-rows"});
   EXPECT_EQ(trace.rows.size(), 201u);
-  EXPECT_NEAR(trace.column("crossed_at").back(), 0.5 / 0.37, 1e-9);
+  EXPECT_NEAR(trace.column("crossed_at").back(), kRampCrossing, 1e-9);
 }
 
 // Under RK4 the documented fixed-step semantics stay: the edge fires at the first grid time
@@ -69,8 +76,7 @@ TEST(Events, NoEventRowsLeavesTheGridRowsOnly) {
 TEST(Events, FixedStepSolversKeepTheGrid) {
   for (const std::string solver : {"rk4", "euler"}) {
     WorkDirectory work;
-    const auto trace = run_traced(work, "tests/compiler/trace/events_ramp.dnd", solver,
-                                  {"--until", "2", "--dt", "0.01"});
+    const auto trace = run_on_grid(work, "events_ramp.dnd", solver, "2");
     EXPECT_EQ(trace.rows.size(), 201u) << solver;
     EXPECT_NEAR(trace.column("crossed_at").back(), 1.36, 1e-12) << solver;
   }
@@ -82,8 +88,7 @@ TEST(Events, SineCrossingSeveralLevels) {
   const double two_pi = 2 * std::numbers::pi;
   for (const auto& solver : kSolvers) {
     WorkDirectory work;
-    const auto trace = run_traced(work, "tests/compiler/trace/events_levels.dnd", solver,
-                                  {"--until", "2.95", "--dt", "0.01"});
+    const auto trace = run_on_grid(work, "events_levels.dnd", solver, "2.95");
     const auto expect_at = [&](const std::string& column, double first) {
       const auto times = times_when(trace, column);
       ASSERT_EQ(times.size(), 3u) << solver << " " << column;
@@ -104,11 +109,19 @@ TEST(Events, SineCrossingSeveralLevels) {
 TEST(Events, MachineGuardAndAfterTimer) {
   for (const auto& solver : kSolvers) {
     WorkDirectory work;
-    const auto trace = run_traced(work, "tests/compiler/trace/events_machine.dnd", solver,
-                                  {"--until", "2", "--dt", "0.01"});
-    const double crossing = 0.5 / 0.37;
-    EXPECT_NEAR(trace.column("m.entered_high").back(), crossing, 1e-9) << solver;
-    EXPECT_NEAR(trace.column("m.entered_done").back(), crossing + 0.25, 1e-9) << solver;
+    const auto trace = run_on_grid(work, "events_machine.dnd", solver, "2");
+    EXPECT_NEAR(trace.column("m.entered_high").back(), kRampCrossing, 1e-9) << solver;
+    EXPECT_NEAR(trace.column("m.entered_done").back(), kRampCrossing + 0.25, 1e-9) << solver;
+  }
+}
+
+// A pulse's end and a since() threshold are time events, located exactly (no slack).
+TEST(Events, PulseAndSinceAreTimeEvents) {
+  for (const auto& solver : kSolvers) {
+    WorkDirectory work;
+    const auto trace = run_on_grid(work, "events_pulse.dnd", solver, "2");
+    EXPECT_NEAR(trace.column("kick_ended").back(), kRampCrossing + 0.1, 1e-9) << solver;
+    EXPECT_NEAR(trace.column("late_from").back(), kRampCrossing + 0.25, 1e-9) << solver;
   }
 }
 
@@ -116,7 +129,7 @@ TEST(Events, MachineGuardAndAfterTimer) {
 TEST(Events, FailWhenEndsTheRunAtTheCrossing) {
   for (const auto& solver : kSolvers) {
     WorkDirectory work;
-    const auto trace = run_traced(work, "tests/compiler/trace/events_fall.dnd", solver,
+    const auto trace = run_traced(work, "events_fall.dnd", solver,
                                   {"--until", "10", "--dt", "0.01", "--fail-when", "fallen"});
     const auto time = trace.column("time");
     EXPECT_NEAR(time.back(), 1.7 / 0.37, 1e-9) << solver;
@@ -132,9 +145,8 @@ TEST(Events, FailWhenEndsTheRunAtTheCrossing) {
 TEST(Events, CompoundConditionLocatesEachComparison) {
   for (const auto& solver : kSolvers) {
     WorkDirectory work;
-    const auto trace = run_traced(work, "tests/compiler/trace/events_compound.dnd", solver,
-                                  {"--until", "3", "--dt", "0.01"});
-    EXPECT_NEAR(trace.column("began").back(), 0.5 / 0.37, 1e-9) << solver;
+    const auto trace = run_on_grid(work, "events_compound.dnd", solver, "3");
+    EXPECT_NEAR(trace.column("began").back(), kRampCrossing, 1e-9) << solver;
     EXPECT_NEAR(trace.column("ended").back(), 1.0 / 0.45, 1e-9) << solver;
   }
 }
@@ -144,8 +156,8 @@ TEST(Events, CompoundConditionLocatesEachComparison) {
 TEST(Events, CrossingAtAStepBoundaryFiresOnce) {
   for (const auto& solver : kSolvers) {
     WorkDirectory work;
-    const auto trace = run_traced(work, "tests/compiler/trace/events_on_grid.dnd", solver,
-                                  {"--until", "2", "--dt", "0.015625"});
+    const auto trace =
+        run_traced(work, "events_on_grid.dnd", solver, {"--until", "2", "--dt", "0.015625"});
     EXPECT_NEAR(trace.column("crossed_at").back(), 1.0, 1e-9) << solver;
     EXPECT_EQ(times_when(trace, "up").size(), 1u) << solver;
     EXPECT_EQ(trace.column("ups").back(), 1.0) << solver;
@@ -161,7 +173,7 @@ TEST(Events, BouncingBallMatchesTheClosedForm) {
   for (const auto& solver : kSolvers) {
     WorkDirectory work;
     const auto trace =
-        run_traced(work, "tests/compiler/trace/bouncing_ball.dnd", solver,
+        run_traced(work, "bouncing_ball.dnd", solver,
                    {"--until", "4", "--dt", "0.01", "--rtol", "1e-10", "--atol", "1e-12"});
     const auto time = trace.column("time"), h = trace.column("h");
     const auto impacts = times_when(trace, "impact");
