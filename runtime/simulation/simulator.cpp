@@ -237,6 +237,7 @@ bool Simulator::log_event() {
   // A stop here ends the run at this instant, and run() logs its row.
   if (stop_signalled()) return true;
   if (trace_ != nullptr && settings_.event_rows) trace_->write_event_row(t_);
+  if (recorder_ != nullptr) recorder_->record(t_, x_);
   return false;
 }
 
@@ -306,10 +307,12 @@ RunResult Simulator::run(const StepGrid& grid, output::TraceWriter* trace, StopS
     Simulator& simulator;
     ~Detach() {
       simulator.trace_ = nullptr;
+      simulator.recorder_ = nullptr;
       simulator.stop_ = {};
     }
   } detach{*this};
   trace_ = trace;
+  recorder_ = recorder;
   stop_ = stop;
   reset();
   check_signals();

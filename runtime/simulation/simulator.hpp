@@ -126,7 +126,8 @@ class Simulator final : private solver::OdeSystem {
   // at the first grid time or located event where a stop signal is true (that row is still
   // logged; failure wins when both are). `observer`, if not null, is told the time after every step
   // (a progress display). `recorder`, if not null, is told the state where the trace logs a row
-  // (before the trace's own --trace-every thinning) and decides itself which instants it keeps. A
+  // (before the trace's own --trace-every thinning), and at every located event, and decides
+  // itself which instants it keeps. A
   // stop request (stop_request.hpp: SIGINT, SIGTERM) is polled before every step and ends the run
   // with a RunStopped; the rows and records up to then are the last good step's.
   RunResult run(const StepGrid& grid, output::TraceWriter* trace, StopSignals stop = {},
@@ -180,8 +181,9 @@ class Simulator final : private solver::OdeSystem {
   double last_update_time_ = -1.0;  // the time of the last update(), < 0: none yet
   std::int64_t events_ = 0;
   bool event_pending_ = false;  // an event located, its comparisons forced, not yet update()d
-  // What run() logs to and stops on, for the rows and stops at events inside a step.
+  // What run() logs to, records to and stops on, for the events inside a step.
   output::TraceWriter* trace_ = nullptr;
+  StateRecorder* recorder_ = nullptr;
   StopSignals stop_;
 };
 

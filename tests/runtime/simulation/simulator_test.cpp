@@ -173,6 +173,24 @@ TEST(Simulator, EventRowsAtLocatedImpacts) {
   }
 }
 
+// The recorder is told the state at each located event too (it chooses its frames itself).
+TEST(Simulator, RecorderIsToldTheStateAtEvents) {
+  struct Times final : StateRecorder {
+    std::vector<double> times;
+    void record(double t, std::span<const double>) override { times.push_back(t); }
+  } recorder;
+  recorder.times.reserve(1000);
+  testing::BouncingBall ball;
+  Simulator simulator(ball, nullptr, {{solver::SolverKind::cvode_adams, 1e-10, 1e-12}, 1});
+  simulator.run(make_step_grid(0.5, 0.01), nullptr, {}, nullptr, &recorder);
+  // 51 grid instants and the first impact, at 0.4515 s.
+  ASSERT_GE(recorder.times.size(), 52u);
+  EXPECT_TRUE(std::is_sorted(recorder.times.begin(), recorder.times.end()));
+  const double impact = testing::BouncingBall::impact_time(0);
+  EXPECT_TRUE(std::any_of(recorder.times.begin(), recorder.times.end(),
+                          [&](double t) { return std::abs(t - impact) < 1e-9; }));
+}
+
 // --signals selects and orders the columns; booleans are logged as 0/1 and switch when expected.
 TEST(Simulator, SelectedSignalsWithBooleanColumn) {
   ScratchDirectory dir;
