@@ -1,13 +1,16 @@
 #!/usr/bin/env bash
 # Trains the walking biped (examples/biped/biped.dnd, thesis section 7.7) with world-frame
-# balance (docs/biped.md): ITERATIONS iterations (default 60), each ending when the biped falls
-# or after 300 s of walking; the weights carry across iterations. fG1, fG2 and f7 do not learn
-# (their rates are 0): with them learning, the iterations shrink (docs/biped.md). It does not
-# learn to walk yet; this is the training as far as it goes. Writes to results/biped/:
+# balance (docs/biped.md): up to ITERATIONS iterations (default 60), each ending when the biped
+# falls or after 300 s of walking, stopping at the first that walks the 300 s; the weights carry
+# across iterations. fG1, fG2 and f7 do not learn (their rates are 0): with them learning, the
+# iterations shrink (docs/biped.md). It walks slowly (about 0.1 m/s, not the thesis' 0.3).
+# Writes to results/biped/:
 #   summary.csv        one row per iteration: duration, end, final x, y, heading
 #   trace.csv          every iteration at 20 Hz: the body, the left leg's joints, the feet, and
 #                      the learned outputs f3, f4 (left leg) and fG1
-#   weights.fox        the learned weights (checkpoint; --load it to continue)
+#   weights.fox        the learned weights (checkpoint; --load it to continue, or with
+#                      --no-learning to watch them walk; examples/biped/trained_weights.fox.gz
+#                      is this file from seed 1, gzipped)
 #   training.dysonrec  every iteration at 30 Hz for the viewer: `dyson view` or `dyson movie` it
 #   durations.png      the iteration durations (figure 7.12)
 #   joints_first.png, joints_last.png
@@ -27,7 +30,7 @@ if [[ "${1:-}" =~ ^[0-9]+$ ]]; then
 fi
 cd "$root"
 build/compiler/dyson run examples/biped/biped.dnd --dt 0.0005 --iterations "$iterations" \
-  --iteration-time 300 --fail-when fell --set world_frame=1 --set ramp=5 \
+  --iteration-time 300 --stop-after-successes 1 --fail-when fell --set world_frame=1 --set ramp=5 \
   --set rate_G1=0 --set rate_G2=0 --set rate_f7=0 \
   --summary "$out/summary.csv" --summary-signals x,y,psi --save "$out/weights.fox" \
   --trace "$out/trace.csv" --trace-every 100 \

@@ -105,18 +105,13 @@ TEST(Biped, TheSequencerAloneFallsWithinFiveSeconds) {
 
 // Every module with learning off: table 7.4 as written falls at the first single support; with
 // world-frame balance (SIMBICON's rules, docs/biped.md) the same modules step on. The window is
-// 15 s: over the default and 10% away from it in each balance parameter, the first fall came
-// after 21-30 s.
-double first_iteration(WorkDirectory& work, std::vector<std::string> extra) {
-  std::vector<std::string> args{"--until",
-                                "15",
-                                "--dt",
-                                "0.0005",
-                                "--no-learning",
-                                "--fail-when",
-                                "fell",
-                                "--summary",
-                                work.file("s.csv").string()};
+// 15 s: at the default the first fall comes after 85.5 s, and 10% away from it in torso_pitch,
+// torso_roll or step_width after 27-72 s.
+double first_iteration(WorkDirectory& work, std::vector<std::string> extra,
+                       const std::string& until = "15") {
+  std::vector<std::string> args{"--until", until,           "--dt",
+                                "0.0005",  "--no-learning", "--fail-when",
+                                "fell",    "--summary",     work.file("s.csv").string()};
   args.insert(args.end(), extra.begin(), extra.end());
   const auto run = work.run(kBiped, args);
   EXPECT_EQ(run.exit_code, 0) << run.stderr_text;
@@ -129,6 +124,26 @@ TEST(Biped, WorldFrameBalanceStepsWhereTheTableAsWrittenFalls) {
   WorkDirectory work;
   EXPECT_LT(first_iteration(work, {}), 2.5);
   EXPECT_NEAR(first_iteration(work, {"--set", "world_frame=1", "--set", "ramp=5"}), 15.0, 1e-9);
+}
+
+// examples/biped/trained_weights.fox.gz is examples/biped/train.sh's checkpoint (seed 1): the
+// weights after the first iteration that walked 300 s. Frozen, they walk on where the untrained
+// controller falls (after 85.5 s).
+TEST(Biped, TrainedWeightsWalkWhereTheUntrainedFall) {
+  WorkDirectory work;
+  const std::string weights = work.file("trained.fox").string();
+  const std::string unzip = "gzip -dc " +
+                            test_support::shell_quote(std::string(DYSON_SOURCE_DIR) +
+                                                      "/examples/biped/trained_weights.fox.gz") +
+                            " > " + test_support::shell_quote(weights);
+  ASSERT_EQ(std::system(unzip.c_str()), 0) << unzip;
+  const std::vector<std::string> world{"--set", "world_frame=1", "--set", "ramp=5"};
+  const double untrained = first_iteration(work, world, "120");
+  EXPECT_LT(untrained, 120.0);
+  EXPECT_GT(untrained, 15.0);
+  std::vector<std::string> trained = world;
+  trained.insert(trained.end(), {"--load", weights});
+  EXPECT_NEAR(first_iteration(work, trained, "120"), 120.0, 1e-9);
 }
 
 }  // namespace
