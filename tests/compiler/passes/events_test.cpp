@@ -64,6 +64,18 @@ TEST(Events, CrossingsAreTheVaryingComparisonsThatDriveDiscreteBlocks) {
   EXPECT_EQ(e.crossings, (Names{"x > level", "x <= -1", "time >= 2"}));
 }
 
+// gate() has no state: its condition is a crossing as a bool signal, not written inline (a
+// combinational switch, like `if`).
+TEST(Events, AGateConditionIsACrossingAsABoolSignal) {
+  const Events e = events_of("gate.dnd", R"(system S {
+  output x: real = integrate(1);
+  signal open: bool = x > 0.3;
+  output named: real = gate(x, when = open);
+  output inline: real = gate(x, when = x > 0.6);
+})");
+  EXPECT_EQ(e.crossings, (Names{"x > 0.3"}));
+}
+
 // An edge's condition is read by its signal and by its memory: one crossing, not two.
 TEST(Events, TheSameComparisonIsOneCrossing) {
   const Events e = events_of("same.dnd", R"(system S {
