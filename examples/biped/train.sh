@@ -3,7 +3,8 @@
 # balance (docs/biped.md): up to ITERATIONS iterations (default 60), each ending when the biped
 # falls or after 300 s of walking, stopping at the first that walks the 300 s; the weights carry
 # across iterations. fG1, fG2 and f7 do not learn (their rates are 0): with them learning, the
-# iterations shrink (docs/biped.md). It walks slowly (about 0.1 m/s, not the thesis' 0.3).
+# iterations shrink; f5 learns at 10 times table 7.5's rate (docs/biped.md). It walks slowly
+# (about 0.14 m/s, not the thesis' 0.3).
 # Writes to results/biped/:
 #   summary.csv        one row per iteration: duration, end, final x, y, heading
 #   trace.csv          every iteration at 20 Hz: the body, the left leg's joints, the feet, and
@@ -31,7 +32,7 @@ fi
 cd "$root"
 build/compiler/dyson run examples/biped/biped.dnd --dt 0.0005 --iterations "$iterations" \
   --iteration-time 300 --stop-after-successes 1 --fail-when fell --set world_frame=1 --set ramp=5 \
-  --set rate_G1=0 --set rate_G2=0 --set rate_f7=0 \
+  --set rate_G1=0 --set rate_G2=0 --set rate_f7=0 --set rate_f5=0.0005 \
   --summary "$out/summary.csv" --summary-signals x,y,psi --save "$out/weights.fox" \
   --trace "$out/trace.csv" --trace-every 100 \
   --signals x,y,z,phi,theta,psi,s3,left_touch,right_touch,left_leg.hip_main_pos,left_leg.knee_pos,left_leg.ankle_pos,left.f3.y,left.f4.y,fG1.y \
