@@ -127,9 +127,9 @@ class Simulator final : private solver::OdeSystem {
   // logged; failure wins when both are). `observer`, if not null, is told the time after every step
   // (a progress display). `recorder`, if not null, is told the state where the trace logs a row
   // (before the trace's own --trace-every thinning), and at every located event, and decides
-  // itself which instants it keeps. A
-  // stop request (stop_request.hpp: SIGINT, SIGTERM) is polled before every step and ends the run
-  // with a RunStopped; the rows and records up to then are the last good step's.
+  // itself which instants it keeps. A stop request (stop_request.hpp: SIGINT, SIGTERM) is polled
+  // before every step and ends the run with a RunStopped; the rows and records up to then are the
+  // last good step's.
   RunResult run(const StepGrid& grid, output::TraceWriter* trace, StopSignals stop = {},
                 StepObserver* observer = nullptr, StateRecorder* recorder = nullptr);
 

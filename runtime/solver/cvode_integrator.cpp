@@ -181,8 +181,9 @@ void CvodeIntegrator::reset(double t0, const double* x0) {
   Solver& s = *solver_;
   s.last_time = t0;
   if (s.cvode == nullptr) return;
-  N_VConst(0.0, s.y);
-  if (s.n > 0) {
+  if (s.n == 0) {
+    N_VConst(0.0, s.y);  // the dummy state
+  } else {
     std::memcpy(N_VGetArrayPointer(s.y), x0, s.n * sizeof(double));
     std::memcpy(s.last_x.data(), x0, s.n * sizeof(double));
   }
