@@ -84,6 +84,7 @@ add_library(dyson_compiler STATIC
   passes/lower_plant.cpp
   passes/elaborate.cpp
   passes/events.cpp
+  passes/time_rate.cpp
   passes/schedule.cpp
   codegen/cpp_names.cpp
   ${macro_names_header}

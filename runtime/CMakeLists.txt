@@ -27,6 +27,7 @@ add_library(dyson_runtime SHARED
   simulation/run_command.cpp
   simulation/run_options.cpp
   simulation/simulator.cpp
+  simulation/time_events.cpp
   simulation/stop_request.cpp
   solver/cvode_integrator.cpp
   solver/integrator.cpp

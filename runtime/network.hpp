@@ -126,6 +126,13 @@ class Network {
   // crossed evaluates as just past its crossing, in `evaluate()` and `update()` alike. nullptr:
   // no event, every comparison as computed. Allocates nothing.
   virtual void set_crossing_directions(const int* directions) { static_cast<void>(directions); }
+  // Time events: zero crossings whose g moves only with time between step boundaries, at a
+  // rate the discrete state gives (an `after` timer, `since(e) > c`, a `pulse`). Their instants,
+  // t - g / rate, are known at a step's start, and a fixed-step solver ends its step there, so
+  // timers are exact under every solver. `crossing_time_rates` writes d g/dt per zero crossing
+  // (0: not a time event, or not now), valid from an update() to the next; allocates nothing.
+  virtual std::size_t num_time_events() const { return 0; }
+  virtual void crossing_time_rates(double* rates) const { static_cast<void>(rates); }
 
   // The network's learning blocks, for training runs and checkpoints. Generated FOX units are
   // built at the first reset(), so before it the entries may be null.

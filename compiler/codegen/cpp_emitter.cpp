@@ -53,6 +53,7 @@ class Emitter {
     evaluate();
     derivatives();
     zero_crossings();
+    time_event_rates();
     discrete_update();
     const auto sections = plan_sections(definitions_, options_.section_cost);
     header(sections.size() > 1);
@@ -143,6 +144,7 @@ class Emitter {
            << network_.crossings.size() << "; }\n"
            << "  void zero_crossings(double* g_) const override;\n"
            << "  void set_crossing_directions(const int* directions_) override;\n";
+      time_event_declarations();
     }
     if (has_discrete_time()) {
       out_ << "  void reset() override;\n"
@@ -446,6 +448,39 @@ class Emitter {
          << "    crossing_[k_] = directions_ != nullptr ? kRising[k_] * directions_[k_] : 0;\n"
          << "  }\n}\n\n";
     end_definition(kTableLines);
+  }
+
+  // crossing_time_rates(): how fast each crossing's lhs - rhs moves with time where it is a
+  // time event (passes/time_rate), 0 where only root finding finds it; only if there is one.
+  std::size_t num_time_events() const {
+    return static_cast<std::size_t>(
+        std::count_if(network_.crossings.begin(), network_.crossings.end(),
+                      [](const ir::Crossing& c) { return c.time_rate != nullptr; }));
+  }
+
+  void time_event_declarations() {
+    if (num_time_events() == 0) return;
+    out_ << "  std::size_t num_time_events() const override { return " << num_time_events()
+         << "; }\n"
+         << "  void crossing_time_rates(double* rates_) const override;\n";
+  }
+
+  void time_event_rates() {
+    if (num_time_events() == 0) return;
+    std::vector<std::string> statements;
+    for (std::size_t k = 0; k < network_.crossings.size(); ++k) {
+      const auto& c = network_.crossings[k];
+      const ir::Expr& e = *c.comparison;
+      statements.push_back("  rates_[" + std::to_string(k) + "] = " +
+                           (c.time_rate ? expressions_.emit(*c.time_rate) : std::string("0.0")) +
+                           ";  // " + cpp_comment_text(c.signal) + ": " +
+                           std::string(ir::op_spelling(e.op)) + ", " + where(e.location) + "\n");
+    }
+    const auto body = split("crossing_time_rates", "double* rates_", "rates_", true, statements);
+    out_ << "void " << names_.class_name() << "::crossing_time_rates(double* rates_) const {\n";
+    for (const auto& line : body) out_ << line;
+    out_ << "}\n\n";
+    end_definition();
   }
 
   // The FoxConfig of a unit, from its (constant) settings.

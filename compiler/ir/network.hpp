@@ -59,6 +59,11 @@ struct Crossing {
   // memory's next value): one crossing, one root function.
   std::vector<ExprPtr> copies;
   std::string signal;  // where it appears first: the signal, state or discrete block
+  // d(lhs - rhs)/dt between step boundaries when the comparison reads time (affinely) and
+  // nothing that the solver integrates: a time event, whose instant the step's start gives
+  // (`after d`, `since(e) > c`, `pulse`). An expression of values that hold still during a step
+  // (passes/time_rate); nullptr: a state event, found only by root finding.
+  ExprPtr time_rate;
 };
 
 // A FOX unit with flat names; its expressions read only fields (sensors are hoisted).

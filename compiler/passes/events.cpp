@@ -1,6 +1,7 @@
 #include "compiler/passes/events.hpp"
 
 #include "compiler/ir/print.hpp"
+#include "compiler/passes/time_rate.hpp"
 
 #include <string>
 #include <unordered_map>
@@ -45,6 +46,7 @@ class EventFinder {
       crossings_in(s.reset_to, s.name + ".to");
     }
     mark_discrete_states_the_solver_reads();
+    mark_time_events();
   }
 
  private:
@@ -101,7 +103,7 @@ class EventFinder {
           const auto [found, added] =
               by_text_.emplace(ir::to_dnd(*e, network_), network_.crossings.size());
           if (added) {
-            network_.crossings.push_back({e, {}, where});
+            network_.crossings.push_back({e, {}, where, nullptr});
           } else {
             network_.crossings[found->second].copies.push_back(e);
           }
@@ -135,6 +137,18 @@ class EventFinder {
     }
     for (std::size_t i = 0; i < read.size(); ++i)
       network_.discrete_states[i].read_by_solver = read[i];
+  }
+
+  void mark_time_events() {
+    TimeRates rates(network_);
+    // lhs - rhs of each, alive as long as `rates` (which remembers nodes by address).
+    std::vector<ir::ExprPtr> differences;
+    for (auto& c : network_.crossings) {
+      const ir::Expr& e = *c.comparison;
+      differences.push_back(ir::binary(Op::subtract, e.operands[0], e.operands[1], e.location));
+      ir::ExprPtr rate = rates.of(differences.back());
+      if (rate && !is_constant(rate, 0.0)) c.time_rate = std::move(rate);
+    }
   }
 
   ir::Network& network_;

@@ -7,7 +7,9 @@
 // condition, of the FOX units, of the integrators' resets, and of every bool signal (any of
 // which `--fail-when` or `--succeed-when` may name). `==` and `!=` are not crossings, and
 // neither is a module sample rate's tick (it steps on the grid). `after d` guards are
-// comparisons of time like any other, so they become time events. The condition of an `if` or
+// comparisons of time like any other; those affine in time and reading nothing the solver
+// integrates (timers, `since`, `pulse`) are also marked time events (passes/time_rate), whose
+// instant a fixed-step solver computes at the step's start. The condition of an `if` or
 // a `gate` (both without state) counts only as a bool signal: a combinational switch that
 // chatters (friction's sign near v = 0) would stop the solver at every flip.
 //

@@ -297,7 +297,8 @@ class MachineDefinition {
                              "a transition's 'when' needs a bool condition, but this is real");
           continue;
         }
-        choice = ir::select(guard, number(target), choice, located(file_, *t));
+        choice =
+            ir::select(time_in_state_here(guard, i), number(target), choice, located(file_, *t));
       }
       next = ir::select(in_state_[i], choice, next, where_);
     }
@@ -305,6 +306,19 @@ class MachineDefinition {
     if (running_) next = ir::select(running_, next, active_, where_);
     if (restart_) next = ir::select(restart_, number(static_cast<double>(initial_)), next, where_);
     scope_.set_definition(member("next"), next, where_);
+  }
+
+  // `guard` of state i with its time in state counted in state i only (0 elsewhere), the same
+  // value where the guard is read: a timer (`after d`, `time_in_state >= d`) is then a time
+  // event in its own state and no event while the machine is elsewhere.
+  ExprPtr time_in_state_here(const ExprPtr& guard, std::size_t i) const {
+    const int time_in_state = member("time_in_state");
+    const ExprPtr here =
+        ir::select(in_state_[i], signal_ref(module_, time_in_state, where_), number(0), where_);
+    return ir::substitute(guard, [&](const ir::Ref& r, const ir::Expr& node) -> ExprPtr {
+      if (r.kind == RefKind::signal && r.index == time_in_state) return here;
+      return std::make_shared<ir::Expr>(node);
+    });
   }
 
   // A member assigned in an entry action is a variable: it holds its value between entries.

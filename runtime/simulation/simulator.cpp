@@ -140,6 +140,12 @@ Simulator::Simulator(Network& network, std::unique_ptr<plant::PlantModel> plant,
     }
     measurements_.resize(plant_->num_measurements());
   }
+  const bool fixed_step = settings_.solver.kind == solver::SolverKind::rk4 ||
+                          settings_.solver.kind == solver::SolverKind::euler;
+  if (fixed_step && network_.num_time_events() > 0) {
+    time_events_ = TimeEvents(num_zero_crossings_);
+    crossings_.resize(num_zero_crossings_);
+  }
   solver::OdeSystem& state_equation = *this;
   integrator_ = solver::make_integrator(state_equation, settings_.solver);
 }
@@ -248,8 +254,23 @@ void Simulator::step_to(double t1) {
   if (control_instant || event_pending_) update_discrete_state(control_instant);
   ++steps_;
   while (true) {
+    // A fixed-step solver ends the step at the next timer inside it (from the crossings of the
+    // last evaluation, at t_ and with the discrete state that holds until then).
+    double until = t1;
+    const int* timed = nullptr;
+    bool due_at_end = false;
+    if (!time_events_.empty()) {
+      network_.zero_crossings(crossings_.data());
+      network_.crossing_time_rates(time_events_.rates());
+      if (time_events_.next(t_, t1, crossings_.data())) {
+        until = time_events_.instant();
+        timed = time_events_.directions();
+      }
+      due_at_end = time_events_.due_at_end();
+    }
     // dxdt_ is f(t_, x_) from the last evaluation: RK4's k1.
-    const solver::StepEnd end = integrator_->advance(t_, t1, x_.data(), dxdt_.data());
+    solver::StepEnd end = integrator_->advance(t_, until, x_.data(), dxdt_.data());
+    if (timed != nullptr) end = {until, true, timed};
     t_ = end.time;
     if (plant_) plant_->normalize_configuration(x_.data() + num_network_states_);
     check_state();
@@ -262,10 +283,23 @@ void Simulator::step_to(double t1) {
       network_.set_crossing_directions(end.roots);
     }
     rhs(t_, x_.data(), dxdt_.data());
+    if (due_at_end) time_events_at_step_end();
     if (!end.event || t_ >= t1) break;
     if (log_event()) return;
     if (!update_discrete_state(false)) integrator_->reset(t_, x_.data());
   }
+}
+
+void Simulator::time_events_at_step_end() {
+  network_.zero_crossings(crossings_.data());
+  const bool force = time_events_.force_at_end(crossings_.data());
+  // A timer that has run out by t1 is stepped there anyway, unless t1 starts no control period.
+  if (!force && steps_ % settings_.control_period == 0) return;
+  ++events_;
+  event_pending_ = true;
+  if (!force) return;
+  network_.set_crossing_directions(time_events_.directions());
+  rhs(t_, x_.data(), dxdt_.data());
 }
 
 void Simulator::check_state() const {

@@ -16,6 +16,7 @@
 
 #include "runtime/network.hpp"
 #include "runtime/plant/plant_model.hpp"
+#include "runtime/simulation/time_events.hpp"
 #include "runtime/solver/integrator.hpp"
 
 namespace dyson::runtime::output {
@@ -115,7 +116,9 @@ class Simulator final : private solver::OdeSystem {
   // trace gets a row there (run(), SimulatorSettings::event_rows), and update() steps the
   // discrete blocks before CVODE is re-initialised and goes on to t1. Should a stop signal of
   // run() hold at the event, the step ends there. An event at t1 itself is update()d at the start
-  // of the next step, like a grid time. Throws RunError naming the first non-finite state.
+  // of the next step, like a grid time. Under RK4 and Euler the same holds for time events
+  // (time_events.hpp): the step ends at each timer's instant inside it, and goes on from there
+  // after update(). Throws RunError naming the first non-finite state.
   // Allocates nothing.
   void step_to(double t1);
 
@@ -159,6 +162,9 @@ class Simulator final : private solver::OdeSystem {
   // At an event: the trace row there (when asked for), and whether a stop signal holds.
   bool log_event();
   bool stop_signalled() const;
+  // At a step's end: the time events due there that rounding left a hair short are forced past
+  // their crossing, and one due at a time that starts no control period still gets its update().
+  void time_events_at_step_end();
   void check_state() const;
   void check_signals() const;
   void end_plant_step();
@@ -170,6 +176,8 @@ class Simulator final : private solver::OdeSystem {
   std::size_t nq_ = 0;
   std::size_t nv_ = 0;
   std::size_t num_zero_crossings_ = 0;
+  TimeEvents time_events_;         // fixed-step solvers only; empty under CVODE
+  std::vector<double> crossings_;  // the zero crossings at the current time, for time_events_
   std::vector<double> x_;
   std::vector<double> dxdt_;  // f(t, x) at the current time: RK4's first stage of the next step
   std::vector<double> tau_;

@@ -82,6 +82,48 @@ TEST(Events, FixedStepSolversKeepTheGrid) {
   }
 }
 
+// A timer that runs out on the grid stays there under RK4 and Euler: the `after 0.25 s` from
+// the grid's 1.36 fires at 1.61, and the trace keeps only the grid's rows.
+TEST(Events, GridTimersStayOnTheGrid) {
+  for (const std::string solver : {"rk4", "euler"}) {
+    WorkDirectory work;
+    const auto trace = run_on_grid(work, "events_machine.dnd", solver, "2");
+    EXPECT_EQ(trace.rows.size(), 201u) << solver;
+    EXPECT_NEAR(trace.column("m.entered_high").back(), 1.36, 1e-12) << solver;
+    EXPECT_NEAR(trace.column("m.entered_done").back(), 1.61, 1e-12) << solver;
+  }
+}
+
+// Timers are time events under every solver: `after`, pulse() and since() that start on the
+// grid run out between grid times, where each fires (a row there), not at the next grid time;
+// and a pulse whose end on the grid rounds a hair short (0.15 - 0.1 < 0.05) ends there.
+TEST(Events, TimersAreExactUnderEverySolver) {
+  // The machine: 0.137 s in a, 0.2 s in b, each `after` half a nanosecond early (its slack).
+  const double slack = 5e-10;
+  const double last_b = 3 * 0.137 + 2 * 0.2 - 5 * slack, last_a = 2 * 0.137 + 2 * 0.2 - 4 * slack;
+  // rising(m.b) is an edge of a discrete signal: it fires at the grid time after the entry.
+  const double last_edge = 0.82;
+  for (const std::string solver : {"rk4", "euler", "cvode-bdf", "cvode-adams"}) {
+    WorkDirectory work;
+    const auto trace = run_on_grid(work, "events_timers.dnd", solver, "0.9");
+    EXPECT_NEAR(trace.column("m.entered_b").back(), last_b, 1e-9) << solver;
+    EXPECT_NEAR(trace.column("m.entered_a").back(), last_a, 1e-9) << solver;
+    EXPECT_NEAR(trace.column("kick_ended").back(), last_edge + 0.0333, 1e-9) << solver;
+    EXPECT_NEAR(trace.column("late_from").back(), last_edge + 0.0777, 1e-9) << solver;
+    EXPECT_NEAR(trace.column("on_grid_ended").back(), 0.15, 1e-9) << solver;
+    // 91 grid rows and one per timer between them: 5 machine transitions, 3 pulse ends and
+    // 4 since() thresholds (the first from the start). None where a timer of a state the
+    // machine is not in would run out (0.274 s: `a`'s 0.137 s counted in b). CVODE may add a
+    // row where a comparison crosses on the grid (time >= 0.1).
+    if (solver == "rk4" || solver == "euler") {
+      EXPECT_EQ(trace.rows.size(), 91u + 12u) << solver;
+    } else {
+      EXPECT_GE(trace.rows.size(), 91u + 12u) << solver;
+      EXPECT_LE(trace.rows.size(), 91u + 13u) << solver;
+    }
+  }
+}
+
 // sin(2 pi t) crossing 0.5 (up at k + 1/12, down at k + 5/12), 0.9 (up at k + asin(0.9) / 2pi)
 // and -0.5 (down at k + 7/12): every edge once, at its instant.
 TEST(Events, SineCrossingSeveralLevels) {

@@ -99,6 +99,7 @@ std::vector<std::string> checkable_lines(const std::string& cpp) {
                      line.find("::derivatives(") != std::string::npos ||
                      line.find("::zero_crossings(") != std::string::npos ||
                      line.find("::set_crossing_directions(") != std::string::npos ||
+                     line.find("::crossing_time_rates(") != std::string::npos ||
                      line.find("::initial_state(") != std::string::npos ||
                      (has_plant && line.find("::initial_plant_state(") != std::string::npos) ||
                      line.find("::bind_parameters(") != std::string::npos ||

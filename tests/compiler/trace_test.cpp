@@ -382,14 +382,13 @@ TEST(Trace, DerivativeOfAnIntegratorIsItsInput) {
 
 namespace {
 
-// Entry actions take effect at the boundary that enters the state (shown one row later): run
+// Entry actions take effect at the instant that enters the state (shown one row later): run
 // counts its entries and samples the time of each; idle samples its entry time into a
-// machine-local variable, at the first boundary too (the initial state's entry), and its guard
-// fires at the first boundary 50.5 ms after that.
+// machine-local variable, at the first boundary too (the initial state's entry), and its guard,
+// a time event, fires 50.5 ms after that, between grid times (the trace has a row there).
 TEST(Trace, EntryActionsSampleAtTransitions) {
   dyson::test_support::WorkDirectory work;
   const auto file = work.file("entries.csv");
-  const double dt = 0.001;
   const auto run = work.run("tests/compiler/trace/entry_actions.dnd",
                             {"--until", "2", "--dt", "0.001", "--trace", file.string()});
   ASSERT_EQ(run.exit_code, 0) << run.stderr_text;
@@ -403,25 +402,25 @@ TEST(Trace, EntryActionsSampleAtTransitions) {
   double expected_entries = 0, expected_sampled = -1, expected_armed = 0;
   for (std::size_t i = 1; i < time.size(); ++i) {
     if (state[i] != state[i - 1]) {
-      const double boundary = time[i] - dt;
+      // The discrete blocks stepped at the previous row's instant (a grid time or an event).
+      const double instant = time[i - 1];
       if (state[i] == 1) {
-        // The first boundary at which both conditions hold.
-        const double due = std::max(0.3, expected_armed + 0.0505);
-        EXPECT_GE(boundary, due - 1e-9) << "t = " << time[i];
-        EXPECT_LT(boundary - dt, due - 1e-9) << "t = " << time[i];
+        // The instant both conditions hold, to the `after`s' half nanosecond of slack and
+        // time events' snap to a grid time within 1 ns (TimeEvents::kTolerance).
+        EXPECT_NEAR(instant, std::max(0.3, expected_armed + 0.0505), 2e-9) << "t = " << time[i];
         ++expected_entries;
-        expected_sampled = boundary;
+        expected_sampled = instant;
       }
-      if (state[i] == 0) expected_armed = boundary;
+      if (state[i] == 0) expected_armed = instant;
     }
     ASSERT_EQ(entries[i], expected_entries) << "t = " << time[i];
     ASSERT_NEAR(sampled[i], expected_sampled, 1e-12) << "t = " << time[i];
     ASSERT_NEAR(armed[i], expected_armed, 1e-12) << "t = " << time[i];
   }
-  // A cycle is 0.25 s in run, 0.1 s in rest and 51 steps in idle: run is entered at 0.3,
-  // 0.701, 1.102, 1.503 and 1.904.
+  // A cycle is 0.25 s in run, 0.1 s in rest and 50.5 ms in idle: run is entered at 0.3,
+  // 0.7005, 1.101, 1.5015 and 1.902.
   EXPECT_EQ(expected_entries, 5);
-  EXPECT_NEAR(expected_sampled, 1.904, 1e-9);
+  EXPECT_NEAR(expected_sampled, 1.902, 1e-8);
 }
 
 }  // namespace

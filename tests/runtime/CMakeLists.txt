@@ -26,6 +26,7 @@ add_executable(runtime_tests
   simulation/run_options_test.cpp
   simulation/simulator_main_test.cpp
   simulation/simulator_test.cpp
+  simulation/time_events_test.cpp
   solver/cvode_integrator_test.cpp
   solver/integrator_test.cpp
   training/checkpoint_test.cpp

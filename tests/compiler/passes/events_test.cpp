@@ -19,7 +19,8 @@ namespace fs = std::filesystem;
 using dyson::compiler::ir::Network;
 
 struct Events {
-  std::vector<std::string> crossings;  // each as DND
+  std::vector<std::string> crossings;   // each as DND
+  std::vector<std::string> time_rates;  // each crossing's, as DND ("": not a time event)
   std::vector<std::string> read_by_solver;
   std::vector<std::string> not_read_by_solver;
 };
@@ -38,6 +39,8 @@ Events events_of(const std::string& name, const std::string& text) {
   if (!network) return events;
   for (const auto& crossing : network->crossings) {
     events.crossings.push_back(dyson::compiler::ir::to_dnd(*crossing.comparison, *network));
+    events.time_rates.push_back(
+        crossing.time_rate ? dyson::compiler::ir::to_dnd(*crossing.time_rate, *network) : "");
   }
   for (const auto& d : network->discrete_states) {
     (d.read_by_solver ? events.read_by_solver : events.not_read_by_solver).push_back(d.name);
@@ -108,7 +111,35 @@ TEST(Events, GuardsTimersAndResetsAreCrossings) {
     state b { -> a after 0.2 s; }
   }
 })");
-  EXPECT_EQ(e.crossings, (Names{"h < 0.5", "m.time_in_state + 5e-10 >= 0.2", "h > 0"}));
+  EXPECT_EQ(e.crossings,
+            (Names{"h < 0.5", "(if held(m.active) == 1 then m.time_in_state else 0) + 5e-10 >= 0.2",
+                   "h > 0"}));
+}
+
+// Comparisons affine in time that read nothing the solver integrates are time events, with the
+// rate of lhs - rhs: timers (in their state only), since(), pulse(), a time scaled by a constant
+// or a parameter, through signals and a held value. One that reads a state or a nonlinear
+// function of time is not.
+TEST(Events, TimeEventsAreTheComparisonsAffineInTime) {
+  const Events e = events_of("time_rates.dnd", R"(system S(k: real = 2) {
+  output x: real = integrate(1);
+  signal up: bool = rising(x > 1);
+  signal slow: real = 0.37 * time - hold(time, when = up) / 2;
+  signal late: bool = slow > 0.5;
+  signal ends: bool = since(up) > 0.25 s;
+  signal kick: bool = pulse(up, 0.1 s);
+  signal wave: bool = sin(time) > 0.5;
+  signal scaled: bool = k * time > 3;
+  signal falling_time: bool = 4 - time / 2 < 1;
+  machine m initial a { state a { -> b after 0.2 s; } state b { } }
+})");
+  EXPECT_EQ(e.crossings,
+            (Names{"x > 1", "slow > 0.5", "time - held(ends.since3) > 0.25",
+                   "time - held(kick.pulse4) < 0.1", "sin(time) > 0.5", "k * time > 3",
+                   "4 - time / 2 < 1",
+                   "(if held(m.active) == 0 then m.time_in_state else 0) + 5e-10 >= 0.2"}));
+  EXPECT_EQ(e.time_rates,
+            (Names{"", "0.37", "1", "1", "", "k", "-0.5", "if held(m.active) == 0 then 1 else 0"}));
 }
 
 // Only the discrete states that the derivatives, the actuators or a crossing read need a fresh
