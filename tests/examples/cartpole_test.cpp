@@ -67,4 +67,18 @@ TEST(CartPole, WithoutLearningEveryIterationFails) {
 }
 
 }  // namespace
+// Regression: train.sh's training gives, bit for bit, the summary committed in
+// tests/examples/golden/cartpole_summary.csv (see Hopper.TrainingSummaryIsUnchangedBitForBit).
+TEST(CartPole, TrainingSummaryIsUnchangedBitForBit) {
+  WorkDirectory work;
+  const auto summary = work.file("summary.csv");
+  const auto run = work.run("examples/cartpole/cartpole.dnd",
+                            {"--dt", "0.02", "--iterations", "100", "--iteration-time", "200",
+                             "--stop-after-successes", "3", "--fail-when", "fell", "--summary",
+                             summary.string(), "--summary-signals", "theta,x", "--quiet"});
+  ASSERT_EQ(run.exit_code, 0) << run.stderr_text;
+  EXPECT_EQ(read_text(summary), read_text(std::filesystem::path(DYSON_SOURCE_DIR) /
+                                          "tests/examples/golden/cartpole_summary.csv"));
+}
+
 }  // namespace dyson::examples

@@ -105,4 +105,21 @@ TEST(Hopper, WithoutLearningFallsBeforeTheFirstLap) {
 }
 
 }  // namespace
+// Regression: train.sh's training (seed 1) gives, bit for bit, the summary committed in
+// tests/examples/golden/hopper_summary.csv. A change that moves RK4's results by a rounding
+// (the physics, the integrator, FOX, the event handling) shows here; if it is meant, say so and
+// commit the new summary (the command: examples/hopper/train.sh's first `dyson run`).
+TEST(Hopper, TrainingSummaryIsUnchangedBitForBit) {
+  WorkDirectory work;
+  const auto summary = work.file("summary.csv");
+  const auto run = work.run(
+      "examples/hopper/hopper.dnd",
+      {"--dt", "0.001", "--iterations", "20", "--iteration-time", "300", "--stop-after-successes",
+       "1", "--fail-when", "fell", "--succeed-when", "done", "--summary", summary.string(),
+       "--summary-signals", "laps,x,y,k1,k4", "--signals", "x", "--quiet"});
+  ASSERT_EQ(run.exit_code, 0) << run.stderr_text;
+  EXPECT_EQ(read_text(summary), read_text(std::filesystem::path(DYSON_SOURCE_DIR) /
+                                          "tests/examples/golden/hopper_summary.csv"));
+}
+
 }  // namespace dyson::examples
