@@ -142,6 +142,20 @@ TEST(Events, TimeEventsAreTheComparisonsAffineInTime) {
             (Names{"", "0.37", "1", "1", "", "k", "-0.5", "if held(m.active) == 0 then 1 else 0"}));
 }
 
+// A rate that would be written out as a huge tree (each signal adds its predecessor to itself:
+// 2^40 terms) is no time event, and finding that out is quick: sizes saturate.
+TEST(Events, AHugeRateIsNoTimeEvent) {
+  std::string text = "system S(k: real = 2) {\n  signal s0: real = k * time;\n";
+  for (int i = 1; i <= 40; ++i) {
+    text += "  signal s" + std::to_string(i) + ": real = s" + std::to_string(i - 1) + " + s" +
+            std::to_string(i - 1) + ";\n";
+  }
+  text += "  output late: bool = s40 > 3;\n  output early: bool = s3 > 3;\n}\n";
+  const Events e = events_of("huge_rate.dnd", text);
+  EXPECT_EQ(e.crossings, (Names{"s40 > 3", "s3 > 3"}));
+  EXPECT_EQ(e.time_rates, (Names{"", "k + k + (k + k) + (k + k + (k + k))"}));
+}
+
 // Only the discrete states that the derivatives, the actuators or a crossing read need a fresh
 // evaluation when they change: here the hold feeds a derivative, pre() only the trace.
 TEST(Events, DiscreteStatesTheSolverReads) {
