@@ -8,6 +8,7 @@
 #include <memory>
 #include <ostream>
 
+#include "dynamics/terrain.hpp"
 #include "runtime/output/number_text.hpp"
 #include "runtime/output/trace_writer.hpp"
 #include "runtime/recording/recorder.hpp"
@@ -88,6 +89,21 @@ std::string keep_outputs(output::TraceWriter* trace, recording::Recorder* record
   return note;
 }
 
+// The network's plant in its own world, or in the one --terrain names.
+std::unique_ptr<plant::PlantModel> plant_for(const Network& network, const RunOptions& options) {
+  const PlantDescription* plant = network.plant();
+  if (options.terrain.empty()) return plant != nullptr ? plant::load_plant_model(*plant) : nullptr;
+  if (plant == nullptr) {
+    throw RunError(
+        fmt::format("--terrain {}: network '{}' has no plant", options.terrain, network.name()));
+  }
+  try {
+    return plant::load_plant_model(*plant, dynamics::load_terrain_file(options.terrain));
+  } catch (const dynamics::TerrainError& e) {
+    throw RunError(fmt::format("--terrain: {}", e.what()));
+  }
+}
+
 }  // namespace
 
 void run_command(Network& network, const RunOptions& options, std::ostream& out) {
@@ -104,7 +120,7 @@ void run_command(Network& network, const RunOptions& options, std::ostream& out)
       control_period_steps(options.control_dt, options.dt),
       !options.no_event_rows};
   const std::vector<SignalInfo> logged = select_signals(network, options.signals);
-  Simulator simulator(network, settings);
+  Simulator simulator(network, plant_for(network, options), settings);
   // A run of several iterations traces them all, told apart by a first column `iteration`.
   const bool several = options.iterations > 1;
   std::unique_ptr<output::TraceWriter> trace;

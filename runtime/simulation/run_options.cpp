@@ -51,6 +51,9 @@ void add_run_options(CLI::App& app, RunOptions& options) {
                  "Pose a joint of --record-model from a signal (repeatable)")
       ->type_name("JOINT=SIGNAL")
       ->take_all();
+  app.add_option("--terrain", options.terrain,
+                 "A terrain file (ground constants, ramps) in place of the plant's own")
+      ->type_name("WORLD.json");
   app.add_flag("--list-signals", options.list_signals, "List the network's signals and exit");
   app.add_flag("--list-parameters", options.list_parameters,
                "List the parameters with their values and exit");
@@ -194,6 +197,7 @@ std::vector<std::string> to_arguments(const RunOptions& options) {
   for (const std::string& joint : options.record_joints) {
     words.push_back("--record-joint=" + joint);
   }
+  if (!options.terrain.empty()) words.push_back("--terrain=" + options.terrain);
   if (options.list_signals) words.push_back("--list-signals");
   if (options.list_parameters) words.push_back("--list-parameters");
   if (options.quiet) words.push_back("--quiet");

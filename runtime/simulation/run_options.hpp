@@ -27,6 +27,9 @@ struct RunOptions {
   // For a plant written in DND: a URDF to draw, its 1-DOF joints posed by "JOINT=SIGNAL".
   std::string record_model;
   std::vector<std::string> record_joints;
+  // A world (terrain JSON, docs/dynamics.md) in place of the one the plant declares: the same
+  // controller on another course.
+  std::string terrain;
   bool list_signals = false;
   bool list_parameters = false;
   bool quiet = false;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <numbers>
 
 #include "tests/support/dyson_run.hpp"
@@ -350,6 +351,32 @@ TEST(Trace, TerrainProbeReadsTheGroundAhead) {
       EXPECT_NEAR(trace.column("ahead_slope_y")[i], 0.0, 1e-12) << "t = " << t;
     }
   }
+}
+
+// --terrain puts the same network in another world: the sled's probe then reads that world's
+// ground (a steeper ramp, or none), and a file that is not there is an error that names it.
+TEST(Trace, TerrainOptionReplacesThePlantsWorld) {
+  WorkDirectory work;
+  const auto steeper = work.file("steeper.json"), flat = work.file("flat.json");
+  std::ofstream(steeper) << R"({"ramps": [{"name": "r", "start": [2, 0], "width": 2, "rise": 0.4,
+                                        "up_length": 2, "top_length": 1, "down_length": 2}]})";
+  std::ofstream(flat) << "{}";
+  for (const auto& [world, slope] : {std::pair{steeper, std::atan(0.2)}, std::pair{flat, 0.0}}) {
+    const auto file = work.file("world.csv");
+    const auto run = work.run("tests/compiler/trace/probe_sled.dnd",
+                              {"--until", "0.01", "--dt", "0.001", "--terrain", world.string(),
+                               "--trace", file.string()});
+    ASSERT_EQ(run.exit_code, 0) << run.stderr_text;
+    const auto trace = read_trace(file);
+    EXPECT_NEAR(trace.column("ahead_slope_x").front(), slope, 1e-12) << world;
+    EXPECT_NEAR(trace.column("ahead_height").front(), 1.0 - std::tan(slope) * 0.3, 1e-9) << world;
+  }
+  const auto missing = work.run("tests/compiler/trace/probe_sled.dnd",
+                                {"--until", "0.01", "--terrain", "no_such_world.json"});
+  EXPECT_EQ(missing.exit_code, 1);
+  EXPECT_NE(missing.stderr_text.find("--terrain: no_such_world.json: error: cannot open"),
+            std::string::npos)
+      << missing.stderr_text;
 }
 
 }  // namespace

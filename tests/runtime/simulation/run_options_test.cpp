@@ -50,6 +50,7 @@ TEST(RunOptions, ToArgumentsRoundTrips) {
   options.trace = "-odd name.csv";
   options.signals = {"a", "hold.force"};
   options.quiet = true;
+  options.terrain = "-worlds/ramp up.json";
   EXPECT_EQ(parse(to_arguments(options)), options);
   EXPECT_EQ(parse(to_arguments(RunOptions{})), RunOptions{});
   RunOptions lists;
