@@ -1,7 +1,8 @@
 // The walking biped's first rungs (issue 14; examples/biped/biped.dnd, docs/biped.md): its LLJCs
 // with the ankle's tilt feedback hold it standing, without that feedback it falls, the motion
-// sequencer alone makes it fall within a few steps (thesis figure 7.13), and world-frame balance
-// keeps it stepping.
+// sequencer alone makes it fall within a few steps (thesis figure 7.13), world-frame balance
+// keeps it stepping, without hip side compensation it rocks (7.14), and the circle task turns it
+// (7.19).
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -144,6 +145,92 @@ TEST(Biped, TrainedWeightsWalkWhereTheUntrainedFall) {
   std::vector<std::string> trained = world;
   trained.insert(trained.end(), {"--load", weights});
   EXPECT_NEAR(first_iteration(work, trained, "120"), 120.0, 1e-9);
+}
+
+// The mean, over the stepping cycles (0.75 Hz) that start in [from, to), of a signal's
+// peak-to-peak within each cycle: how far it swings side to side at each step.
+double swing_per_cycle(const test_support::Trace& trace, const std::string& name, double from,
+                       double to) {
+  const auto time = trace.column("time"), value = trace.column(name);
+  const double period = 1 / 0.75;
+  double total = 0;
+  int cycles = 0;
+  for (double start = from; start + period <= to + 1e-9; start += period, ++cycles) {
+    double low = 1e9, high = -1e9;
+    for (std::size_t i = 0; i < time.size(); ++i) {
+      if (time[i] < start || time[i] >= start + period) continue;
+      low = std::min(low, value[i]);
+      high = std::max(high, value[i]);
+    }
+    total += high - low;
+  }
+  return total / cycles;
+}
+
+// Figure 7.14: without the stance leg's hip side compensation (`hip_side = 0`: no roll hold, no
+// f2; the stance hip side holds the angle it landed at) the body rocks from side to side as it
+// steps, the head swinging with it. Learning off; measured 0.08 rad against 0.13 rad per cycle
+// over 10-20 s (docs/biped.md, "Ablations").
+TEST(Biped, WithoutHipSideCompensationTheBodyRocksSideToSide) {
+  WorkDirectory work;
+  std::vector<double> lean;
+  for (const std::string hip_side : {"1", "0"}) {
+    const auto run = work.run(
+        kBiped, {"--until", "20", "--dt", "0.0005", "--no-learning", "--fail-when", "fell", "--set",
+                 "world_frame=1", "--set", "ramp=5", "--set", "hip_side=" + hip_side, "--trace",
+                 work.file("sway.csv").string(), "--signals", "theta", "--trace-every", "20"});
+    ASSERT_EQ(run.exit_code, 0) << run.stderr_text;
+    const auto trace = read_trace(work.file("sway.csv"));
+    ASSERT_NEAR(trace.column("time").back(), 20.0, 1e-9) << "hip_side=" << hip_side << " fell";
+    lean.push_back(swing_per_cycle(trace, "theta", 10, 20));
+  }
+  EXPECT_GT(lean[1], 1.4 * lean[0]) << lean[0] << " " << lean[1];
+}
+
+// Figure 7.19: the circle task changes only the direction reference and the path deviation
+// (`circle_radius`). The straight walker's trained weights, frozen, then turn clockwise round a
+// marker 3 m to the right, and anticlockwise round one to the left, while on the straight path
+// the heading stays near 0 (docs/biped.md, "The circle task"). Measured after 30 s: psi 0.07
+// straight, -1.64 and +1.51 rad round the markers.
+TEST(Biped, TheCircleTaskTurnsTheTrainedWalkerRoundTheMarker) {
+  WorkDirectory work;
+  const std::string weights = work.file("trained.fox").string();
+  const std::string unzip = "gzip -dc " +
+                            test_support::shell_quote(std::string(DYSON_SOURCE_DIR) +
+                                                      "/examples/biped/trained_weights.fox.gz") +
+                            " > " + test_support::shell_quote(weights);
+  ASSERT_EQ(std::system(unzip.c_str()), 0) << unzip;
+  std::vector<double> heading;
+  for (const std::string radius : {"0", "3", "-3"}) {
+    const auto run = work.run(kBiped, {"--until",
+                                       "30",
+                                       "--dt",
+                                       "0.0005",
+                                       "--no-learning",
+                                       "--fail-when",
+                                       "fell",
+                                       "--set",
+                                       "world_frame=1",
+                                       "--set",
+                                       "ramp=5",
+                                       "--load",
+                                       weights,
+                                       "--set",
+                                       "circle_radius=" + radius,
+                                       "--trace",
+                                       work.file("circle.csv").string(),
+                                       "--signals",
+                                       "psi,offset",
+                                       "--trace-every",
+                                       "200"});
+    ASSERT_EQ(run.exit_code, 0) << run.stderr_text;
+    const auto trace = read_trace(work.file("circle.csv"));
+    ASSERT_NEAR(trace.column("time").back(), 30.0, 1e-9) << "circle_radius=" << radius << " fell";
+    heading.push_back(trace.column("psi").back());
+  }
+  EXPECT_LT(std::abs(heading[0]), 0.5) << heading[0];
+  EXPECT_LT(heading[1], -0.7) << heading[1];  // clockwise (psi grows anticlockwise)
+  EXPECT_GT(heading[2], 0.7) << heading[2];
 }
 
 }  // namespace

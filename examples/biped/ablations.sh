@@ -1,0 +1,49 @@
+#!/usr/bin/env bash
+# The walking biped's ablations (thesis figures 7.13-7.16) and the circle task (figure 7.19),
+# with world-frame balance (docs/biped.md, "Ablations" and "The circle task"). Each run walks
+# with frozen weights (--no-learning) for up to UNTIL s (default 300) and is traced at 20 Hz; its
+# figures come from examples/biped/path_stats.py: how long it walks, how far it strays from the
+# path, and how much its head sways sideways over 20-60 s.
+# Usage: bash examples/biped/ablations.sh WEIGHTS... [-- dyson run options]
+#   Each WEIGHTS is `SEED:FILE`, a checkpoint trained with that FOX seed (`dyson sweep --keep`
+#   leaves one in each cell's folder); `none` runs the untrained controller (learning off).
+#   VARIANTS (default: the full controller, each module switched off and the circle; a variant
+#   is `full`, `circle` or parameter settings joined by `+`, e.g. `hip_side=0+placement=0`),
+#   UNTIL and RADIUS (the circle's radius, default 3) are environment variables.
+#   Writes results/biped/ablations/SEED-VARIANT.csv (the traces) and prints one line per run.
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
+out="$root/results/biped/ablations"
+mkdir -p "$out"
+cd "$root"
+weights=()
+while [[ $# -gt 0 && "$1" != "--" ]]; do
+  weights+=("$1")
+  shift
+done
+[[ "${1:-}" == "--" ]] && shift
+until=${UNTIL:-300}
+radius=${RADIUS:-3}
+window=${WINDOW:-"20 60"}  # the sway's window (s)
+variants=${VARIANTS:-"full hip_side=0 placement=0 side_drift=0 circle"}
+for w in "${weights[@]}"; do
+  if [[ "$w" == none ]]; then
+    seed=1 load=() name=untrained
+  else
+    seed=${w%%:*} load=(--load "${w#*:}") name=seed$seed
+  fi
+  for variant in $variants; do
+    set_variant=() stats=()
+    case "$variant" in
+      full) ;;
+      circle) set_variant=(--set "circle_radius=$radius") stats=(--circle "$radius") ;;
+      *) for v in ${variant//+/ }; do set_variant+=(--set "$v"); done ;;
+    esac
+    trace="$out/$name-${variant//[=+]/}.csv"
+    build/compiler/dyson run examples/biped/biped.dnd --dt 0.0005 --until "$until" --no-learning \
+      --fail-when fell --quiet --set world_frame=1 --set ramp=5 --set "seed=$seed" "${load[@]}" \
+      "${set_variant[@]}" --trace "$trace" --trace-every 100 \
+      --signals x,y,phi,theta,psi,offset,s3,marker_dx,marker_dy "$@"
+    echo "$name $variant $(python3 examples/biped/path_stats.py "$trace" $window "${stats[@]}")"
+  done
+done
