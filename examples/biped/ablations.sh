@@ -10,7 +10,10 @@
 #   VARIANTS (default: the full controller, each module switched off and the circle; a variant
 #   is `full`, `circle` or parameter settings joined by `+`, e.g. `hip_side=0+placement=0`),
 #   UNTIL and RADIUS (the circle's radius, default 3) are environment variables.
-#   Writes results/biped/ablations/SEED-VARIANT.csv (the traces) and prints one line per run.
+#   Writes results/biped/ablations/: SEED-VARIANT.csv (the traces; SEED is seedN or untrained),
+#   SEED-trails.png (the head's trail from above over the first 60 s, every straight variant:
+#   figures 7.14, 7.16) and SEED-circle.png (round the marker, figure 7.19); prints one line
+#   per run.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 out="$root/results/biped/ablations"
@@ -47,3 +50,47 @@ for w in "${weights[@]}"; do
     echo "$name $variant $(python3 examples/biped/path_stats.py "$trace" $window "${stats[@]}")"
   done
 done
+# Pictures (figures 7.14, 7.16, 7.19): the head's trail seen from above, one picture per weights,
+# the straight variants over their first 60 s and the circle round its marker.
+command -v gnuplot >/dev/null || { echo "gnuplot not found: no pictures"; exit 0; }
+# The head, 0.72 m above the pelvis: x, then y, of the body's rotated z axis (Z-Y-X angles).
+head_x='($2 + 0.72 * (cos($6) * cos($4) * sin($5) + sin($6) * sin($4)))'
+head_y='($3 + 0.72 * (sin($6) * cos($4) * sin($5) - cos($6) * sin($4)))'
+for w in "${weights[@]}"; do
+  name=untrained
+  [[ "$w" == none ]] || name=seed${w%%:*}
+  straight="" circle=""
+  for variant in $variants; do
+    trace="$out/$name-${variant//[=+]/}.csv"
+    if [[ "$variant" == circle ]]; then
+      circle="\"$trace\" using $head_x:$head_y with lines lw 1 title \"head, circle_radius=$radius\""
+    else
+      straight+="${straight:+, }\"$trace\" every ::1 using (\$1 <= 60 ? $head_y : 1/0):$head_x"
+      straight+=" with lines lw 1 title \"$variant\""
+    fi
+  done
+  {
+    echo 'set terminal pngcairo size 1000,500 noenhanced'
+    echo 'set datafile separator ","'
+    echo 'set grid'
+    if [[ -n "$straight" ]]; then
+      echo "set output \"$out/$name-trails.png\""
+      echo "set title \"$name: the head's trail over the first 60 s, from above\""
+      echo 'set xlabel "along the path, y (m)"'
+      echo 'set ylabel "sideways, x (m, right positive)"'
+      echo "plot $straight"
+    fi
+    if [[ -n "$circle" ]]; then
+      echo 'set terminal pngcairo size 700,700 noenhanced'
+      echo "set output \"$out/$name-circle.png\""
+      echo "set title \"$name: the head's trail round the marker (+)\""
+      echo 'set size ratio -1'
+      echo 'set xlabel "x (m)"'
+      echo 'set ylabel "y (m)"'
+      echo 'set parametric'
+      echo 'set trange [0:2*pi]'
+      echo "plot $circle, $radius + abs($radius) * cos(t), abs($radius) * sin(t) with lines dt 2 title \"the circle\", \"+\" using ($radius):(0) with points pt 1 ps 3 title \"marker\""
+    fi
+  } | gnuplot
+done
+echo "pictures: $out/*-trails.png, $out/*-circle.png"
