@@ -13,6 +13,7 @@
 #                      --no-learning to watch them walk; examples/biped/trained_weights.fox.gz
 #                      is this file from seed 1, gzipped)
 #   training.dysonrec  every iteration at 30 Hz for the viewer: `dyson view` or `dyson movie` it
+#   outtakes.mp4       the last 3 s of (up to eight of) the falls, in a row (`dyson movie --outtakes`)
 #   durations.png      the iteration durations (figure 7.12)
 #   joints_first.png, joints_last.png
 #                      the left hip, knee and ankle over three stepping cycles after the start
@@ -40,6 +41,19 @@ build/compiler/dyson run examples/biped/biped.dnd --dt 0.0005 --iterations "$ite
   "$@"
 echo "summary: $out/summary.csv"
 echo "watch it: build/compiler/dyson view $out/training.dysonrec"
+# The out-takes of training (as the thesis' movies show them): the last 3 s of every fall, up to
+# eight of them spread over the training, in a row.
+falls=$(awk -F, 'NR > 1 && $3 == "failed" {print $1}' "$out/summary.csv")
+if [ -n "$falls" ]; then
+  picked=$(echo "$falls" | awk '{f[NR] = $1} END {n = NR < 8 ? NR : 8;
+    for (i = 0; i < n; ++i) printf "%s%s", (i ? "," : ""), f[1 + int(i * (NR - 1) / (n > 1 ? n - 1 : 1))]}')
+  if build/compiler/dyson movie "$out/training.dysonrec" --outtakes "$picked" --quality fast \
+      --size 960x540 -o "$out/outtakes.mp4"; then
+    echo "out-takes (iterations $picked): $out/outtakes.mp4"
+  else
+    echo "no out-takes movie (dyson movie needs Chromium and ffmpeg: docs/viewer.md)"
+  fi
+fi
 command -v gnuplot >/dev/null || { echo "gnuplot not found: no pictures"; exit 0; }
 last=$(tail -n 1 "$out/summary.csv" | cut -d, -f1)
 # Three stepping cycles (0.75 Hz: 4 s) from the end of the 5 s start ramp, of one iteration.
