@@ -128,16 +128,26 @@ TEST(Biped, WorldFrameBalanceStepsWhereTheTableAsWrittenFalls) {
 }
 
 // examples/biped/trained_weights.fox.gz is examples/biped/train.sh's checkpoint (seed 1): the
-// weights after the first iteration that walked 300 s. Frozen, they walk on where the untrained
-// controller falls (after 85.5 s).
-TEST(Biped, TrainedWeightsWalkWhereTheUntrainedFall) {
-  WorkDirectory work;
+// weights after the first iteration that walked 300 s. Unzipped into `work`: its path, or ""
+// (with a failure) if gzip failed.
+std::string trained_weights(WorkDirectory& work) {
   const std::string weights = work.file("trained.fox").string();
   const std::string unzip = "gzip -dc " +
                             test_support::shell_quote(std::string(DYSON_SOURCE_DIR) +
                                                       "/examples/biped/trained_weights.fox.gz") +
                             " > " + test_support::shell_quote(weights);
-  ASSERT_EQ(std::system(unzip.c_str()), 0) << unzip;
+  if (std::system(unzip.c_str()) != 0) {
+    ADD_FAILURE() << unzip;
+    return "";
+  }
+  return weights;
+}
+
+// Frozen, the checkpoint's weights walk on where the untrained controller falls (after 85.5 s).
+TEST(Biped, TrainedWeightsWalkWhereTheUntrainedFall) {
+  WorkDirectory work;
+  const std::string weights = trained_weights(work);
+  ASSERT_FALSE(weights.empty());
   const std::vector<std::string> world{"--set", "world_frame=1", "--set", "ramp=5"};
   const double untrained = first_iteration(work, world, "120");
   EXPECT_LT(untrained, 120.0);
@@ -194,12 +204,8 @@ TEST(Biped, WithoutHipSideCompensationTheBodyRocksSideToSide) {
 // straight, -1.64 and +1.51 rad round the markers.
 TEST(Biped, TheCircleTaskTurnsTheTrainedWalkerRoundTheMarker) {
   WorkDirectory work;
-  const std::string weights = work.file("trained.fox").string();
-  const std::string unzip = "gzip -dc " +
-                            test_support::shell_quote(std::string(DYSON_SOURCE_DIR) +
-                                                      "/examples/biped/trained_weights.fox.gz") +
-                            " > " + test_support::shell_quote(weights);
-  ASSERT_EQ(std::system(unzip.c_str()), 0) << unzip;
+  const std::string weights = trained_weights(work);
+  ASSERT_FALSE(weights.empty());
   std::vector<double> heading;
   for (const std::string radius : {"0", "3", "-3"}) {
     const auto run = work.run(kBiped, {"--until",
