@@ -40,7 +40,8 @@ class TimeEvents {
   bool force_at_end(const double* g);
 
  private:
-  std::vector<double> rates_;  // d g / dt of every crossing (0: not a time event)
+  std::vector<double> rates_;     // d g / dt of every crossing (0: not a time event)
+  std::vector<double> instants_;  // next(): when each crossing fires (+inf: not in this step)
   std::vector<int> directions_;
   std::vector<bool> due_;  // the crossings due within kTolerance of the step's end
   double instant_ = 0.0;
