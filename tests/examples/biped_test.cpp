@@ -1,10 +1,12 @@
 // The walking biped's first rungs (issue 14; examples/biped/biped.dnd, docs/biped.md): its LLJCs
 // with the ankle's tilt feedback hold it standing, without that feedback it falls, the motion
 // sequencer alone makes it fall within a few steps (thesis figure 7.13), world-frame balance
-// keeps it stepping, without hip side compensation it rocks (7.14), and the circle task turns it
-// (7.19).
+// keeps it stepping, a short training lengthens its iterations until one walks (7.12), the
+// committed checkpoint walks, without hip side compensation it rocks (7.14), and the circle task
+// turns it (7.19).
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -155,6 +157,60 @@ TEST(Biped, TrainedWeightsWalkWhereTheUntrainedFall) {
   std::vector<std::string> trained = world;
   trained.insert(trained.end(), {"--load", weights});
   EXPECT_NEAR(first_iteration(work, trained, "120"), 120.0, 1e-9);
+}
+
+// Figure 7.12's first iterations: train.sh's training (seed 1, from zero weights) for up to 10
+// iterations of at most 100 s. Measured: 43.4, 38.6, 36.3, 35.9, 30.7 and 70.4 s (falls; learning
+// shortens them at first, as f5 and f2 move away from zero), then 100 s without a fall.
+TEST(Biped, ShortTrainingLengthensTheIterationsUntilOneWalks) {
+  WorkDirectory work;
+  const auto run = work.run(kBiped, {"--dt",
+                                     "0.0005",
+                                     "--iterations",
+                                     "10",
+                                     "--iteration-time",
+                                     "100",
+                                     "--stop-after-successes",
+                                     "1",
+                                     "--fail-when",
+                                     "fell",
+                                     "--set",
+                                     "world_frame=1",
+                                     "--set",
+                                     "ramp=5",
+                                     "--set",
+                                     "rate_G1=0",
+                                     "--set",
+                                     "rate_G2=0",
+                                     "--set",
+                                     "rate_f7=0",
+                                     "--set",
+                                     "rate_f5=0.0005",
+                                     "--summary",
+                                     work.file("train.csv").string(),
+                                     "--quiet"});
+  ASSERT_EQ(run.exit_code, 0) << run.stderr_text;
+  // iteration,duration,end
+  std::vector<double> durations;
+  std::vector<std::string> ends;
+  std::istringstream rows(read_text(work.file("train.csv")));
+  std::string row;
+  std::getline(rows, row);
+  while (std::getline(rows, row)) {
+    const auto first = row.find(','), second = row.find(',', first + 1);
+    durations.push_back(std::stod(row.substr(first + 1, second - first - 1)));
+    ends.push_back(row.substr(second + 1));
+  }
+  ASSERT_GE(durations.size(), 3u);
+  EXPECT_EQ(ends.back(), "time_limit") << "no iteration walked 100 s in 10";
+  for (std::size_t i = 0; i + 1 < ends.size(); ++i) EXPECT_EQ(ends[i], "failed") << i + 1;
+  // The mean iteration of the training's second half against its first half's.
+  const std::size_t half = durations.size() / 2;
+  double early = 0, late = 0;
+  for (std::size_t i = 0; i < durations.size(); ++i) (i < half ? early : late) += durations[i];
+  early /= static_cast<double>(half);
+  late /= static_cast<double>(durations.size() - half);
+  EXPECT_GT(late, 1.5 * early) << early << " s, then " << late << " s";
 }
 
 // The mean, over the stepping cycles (0.75 Hz) that start in [from, to), of a signal's
