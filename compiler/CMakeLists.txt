@@ -94,6 +94,9 @@ add_library(dyson_compiler STATIC
   codegen/cpp_sections.cpp
   codegen/cpp_text.cpp
   codegen/dot_emitter.cpp
+  graph/dot_writer.cpp
+  graph/expression_blocks.cpp
+  graph/source_diagram.cpp
   driver/compilation.cpp
   driver/process.cpp
   driver/simulator_build.cpp)

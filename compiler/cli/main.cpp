@@ -18,6 +18,7 @@
 #include <cstring>
 #include <fstream>
 #include <iostream>
+#include <optional>
 
 namespace {
 
@@ -70,6 +71,28 @@ std::optional<std::string> compile(const CommonOptions& o, bool need_system,
   if (report) c.diagnostics().print(std::cerr);
   if (c.diagnostics().has_errors()) return std::nullopt;
   return cpp;
+}
+
+// `dyson graph`'s own options.
+struct GraphOptions {
+  bool lowered = false;
+  int depth = 0;
+  std::string module;
+  bool no_legend = false;
+};
+
+// The diagram as written (or, with --lowered, the compiler's flat network) in DOT; prints
+// diagnostics.
+std::optional<std::string> graph_dot(const CommonOptions& o, const GraphOptions& g) {
+  if (g.lowered) return compile(o, true, Output::graph);
+  Compilation c(compile_options(o));
+  std::optional<std::string> dot;
+  if (c.load(o.file) && c.check()) {
+    dot = c.source_graph(g.module, {g.depth}, {!g.no_legend});
+  }
+  c.diagnostics().print(std::cerr);
+  if (c.diagnostics().has_errors()) return std::nullopt;
+  return dot;
 }
 
 int write_file(const std::string& path, const std::string& text) {
@@ -162,6 +185,17 @@ int dyson_main(int argc, char** argv, std::string& activity) {
   add_common(*graph, common);
   graph->add_option("-o,--output", output, "OUT.svg, .png, .pdf (drawn by dot) or .dot")
       ->required();
+  GraphOptions graph_options;
+  graph
+      ->add_option("--depth", graph_options.depth,
+                   "instance levels drawn with their contents; deeper ones are one block "
+                   "each (0: every instance one block; -1: all levels)")
+      ->capture_default_str();
+  graph->add_option("--module", graph_options.module,
+                    "draw this module (of the file or its imports) instead of the system");
+  graph->add_flag("--no-legend", graph_options.no_legend, "leave the legend out");
+  graph->add_flag("--lowered", graph_options.lowered,
+                  "draw the compiler's flat network instead (a node per lowered signal)");
   auto* run = app.add_subcommand("run", "build (or reuse) a DND system's simulator and run it");
   add_common(*run, common);
   dyson::runtime::simulation::add_run_options(*run, run_options);
@@ -201,7 +235,7 @@ int dyson_main(int argc, char** argv, std::string& activity) {
       return dyson::cli::run_sweep_command(sweep_options, compile_network, std::cout, std::cerr);
     }
     if (graph->parsed()) {
-      auto dot = compile(common, true, Output::graph);
+      auto dot = graph_dot(common, graph_options);
       return dot ? draw_graph(*dot, output) : 1;
     }
     auto cpp = compile(common, true);

@@ -132,39 +132,41 @@ bool Compilation::check() {
   return !diagnostics_.has_errors();
 }
 
-std::optional<ir::Network> Compilation::network() {
-  if (diagnostics_.has_errors()) return std::nullopt;
+const ir::Module* Compilation::chosen_system() {
   std::vector<const ir::Module*> systems;
   for (const auto& m : program_.modules) {
     if (m->is_system && m->location.file == main_) systems.push_back(m.get());
   }
-  const ir::Module* chosen = nullptr;
   if (!options_.system.empty()) {
     for (const auto* s : systems) {
-      if (s->name == options_.system) chosen = s;
+      if (s->name == options_.system) return s;
     }
-    if (!chosen) {
-      diagnostics_.error(main_->location(0),
-                         "no system named '" + options_.system + "' in " + main_->display_name());
-      return std::nullopt;
-    }
-  } else if (systems.size() == 1) {
-    chosen = systems.front();
-  } else if (systems.empty()) {
+    diagnostics_.error(main_->location(0),
+                       "no system named '" + options_.system + "' in " + main_->display_name());
+    return nullptr;
+  }
+  if (systems.size() == 1) return systems.front();
+  if (systems.empty()) {
     diagnostics_.error(main_->location(0),
                        "no system in " + main_->display_name() +
                            ": a simulator needs one 'system' (a file of modules can only be "
                            "checked)");
-    return std::nullopt;
-  } else {
-    diagnostics_.error(systems[1]->location, "several systems in " + main_->display_name() +
-                                                 "; choose one with --system NAME");
-    return std::nullopt;
+    return nullptr;
   }
+  diagnostics_.error(systems[1]->location, "several systems in " + main_->display_name() +
+                                               "; choose one with --system NAME");
+  return nullptr;
+}
+
+std::optional<ir::Network> Compilation::network() {
+  if (diagnostics_.has_errors()) return std::nullopt;
+  const ir::Module* chosen = chosen_system();
+  if (!chosen) return std::nullopt;
   ir::Network network = passes::elaborate(*chosen, diagnostics_);
   if (diagnostics_.has_errors()) return std::nullopt;
   if (!passes::schedule(network, diagnostics_)) return std::nullopt;
   passes::find_events(network);
+  built_ = true;
   return network;
 }
 
@@ -174,6 +176,26 @@ std::string Compilation::emit(const ir::Network& network) const {
 
 std::string Compilation::emit_graph(const ir::Network& network) const {
   return codegen::emit_dot(network);
+}
+
+std::optional<std::string> Compilation::source_graph(const std::string& module,
+                                                     const graph::SourceDiagramOptions& options,
+                                                     const graph::DotOptions& dot) {
+  if (diagnostics_.has_errors()) return std::nullopt;
+  const ir::Module* root = nullptr;
+  if (module.empty()) {
+    // The system as a simulator would build it, so that what cannot run is not drawn either.
+    if (!built_ && !network()) return std::nullopt;
+    root = chosen_system();
+  } else {
+    root = program_.find(module);
+    if (!root) {
+      diagnostics_.error(main_->location(0), "no module or system named '" + module + "' in " +
+                                                 main_->display_name() + " or its imports");
+      return std::nullopt;
+    }
+  }
+  return graph::write_dot(graph::source_diagram(files_, program_, *root, options), dot);
 }
 
 namespace {

@@ -4,6 +4,8 @@
 #pragma once
 
 #include "compiler/diagnostics.hpp"
+#include "compiler/graph/dot_writer.hpp"
+#include "compiler/graph/source_diagram.hpp"
 #include "compiler/ir/module.hpp"
 #include "compiler/ir/network.hpp"
 #include "compiler/passes/lower.hpp"
@@ -42,11 +44,18 @@ class Compilation {
   std::optional<ir::Network> network();
   // Generated C++ for a network.
   std::string emit(const ir::Network& network) const;
-  // The network's block diagram in Graphviz DOT.
+  // The lowered network's block diagram in Graphviz DOT (`dyson graph --lowered`).
   std::string emit_graph(const ir::Network& network) const;
+  // The block diagram as the source writes it (`dyson graph`), in DOT: of `module`, or, if it
+  // is "", of the system network() builds (which must then build). nullopt after an error.
+  std::optional<std::string> source_graph(const std::string& module,
+                                          const graph::SourceDiagramOptions& options,
+                                          const graph::DotOptions& dot);
 
   Diagnostics& diagnostics() { return diagnostics_; }
   const ir::Program& program() const { return program_; }
+  // The syntax trees of every loaded file (the main file's first).
+  const std::vector<passes::ParsedFile>& files() const { return files_; }
 
  private:
   struct PendingImport {
@@ -58,6 +67,9 @@ class Compilation {
   // the files it imports to `imports`.
   const SourceFile* load_file(const std::filesystem::path& path, std::string display_name,
                               SourceLocation imported_from, std::vector<PendingImport>& imports);
+  // The system of the main file that network() builds (--system, or the only one), or nullptr
+  // after reporting why there is none.
+  const ir::Module* chosen_system();
   std::optional<std::filesystem::path> resolve_import(const SourceFile& from,
                                                       const std::string& name) const;
 
@@ -68,6 +80,7 @@ class Compilation {
   const SourceFile* main_ = nullptr;
   std::size_t loaded_bytes_ = 0;  // of all files read, against kProgramSizeLimit
   ir::Program program_;
+  bool built_ = false;  // network() has built the chosen system
 };
 
 // The seam to the dynamics library: loads a URDF model for plant checks.

@@ -1,6 +1,7 @@
 // The DND syntax tree, exactly as written: produced by the X3 grammar, consumed only by
-// `passes/lower`, which turns it into Dyson's IR at once. Every node that can be named in a
-// diagnostic derives from position_tagged; `id_first` holds the node's byte offset in its file.
+// `passes/lower`, which turns it into Dyson's IR at once, and by `graph/`, which draws it. Every
+// node that can be named in a diagnostic derives from position_tagged; `id_first` holds the node's
+// byte offset in its file, `id_last` the offset just past its text.
 #pragma once
 
 #include <boost/optional.hpp>

@@ -42,10 +42,11 @@ struct annotate_position {
     on_success(first, last, node.get(), context);
   }
   template <typename T, typename It, typename Context>
-  void on_success(It const& first, It const&, T& node, Context const& context) {
+  void on_success(It const& first, It const& last, T& node, Context const& context) {
     if constexpr (std::is_base_of_v<x3::position_tagged, T>) {
       ParseState& state = x3::get<parse_state_tag>(context).get();
       node.id_first = static_cast<int>(first - state.begin);
+      node.id_last = static_cast<int>(last - state.begin);  // `dyson graph` quotes the text
     }
   }
 };

@@ -36,6 +36,7 @@ struct Output {
   std::string first_error;  // empty when check, emit and graph all succeeded
   std::string cpp;
   std::string dot;
+  std::string source_dot;  // `dyson graph`'s diagram as written, every level drawn
 };
 
 // Loads, checks (which emits too), elaborates, emits C++ and the graph; everything, the
@@ -52,6 +53,7 @@ Output compile_on_small_stack(const std::string& name, const std::string& text) 
       if (auto network = c.network()) {
         out.cpp = c.emit(*network);
         out.dot = c.emit_graph(*network);
+        out.source_dot = c.source_graph("", {-1}, {}).value_or("");
       }
     }
     const auto& all = c.diagnostics().all();
@@ -91,6 +93,7 @@ TEST(LongChains, MillionTermChainsCheckAndEmit) {
     EXPECT_NE(out.cpp.find("t4000 = "), std::string::npos) << chain.name;
     EXPECT_GT(out.cpp.size(), static_cast<std::size_t>(n) * 4) << chain.name;
     EXPECT_NE(out.dot.find("digraph"), std::string::npos) << chain.name;
+    EXPECT_NE(out.source_dot.find("digraph"), std::string::npos) << chain.name;
   }
 }
 
@@ -139,6 +142,7 @@ TEST(LongChains, HundredThousandSignalChainChecksEmitsAndGraphs) {
   EXPECT_LT(out.cpp.find("s0 = a;"), first);
   EXPECT_LT(first, last);
   EXPECT_NE(out.dot.find("digraph"), std::string::npos);
+  EXPECT_NE(out.source_dot.find("digraph"), std::string::npos);
   EXPECT_NE(out.dot.find("-> s"), std::string::npos);
 }
 

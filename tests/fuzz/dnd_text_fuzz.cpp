@@ -38,8 +38,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (auto network = compilation.network()) {
       const std::string cpp = compilation.emit(*network);
       const std::string dot = compilation.emit_graph(*network);
+      const auto source_dot = compilation.source_graph("", {-1}, {});
       (void)cpp;
       (void)dot;
+      (void)source_dot;
     }
   }
   std::ostringstream messages;
