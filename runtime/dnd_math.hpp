@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cmath>
+#include <numbers>
 #include <string>
 
 #include "runtime/run_error.hpp"
@@ -21,6 +22,28 @@ inline double sign(double x) {
 
 inline double clamp(double x, double lo, double hi) {
   return x < lo ? lo : (x > hi ? hi : x);
+}
+
+// An angle wrapped to (-pi, pi], pi being DND's `pi` (the double nearest to π): x - 2 pi k for
+// the whole k that puts it there. IEEE remainder computes x - 2 pi k exactly, with k the nearest
+// whole number to x / (2 pi), ties to even, so the result lies in [-pi, pi] for any finite x,
+// however large (no loop, no rounding in the subtraction); -pi, reached only at a tie, becomes
+// pi. So wrap(pi) = wrap(-pi) = wrap(3 pi) = pi exactly, and tiny angles come back unchanged.
+// A period of twice the double pi differs from 2π by 2.4e-16, so for large x the result is the
+// reduction by the true 2π to within |x| 4e-17, less than half x's own rounding. NaN and ±inf
+// give NaN.
+inline double wrap(double x) {
+  const double r = std::remainder(x, 2.0 * std::numbers::pi);
+  return r == -std::numbers::pi ? std::numbers::pi : r;
+}
+
+// Radians to degrees and back: one product each, so deg(pi) = 180 and rad(90) = pi / 2 exactly.
+inline double deg(double x) {
+  return x * (180.0 / std::numbers::pi);
+}
+
+inline double rad(double x) {
+  return x * (std::numbers::pi / 180.0);
 }
 
 // A comparison that is a zero crossing (runtime/network.hpp): `forced` is 0, and the value is the

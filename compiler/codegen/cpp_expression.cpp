@@ -79,6 +79,9 @@ const char* cpp_function(ir::Function f) {
     case F::sign: return "dyson::runtime::sign";
     case F::clamp: return "dyson::runtime::clamp";
     case F::to_int: return "std::trunc";
+    case F::wrap: return "dyson::runtime::wrap";
+    case F::deg: return "dyson::runtime::deg";
+    case F::rad: return "dyson::runtime::rad";
   }
   return "?";
 }

@@ -83,7 +83,10 @@ enum class Function {
   sgn,
   sign,
   clamp,
-  to_int  // int(x): x truncated towards zero, the one conversion from real to int
+  to_int,  // int(x): x truncated towards zero, the one conversion from real to int
+  wrap,    // an angle wrapped to (-pi, pi] (runtime/dnd_math.hpp)
+  deg,     // radians to degrees
+  rad      // degrees to radians
 };
 
 struct Expr;

@@ -56,6 +56,9 @@ const char* function_name(Function f) {
     case F::sign: return "sign";
     case F::clamp: return "clamp";
     case F::to_int: return "int";
+    case F::wrap: return "wrap";
+    case F::deg: return "deg";
+    case F::rad: return "rad";
   }
   return "?";
 }

@@ -40,7 +40,8 @@ constexpr BuiltinFunction kFunctions[] = {
     {"max", ir::Function::max, 2},     {"pow", ir::Function::pow, 2},
     {"hypot", ir::Function::hypot, 2}, {"sgn", ir::Function::sgn, 1},
     {"sign", ir::Function::sign, 1},   {"clamp", ir::Function::clamp, 3},
-    {"int", ir::Function::to_int, 1},
+    {"int", ir::Function::to_int, 1},  {"wrap", ir::Function::wrap, 1},
+    {"deg", ir::Function::deg, 1},     {"rad", ir::Function::rad, 1},
 };
 
 }  // namespace

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "runtime/dnd_math.hpp"
+
 namespace dyson::compiler::passes {
 
 namespace {
@@ -143,7 +145,19 @@ TimeRates::Rate TimeRates::combine(const Expr& e) {
       return made(ir::select(value(0), a.rate, b.rate, e.location),
                   {a.size, b.size, value_size(0)});
     }
-    case ExprKind::call: return none;  // sin(time), min(time, 2): not affine
+    case ExprKind::call: {
+      // deg and rad are products by a constant, so they scale the rate as `*` does; the other
+      // functions are not affine: sin(time), min(time, 2), wrap(time) (it jumps).
+      if (e.function != ir::Function::deg && e.function != ir::Function::rad) return none;
+      const Rate& a = operand(0);
+      if (is_number(a.rate)) {
+        return {real(e.function == ir::Function::deg ? runtime::deg(a.rate->value)
+                                                     : runtime::rad(a.rate->value),
+                     e),
+                1};
+      }
+      return made(ir::call(e.function, {a.rate}, e.location), {a.size});
+    }
   }
   return none;
 }

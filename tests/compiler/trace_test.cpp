@@ -620,3 +620,60 @@ TEST(Trace, VectorOscillatorFollowsCosineAndSine) {
 }
 
 }  // namespace
+
+namespace {
+
+using dyson::test_support::read_trace;
+using dyson::test_support::WorkDirectory;
+
+// wrap computed another way: fmod (exact) to (-2 pi, 2 pi), then one step of 2 pi into
+// (-pi, pi], exact by Sterbenz's lemma; (-pi, pi] holds one x - 2 pi k, so wrap must equal it.
+double reference_wrap(double x) {
+  const double pi = std::numbers::pi, two_pi = 2 * std::numbers::pi;
+  double r = std::fmod(x, two_pi);
+  if (r > pi) {
+    r -= two_pi;
+  } else if (r <= -pi) {
+    r += two_pi;
+  }
+  return r;
+}
+
+// wrap, deg and rad in generated code: wrap is exactly pi at ±pi and ±3 pi, exact far out and
+// near zero, and along an angle turning through 22 turns it stays in (-pi, pi] pointing the
+// angle's way; rad undoes deg; deg(time) >= 90 is a time event (deg scales time's rate), so under
+// RK4 the edge fires at pi/2 s, between the grid's 1.57 and 1.58.
+TEST(Trace, AnglesWrapAndConvert) {
+  WorkDirectory work;
+  const auto file = work.file("angles.csv");
+  const auto run = work.run(
+      "tests/compiler/trace/angles.dnd",
+      {"--until", "20", "--dt", "0.01", "--set", "a=-4", "--set", "w=7", "--trace", file.string()});
+  ASSERT_EQ(run.exit_code, 0) << run.stderr_text;
+  const auto trace = read_trace(file);
+  const double pi = std::numbers::pi;
+  EXPECT_EQ(trace.column("at_pi").back(), pi);
+  EXPECT_EQ(trace.column("at_minus_pi").back(), pi);
+  EXPECT_EQ(trace.column("at_3pi").back(), pi);
+  EXPECT_EQ(trace.column("at_minus_3pi").back(), pi);
+  EXPECT_EQ(trace.column("far").back(), reference_wrap(1e9));
+  EXPECT_NEAR(std::sin(trace.column("far").back()), std::sin(1e9), 6e-8);  // 1e9's half ulp
+  EXPECT_EQ(trace.column("tiny").back(), 1e-300);
+  EXPECT_EQ(trace.column("given").back(), 2 * pi - 4);
+  EXPECT_NEAR(trace.column("degrees").back(), -4 * 180 / pi, 1e-13);
+  EXPECT_NEAR(trace.column("round_trip").back(), -4.0, 1e-15);
+  EXPECT_EQ(trace.column("right_angle").back(), 90.0);
+  EXPECT_NEAR(trace.column("quarter_turn").back(), pi / 2, 1e-9);
+  const auto time = trace.column("time"), turning = trace.column("turning");
+  ASSERT_GE(time.size(), 2001u);
+  for (std::size_t i = 0; i < time.size(); ++i) {
+    const double angle = 7 * time[i];
+    ASSERT_GT(turning[i], -pi) << "t = " << time[i];
+    ASSERT_LE(turning[i], pi) << "t = " << time[i];
+    ASSERT_EQ(turning[i], reference_wrap(angle)) << "t = " << time[i];
+    ASSERT_NEAR(std::sin(turning[i]), std::sin(angle), 1e-13) << "t = " << time[i];
+    ASSERT_NEAR(std::cos(turning[i]), std::cos(angle), 1e-13) << "t = " << time[i];
+  }
+}
+
+}  // namespace

@@ -142,6 +142,18 @@ TEST(Events, TimeEventsAreTheComparisonsAffineInTime) {
             (Names{"", "0.37", "1", "1", "", "k", "-0.5", "if held(m.active) == 0 then 1 else 0"}));
 }
 
+// deg and rad are products by a constant: they scale the rate, folded when it is a number;
+// wrap jumps by 2 pi, so a comparison of it is no time event.
+TEST(Events, DegAndRadScaleTheRateWrapIsNoTimeEvent) {
+  const Events e = events_of("angle_rates.dnd", R"(system S(k: real = 2) {
+  signal turned: bool = deg(time) >= 90;
+  signal scaled: bool = rad(k * time) > 1;
+  signal wrapped: bool = wrap(time) > 1;
+})");
+  EXPECT_EQ(e.crossings, (Names{"deg(time) >= 90", "rad(k * time) > 1", "wrap(time) > 1"}));
+  EXPECT_EQ(e.time_rates, (Names{"57.29577951308232", "rad(k)", ""}));
+}
+
 // A rate that would be written out as a huge tree (each signal adds its predecessor to itself:
 // 2^40 terms) is no time event, and finding that out is quick: sizes saturate.
 TEST(Events, AHugeRateIsNoTimeEvent) {

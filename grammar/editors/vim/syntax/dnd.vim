@@ -5,7 +5,7 @@ syn keyword dndConditional if then else when after
 syn keyword dndOperator and or not
 syn keyword dndConstant true false pi time
 syn keyword dndType real bool int
-syn keyword dndFunction integrate sin cos tan asin acos atan atan2 sinh cosh tanh exp log log10 sqrt abs floor ceil min max pow hypot sgn sign clamp lookup sum dot norm rising falling edge hold since pulse pre gate der urdf
+syn keyword dndFunction integrate sin cos tan asin acos atan atan2 sinh cosh tanh exp log log10 sqrt abs floor ceil min max pow hypot sgn sign clamp wrap deg rad lookup sum dot norm rising falling edge hold since pulse pre gate der urdf
 syn match dndNumber "\<\d\+\.\?\d*\([eE][+-]\?\d\+\)\?"
 syn region dndString start=+"+ end=+"+ oneline
 syn match dndComment "//.*$"
