@@ -1,7 +1,8 @@
 # tests/ mirrors the source tree: one folder per part, one *_test.cpp per source file pair;
-# fuzz/ holds the libFuzzer targets, which a fuzz build (DYSON_FUZZ) builds alone.
+# docs/ checks the documentation against the code; fuzz/ holds the libFuzzer targets, which a
+# fuzz build (DYSON_FUZZ) builds alone.
 include(GoogleTest)
-set(test_parts dynamics runtime compiler examples viewer fuzz)
+set(test_parts dynamics runtime compiler docs examples viewer fuzz)
 if(DYSON_FUZZ)
   set(test_parts fuzz)
 endif()
