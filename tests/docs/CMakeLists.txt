@@ -1,6 +1,6 @@
 # Tests that keep the documentation true to the code: docs/running.md against `dyson run --help`
-# and the training summary the runtime writes.
-add_executable(docs_tests running_doc_test.cpp)
+# and the training summary the runtime writes; docs/fox.md's complete example, run as written.
+add_executable(docs_tests fox_doc_test.cpp running_doc_test.cpp)
 target_link_libraries(docs_tests PRIVATE GTest::gtest_main dyson_warnings)
 target_include_directories(docs_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(docs_tests PRIVATE
