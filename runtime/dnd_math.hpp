@@ -29,9 +29,9 @@ inline double clamp(double x, double lo, double hi) {
 // whole number to x / (2 pi), ties to even, so the result lies in [-pi, pi] for any finite x,
 // however large (no loop, no rounding in the subtraction); -pi, reached only at a tie, becomes
 // pi. So wrap(pi) = wrap(-pi) = wrap(3 pi) = pi exactly, and tiny angles come back unchanged.
-// A period of twice the double pi differs from 2π by 2.4e-16, so for large x the result is the
-// reduction by the true 2π to within |x| 4e-17, less than half x's own rounding. NaN and ±inf
-// give NaN.
+// A period of twice the double pi differs from 2π by 2.4e-16, so the result differs from the
+// reduction by the true 2π by k 2.4e-16 (about |x| 4e-17): within an ulp of x, no more than the
+// uncertainty x carries anyway. NaN and ±inf give NaN.
 inline double wrap(double x) {
   const double r = std::remainder(x, 2.0 * std::numbers::pi);
   return r == -std::numbers::pi ? std::numbers::pi : r;

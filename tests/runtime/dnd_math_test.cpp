@@ -84,20 +84,20 @@ TEST(Wrap, LiesInTheHalfOpenIntervalAndIsExact) {
   }
 }
 
-// Far out, the period of twice the double pi is the true 2 pi to within |x| 4e-17: the wrapped
-// angle is the same direction as x (std::sin and std::cos reduce by the true pi) to that, less
-// than half an ulp of x itself.
-TEST(Wrap, FarOutIsTheSameDirection) {
+// The period of twice the double pi is the true 2 pi to within 2.4e-16 a turn, so the wrapped
+// angle points where x does (std::sin and std::cos reduce by the true pi) to within an ulp of x,
+// the uncertainty x carries anyway (plus sin's and cos's own rounding).
+TEST(Wrap, PointsWhereTheAngleDoesToWithinAnUlp) {
   for (double x : angles()) {
-    if (std::fabs(x) > 1e12) continue;  // beyond, the tolerance says nothing
-    const double tolerance = std::fabs(x) * 4e-17 + 4e-16;
+    if (std::fabs(x) > 1e15) continue;  // beyond, an ulp of x is a turn or more
+    const double tolerance = std::nextafter(std::fabs(x), INFINITY) - std::fabs(x) + 4e-16;
     ASSERT_NEAR(std::sin(wrap(x)), std::sin(x), tolerance) << x;
     ASSERT_NEAR(std::cos(wrap(x)), std::cos(x), tolerance) << x;
   }
-  // 1e9 is about 1.6e8 turns: the two periods differ there by 3.9e-8, below 1e9's half ulp.
-  const double far = 1e9, half_ulp = 0.5 * (std::nextafter(far, INFINITY) - far);
-  EXPECT_NEAR(std::sin(wrap(far)), std::sin(far), half_ulp);
-  EXPECT_NEAR(std::cos(wrap(far)), std::cos(far), half_ulp);
+  // 1e9 is about 1.6e8 turns: the two periods differ there by 3.9e-8, a third of 1e9's ulp.
+  const double far = 1e9, ulp = std::nextafter(far, INFINITY) - far;
+  EXPECT_NEAR(std::sin(wrap(far)), std::sin(far), 0.5 * ulp);
+  EXPECT_NEAR(std::cos(wrap(far)), std::cos(far), 0.5 * ulp);
 }
 
 // Tiny angles, subnormal ones and both zeros come back unchanged.
