@@ -873,7 +873,9 @@ class Generator {
                 Base::real, kPrimary};
       case 13: return {"tan(clamp(" + x + ", -1, 1))", Base::real, kPrimary};
       case 14: return {"int(" + x + ")", Base::integer, kPrimary};
-      default: return {"sin(" + x + ")", Base::real, kPrimary};
+      default:
+        return {std::string(pick_text({"wrap", "deg", "rad"})) + "(" + x + ")", Base::real,
+                kPrimary};
     }
   }
 
