@@ -137,6 +137,6 @@ target_link_libraries(dyson_sweep PUBLIC dyson_compiler dyson_runtime
                                           dyson_warnings)
 
 add_executable(dyson cli/main.cpp cli/dynamics_command.cpp cli/sweep_command.cpp
-                     cli/view_command.cpp)
+                     cli/view_command.cpp cli/watch_command.cpp)
 target_link_libraries(dyson PRIVATE dyson_compiler dyson_sweep dyson_view CLI11::CLI11
                                     nlohmann_json::nlohmann_json fmt::fmt dyson_warnings)

@@ -3,6 +3,7 @@
 #include "compiler/cli/dynamics_command.hpp"
 #include "compiler/cli/sweep_command.hpp"
 #include "compiler/cli/view_command.hpp"
+#include "compiler/cli/watch_command.hpp"
 #include "compiler/driver/compilation.hpp"
 #include "compiler/driver/process.hpp"
 #include "compiler/driver/simulator_build.hpp"
@@ -19,6 +20,7 @@
 #include <fstream>
 #include <iostream>
 #include <optional>
+#include <set>
 
 namespace {
 
@@ -163,6 +165,8 @@ dyson::compiler::SimulatorBuild build(const std::string& cpp, const std::string&
 namespace {
 
 // `activity` says what is being done, for an internal error's message.
+dyson::cli::WatchedBuild watched_build(const CommonOptions& o);
+
 int dyson_main(int argc, char** argv, std::string& activity) {
   activity = "reading the command line";
   CLI::App app{"Dyson: DND block diagrams compiled into robot simulators", "dyson"};
@@ -199,6 +203,10 @@ int dyson_main(int argc, char** argv, std::string& activity) {
   auto* run = app.add_subcommand("run", "build (or reuse) a DND system's simulator and run it");
   add_common(*run, common);
   dyson::runtime::simulation::add_run_options(*run, run_options);
+  bool watch = false;
+  run->add_flag("--watch", watch,
+                "run again whenever the DND file, an import or the plant's model is saved "
+                "(Ctrl-C stops)");
 
   dyson::cli::SweepCommandOptions sweep_options;
   auto* sweep = dyson::cli::add_sweep_command(app, sweep_options);
@@ -238,6 +246,12 @@ int dyson_main(int argc, char** argv, std::string& activity) {
       auto dot = graph_dot(common, graph_options);
       return dot ? draw_graph(*dot, output) : 1;
     }
+    if (run->parsed() && watch) {
+      dyson::runtime::simulation::validate(run_options);
+      return dyson::cli::run_watching([&] { return watched_build(common); },
+                                      dyson::runtime::simulation::to_arguments(run_options),
+                                      std::cerr);
+    }
     auto cpp = compile(common, true);
     if (!cpp) return 1;
     if (emit->parsed()) return write_file(output, *cpp);
@@ -275,6 +289,33 @@ int dyson_main(int argc, char** argv, std::string& activity) {
     std::cerr << "dyson: " << e.what() << "\nPlease report this as a bug in Dyson.\n";
     return 2;
   }
+}
+
+// One compilation for `dyson run --watch`: the simulator, if the sources compile (else their
+// diagnostics, printed), and every file it read, to watch.
+dyson::cli::WatchedBuild watched_build(const CommonOptions& o) {
+  dyson::cli::WatchedBuild out;
+  std::set<fs::path> sources{fs::weakly_canonical(o.file)};
+  try {
+    Compilation c(compile_options(o));
+    std::optional<std::string> cpp;
+    if (c.load(o.file) && c.check()) {
+      if (auto network = c.network()) cpp = c.emit(*network);
+    }
+    for (const auto& f : c.files()) sources.insert(fs::weakly_canonical(f.source->path()));
+    for (const auto& m : c.program().modules) {
+      if (!m->plant) continue;
+      for (const auto& p : {m->plant->model_display_path, m->plant->terrain_display_path}) {
+        if (!p.empty()) sources.insert(fs::weakly_canonical(p));
+      }
+    }
+    c.diagnostics().print(std::cerr);
+    if (cpp && !c.diagnostics().has_errors()) out.simulator = build(*cpp, o.file).executable;
+  } catch (const dyson::compiler::BuildError& e) {
+    std::cerr << "dyson: error: " << e.what() << "\n";
+  }
+  out.sources.assign(sources.begin(), sources.end());
+  return out;
 }
 
 }  // namespace
