@@ -1,5 +1,6 @@
 cmake_minimum_required(VERSION 3.25)
-project(dyson VERSION 0.1.0 DESCRIPTION "DND block diagrams compiled to robot simulators" LANGUAGES CXX)
+# C only because LLVM's CMake package (compiler/jit/) probes its dependencies with the C compiler.
+project(dyson VERSION 0.1.0 DESCRIPTION "DND block diagrams compiled to robot simulators" LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

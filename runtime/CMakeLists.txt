@@ -5,6 +5,7 @@
 find_package(SUNDIALS 6 REQUIRED)
 
 add_library(dyson_runtime SHARED
+  dnd_abi.cpp
   fox/cmac.cpp
   fox/slots.cpp
   fox/trace_table.cpp

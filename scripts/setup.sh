@@ -5,8 +5,8 @@
 # and benchmarks only (a second engine to check the dynamics against); Graphviz draws
 # `dyson graph`; gnuplot the quick start's plot; Chromium and ffmpeg render `dyson movie` (and
 # run the viewer's browser tests); Node.js bundles the viewer from viewer/package-lock.json;
-# clang 14 and its libFuzzer build the fuzz targets (scripts/fuzz.sh); Open MPI runs `dyson sweep`
-# across ranks (docs/sweeps.md).
+# clang 14 and its libFuzzer build the fuzz targets (scripts/fuzz.sh); LLVM 14 is the in-process
+# JIT's (compiler/jit/); Open MPI runs `dyson sweep` across ranks (docs/sweeps.md).
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 
@@ -18,7 +18,7 @@ packages=(
   libmujoco-dev
   gnuplot-nox graphviz
   chromium ffmpeg
-  clang-14 libclang-rt-14-dev
+  clang-14 libclang-rt-14-dev llvm-14-dev
   libopenmpi-dev openmpi-bin
 )
 # Node.js and npm: the machine's own if it has them (a newer Node.js than Debian's), else Debian's.
