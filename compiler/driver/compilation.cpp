@@ -73,6 +73,7 @@ const SourceFile* Compilation::load_file(const fs::path& path, std::string displ
   auto parsed = parser::parse(file->text());
   if (!parsed.file) {
     diagnostics_.error(file->location(parsed.error_offset), parsed.error_message);
+    if (!parsed.hint.empty()) diagnostics_.note(file->location(parsed.hint_offset), parsed.hint);
     return file;
   }
   files_.push_back({file, std::move(*parsed.file)});

@@ -3,8 +3,12 @@
 
 #include "compiler/parser/grammar_def.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <new>
 #include <optional>
+#include <string_view>
+#include <utility>
 
 namespace dyson::compiler::parser {
 
@@ -40,6 +44,104 @@ std::optional<std::size_t> find_unterminated_comment(const std::string& text) {
       if (end == std::string::npos) return i;
       i = end + 1;
     }
+  }
+  return std::nullopt;
+}
+
+bool is_word_byte(char c) {
+  return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_';
+}
+
+// Where the next token starts at or after `offset`: past blanks and comments, as the skipper
+// reads them (a block comment that is never closed runs to the end).
+std::size_t next_token(const std::string& text, std::size_t offset) {
+  std::size_t i = offset;
+  while (i < text.size()) {
+    if (std::string_view(" \t\n\r\f\v").find(text[i]) != std::string_view::npos) {
+      ++i;
+    } else if (text.compare(i, 2, "//") == 0) {
+      i = std::min(text.find('\n', i), text.size());
+    } else if (text.compare(i, 2, "/*") == 0) {
+      const std::size_t end = text.find("*/", i + 2);
+      i = end == std::string::npos ? text.size() : end + 2;
+    } else {
+      break;
+    }
+  }
+  return i;
+}
+
+// Just past the last token that starts before `offset`, read as the skipper and the grammar's
+// words read the text (or `offset` itself, should a token span it). X3 reports an expectation
+// failure sometimes there and sometimes past the blanks after it (a failed optional `'['` has
+// skipped them), so errors are placed from here.
+std::size_t end_of_token_before(const std::string& text, std::size_t offset) {
+  std::size_t end = 0;
+  for (std::size_t i = next_token(text, 0); i < offset; i = next_token(text, end)) {
+    if (text[i] == '"') {
+      const std::size_t close = text.find_first_of("\"\n", i + 1);
+      end = close == std::string::npos ? text.size() : close + (text[close] == '"' ? 1 : 0);
+    } else if (is_word_byte(text[i])) {
+      end = i;
+      while (end < text.size() && is_word_byte(text[end])) ++end;
+    } else {
+      end = i + 1;
+    }
+  }
+  return std::min(end, offset);
+}
+
+// The name or number that ends at `end` ("entry" in "entry k"), or that starts at `begin`.
+std::string_view word_ending_at(const std::string& text, std::size_t end) {
+  std::size_t begin = end;
+  while (begin > 0 && is_word_byte(text[begin - 1])) --begin;
+  return std::string_view(text).substr(begin, end - begin);
+}
+std::string_view word_starting_at(const std::string& text, std::size_t begin) {
+  std::size_t end = begin;
+  while (end < text.size() && is_word_byte(text[end])) ++end;
+  return std::string_view(text).substr(begin, end - begin);
+}
+
+// The slips a newcomer makes that a bare "expected ..." does not explain: other languages'
+// operators, ':=' for '=', '=' for '==', 'entry' without its braces. `previous_end` is just past
+// the last token that parsed, `token` where the offending one starts.
+std::optional<std::pair<std::size_t, std::string>> slip_hint(const std::string& text,
+                                                             std::size_t previous_end,
+                                                             std::size_t token,
+                                                             const std::string& message) {
+  if (token >= text.size()) return std::nullopt;
+  const char c = text[token];
+  const char after = token + 1 < text.size() ? text[token + 1] : '\0';
+  if (c == ':' && after == '=') {
+    return std::pair{token, std::string("a definition is written with '=', not ':='")};
+  }
+  if (c == '=' && token > 0 && text[token - 1] == ':') {
+    return std::pair{token - 1, std::string("a definition is written with '=', not ':='")};
+  }
+  if (message == "expected '='" && word_ending_at(text, previous_end) == "entry") {
+    const std::string_view name = word_starting_at(text, token);
+    return std::pair{previous_end - 5, "an entry action is a block: 'entry { " +
+                                           std::string(name.empty() ? "x" : name) + " = ...; }'"};
+  }
+  if (c == '=' && after != '=' && message != "expected '='") {
+    const std::string_view left = word_ending_at(text, previous_end);
+    const std::string_view right = word_starting_at(text, next_token(text, token + 1));
+    const std::string example = !left.empty() && !right.empty()
+                                    ? ": '" + std::string(left) + " == " + std::string(right) + "'"
+                                    : "";
+    return std::pair{token, "'=' defines a signal; to compare, write '=='" + example};
+  }
+  if (c == '&') return std::pair{token, std::string("DND writes 'and' where C writes '&&'")};
+  if (c == '|') return std::pair{token, std::string("DND writes 'or' where C writes '||'")};
+  if (c == '!' && after != '=') {
+    return std::pair{token, std::string("DND writes 'not' where C writes '!'")};
+  }
+  if (c == '*' && token > 0 && text[token - 1] == '*') {
+    return std::pair{token - 1, std::string("a power is written with '^': 'x ^ 2'")};
+  }
+  if (c == ';' && message == "expected 'module', 'system', 'const' or 'import'") {
+    return std::pair{token, std::string("no ';' follows the '}' that closes a module")};
   }
   return std::nullopt;
 }
@@ -91,6 +193,18 @@ ParseResult parse(const std::string& text) {
   } else {
     result.error_offset = static_cast<std::size_t>(first - text.begin());
     result.error_message = "expected 'module', 'system', 'const' or 'import'";
+  }
+  // An expectation failure is where the last token before it ended: the offending token, when it
+  // is on the same line, is what the caret should show.
+  if (result.error_message.rfind("expected ", 0) == 0) {
+    const std::size_t previous_end = end_of_token_before(text, result.error_offset);
+    const std::size_t token = next_token(text, previous_end);
+    if (const auto hint = slip_hint(text, previous_end, token, result.error_message)) {
+      result.hint_offset = hint->first;
+      result.hint = hint->second;
+    }
+    const bool same_line = text.find('\n', previous_end) >= token;
+    result.error_offset = token < text.size() && same_line ? token : previous_end;
   }
   if (result.error_offset < text.size()) {
     const auto byte = static_cast<unsigned char>(text[result.error_offset]);

@@ -20,13 +20,19 @@ struct ParseResult {
   std::optional<ast::File> file;  // set when the whole text parsed
   std::size_t error_offset = 0;   // otherwise: where the text went wrong
   std::string error_message;      // and why ("expected ';'")
+  // What was probably meant, when the text matches a common slip ('=' where '==' compares):
+  // shown as a note after the error; empty when there is none.
+  std::size_t hint_offset = 0;
+  std::string hint;
 };
 
 // Parses one DND file's text. Node positions in the AST are byte offsets into `text`, which must
 // outlive nothing: the AST holds copies of all strings. Never throws for any text: a syntax
 // error, an unterminated comment, nesting past kNestingLimit and a text past kSourceSizeLimit
 // all come back as a located error. Flat chains (`a + b + ...`, argument lists) of any length
-// parse without recursion; they come back as flat lists (Expression::rest).
+// parse without recursion; they come back as flat lists (Expression::rest). A syntax error
+// points at the token that went wrong when it is on the same line, and otherwise just after the
+// last token before it (a ';' missing at the end of a line is reported there).
 ParseResult parse(const std::string& text);
 
 }  // namespace dyson::compiler::parser

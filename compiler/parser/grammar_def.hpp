@@ -181,19 +181,27 @@ const auto reserved = lexeme[(lit("module") | "system" | "input" | "output" | "s
                              !(alnum | '_')];
 
 // Rules whose node has a single member get their attribute through a semantic action (X3
-// unwraps single-member structs, so on_success would not see the node); the action records the
-// position itself.
-template <typename Context>
-int offset_of(Context const& ctx) {
+// unwraps single-member structs, so on_success would not see the node), and a rule whose
+// definition has an action is parsed without its attribute, so on_success never sees those
+// nodes either: such rules record their position themselves. An action's `_where` starts where
+// its match ends (Boost 1.74), so the start is taken from the match's own range where it has one
+// (`raw`), and otherwise by `mark_start`, an empty match at the rule's first token.
+template <typename Context, typename It>
+int offset_of(Context const& ctx, It const& where) {
   ParseState& state = x3::get<parse_state_tag>(ctx).get();
-  return static_cast<int>(x3::_where(ctx).begin() - state.begin);
+  return static_cast<int>(where - state.begin);
 }
+const auto set_start = [](auto& ctx) {
+  x3::_val(ctx).id_first = offset_of(ctx, x3::_where(ctx).begin());
+};
+// `eps` skips the blanks before it, so its (empty) match is at the next token.
+const auto mark_start = x3::eps[set_start];
 
 struct identifier_class : annotate_position {};
 const x3::rule<identifier_class, ast::Identifier> identifier = "a name";
 const auto set_identifier = [](auto& ctx) {
   x3::_val(ctx).name.assign(x3::_attr(ctx).begin(), x3::_attr(ctx).end());
-  x3::_val(ctx).id_first = offset_of(ctx);
+  x3::_val(ctx).id_first = offset_of(ctx, x3::_attr(ctx).begin());
 };
 const auto identifier_def =
     lexeme[!reserved >> raw[(alpha | '_') >> *(alnum | '_')]][set_identifier];
@@ -218,31 +226,25 @@ const auto set_number = [](auto& ctx) {
   x3::_val(ctx).value = boost::fusion::at_c<0>(x3::_attr(ctx));
   const auto& unit = boost::fusion::at_c<1>(x3::_attr(ctx));
   x3::_val(ctx).unit = unit ? *unit : std::string();
-  x3::_val(ctx).id_first = offset_of(ctx);
 };
 struct time_unit_class;
 const x3::rule<time_unit_class, std::string> time_unit = "a unit (s, ms or Hz)";
 const auto time_unit_def =
     lexeme[(x3::string("ms") | x3::string("s") | x3::string("Hz")) >> !(alnum | '_')];
-const auto number_def = (lexeme[unsigned_real >> !(alpha | '_')] >> -time_unit)[set_number];
+const auto number_def = mark_start >>
+                        (lexeme[unsigned_real >> !(alpha | '_')] >> -time_unit)[set_number];
 
 struct boolean_class : annotate_position {};
 const x3::rule<boolean_class, ast::Boolean> boolean = "true or false";
-const auto set_true = [](auto& ctx) {
-  x3::_val(ctx).value = true;
-  x3::_val(ctx).id_first = offset_of(ctx);
-};
-const auto set_false = [](auto& ctx) {
-  x3::_val(ctx).value = false;
-  x3::_val(ctx).id_first = offset_of(ctx);
-};
-const auto boolean_def = keyword("true")[set_true] | keyword("false")[set_false];
+const auto set_true = [](auto& ctx) { x3::_val(ctx).value = true; };
+const auto set_false = [](auto& ctx) { x3::_val(ctx).value = false; };
+const auto boolean_def = mark_start >> (keyword("true")[set_true] | keyword("false")[set_false]);
 
 struct string_literal_class : annotate_position {};
 const x3::rule<string_literal_class, ast::StringLiteral> string_literal = "a quoted string";
 const auto set_string = [](auto& ctx) {
   x3::_val(ctx).text.assign(x3::_attr(ctx).begin(), x3::_attr(ctx).end());
-  x3::_val(ctx).id_first = offset_of(ctx) - 1;  // the opening quote
+  x3::_val(ctx).id_first = offset_of(ctx, x3::_attr(ctx).begin()) - 1;  // the opening quote
 };
 struct closing_quote_class;
 const x3::rule<closing_quote_class> closing_quote =
@@ -377,12 +379,9 @@ const auto declaring_keyword =
 const auto primary_def = number | boolean | conditional | call | index | path |
                          nesting('(')['(' > expression > ')'] | vector_literal |
                          (&declaring_keyword > not_a_name);
-const auto set_vector = [](auto& ctx) {
-  x3::_val(ctx).items = x3::_attr(ctx);
-  x3::_val(ctx).id_first = offset_of(ctx);
-};
+const auto set_vector = [](auto& ctx) { x3::_val(ctx).items = x3::_attr(ctx); };
 const auto vector_items_def = expression % ',';
-const auto vector_literal_def = nesting('[')[('[' > vector_items > ']')[set_vector]];
+const auto vector_literal_def = nesting('[')[mark_start >> ('[' > vector_items > ']')[set_vector]];
 const auto then_branch_def = keyword("then") > expression;
 const auto else_branch_def = keyword("else") > expression;
 const auto conditional_def =
@@ -394,15 +393,14 @@ const auto arguments_def = -(argument % ',');
 const auto set_named_argument = [](auto& ctx) {
   x3::_val(ctx).name = boost::fusion::at_c<0>(x3::_attr(ctx));
   x3::_val(ctx).value = boost::fusion::at_c<1>(x3::_attr(ctx));
-  x3::_val(ctx).id_first = offset_of(ctx);
 };
 const auto set_positional_argument = [](auto& ctx) {
   x3::_val(ctx).name = boost::none;
   x3::_val(ctx).value = x3::_attr(ctx);
-  x3::_val(ctx).id_first = offset_of(ctx);
 };
-const auto argument_def = (identifier >> '=' >> !lit('=') >> expression)[set_named_argument] |
-                          expression[set_positional_argument];
+const auto argument_def = mark_start >>
+                          ((identifier >> '=' >> !lit('=') >> expression)[set_named_argument] |
+                           expression[set_positional_argument]);
 
 // ---------------------------------------------------------------------------------------------
 // Module bodies
