@@ -10,6 +10,7 @@
 #include "dynamics/terrain.hpp"
 #include "dynamics/urdf_loader.hpp"
 
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
@@ -106,6 +107,38 @@ std::optional<fs::path> Compilation::resolve_import(const SourceFile& from,
   return std::nullopt;
 }
 
+std::optional<std::string> Compilation::find_library_module(const std::string& module,
+                                                            const SourceFile& from) const {
+  // Only on the error path, and bounded: a folder's first files, of a library file's size.
+  constexpr std::size_t kFilesPerFolder = 256;
+  constexpr std::uintmax_t kFileSize = std::uintmax_t{1} << 20;
+  std::vector<fs::path> places{from.path().parent_path()};
+  places.insert(places.end(), options_.library_path.begin(), options_.library_path.end());
+  for (const auto& dir : places) {
+    std::error_code ec;
+    std::vector<fs::path> files;
+    for (fs::directory_iterator it(dir, ec), end;
+         !ec && it != end && files.size() < kFilesPerFolder; it.increment(ec)) {
+      if (it->path().extension() == ".dnd" && it->is_regular_file(ec)) files.push_back(it->path());
+    }
+    std::sort(files.begin(), files.end());
+    for (const auto& path : files) {
+      if (sources_.find(fs::weakly_canonical(path, ec))) continue;  // loaded: not where it is
+      if (const auto size = fs::file_size(path, ec); ec || size > kFileSize) continue;
+      std::ifstream in(path, std::ios::binary);
+      const std::string text((std::istreambuf_iterator<char>(in)),
+                             std::istreambuf_iterator<char>());
+      const auto parsed = parser::parse(text);
+      if (!parsed.file) continue;
+      for (const auto& item : parsed.file->items) {
+        const auto* m = boost::get<ast::Module>(&item);
+        if (m && m->name.name == module) return path.filename().string();
+      }
+    }
+  }
+  return std::nullopt;
+}
+
 bool Compilation::load(const fs::path& main_file) {
   // Each file, then its imports in the order written, depth first, so that files_ holds every
   // file once, the main file first; with a stack, not recursion, so that a chain of files that
@@ -129,7 +162,10 @@ bool Compilation::load(const fs::path& main_file) {
 
 bool Compilation::check() {
   if (diagnostics_.has_errors()) return false;
-  program_ = passes::lower(files_, {load_plant_model, load_terrain_text}, diagnostics_);
+  program_ = passes::lower(files_, {load_plant_model, load_terrain_text}, diagnostics_,
+                           [this](const std::string& module, const SourceFile& from) {
+                             return find_library_module(module, from);
+                           });
   return !diagnostics_.has_errors();
 }
 

@@ -72,6 +72,10 @@ class Compilation {
   const ir::Module* chosen_system();
   std::optional<std::filesystem::path> resolve_import(const SourceFile& from,
                                                       const std::string& name) const;
+  // For an unknown module: the name of a .dnd file beside `from` or on the library path that
+  // defines it (the file `import` would find), or nullopt.
+  std::optional<std::string> find_library_module(const std::string& module,
+                                                 const SourceFile& from) const;
 
   CompileOptions options_;
   SourceManager sources_;

@@ -22,12 +22,14 @@ using ir::Type;
 class ModuleLowering {
  public:
   ModuleLowering(const SourceFile& file, const ast::Module& syntax, ir::Module& module,
-                 const ir::Program& program, const PlantLoaders& loaders, Diagnostics& diagnostics)
+                 const ir::Program& program, const PlantLoaders& loaders, Diagnostics& diagnostics,
+                 const LibraryModuleFinder& find_module)
       : file_(file),
         syntax_(syntax),
         module_(module),
         program_(program),
         loaders_(loaders),
+        find_module_(find_module),
         diagnostics_(diagnostics),
         scope_{file, module, diagnostics} {
     scope_.program = &program;
@@ -56,6 +58,7 @@ class ModuleLowering {
   ir::Module& module_;
   const ir::Program& program_;
   const PlantLoaders& loaders_;
+  const LibraryModuleFinder& find_module_;
   Diagnostics& diagnostics_;
   Scope scope_;
   std::map<std::string, SourceLocation, std::less<>> declared_;
@@ -347,6 +350,7 @@ void ModuleLowering::lower_equation(const ast::Path& target, const ast::Expressi
     pending_actuators_.push_back({&value, loc, *actuator});
     return;
   }
+  if (scope_.unresolved_instances.count(head)) return;  // its module: reported
   const int inst = scope_.find_instance(head);
   if (inst >= 0 && parts.size() == 2) {
     diagnostics_.error(at(target), "cannot assign '" + head + "." + parts[1].name +
@@ -431,6 +435,14 @@ void ModuleLowering::declare_instance(const ast::Instance& syntax) {
     diagnostics_.error(at(syntax.module),
                        "unknown module '" + syntax.module.name + "'" +
                            runtime::simulation::did_you_mean(syntax.module.name, names));
+    if (const auto library =
+            find_module_ ? find_module_(syntax.module.name, file_) : std::nullopt) {
+      diagnostics_.note(at(syntax.module), syntax.module.name + " is defined in " + *library +
+                                               ": add 'import \"" + *library +
+                                               "\";' at the top of this file");
+    }
+    // What reads or connects it would only repeat this error.
+    scope_.unresolved_instances.insert(syntax.name.name);
     return;
   }
   if (target == &module_) {
@@ -490,7 +502,7 @@ void ModuleLowering::lower_plant(const ast::Plant& syntax) {
 }  // namespace
 
 ir::Program lower(const std::vector<ParsedFile>& files, const PlantLoaders& loaders,
-                  Diagnostics& diagnostics) {
+                  Diagnostics& diagnostics, const LibraryModuleFinder& find_module) {
   ir::Program program;
   struct Pending {
     const SourceFile* file;
@@ -546,7 +558,7 @@ ir::Program lower(const std::vector<ParsedFile>& files, const PlantLoaders& load
   std::vector<std::unique_ptr<ModuleLowering>> lowerings;
   for (const auto& p : pending) {
     lowerings.push_back(std::make_unique<ModuleLowering>(*p.file, *p.syntax, *p.module, program,
-                                                         loaders, diagnostics));
+                                                         loaders, diagnostics, find_module));
     lowerings.back()->declare();
   }
   for (auto& l : lowerings) l->define_parameters();

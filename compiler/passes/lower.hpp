@@ -46,11 +46,16 @@ struct PlantLoaders {
   PlantModelLoader model;
   TerrainLoader terrain;
 };
+// For an unknown module: the file that `from` could import to have it (`lljc.dnd` for LLJC),
+// found on the import path, or nullopt. Called only on the error path.
+using LibraryModuleFinder =
+    std::function<std::optional<std::string>(const std::string& module, const SourceFile& from)>;
 
 // Lowers all files of one program (the main file and everything it imports, in any order).
 // Precondition: every file parsed. Errors go to `diagnostics`; the result is complete only when
 // none were reported.
+// `find_module`, if set, names the file to import for an unknown module.
 ir::Program lower(const std::vector<ParsedFile>& files, const PlantLoaders& loaders,
-                  Diagnostics& diagnostics);
+                  Diagnostics& diagnostics, const LibraryModuleFinder& find_module = {});
 
 }  // namespace dyson::compiler::passes

@@ -60,6 +60,13 @@ class CallLowering {
     if (name == "sum" || name == "dot" || name == "norm") return reduction(c);
     if (const auto* b = find_block(name)) return block(c, *b, -1);
     const auto* builtin = find_function(name);
+    if (!builtin && scope_.program && scope_.program->find(name)) {
+      diagnostics().error(at(c.function), "'" + name +
+                                              "' is a module, not a function: instantiate it, "
+                                              "'instance m = " +
+                                              name + "(...);', and read its outputs as 'm.y'");
+      return nullptr;
+    }
     if (!builtin) {
       std::vector<std::string_view> names{"integrate", "der",  "lookup", "pre",   "rising",
                                           "falling",   "edge", "hold",   "since", "pulse",

@@ -82,6 +82,29 @@ void connect_instance(const SourceFile& file, Scope& scope, const ir::Module& pa
       ports.push_back({vector->name, s, vector->size});
     }
   }
+  // A parameter given where the inputs are: with one list, that list is the inputs (the shape
+  // of the fix, `Module(params)(inputs)`, is shown once, after the first such error).
+  bool form_shown = false;
+  const auto show_form = [&](SourceLocation where) {
+    if (form_shown) return;
+    form_shown = true;
+    std::string params;
+    for (const auto& a : inputs) {
+      if (a.name && target->find_parameter(a.name->name) >= 0) {
+        params += (params.empty() ? "" : ", ") + a.name->name + " = ...";
+      }
+    }
+    if (params.empty()) params = "...";
+    diagnostics.note(
+        where, std::string(syntax.second ? "the first list sets parameters, the second "
+                                           "connects inputs: '"
+                                         : "with one list, the list is the inputs; parameters "
+                                           "go in a list before it: '") +
+                   target->name + "(" + params + ")(" + (ports.empty() ? "" : "...") + ")'");
+  };
+  // One mistake, one error: an input whose connection is wrong, or that a misnamed connection
+  // probably meant, is not reported again as not connected.
+  bool misnamed = false;
   std::vector<bool> connected(ports.size(), false);
   for (std::size_t i = 0; i < inputs.size(); ++i) {
     const auto& a = inputs[i];
@@ -90,6 +113,13 @@ void connect_instance(const SourceFile& file, Scope& scope, const ir::Module& pa
       const auto it = std::find_if(ports.begin(), ports.end(),
                                    [&](const Port& p) { return p.name == a.name->name; });
       if (it == ports.end()) {
+        misnamed = true;
+        if (target->find_parameter(a.name->name) >= 0) {
+          diagnostics.error(at(*a.name), "'" + a.name->name + "' is a parameter of " +
+                                             target->name + ", not an input");
+          show_form(at(*a.name));
+          continue;
+        }
         std::vector<std::string_view> names;
         for (const auto& p : ports) names.push_back(p.name);
         diagnostics.error(at(*a.name), target->name + " has no input '" + a.name->name + "'" +
@@ -101,6 +131,7 @@ void connect_instance(const SourceFile& file, Scope& scope, const ir::Module& pa
       diagnostics.error(at(a), target->name + " has " + std::to_string(ports.size()) +
                                    " inputs, but " + std::to_string(inputs.size()) +
                                    " are connected");
+      if (!syntax.second && !target->parameters.empty()) show_form(at(a));
       break;
     }
     const Port& p = ports[port];
@@ -108,6 +139,7 @@ void connect_instance(const SourceFile& file, Scope& scope, const ir::Module& pa
       diagnostics.error(at(a), "input '" + p.name + "' of " + what + " is connected twice");
       continue;
     }
+    connected[port] = true;  // from here on, any error is this connection's own
     if (p.size > 0) {
       const int size = expression_size(scope, a.value);
       if (size < 0) continue;
@@ -119,15 +151,13 @@ void connect_instance(const SourceFile& file, Scope& scope, const ir::Module& pa
         continue;
       }
     }
-    // A vector port is connected element by element (a scalar is broadcast). As before vectors,
-    // a connection with an error leaves its port unconnected.
-    bool complete = true;
-    for (int k = 0; k < std::max(p.size, 1) && complete; ++k) {
+    // A vector port is connected element by element (a scalar is broadcast). A connection with
+    // an error leaves its port's signals unset (the error stops the compile).
+    for (int k = 0; k < std::max(p.size, 1); ++k) {
       const int signal = p.first + k;
       const int saved = std::exchange(scope.element, p.size > 0 ? k : -1);
       auto value = scope.lower_signal_expression(a.value, -1);
       scope.element = saved;
-      complete = value != nullptr;
       if (!value) break;
       const Type expected = target->signals[static_cast<std::size_t>(signal)].type;
       if (!converts_implicitly(value->type, expected)) {
@@ -135,14 +165,12 @@ void connect_instance(const SourceFile& file, Scope& scope, const ir::Module& pa
                           "input '" + p.name + "' of " + what + " is " +
                               std::string(ir::type_name(expected)) + ", but " +
                               (value->type == Type::real ? "a real" : "an int") + " is connected");
-        complete = false;
         break;
       }
       inst.inputs[static_cast<std::size_t>(signal)] = value;
     }
-    connected[port] = complete;
   }
-  for (std::size_t i = 0; i < ports.size(); ++i) {
+  for (std::size_t i = 0; i < ports.size() && !misnamed; ++i) {
     if (!connected[i]) {
       diagnostics.error(inst.location,
                         "input '" + ports[i].name + "' of " + what + " is not connected");
