@@ -150,7 +150,10 @@ void run_command(Network& network, const RunOptions& options, std::ostream& out)
     training =
         training::run_training(network, simulator, options, trace.get(), progress, recorder.get());
   } catch (...) {
-    rethrow_with_note(keep_outputs(trace.get(), recorder.get()));
+    // A hint (simulator.hpp, failure_hint) goes on a line of its own, after the error.
+    const std::string& hint = simulator.failure_hint();
+    rethrow_with_note(keep_outputs(trace.get(), recorder.get()) +
+                      (hint.empty() ? std::string() : "\nnote: " + hint));
   }
   if (trace) trace->commit();
   if (recorder) recorder->close();

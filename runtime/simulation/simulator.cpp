@@ -186,6 +186,7 @@ void Simulator::position_derivative(const double* q, const double* v, double* dq
 
 void Simulator::reset() {
   t_ = 0.0;
+  failure_hint_.clear();
   if (event_pending_) network_.set_crossing_directions(nullptr);
   event_pending_ = false;
   steps_ = 0;
@@ -302,9 +303,33 @@ void Simulator::time_events_at_step_end() {
   rhs(t_, x_.data(), dxdt_.data());
 }
 
-void Simulator::check_state() const {
+// A value that blows up soon after the start (within the first tenth of the run, or the first
+// 500 steps) is the mark of a network too stiff for the solver: an explicit method diverges once
+// dt exceeds about 2.8 / |lambda| (RK4) or 2 / |lambda| (Euler), within tens to hundreds of
+// steps. One that blows up later, or at t = 0, has some other cause and gets no hint.
+void Simulator::set_failure_hint() {
+  constexpr std::int64_t kEarlySteps = 500;
+  const bool early =
+      t_ > 0.0 && run_until_ > 0.0 && (t_ <= 0.1 * run_until_ || steps_ <= kEarlySteps);
+  const solver::SolverKind kind = settings_.solver.kind;
+  if (!early || kind == solver::SolverKind::cvode_bdf) return;
+  const std::string when =
+      fmt::format("this happened {} steps after the start (t = {} s)", steps_, t_);
+  failure_hint_ = kind == solver::SolverKind::cvode_adams
+                      ? fmt::format(
+                            "{}: a stiff network (a large gain) makes cvode-adams fail; try "
+                            "--solver cvode-bdf, which is made for stiff networks",
+                            when)
+                      : fmt::format(
+                            "{}: a stiff network (a large gain) makes {} diverge; try a smaller "
+                            "--dt (now {} s) or --solver cvode-bdf",
+                            when, solver::solver_name(kind), run_dt_);
+}
+
+void Simulator::check_state() {
   for (std::size_t i = 0; i < x_.size(); ++i) {
     if (!std::isfinite(x_[i])) {
+      set_failure_hint();
       throw RunError(
           fmt::format("state '{}' is {} at t = {} s", state_names_[i], describe(x_[i]), t_));
     }
@@ -312,11 +337,12 @@ void Simulator::check_state() const {
 }
 
 // Guard every real signal (STYLE.md, Runtime): name the signal, where it is defined, and when.
-void Simulator::check_signals() const {
+void Simulator::check_signals() {
   for (const SignalInfo& signal : network_.signals()) {
     if (signal.type != SignalType::real) continue;
     const double value = *static_cast<const double*>(signal.value);
     if (!std::isfinite(value)) {
+      set_failure_hint();
       throw RunError(fmt::format("signal '{}' ({}) is {} at t = {} s", signal.name, signal.location,
                                  describe(value), t_));
     }
@@ -343,11 +369,14 @@ RunResult Simulator::run(const StepGrid& grid, output::TraceWriter* trace, StopS
       simulator.trace_ = nullptr;
       simulator.recorder_ = nullptr;
       simulator.stop_ = {};
+      simulator.run_until_ = 0.0;
     }
   } detach{*this};
   trace_ = trace;
   recorder_ = recorder;
   stop_ = stop;
+  run_until_ = grid.until;
+  run_dt_ = grid.dt;
   reset();
   check_signals();
   if (trace != nullptr) trace->write_row(t_);

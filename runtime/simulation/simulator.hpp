@@ -144,6 +144,10 @@ class Simulator final : private solver::OdeSystem {
   std::span<const std::string> state_names() const { return state_names_; }
   // Events located (and update()s called for them) since construction.
   std::int64_t events() const { return events_; }
+  // After run() stopped because a state or signal stopped being finite within the first tenth
+  // of the run, under a solver that a stiff network (a large gain) makes diverge: what to try
+  // (a smaller --dt or --solver cvode-bdf). Empty otherwise; reset() clears it.
+  const std::string& failure_hint() const { return failure_hint_; }
 
  private:
   // OdeSystem: the network and the plant as one ODE, with the network's zero crossings.
@@ -165,8 +169,10 @@ class Simulator final : private solver::OdeSystem {
   // At a step's end: the time events due there that rounding left a hair short are forced past
   // their crossing, and one due at a time that starts no control period still gets its update().
   void time_events_at_step_end();
-  void check_state() const;
-  void check_signals() const;
+  // Throw a RunError naming the first value that is not finite (after failure_hint_ is set).
+  void check_state();
+  void check_signals();
+  void set_failure_hint();
   void end_plant_step();
 
   Network& network_;
@@ -193,6 +199,9 @@ class Simulator final : private solver::OdeSystem {
   output::TraceWriter* trace_ = nullptr;
   StateRecorder* recorder_ = nullptr;
   StopSignals stop_;
+  double run_until_ = 0.0;  // the grid of the run in progress (0: step_to() alone)
+  double run_dt_ = 0.0;
+  std::string failure_hint_;  // written on the error path only
 };
 
 }  // namespace dyson::runtime::simulation

@@ -30,11 +30,13 @@ void print_line(std::string_view prefix, std::string_view text) {
   std::fputc('\n', stderr);
 }
 
-// One "error: " per line, so that a message listing several problems reads as several errors.
+// One "error: " per line, so that a message listing several problems reads as several errors;
+// a line that is a note (run_command's hint after a state that blew up) is printed as it is.
 void print_error(std::string_view message) {
   while (true) {
     const std::size_t newline = message.find('\n');
-    print_line("error: ", message.substr(0, newline));
+    const std::string_view line = message.substr(0, newline);
+    print_line(line.starts_with("note: ") ? "" : "error: ", line);
     if (newline == std::string_view::npos) break;
     message.remove_prefix(newline + 1);
   }
