@@ -350,7 +350,7 @@ void ModuleLowering::lower_equation(const ast::Path& target, const ast::Expressi
     pending_actuators_.push_back({&value, loc, *actuator});
     return;
   }
-  if (scope_.unresolved_instances.count(head)) return;  // its module: reported
+  if (scope_.unresolved.count(head)) return;  // its module: reported
   const int inst = scope_.find_instance(head);
   if (inst >= 0 && parts.size() == 2) {
     diagnostics_.error(at(target), "cannot assign '" + head + "." + parts[1].name +
@@ -442,7 +442,7 @@ void ModuleLowering::declare_instance(const ast::Instance& syntax) {
                                                "\";' at the top of this file");
     }
     // What reads or connects it would only repeat this error.
-    scope_.unresolved_instances.insert(syntax.name.name);
+    scope_.unresolved.insert(syntax.name.name);
     return;
   }
   if (target == &module_) {
@@ -475,7 +475,10 @@ void ModuleLowering::lower_plant(const ast::Plant& syntax) {
   }
   if (!claim_name(syntax.name, "plant")) return;
   plant_ = PlantBinding::load(file_, syntax, loaders_, diagnostics_);
-  if (!plant_) return;
+  if (!plant_) {
+    scope_.unresolved.insert(syntax.name.name);
+    return;
+  }
   module_.plant = plant_->take_plant();
   actuator_drivers_.assign(static_cast<std::size_t>(module_.plant->num_velocities),
                            SourceLocation{});

@@ -360,7 +360,7 @@ class ExpressionLowering {
                                        ".<joint>.pos' or '" + head + ".<link>.z'");
         return nullptr;
       }
-      if (scope_.unresolved_instances.count(head)) return nullptr;  // its module: reported
+      if (scope_.unresolved.count(head)) return nullptr;  // its module: reported
       diagnostics().error(where, "unknown name '" + head + "'" + scope_.suggest_signal(head));
       return nullptr;
     }
@@ -416,7 +416,7 @@ class ExpressionLowering {
       if (constant_mode()) return not_constant(where, head + "." + p.parts[1].name);
       return scope_.plant->read(p, where);
     }
-    if (scope_.unresolved_instances.count(head)) return nullptr;  // its module: reported
+    if (scope_.unresolved.count(head)) return nullptr;  // its module: reported
     diagnostics().error(where, "unknown name '" + head + "'" + scope_.suggest_signal(head));
     return nullptr;
   }

@@ -51,9 +51,9 @@ class Scope {
   const ir::Program* program = nullptr;  // for file-level constants
   // Blocks with named members (state machines, FOX units): `hop.x` reads the signal "hop.x".
   std::set<std::string, std::less<>> member_blocks;
-  // Instances whose module is unknown (reported once, at the instance): what reads them is not
-  // reported again.
-  std::set<std::string, std::less<>> unresolved_instances;
+  // Instances whose module is unknown and a plant whose model did not load (each reported once,
+  // where it is declared): what reads or drives them is not reported again.
+  std::set<std::string, std::less<>> unresolved;
   // A machine's `signal` members ("hop.count"): readable only inside that machine, where
   // `local_names` maps their bare names while the machine is lowered (`active_machine`).
   std::set<std::string, std::less<>> private_members;

@@ -122,8 +122,16 @@ void connect_instance(const SourceFile& file, Scope& scope, const ir::Module& pa
         }
         std::vector<std::string_view> names;
         for (const auto& p : ports) names.push_back(p.name);
-        diagnostics.error(at(*a.name), target->name + " has no input '" + a.name->name + "'" +
-                                           runtime::simulation::did_you_mean(a.name->name, names));
+        std::string suggestion = runtime::simulation::did_you_mean(a.name->name, names);
+        // An abbreviation, either way round, is as likely as a typo: 'velocity' for 'vel'.
+        for (std::size_t k = 0; k < ports.size() && suggestion.empty(); ++k) {
+          const std::string_view given = a.name->name, port_name = ports[k].name;
+          if (!connected[k] && (given.starts_with(port_name) || port_name.starts_with(given))) {
+            suggestion = "; did you mean '" + ports[k].name + "'?";
+          }
+        }
+        diagnostics.error(at(*a.name),
+                          target->name + " has no input '" + a.name->name + "'" + suggestion);
         continue;
       }
       port = static_cast<std::size_t>(it - ports.begin());
