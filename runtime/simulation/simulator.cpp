@@ -187,6 +187,7 @@ void Simulator::position_derivative(const double* q, const double* v, double* dq
 void Simulator::reset() {
   t_ = 0.0;
   failure_hint_.clear();
+  last_state_magnitude_ = 0.0;
   if (event_pending_) network_.set_crossing_directions(nullptr);
   event_pending_ = false;
   steps_ = 0;
@@ -303,37 +304,46 @@ void Simulator::time_events_at_step_end() {
   rhs(t_, x_.data(), dxdt_.data());
 }
 
-// A value that blows up soon after the start (within the first tenth of the run, or the first
-// 500 steps) is the mark of a network too stiff for the solver: an explicit method diverges once
-// dt exceeds about 2.8 / |lambda| (RK4) or 2 / |lambda| (Euler), within tens to hundreds of
-// steps. One that blows up later, or at t = 0, has some other cause and gets no hint.
+// A divergence is the mark of a network too stiff for the solver: an explicit method is unstable
+// once dt exceeds about 2.8 / |lambda| (RK4) or 2 / |lambda| (Euler), and the states then grow
+// by a factor each step until they overflow. So the hint needs the states to have been past
+// kDivergedMagnitude at the last step that was still finite, and the blow-up to come soon after
+// the start (within the first tenth of the run, or its first 500 steps): a NaN from a formula
+// (0 / 0, the log of 0), or at t = 0, has another cause and gets no hint.
 void Simulator::set_failure_hint() {
+  constexpr double kDivergedMagnitude = 1e100;
   constexpr std::int64_t kEarlySteps = 500;
   const bool early =
       t_ > 0.0 && run_until_ > 0.0 && (t_ <= 0.1 * run_until_ || steps_ <= kEarlySteps);
   const solver::SolverKind kind = settings_.solver.kind;
-  if (!early || kind == solver::SolverKind::cvode_bdf) return;
-  const std::string when =
-      fmt::format("this happened {} steps after the start (t = {} s)", steps_, t_);
+  if (!early || !(last_state_magnitude_ > kDivergedMagnitude) ||
+      kind == solver::SolverKind::cvode_bdf) {
+    return;
+  }
+  const std::string what = fmt::format("the states grew to {:.1e} in {} steps (t = {} s)",
+                                       last_state_magnitude_, steps_, t_);
   failure_hint_ = kind == solver::SolverKind::cvode_adams
                       ? fmt::format(
-                            "{}: a stiff network (a large gain) makes cvode-adams fail; try "
+                            "{}: a stiff network (a large gain) makes cvode-adams diverge; try "
                             "--solver cvode-bdf, which is made for stiff networks",
-                            when)
+                            what)
                       : fmt::format(
                             "{}: a stiff network (a large gain) makes {} diverge; try a smaller "
                             "--dt (now {} s) or --solver cvode-bdf",
-                            when, solver::solver_name(kind), run_dt_);
+                            what, solver::solver_name(kind), run_dt_);
 }
 
 void Simulator::check_state() {
+  double magnitude = 0.0;
   for (std::size_t i = 0; i < x_.size(); ++i) {
     if (!std::isfinite(x_[i])) {
       set_failure_hint();
       throw RunError(
           fmt::format("state '{}' is {} at t = {} s", state_names_[i], describe(x_[i]), t_));
     }
+    magnitude = std::max(magnitude, std::abs(x_[i]));
   }
+  last_state_magnitude_ = magnitude;
 }
 
 // Guard every real signal (STYLE.md, Runtime): name the signal, where it is defined, and when.

@@ -144,9 +144,10 @@ class Simulator final : private solver::OdeSystem {
   std::span<const std::string> state_names() const { return state_names_; }
   // Events located (and update()s called for them) since construction.
   std::int64_t events() const { return events_; }
-  // After run() stopped because a state or signal stopped being finite within the first tenth
-  // of the run, under a solver that a stiff network (a large gain) makes diverge: what to try
-  // (a smaller --dt or --solver cvode-bdf). Empty otherwise; reset() clears it.
+  // After run() stopped because a state or signal stopped being finite soon after the start,
+  // the states having grown past 1e100 before (a divergence), under a solver that a stiff
+  // network (a large gain) makes diverge: what to try (a smaller --dt or --solver cvode-bdf).
+  // Empty otherwise; reset() clears it.
   const std::string& failure_hint() const { return failure_hint_; }
 
  private:
@@ -201,7 +202,8 @@ class Simulator final : private solver::OdeSystem {
   StopSignals stop_;
   double run_until_ = 0.0;  // the grid of the run in progress (0: step_to() alone)
   double run_dt_ = 0.0;
-  std::string failure_hint_;  // written on the error path only
+  std::string failure_hint_;           // written on the error path only
+  double last_state_magnitude_ = 0.0;  // max |x_i| at the last check_state() that passed
 };
 
 }  // namespace dyson::runtime::simulation

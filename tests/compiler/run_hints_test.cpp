@@ -1,6 +1,7 @@
-// Run-time hints (docs/language.md, What the compiler checks): a state that blows up soon after
-// the start under an explicit solver is reported with what to try, a smaller --dt or
-// --solver cvode-bdf; a value that stops being finite for another reason gets no such hint.
+// Run-time hints (docs/language.md, What the compiler checks): states that diverge soon after
+// the start under an explicit solver are reported with what to try, a smaller --dt or
+// --solver cvode-bdf; a value that stops being finite for another reason gets no such hint
+// (tests/runtime/simulation/simulator_test.cpp: a NaN derivative, an infinite signal).
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -28,15 +29,15 @@ std::string write_networks(const WorkDirectory& work) {
   return path;
 }
 
-// The stiff lag blows up within the first steps under RK4: the error names the state, and the
-// note after it says what to try.
+// The stiff lag diverges within the first steps under RK4: the error names the state, and the
+// note after it says how far the states grew and what to try.
 TEST(RunHints, StiffGainUnderRk4SuggestsSmallerDtOrCvodeBdf) {
   WorkDirectory work;
   const auto result = work.run(write_networks(work), {"--system", "Stiff", "--until", "1"});
   EXPECT_EQ(result.exit_code, 1) << result.stderr_text;
   EXPECT_NE(result.stderr_text.find("error: state 'x' is "), std::string::npos)
       << result.stderr_text;
-  EXPECT_NE(result.stderr_text.find("\nnote: this happened "), std::string::npos)
+  EXPECT_NE(result.stderr_text.find("\nnote: the states grew to "), std::string::npos)
       << result.stderr_text;
   EXPECT_NE(result.stderr_text.find(
                 "a stiff network (a large gain) makes rk4 diverge; try a smaller --dt (now 0.001 "
