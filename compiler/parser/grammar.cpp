@@ -112,6 +112,11 @@ std::optional<std::pair<std::size_t, std::string>> slip_hint(const std::string& 
                                                              const std::string& message) {
   if (token >= text.size()) return std::nullopt;
   const char c = text[token];
+  // Between modules only a stray ';' has a likely meaning: the operators below are expressions'.
+  if (message == "expected 'module', 'system', 'const' or 'import'") {
+    if (c != ';') return std::nullopt;
+    return std::pair{token, std::string("no ';' follows the '}' that closes a module")};
+  }
   const char after = token + 1 < text.size() ? text[token + 1] : '\0';
   if (c == ':' && after == '=') {
     return std::pair{token, std::string("a definition is written with '=', not ':='")};
@@ -139,9 +144,6 @@ std::optional<std::pair<std::size_t, std::string>> slip_hint(const std::string& 
   }
   if (c == '*' && token > 0 && text[token - 1] == '*') {
     return std::pair{token - 1, std::string("a power is written with '^': 'x ^ 2'")};
-  }
-  if (c == ';' && message == "expected 'module', 'system', 'const' or 'import'") {
-    return std::pair{token, std::string("no ';' follows the '}' that closes a module")};
   }
   return std::nullopt;
 }
@@ -194,8 +196,8 @@ ParseResult parse(const std::string& text) {
     result.error_offset = static_cast<std::size_t>(first - text.begin());
     result.error_message = "expected 'module', 'system', 'const' or 'import'";
   }
-  // An expectation failure is where the last token before it ended: the offending token, when it
-  // is on the same line, is what the caret should show.
+  // An expectation failure is shown on the offending token, except a closer missing at a line's
+  // end, which is shown just past the line's last token.
   if (result.error_message.rfind("expected ", 0) == 0) {
     const std::size_t previous_end = end_of_token_before(text, result.error_offset);
     const std::size_t token = next_token(text, previous_end);
@@ -203,8 +205,14 @@ ParseResult parse(const std::string& text) {
       result.hint_offset = hint->first;
       result.hint = hint->second;
     }
+    // A missing closer (`expected ';'`, `')'`, `']'`, a string's '"') belongs at the end of the
+    // line it ends.
+    const std::string& m = result.error_message;
+    const bool closer = (m.size() == 12 && m[9] == '\'' && m[11] == '\'' &&
+                         std::string_view(";)]").find(m[10]) != std::string_view::npos) ||
+                        m.rfind("expected the closing '\"'", 0) == 0;
     const bool same_line = text.find('\n', previous_end) >= token;
-    result.error_offset = token < text.size() && same_line ? token : previous_end;
+    result.error_offset = token < text.size() && (same_line || !closer) ? token : previous_end;
   }
   if (result.error_offset < text.size()) {
     const auto byte = static_cast<unsigned char>(text[result.error_offset]);

@@ -31,8 +31,8 @@ struct ParseResult {
 // error, an unterminated comment, nesting past kNestingLimit and a text past kSourceSizeLimit
 // all come back as a located error. Flat chains (`a + b + ...`, argument lists) of any length
 // parse without recursion; they come back as flat lists (Expression::rest). A syntax error
-// points at the token that went wrong when it is on the same line, and otherwise just after the
-// last token before it (a ';' missing at the end of a line is reported there).
+// points at the token that went wrong, except that a missing ';', ')', ']' or '"' whose place is at
+// the end of a line is reported just past that line's last token.
 ParseResult parse(const std::string& text);
 
 }  // namespace dyson::compiler::parser

@@ -54,6 +54,9 @@ const Mistake kMistakes[] = {
     {"semicolon_after_module", "module M {\n  output y: real = 1;\n};\n",
      "3:2: expected 'module', 'system', 'const' or 'import'",
      "3:2: no ';' follows the '}' that closes a module"},
+    // Between modules an operator means nothing, and gets no hint.
+    {"stray_equals_between_modules", "module M {\n  output y: real = 1;\n}\n= 1;\n",
+     "4:1: expected 'module', 'system', 'const' or 'import'", ""},
     // A ';' missing at the end of a line is reported just past the line's last token.
     {"missing_semicolon",
      "system S(a: real = 1) {\n  output x: real = a * 2\n  output y: real = x;\n}\n",
