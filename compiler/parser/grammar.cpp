@@ -114,8 +114,16 @@ std::optional<std::pair<std::size_t, std::string>> slip_hint(const std::string& 
   const char c = text[token];
   // Between modules only a stray ';' has a likely meaning: the operators below are expressions'.
   if (message == "expected 'module', 'system', 'const' or 'import'") {
-    if (c != ';') return std::nullopt;
-    return std::pair{token, std::string("no ';' follows the '}' that closes a module")};
+    if (c == ';') {
+      return std::pair{token, std::string("no ';' follows the '}' that closes a module")};
+    }
+    std::string word(word_starting_at(text, token));
+    for (char& letter : word)
+      letter = static_cast<char>(std::tolower(static_cast<unsigned char>(letter)));
+    if (word == "module" || word == "system" || word == "const" || word == "import") {
+      return std::pair{token, "DND's keywords are written in lower case: '" + word + "'"};
+    }
+    return std::nullopt;
   }
   const char after = token + 1 < text.size() ? text[token + 1] : '\0';
   if (c == ':' && after == '=') {

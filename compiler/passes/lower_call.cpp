@@ -80,7 +80,8 @@ class CallLowering {
       diagnostics().error(at(c.function), name + "() takes " + std::to_string(builtin->arity) +
                                               " argument" + (builtin->arity == 1 ? "" : "s") +
                                               ", but " + std::to_string(c.arguments.size()) +
-                                              " are given");
+                                              (c.arguments.size() == 1 ? " is" : " are") +
+                                              " given");
       return nullptr;
     }
     std::vector<ExprPtr> args;
@@ -369,7 +370,9 @@ class CallLowering {
     if (c.arguments.size() != arity) {
       diagnostics().error(at(c.function), name + "() takes " + std::to_string(arity) + " argument" +
                                               (arity == 1 ? "" : "s") + ", but " +
-                                              std::to_string(c.arguments.size()) + " are given");
+                                              std::to_string(c.arguments.size()) +
+                                              (c.arguments.size() == 1 ? " is" : " are") +
+                                              " given");
       return nullptr;
     }
     int size = 0;

@@ -13,6 +13,16 @@ namespace dyson::compiler::passes {
 using ir::SignalKind;
 using ir::Type;
 
+namespace {
+// "no inputs", "1 input", "3 inputs".
+std::string count_of(std::size_t n, const char* noun) {
+  return (n == 0 ? std::string("no") : std::to_string(n)) + " " + noun + (n == 1 ? "" : "s");
+}
+const char* is_or_are(std::size_t n) {
+  return n == 1 ? " is" : " are";
+}
+}  // namespace
+
 void connect_instance(const SourceFile& file, Scope& scope, const ir::Module& parent,
                       ir::Instance& inst, const ast::Instance& syntax, Diagnostics& diagnostics) {
   auto at = [&](const x3::position_tagged& node) { return located(file, node); };
@@ -39,8 +49,9 @@ void connect_instance(const SourceFile& file, Scope& scope, const ir::Module& pa
       }
     } else if (index >= static_cast<int>(target->parameters.size())) {
       diagnostics.error(at(a), target->name + " takes " +
-                                   std::to_string(target->parameters.size()) + " parameters, but " +
-                                   std::to_string(parameters.size()) + " are given");
+                                   count_of(target->parameters.size(), "parameter") + ", but " +
+                                   std::to_string(parameters.size()) +
+                                   is_or_are(parameters.size()) + " given");
       break;
     }
     auto& slot = inst.parameters[static_cast<std::size_t>(index)];
@@ -136,9 +147,9 @@ void connect_instance(const SourceFile& file, Scope& scope, const ir::Module& pa
       }
       port = static_cast<std::size_t>(it - ports.begin());
     } else if (i >= ports.size()) {
-      diagnostics.error(at(a), target->name + " has " + std::to_string(ports.size()) +
-                                   " inputs, but " + std::to_string(inputs.size()) +
-                                   " are connected");
+      diagnostics.error(at(a), target->name + " has " + count_of(ports.size(), "input") + ", but " +
+                                   std::to_string(inputs.size()) + is_or_are(inputs.size()) +
+                                   " connected");
       if (!syntax.second && !target->parameters.empty()) show_form(at(a));
       break;
     }

@@ -54,6 +54,9 @@ const Mistake kMistakes[] = {
     {"semicolon_after_module", "module M {\n  output y: real = 1;\n};\n",
      "3:2: expected 'module', 'system', 'const' or 'import'",
      "3:2: no ';' follows the '}' that closes a module"},
+    {"capitalised_keyword", "System S {\n  output y: real = 1;\n}\n",
+     "1:1: expected 'module', 'system', 'const' or 'import'",
+     "1:1: DND's keywords are written in lower case: 'system'"},
     // Between modules an operator means nothing, and gets no hint.
     {"stray_equals_between_modules", "module M {\n  output y: real = 1;\n}\n= 1;\n",
      "4:1: expected 'module', 'system', 'const' or 'import'", ""},
@@ -111,12 +114,18 @@ const Mistake kMistakes[] = {
      "4:20: 'j' is an instance; read one of its outputs, e.g. 'j.<output>'", ""},
 
     // Names, types and drivers.
+    {"parameter_for_a_module_without_inputs",
+     "module Osc(freq: real = 1) {\n  output y: real = sin(freq * time);\n}\n"
+     "system S {\n  instance o = Osc(2);\n  output y: real = o.y;\n}\n",
+     "5:20: Osc has no inputs, but 1 is connected",
+     "5:20: with one list, the list is the inputs; parameters go in a list before it: "
+     "'Osc(...)()'"},
     {"misspelt_signal",
      "system S(gain: real = 1) {\n  signal error: real = 0.1;\n  output force: real = gain * "
      "eror;\n}\n",
      "3:31: unknown name 'eror'; did you mean 'error'?", ""},
     {"wrong_argument_count", "system S(a: real = 1) {\n  output x: real = atan2(a);\n}\n",
-     "2:20: atan2() takes 2 arguments, but 1 are given", ""},
+     "2:20: atan2() takes 2 arguments, but 1 is given", ""},
     {"real_for_bool", "system S(a: real = 1) {\n  output flag: bool = a * 2;\n}\n",
      "2:3: 'flag' is bool, but its definition is real; compare it with a threshold, e.g. 'x > 0'",
      ""},
