@@ -109,9 +109,11 @@ std::optional<fs::path> Compilation::resolve_import(const SourceFile& from,
 
 std::optional<std::string> Compilation::find_library_module(const std::string& module,
                                                             const SourceFile& from) const {
-  // Only on the error path, and bounded: a folder's first files, of a library file's size.
+  // Only on the error path, and bounded: a folder's first files, of a library file's size, and
+  // 16 MiB of DND in all.
   constexpr std::size_t kFilesPerFolder = 256;
   constexpr std::uintmax_t kFileSize = std::uintmax_t{1} << 20;
+  std::uintmax_t budget = std::uintmax_t{16} << 20;
   std::vector<fs::path> places{from.path().parent_path()};
   places.insert(places.end(), options_.library_path.begin(), options_.library_path.end());
   for (const auto& dir : places) {
@@ -119,12 +121,18 @@ std::optional<std::string> Compilation::find_library_module(const std::string& m
     std::vector<fs::path> files;
     for (fs::directory_iterator it(dir, ec), end;
          !ec && it != end && files.size() < kFilesPerFolder; it.increment(ec)) {
-      if (it->path().extension() == ".dnd" && it->is_regular_file(ec)) files.push_back(it->path());
+      std::error_code entry_ec;  // an entry that cannot be examined is skipped, not the folder
+      if (it->path().extension() == ".dnd" && it->is_regular_file(entry_ec)) {
+        files.push_back(it->path());
+      }
     }
     std::sort(files.begin(), files.end());
     for (const auto& path : files) {
       if (sources_.find(fs::weakly_canonical(path, ec))) continue;  // loaded: not where it is
-      if (const auto size = fs::file_size(path, ec); ec || size > kFileSize) continue;
+      const auto size = fs::file_size(path, ec);
+      if (ec || size > kFileSize) continue;
+      if (size > budget) return std::nullopt;
+      budget -= size;
       std::ifstream in(path, std::ios::binary);
       const std::string text((std::istreambuf_iterator<char>(in)),
                              std::istreambuf_iterator<char>());
