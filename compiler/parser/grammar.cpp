@@ -145,6 +145,9 @@ std::optional<std::pair<std::size_t, std::string>> slip_hint(const std::string& 
                                     : "";
     return std::pair{token, "'=' defines a signal; to compare, write '=='" + example};
   }
+  if (c == ';' && (message == "expected ')'" || message == "expected ']'")) {
+    return std::pair{token, std::string("the items of a list are separated by ',', not ';'")};
+  }
   if (c == '&') return std::pair{token, std::string("DND writes 'and' where C writes '&&'")};
   if (c == '|') return std::pair{token, std::string("DND writes 'or' where C writes '||'")};
   if (c == '!' && after != '=') {
