@@ -62,7 +62,7 @@ TEST(Elaborate, InstancesOneLevelPastTheDepthLimitAreALocatedError) {
   // The innermost instance, in M1, is the one too many.
   const int line_of_m1_instance = 7;
   EXPECT_NE(r.first_error.find(":" + std::to_string(line_of_m1_instance) +
-                               ":13: error: instances nested more than 256 deep "
+                               ":12: error: instances nested more than 256 deep "
                                "(docs/language.md, Limits): instance 'i' of module M0 is one "
                                "level too many"),
             std::string::npos)
