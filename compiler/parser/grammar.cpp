@@ -137,8 +137,15 @@ std::optional<std::pair<std::size_t, std::string>> slip_hint(const std::string& 
     return std::pair{previous_end - 5, "an entry action is a block: 'entry { " +
                                            std::string(name.empty() ? "x" : name) + " = ...; }'"};
   }
-  if (c == '=' && after != '=' && message != "expected '='") {
-    const std::string_view left = word_ending_at(text, previous_end);
+  const std::string_view before = word_ending_at(text, previous_end);
+  if (c == '=' && message == "expected an expression" &&
+      (before == "gate" || before == "error" || before == "hold")) {
+    return std::pair{token, "a FOX unit's clause takes no '=': '" + std::string(before) + " x;'"};
+  }
+  // After a whole operand ("expected ';'", "expected 'then'"), not where one should be.
+  if (c == '=' && after != '=' && message != "expected '='" &&
+      message != "expected an expression") {
+    const std::string_view left = before;
     const std::string_view right = word_starting_at(text, next_token(text, token + 1));
     const std::string example = !left.empty() && !right.empty()
                                     ? ": '" + std::string(left) + " == " + std::string(right) + "'"
@@ -219,8 +226,7 @@ ParseResult parse(const std::string& text) {
     // A missing closer (`expected ';'`, `')'`, `']'`, a string's '"') belongs at the end of the
     // line it ends.
     const std::string& m = result.error_message;
-    const bool closer = (m.size() == 12 && m[9] == '\'' && m[11] == '\'' &&
-                         std::string_view(";)]").find(m[10]) != std::string_view::npos) ||
+    const bool closer = m == "expected ';'" || m == "expected ')'" || m == "expected ']'" ||
                         m.rfind("expected the closing '\"'", 0) == 0;
     const bool same_line = text.find('\n', previous_end) >= token;
     result.error_offset = token < text.size() && (same_line || !closer) ? token : previous_end;

@@ -51,6 +51,10 @@ const Mistake kMistakes[] = {
      "2:20: expected an expression", "2:20: DND writes 'not' where C writes '!'"},
     {"python_power", "system S(a: real = 1) {\n  output y: real = a ** 2;\n}\n",
      "2:23: expected an expression", "2:22: a power is written with '^': 'x ^ 2'"},
+    {"equals_in_a_fox_clause",
+     "system S(e: real = 0) {\n  fox f {\n    inputs e in [-1, 1] / 0.1;\n    error = e;\n  }\n"
+     "  output y: real = f.y;\n}\n",
+     "4:11: expected an expression", "4:11: a FOX unit's clause takes no '=': 'error x;'"},
     {"semicolon_between_parameters",
      "module M(a: real = 1; b: real = 2) {\n  output y: real = a + b;\n}\n", "1:21: expected ')'",
      "1:21: the items of a list are separated by ',', not ';'"},
