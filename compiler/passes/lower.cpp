@@ -351,6 +351,19 @@ void ModuleLowering::lower_equation(const ast::Path& target, const ast::Expressi
     return;
   }
   if (scope_.unresolved.count(head)) return;  // its module: reported
+  if (scope_.member_blocks.count(head) && parts.size() == 2) {
+    const bool fox = std::any_of(syntax_.body.begin(), syntax_.body.end(), [&](const auto& st) {
+      const auto* f = boost::get<ast::Fox>(&st);
+      return f && f->name.name == head;
+    });
+    const std::string member = head + "." + parts[1].name;
+    diagnostics_.error(
+        at(target), fox ? "cannot assign '" + member + "': FOX unit " + head + " learns its output"
+                        : "cannot assign '" + member + "' here: machine " + head +
+                              " defines its members inside it (in a state, '" + parts[1].name +
+                              " = ...;', or in an 'entry { ... }')");
+    return;
+  }
   const int inst = scope_.find_instance(head);
   if (inst >= 0 && parts.size() == 2) {
     diagnostics_.error(at(target), "cannot assign '" + head + "." + parts[1].name +
@@ -368,6 +381,9 @@ void ModuleLowering::check_completeness() {
     const auto& s = module_.signals[i];
     const ir::VectorSignal* vector = module_.vector_of(static_cast<int>(i));
     if (vector && vector->first != static_cast<int>(i)) continue;  // reported once, by name
+    // A block's own signals (`m.state`, `m.next`) are left undefined only by an error reported
+    // already (an unknown initial state): not a second mistake.
+    if (s.name.find('.') != std::string::npos && diagnostics_.has_errors()) continue;
     if (s.kind != SignalKind::input && !s.definition &&
         scope_.definitions.count(static_cast<int>(i)) == 0) {
       diagnostics_.error(s.location,

@@ -127,6 +127,15 @@ const Mistake kMistakes[] = {
      "5:20: Osc has no inputs, but 1 is connected",
      "5:20: with one list, the list is the inputs; parameters go in a list before it: "
      "'Osc(...)()'"},
+    {"misspelt_initial_state",
+     "system S {\n  machine m initial idel {\n    state idle { }\n  }\n}\n",
+     "2:21: machine m has no state 'idel'; did you mean 'idle'?", ""},
+    {"machine_member_assigned_outside",
+     "system S {\n  machine m initial a {\n    output g: real = 0;\n    state a { }\n  }\n"
+     "  m.g = 1;\n}\n",
+     "6:3: cannot assign 'm.g' here: machine m defines its members inside it (in a state, "
+     "'g = ...;', or in an 'entry { ... }')",
+     ""},
     {"misspelt_signal",
      "system S(gain: real = 1) {\n  signal error: real = 0.1;\n  output force: real = gain * "
      "eror;\n}\n",
