@@ -187,4 +187,31 @@ TEST(ParserErrors, NoSyntaxErrorShowsACppName) {
   EXPECT_GE(checked, 15);
 }
 
+// Every prefix of texts full of the slips the hints look for (a file cut anywhere, a slip at the
+// very start or end) parses without throwing, and its error and hint lie inside the text: the
+// error on a token or just past the last one, the hint on the slip.
+TEST(ParserErrors, HintsStayInsideAnyPrefixOfTheText) {
+  const std::string texts[] = {
+      "system S {\n  machine m initial a {\n    state a { entry k = 1; -> b when x = 1; }\n  }\n"
+      "  x := a ** 2 && !b || c; /* c */ y = f(a; b);\n};\n",
+      "System S { \"unterminated\n = := ** ! & | ; entry",
+  };
+  int hints = 0;
+  for (const std::string& text : texts) {
+    for (std::size_t n = 0; n <= text.size(); ++n) {
+      const std::string prefix = text.substr(0, n);
+      ParseResult result;
+      EXPECT_NO_THROW(result = parse(prefix)) << prefix;
+      if (result.file) continue;
+      EXPECT_LE(result.error_offset, prefix.size()) << prefix;
+      if (result.hint.empty()) continue;
+      ++hints;
+      EXPECT_LT(result.hint_offset, prefix.size()) << prefix;
+      EXPECT_EQ(std::string(" \t\n").find(prefix[result.hint_offset]), std::string::npos)
+          << prefix;  // on the slip itself, never on a blank
+    }
+  }
+  EXPECT_GT(hints, 20);  // the prefixes do reach the slips
+}
+
 }  // namespace
