@@ -152,6 +152,26 @@ std::optional<std::pair<std::size_t, std::string>> slip_hint(const std::string& 
                                     : "";
     return std::pair{token, "'=' defines a signal; to compare, write '=='" + example};
   }
+  // Two operands in a row on one line: a type without its ':', a unit DND does not know, a
+  // product without its '*', a call without its parentheses.
+  const std::string_view next = word_starting_at(text, token);
+  if (message == "expected ';'" && !before.empty() && !next.empty() &&
+      text.find('\n', previous_end) >= token) {
+    const std::string operand(before);
+    if (next == "real" || next == "bool" || next == "int") {
+      return std::pair{token, "a type follows a ':': '" + operand + ": " + std::string(next) + "'"};
+    }
+    if (std::isdigit(static_cast<unsigned char>(before.front())) != 0) {
+      if (next == "sec" || next == "secs" || next == "seconds" || next == "msec" || next == "hz" ||
+          next == "Hertz") {
+        return std::pair{token, std::string("the units are s, ms and Hz: '0.5 s', '100 Hz'")};
+      }
+      return std::pair{
+          token, "a product is written with '*': '" + operand + " * " + std::string(next) + "'"};
+    }
+    return std::pair{token, std::string("two operands in a row: an operator ('*', '+', ...) or a "
+                                        "call's parentheses ('sin(x)') goes between them")};
+  }
   if (c == ';' && (message == "expected ')'" || message == "expected ']'")) {
     return std::pair{token, std::string("the items of a list are separated by ',', not ';'")};
   }

@@ -55,6 +55,16 @@ const Mistake kMistakes[] = {
      "system S(e: real = 0) {\n  fox f {\n    inputs e in [-1, 1] / 0.1;\n    error = e;\n  }\n"
      "  output y: real = f.y;\n}\n",
      "4:11: expected an expression", "4:11: a FOX unit's clause takes no '=': 'error x;'"},
+    {"implicit_product", "system S(a: real = 1) {\n  output y: real = 2 a;\n}\n",
+     "2:22: expected ';'", "2:22: a product is written with '*': '2 * a'"},
+    {"unknown_unit", "system S {\n  output y: real = 0.5 sec;\n}\n", "2:24: expected ';'",
+     "2:24: the units are s, ms and Hz: '0.5 s', '100 Hz'"},
+    {"call_without_parentheses", "system S {\n  output y: real = sin time;\n}\n",
+     "2:24: expected ';'",
+     "2:24: two operands in a row: an operator ('*', '+', ...) or a call's parentheses ('sin(x)') "
+     "goes between them"},
+    {"type_without_colon", "module M {\n  input u real;\n  output y: real = u;\n}\n",
+     "2:11: expected ';'", "2:11: a type follows a ':': 'u: real'"},
     {"semicolon_between_parameters",
      "module M(a: real = 1; b: real = 2) {\n  output y: real = a + b;\n}\n", "1:21: expected ')'",
      "1:21: the items of a list are separated by ',', not ';'"},
