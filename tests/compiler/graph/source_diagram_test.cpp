@@ -306,7 +306,9 @@ INSTANTIATE_TEST_SUITE_P(Examples, GraphGolden,
                                            "examples/cartpole/cartpole.dnd",
                                            "examples/hopper/hopper.dnd", "examples/biped/biped.dnd",
                                            "tests/compiler/graph/teaching.dnd"),
-                         [](const auto& param_info) { return fs::path(param_info.param).stem().string(); });
+                         [](const auto& param_info) {
+                           return fs::path(param_info.param).stem().string();
+                         });
 
 // Drawn by Graphviz, the hopper's whole diagram (every level) names every block of its source:
 // each instance, signal, port, machine, state and FOX unit.
