@@ -45,6 +45,10 @@ target_compile_options(dyson_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshado
                                                 -Wno-sign-conversion -Werror)
 # GCC 12 reports -Wrestrict wrongly on std::string concatenation at -O2/-O3 (GCC bug 105329).
 target_compile_options(dyson_warnings INTERFACE $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
+# GCC 12 at the Sanitize build's -O1 reports std::regex's own std::function members as maybe
+# uninitialized (inside libstdc++'s _State); the Release build keeps the warning as an error.
+target_compile_options(dyson_warnings INTERFACE
+                       $<$<AND:$<CXX_COMPILER_ID:GNU>,$<CONFIG:Sanitize>>:-Wno-maybe-uninitialized>)
 
 # The parts, in dependency order: the compiler checks plant bindings against dynamics models,
 # and `dyson view` serves the viewer's bundle.
