@@ -164,10 +164,14 @@ TEST(LlvmExpression, OperatorsAndFunctionsComputeWhatTheGeneratedCppComputes) {
   }
   cases.push_back({"atan2", fn(Function::atan2, {a, b}),
                    [](double x, double y, double) { return std::atan2(x, y); }});
+  // min and max are libm's fmin and fmax, called: which zero fmin(0, -0) gives is the library's
+  // choice, and g++ expands std::fmin inline differently at -O1 and -O3 (it did here).
+  static double (*volatile libm_fmin)(double, double) = &::fmin;
+  static double (*volatile libm_fmax)(double, double) = &::fmax;
   cases.push_back({"min", fn(Function::min, {a, b}),
-                   [](double x, double y, double) { return std::fmin(x, y); }});
+                   [](double x, double y, double) { return libm_fmin(x, y); }});
   cases.push_back({"max", fn(Function::max, {a, b}),
-                   [](double x, double y, double) { return std::fmax(x, y); }});
+                   [](double x, double y, double) { return libm_fmax(x, y); }});
   cases.push_back({"hypot", fn(Function::hypot, {a, b}),
                    [](double x, double y, double) { return std::hypot(x, y); }});
   cases.push_back({"powf", fn(Function::pow, {a, b}),
