@@ -53,8 +53,10 @@ enum class Output { cpp, graph };
 
 // Parses, checks, elaborates; prints diagnostics. Returns the generated C++ (or the DOT graph)
 // of the system, or "" for a file without one when `need_system` is false.
+// With `read`, also the files it read (the main file whatever happened), for `run --watch`.
 std::optional<std::string> compile(const CommonOptions& o, bool need_system,
-                                   Output kind = Output::cpp, bool report = true) {
+                                   Output kind = Output::cpp, bool report = true,
+                                   std::vector<fs::path>* read = nullptr) {
   Compilation c(compile_options(o));
   bool ok = c.load(o.file) && c.check();
   std::optional<std::string> cpp;
@@ -69,6 +71,10 @@ std::optional<std::string> compile(const CommonOptions& o, bool need_system,
     } else {
       cpp = std::string();
     }
+  }
+  if (read) {
+    *read = c.read_files();
+    read->emplace_back(o.file);
   }
   if (report) c.diagnostics().print(std::cerr);
   if (c.diagnostics().has_errors()) return std::nullopt;
@@ -295,25 +301,16 @@ int dyson_main(int argc, char** argv, std::string& activity) {
 // diagnostics, printed), and every file it read, to watch.
 dyson::cli::WatchedBuild watched_build(const CommonOptions& o) {
   dyson::cli::WatchedBuild out;
-  std::set<fs::path> sources{fs::weakly_canonical(o.file)};
+  std::vector<fs::path> read;
   try {
-    Compilation c(compile_options(o));
-    std::optional<std::string> cpp;
-    if (c.load(o.file) && c.check()) {
-      if (auto network = c.network()) cpp = c.emit(*network);
+    if (const auto cpp = compile(o, true, Output::cpp, true, &read)) {
+      out.simulator = build(*cpp, o.file).executable;
     }
-    for (const auto& f : c.files()) sources.insert(fs::weakly_canonical(f.source->path()));
-    for (const auto& m : c.program().modules) {
-      if (!m->plant) continue;
-      for (const auto& p : {m->plant->model_display_path, m->plant->terrain_display_path}) {
-        if (!p.empty()) sources.insert(fs::weakly_canonical(p));
-      }
-    }
-    c.diagnostics().print(std::cerr);
-    if (cpp && !c.diagnostics().has_errors()) out.simulator = build(*cpp, o.file).executable;
   } catch (const dyson::compiler::BuildError& e) {
     std::cerr << "dyson: error: " << e.what() << "\n";
   }
+  std::set<fs::path> sources;  // one entry per file, however its path was written
+  for (const auto& p : read) sources.insert(fs::weakly_canonical(p));
   out.sources.assign(sources.begin(), sources.end());
   return out;
 }

@@ -203,6 +203,18 @@ const ir::Module* Compilation::chosen_system() {
   return nullptr;
 }
 
+std::vector<fs::path> Compilation::read_files() const {
+  std::vector<fs::path> out;
+  for (const auto& f : files_) out.push_back(f.source->path());
+  for (const auto& m : program_.modules) {
+    if (!m->plant) continue;
+    for (const auto& p : {m->plant->model_display_path, m->plant->terrain_display_path}) {
+      if (!p.empty()) out.emplace_back(p);
+    }
+  }
+  return out;
+}
+
 std::optional<ir::Network> Compilation::network() {
   if (diagnostics_.has_errors()) return std::nullopt;
   const ir::Module* chosen = chosen_system();

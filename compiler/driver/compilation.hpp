@@ -56,6 +56,8 @@ class Compilation {
   const ir::Program& program() const { return program_; }
   // The syntax trees of every loaded file (the main file's first).
   const std::vector<passes::ParsedFile>& files() const { return files_; }
+  // Every file the compilation read: the DND files, and the plants' models and terrains.
+  std::vector<std::filesystem::path> read_files() const;
 
  private:
   struct PendingImport {

@@ -80,6 +80,13 @@ struct Diagram {
   std::vector<Edge> edges;
   std::vector<Cluster> clusters;
 
+  int add_node(NodeKind kind, std::string label, int cluster) {
+    Node n;
+    n.kind = kind;
+    n.label = std::move(label);
+    n.cluster = cluster;
+    return add(std::move(n));
+  }
   int add(Node node) {
     nodes.push_back(std::move(node));
     return static_cast<int>(nodes.size()) - 1;

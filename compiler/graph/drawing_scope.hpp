@@ -10,6 +10,7 @@
 
 #include <map>
 #include <string>
+#include <unordered_map>
 
 namespace dyson::compiler::graph {
 
@@ -76,7 +77,7 @@ class ExpressionBlocks {
  private:
   Endpoint operand(const ast::Operand& o);
   Endpoint chain(const ast::Expression& e);
-  Endpoint call(const ast::Call& c, const x3::position_tagged& where);
+  Endpoint call(const ast::Call& c);
   Endpoint constant(const x3::position_tagged& where);
   int block(NodeKind kind, std::string label);
   bool static_path(const ast::Path& path) const;
@@ -84,6 +85,7 @@ class ExpressionBlocks {
   Diagram& diagram_;
   const ir::Program& program_;
   DrawingScope& scope_;
+  mutable std::unordered_map<const ast::Expression*, bool> static_;  // is_static's answers
 };
 
 }  // namespace dyson::compiler::graph

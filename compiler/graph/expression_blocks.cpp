@@ -97,11 +97,7 @@ const ast::Operand* single(const ast::Expression& e) {
 }  // namespace
 
 int ExpressionBlocks::block(NodeKind kind, std::string label) {
-  Node n;
-  n.kind = kind;
-  n.label = std::move(label);
-  n.cluster = scope_.cluster;
-  return diagram_.add(std::move(n));
+  return diagram_.add_node(kind, std::move(label), scope_.cluster);
 }
 
 void ExpressionBlocks::wire(const Endpoint& from, int to, const std::string& to_port,
@@ -170,11 +166,12 @@ bool ExpressionBlocks::is_static(const ast::Operand& o) const {
 }
 
 bool ExpressionBlocks::is_static(const ast::Expression& e) const {
-  if (!is_static(e.first)) return false;
-  for (const auto& op : e.rest) {
-    if (!is_static(op.operand)) return false;
-  }
-  return true;
+  // Remembered: every level of a nested expression asks again about what lies below it.
+  if (const auto known = static_.find(&e); known != static_.end()) return known->second;
+  bool result = is_static(e.first);
+  for (std::size_t k = 0; result && k < e.rest.size(); ++k) result = is_static(e.rest[k].operand);
+  static_.emplace(&e, result);
+  return result;
 }
 
 Endpoint ExpressionBlocks::resolve(const ast::Path& path) {
@@ -229,7 +226,7 @@ Endpoint ExpressionBlocks::chain(const ast::Expression& e) {
   if (op == "+" || op == "-") {
     const int sum = block(NodeKind::sum, "\u03a3");
     each([&](const ast::Operand& o, const std::string& before) {
-      wire(is_static(o) ? constant(tagged(o)) : operand(o), sum, "", before == "-" ? "-" : "+");
+      wire(operand(o), sum, "", before == "-" ? "-" : "+");
     });
     return {sum, ""};
   }
@@ -258,25 +255,18 @@ Endpoint ExpressionBlocks::chain(const ast::Expression& e) {
     }
     const int product = block(NodeKind::product, "\u00d7");
     each([&](const ast::Operand& o, const std::string& before) {
-      wire(is_static(o) ? constant(tagged(o)) : operand(o), product, "",
-           before == "/"   ? "/"
-           : before == "%" ? "mod"
-                           : "\u00d7");
+      wire(operand(o), product, "", before == "/" ? "/" : before == "%" ? "mod" : "\u00d7");
     });
     return {product, ""};
   }
   if (op == "%") {
     const int mod = block(NodeKind::function, "mod");
-    each([&](const ast::Operand& o, const std::string&) {
-      wire(is_static(o) ? constant(tagged(o)) : operand(o), mod);
-    });
+    each([&](const ast::Operand& o, const std::string&) { wire(operand(o), mod); });
     return {mod, ""};
   }
   if (op == "and" || op == "or") {
     const int logic = block(NodeKind::logic, op);
-    each([&](const ast::Operand& o, const std::string&) {
-      wire(is_static(o) ? constant(tagged(o)) : operand(o), logic);
-    });
+    each([&](const ast::Operand& o, const std::string&) { wire(operand(o), logic); });
     return {logic, ""};
   }
   if (op == "^") {
@@ -295,7 +285,7 @@ Endpoint ExpressionBlocks::chain(const ast::Expression& e) {
     const int power = block(NodeKind::function, "^");
     int k = 0;
     each([&](const ast::Operand& o, const std::string&) {
-      wire(is_static(o) ? constant(tagged(o)) : operand(o), power, "", k++ == 0 ? "base" : "exp");
+      wire(operand(o), power, "", k++ == 0 ? "base" : "exp");
     });
     return {power, ""};
   }
@@ -332,9 +322,7 @@ Endpoint ExpressionBlocks::operand(const ast::Operand& o) {
       const Endpoint found = self.resolve(index.target);
       return found.valid() ? found : self.constant(index);
     }
-    Endpoint operator()(const x3::forward_ast<ast::Call>& c) const {
-      return self.call(c.get(), c.get());
-    }
+    Endpoint operator()(const x3::forward_ast<ast::Call>& c) const { return self.call(c.get()); }
     Endpoint operator()(const x3::forward_ast<ast::Unary>& u_ast) const {
       const ast::Unary& u = u_ast.get();
       if (u.op == "+") return self.operand(u.operand);
@@ -364,7 +352,7 @@ Endpoint ExpressionBlocks::operand(const ast::Operand& o) {
 }
 
 // A call: a block with its constant arguments in its text and an edge per varying one.
-Endpoint ExpressionBlocks::call(const ast::Call& c, const x3::position_tagged& where) {
+Endpoint ExpressionBlocks::call(const ast::Call& c) {
   const std::string& name = c.function.name;
   const BlockArguments* signature = find_block(name);
   std::string label = name == "integrate" ? std::string("\u222b") : name;
@@ -427,7 +415,6 @@ Endpoint ExpressionBlocks::call(const ast::Call& c, const x3::position_tagged& w
     connect(*v.value, b, "", v.role == "input" ? "" : v.role,
             control ? EdgeKind::control : EdgeKind::signal);
   }
-  (void)where;
   return {b, ""};
 }
 

@@ -68,11 +68,7 @@ class SourceDrawing {
 
  private:
   int add_node(NodeKind kind, std::string label, int cluster) {
-    Node n;
-    n.kind = kind;
-    n.label = std::move(label);
-    n.cluster = cluster;
-    return diagram_.add(std::move(n));
+    return diagram_.add_node(kind, std::move(label), cluster);
   }
 
   // --- the first pass: a node for every name ---------------------------------------------

@@ -25,7 +25,7 @@ class LlvmExpression {
 
   // Emits `e` at the builder's insertion point: an i1 if e is bool, else a double. Without
   // recursion (a chain of a million terms is a tree a million deep); a subtree shared by two
-  // parents is emitted once.
+  // parents, or by two calls, is emitted once, so one LlvmExpression serves one function.
   llvm::Value* emit(const ir::Expr& e);
   // `v` as a double (a bool as 0 or 1).
   llvm::Value* as_double(llvm::Value* v);
