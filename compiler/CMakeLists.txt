@@ -136,18 +136,22 @@ target_link_libraries(dyson_sweep PUBLIC dyson_compiler dyson_runtime
                                   PRIVATE MPI::MPI_CXX fmt::fmt nlohmann_json::nlohmann_json
                                           dyson_warnings)
 
-# The in-process JIT (issue 17, being built): LLVM 14's ORC LLJIT (Debian: llvm-14-dev), linked
+# The in-process JIT (issue 17): LLVM 14's ORC LLJIT (Debian: llvm-14-dev), linked
 # as Debian's one shared libLLVM; only jit/ sees LLVM's headers, as system headers.
 find_package(LLVM 14 REQUIRED CONFIG)
 add_library(dyson_jit STATIC
   jit/jit_engine.cpp
-  jit/llvm_expression.cpp)
+  jit/jit_network.cpp
+  jit/kernel_abi.cpp
+  jit/llvm_expression.cpp
+  jit/network_kernels.cpp
+  jit/network_layout.cpp)
 target_include_directories(dyson_jit PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(dyson_jit SYSTEM PUBLIC ${LLVM_INCLUDE_DIRS})
 target_compile_definitions(dyson_jit PRIVATE ${LLVM_DEFINITIONS})
-target_link_libraries(dyson_jit PUBLIC dyson_runtime LLVM PRIVATE dyson_warnings)
+target_link_libraries(dyson_jit PUBLIC dyson_compiler dyson_runtime LLVM PRIVATE dyson_warnings)
 
-add_executable(dyson cli/main.cpp cli/dynamics_command.cpp cli/sweep_command.cpp
+add_executable(dyson cli/main.cpp cli/dynamics_command.cpp cli/jit_run.cpp cli/sweep_command.cpp
                      cli/view_command.cpp cli/watch_command.cpp)
-target_link_libraries(dyson PRIVATE dyson_compiler dyson_sweep dyson_view CLI11::CLI11
+target_link_libraries(dyson PRIVATE dyson_compiler dyson_jit dyson_sweep dyson_view CLI11::CLI11
                                     nlohmann_json::nlohmann_json fmt::fmt dyson_warnings)

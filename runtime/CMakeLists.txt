@@ -27,6 +27,7 @@ add_library(dyson_runtime SHARED
   simulation/parameter_overrides.cpp
   simulation/run_command.cpp
   simulation/run_options.cpp
+  simulation/exit_status.cpp
   simulation/simulator.cpp
   simulation/time_events.cpp
   simulation/stop_request.cpp

@@ -21,4 +21,8 @@ double dyson_deg(double x) {
 double dyson_rad(double x) {
   return dyson::runtime::rad(x);
 }
+void dyson_floating_base_state(double x, double y, double z, double roll, double pitch, double yaw,
+                               double vx, double vy, double vz, double* q, double* v) {
+  dyson::runtime::floating_base_state(x, y, z, roll, pitch, yaw, vx, vy, vz, q, v);
+}
 }

@@ -10,4 +10,6 @@ double dyson_clamp(double x, double lo, double hi);
 double dyson_wrap(double x);
 double dyson_deg(double x);
 double dyson_rad(double x);
+void dyson_floating_base_state(double x, double y, double z, double roll, double pitch, double yaw,
+                                double vx, double vy, double vz, double* q, double* v);
 }

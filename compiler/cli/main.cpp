@@ -1,6 +1,7 @@
 // `dyson`: the command-line tool. check, emit, build, run, graph and sweep a DND file; dynamics,
 // view and movie.
 #include "compiler/cli/dynamics_command.hpp"
+#include "compiler/cli/jit_run.hpp"
 #include "compiler/cli/sweep_command.hpp"
 #include "compiler/cli/view_command.hpp"
 #include "compiler/cli/watch_command.hpp"
@@ -166,6 +167,19 @@ dyson::compiler::SimulatorBuild build(const std::string& cpp, const std::string&
   return result;
 }
 
+// `dyson run` without --aot: the system compiled by the JIT and run in this process; nullopt if
+// the JIT refused it (reported), to be built ahead of time instead.
+std::optional<int> run_in_process(const CommonOptions& o,
+                                  const dyson::runtime::simulation::RunOptions& options) {
+  Compilation c(compile_options(o));
+  std::optional<dyson::compiler::ir::Network> network;
+  if (c.load(o.file) && c.check()) network = c.network();
+  c.diagnostics().print(std::cerr);
+  if (c.diagnostics().has_errors() || !network) return 1;
+  std::cout.flush();
+  return dyson::cli::run_jit(*network, options, std::cerr);
+}
+
 }  // namespace
 
 namespace {
@@ -209,6 +223,10 @@ int dyson_main(int argc, char** argv, std::string& activity) {
   auto* run = app.add_subcommand("run", "build (or reuse) a DND system's simulator and run it");
   add_common(*run, common);
   dyson::runtime::simulation::add_run_options(*run, run_options);
+  bool aot = false;
+  run->add_flag("--aot", aot,
+                "build a simulator executable with the C++ compiler (cached) and run it, "
+                "instead of compiling in process with LLVM");
   bool watch = false;
   run->add_flag("--watch", watch,
                 "run again whenever the DND file, an import or the plant's model is saved "
@@ -257,6 +275,10 @@ int dyson_main(int argc, char** argv, std::string& activity) {
       return dyson::cli::run_watching([&] { return watched_build(common); },
                                       dyson::runtime::simulation::to_arguments(run_options),
                                       std::cerr);
+    }
+    if (run->parsed() && !aot) {
+      dyson::runtime::simulation::validate(run_options);
+      if (const auto status = run_in_process(common, run_options)) return *status;
     }
     auto cpp = compile(common, true);
     if (!cpp) return 1;

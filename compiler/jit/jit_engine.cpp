@@ -87,6 +87,16 @@ void JitEngine::add(std::unique_ptr<llvm::Module> module,
   }
 }
 
+void JitEngine::define(const std::string& name, void* address) {
+  llvm::orc::SymbolMap symbols;
+  symbols[state_->jit->mangleAndIntern(name)] = llvm::JITEvaluatedSymbol(
+      llvm::pointerToJITTargetAddress(address),
+      llvm::JITSymbolFlags::Exported | llvm::JITSymbolFlags::Callable);
+  if (auto error = state_->jit->getMainJITDylib().define(llvm::orc::absoluteSymbols(symbols))) {
+    throw JitError("JIT: defining '" + name + "': " + message(std::move(error)));
+  }
+}
+
 void* JitEngine::lookup(const std::string& name) {
   const auto symbol = take(state_->jit->lookup(name), ("looking up '" + name + "'").c_str());
   return reinterpret_cast<void*>(symbol.getAddress());

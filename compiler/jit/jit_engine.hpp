@@ -33,6 +33,9 @@ class JitEngine {
   // Verifies `module`, optimises it (LLVM's -O2 pipeline: no fast-math, so no contraction of
   // a * b + c into an FMA) and adds it; its functions are compiled at their first lookup.
   void add(std::unique_ptr<llvm::Module> module, std::unique_ptr<llvm::LLVMContext> context);
+  // Makes `name` resolve to `address` in modules added later (a callback that the process
+  // does not export).
+  void define(const std::string& name, void* address);
   // The address of a function of an added module; throws JitError if there is none.
   void* lookup(const std::string& name);
 

@@ -2,6 +2,8 @@
 
 #include "compiler/diagnostics.hpp"
 
+#include <llvm/IR/Intrinsics.h>
+
 namespace dyson::compiler::jit {
 
 namespace {
@@ -52,6 +54,22 @@ llvm::Value* LlvmExpression::as_double(llvm::Value* v) {
   return v;
 }
 
+llvm::Value* LlvmExpression::function(Function f, const std::vector<llvm::Value*>& arguments) {
+  // Exact operations (correctly rounded or exact by IEEE 754, whoever computes them) as LLVM's
+  // intrinsics, which become instructions: the C++ compilers inline them too.
+  llvm::Intrinsic::ID exact = llvm::Intrinsic::not_intrinsic;
+  switch (f) {
+    case Function::sqrt: exact = llvm::Intrinsic::sqrt; break;
+    case Function::abs: exact = llvm::Intrinsic::fabs; break;
+    case Function::floor: exact = llvm::Intrinsic::floor; break;
+    case Function::ceil: exact = llvm::Intrinsic::ceil; break;
+    case Function::to_int: exact = llvm::Intrinsic::trunc; break;
+    case Function::pow: return power(as_double(arguments.at(0)), as_double(arguments.at(1)));
+    default: return call(function_symbol(f), arguments);
+  }
+  return builder_.CreateUnaryIntrinsic(exact, as_double(arguments.at(0)));
+}
+
 llvm::Value* LlvmExpression::call(const char* name, const std::vector<llvm::Value*>& arguments) {
   std::vector<llvm::Type*> types(arguments.size(), builder_.getDoubleTy());
   auto* type = llvm::FunctionType::get(builder_.getDoubleTy(), types, false);
@@ -63,6 +81,21 @@ llvm::Value* LlvmExpression::call(const char* name, const std::vector<llvm::Valu
   // zero of either sign differs from libm's fmin(0, -0) (tests/compiler/jit).
   result->addFnAttr(llvm::Attribute::NoBuiltin);
   return result;
+}
+
+llvm::Value* LlvmExpression::power(llvm::Value* a, llvm::Value* b) {
+  // As GCC and Clang fold std::pow without -ffast-math: a constant exponent of 2, -1, 1 or 0 is
+  // a * a, 1 / a, a or 1 (exact where pow is correctly rounded, and the AOT path computes
+  // these), any other exponent the library's pow.
+  if (const auto* exponent = llvm::dyn_cast<llvm::ConstantFP>(b)) {
+    const llvm::APFloat& e = exponent->getValueAPF();
+    const auto is = [&](double v) { return e.compare(llvm::APFloat(v)) == llvm::APFloat::cmpEqual; };
+    if (is(2.0)) return builder_.CreateFMul(a, a);
+    if (is(-1.0)) return builder_.CreateFDiv(llvm::ConstantFP::get(builder_.getDoubleTy(), 1.0), a);
+    if (is(1.0)) return a;
+    if (is(0.0)) return llvm::ConstantFP::get(builder_.getDoubleTy(), 1.0);
+  }
+  return call("pow", {a, b});
 }
 
 llvm::Value* LlvmExpression::binary(Op op, llvm::Value* a, llvm::Value* b) {
@@ -100,7 +133,7 @@ llvm::Value* LlvmExpression::binary(Op op, llvm::Value* a, llvm::Value* b) {
     case Op::multiply: return builder_.CreateFMul(a, b);
     case Op::divide: return builder_.CreateFDiv(a, b);
     case Op::modulo: return call("fmod", {a, b});
-    case Op::power: return call("pow", {a, b});
+    case Op::power: return power(a, b);
     default: throw InternalError("JIT: an operator without code");
   }
 }
@@ -114,7 +147,10 @@ llvm::Value* LlvmExpression::node(const ir::Expr& e, const std::vector<llvm::Val
     case ir::ExprKind::unary:
       if (e.op == Op::logical_not) return builder_.CreateNot(operands[0]);
       return builder_.CreateFNeg(as_double(operands[0]));
-    case ir::ExprKind::binary: return binary(e.op, operands[0], operands[1]);
+    case ir::ExprKind::binary: {
+      llvm::Value* value = binary(e.op, operands[0], operands[1]);
+      return comparison_ && ir::is_comparison(e.op) ? comparison_(e, value) : value;
+    }
     case ir::ExprKind::select: {
       llvm::Value* a = operands[1];
       llvm::Value* b = operands[2];
@@ -124,7 +160,7 @@ llvm::Value* LlvmExpression::node(const ir::Expr& e, const std::vector<llvm::Val
       }
       return builder_.CreateSelect(operands[0], a, b);
     }
-    case ir::ExprKind::call: return call(function_symbol(e.function), operands);
+    case ir::ExprKind::call: return function(e.function, operands);
   }
   throw InternalError("JIT: an expression kind without code");
 }

@@ -19,9 +19,16 @@ class LlvmExpression {
  public:
   // The value of a reference node: an i1 if its type is bool, else a double.
   using RefValue = std::function<llvm::Value*(const ir::Expr& ref)>;
+  // The value of a comparison node given its computed i1: where it is a zero crossing, the
+  // value forced at an event (runtime/dnd_math.hpp's crossing()); null: as computed.
+  using ComparisonValue = std::function<llvm::Value*(const ir::Expr& comparison, llvm::Value*)>;
 
-  LlvmExpression(llvm::IRBuilder<>& builder, llvm::Module& module, RefValue ref)
-      : builder_(builder), module_(module), ref_(std::move(ref)) {}
+  LlvmExpression(llvm::IRBuilder<>& builder, llvm::Module& module, RefValue ref,
+                 ComparisonValue comparison = nullptr)
+      : builder_(builder),
+        module_(module),
+        ref_(std::move(ref)),
+        comparison_(std::move(comparison)) {}
 
   // Emits `e` at the builder's insertion point: an i1 if e is bool, else a double. Without
   // recursion (a chain of a million terms is a tree a million deep); a subtree shared by two
@@ -33,11 +40,14 @@ class LlvmExpression {
  private:
   llvm::Value* node(const ir::Expr& e, const std::vector<llvm::Value*>& operands);
   llvm::Value* binary(ir::Op op, llvm::Value* a, llvm::Value* b);
+  llvm::Value* function(ir::Function f, const std::vector<llvm::Value*>& arguments);
+  llvm::Value* power(llvm::Value* a, llvm::Value* b);
   llvm::Value* call(const char* name, const std::vector<llvm::Value*>& arguments);
 
   llvm::IRBuilder<>& builder_;
   llvm::Module& module_;
   RefValue ref_;
+  ComparisonValue comparison_;
   std::unordered_map<const ir::Expr*, llvm::Value*> done_;
 };
 

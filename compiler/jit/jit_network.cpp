@@ -1,0 +1,299 @@
+#include "compiler/jit/jit_network.hpp"
+
+#include "compiler/jit/jit_engine.hpp"
+#include "compiler/jit/kernel_abi.hpp"
+#include "compiler/jit/network_kernels.hpp"
+#include "compiler/jit/network_layout.hpp"
+#include "runtime/fox/unit.hpp"
+#include "runtime/run_error.hpp"
+
+#include <cmath>
+#include <deque>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace dyson::compiler::jit {
+
+namespace {
+
+using runtime::PlantIO;
+
+// What reset() needs to build a FOX unit as the generated code does (cpp_emitter's
+// fox_construction): its settings' names in the order fox_settings writes their values.
+struct FoxDescription {
+  std::string name;
+  std::size_t num_inputs = 0;
+  std::vector<std::string> keys;
+  double period = 0;  // > 0: under a module sample rate
+  bool hold = false;
+};
+
+// static_cast<T>(value) where the generated code writes it, refused where it would be undefined.
+template <typename T>
+T whole_setting(const std::string& unit, const std::string& key, double value) {
+  if (!(value >= static_cast<double>(std::numeric_limits<T>::min()) &&
+        value < static_cast<double>(std::numeric_limits<T>::max()))) {
+    throw runtime::RunError("FOX unit '" + unit + "': setting " + key + " = " +
+                            std::to_string(value) + " is out of range");
+  }
+  return static_cast<T>(value);
+}
+
+class JitNetwork final : public runtime::Network {
+ public:
+  explicit JitNetwork(const ir::Network& network)
+      : name_(network.name),
+        layout_(network),
+        reals_(std::make_unique<double[]>(static_cast<std::size_t>(layout_.num_reals))),
+        bools_(std::make_unique<bool[]>(static_cast<std::size_t>(layout_.num_bools))),
+        crossing_(network.crossings.size(), 0) {
+    describe(network);
+    auto context = std::make_unique<llvm::LLVMContext>();
+    auto module = network_kernels(network, layout_, *context);
+    std::size_t count = 0;
+    const Callback* callbacks = kernel_callbacks(count);
+    for (std::size_t k = 0; k < count; ++k) engine_.define(callbacks[k].name, callbacks[k].address);
+    engine_.add(std::move(module), std::move(context));
+    bind_ = engine_.function<Kernel>(kernel::bind);
+    initial_state_ = engine_.function<Kernel>(kernel::initial_state);
+    initial_plant_state_ = engine_.function<Kernel>(kernel::initial_plant_state);
+    evaluate_ = engine_.function<Kernel>(kernel::evaluate);
+    derivatives_ = engine_.function<Kernel>(kernel::derivatives);
+    zero_crossings_ = engine_.function<Kernel>(kernel::zero_crossings);
+    time_rates_ = engine_.function<Kernel>(kernel::time_rates);
+    fox_settings_ = engine_.function<Kernel>(kernel::fox_settings);
+    reset_ = engine_.function<Kernel>(kernel::reset);
+    update_ = engine_.function<Kernel>(kernel::update);
+  }
+
+  const char* name() const override { return name_.c_str(); }
+
+  void bind_parameters(runtime::ParameterSource& source) override {
+    KernelContext context;
+    context.source = &source;
+    context.parameters = bindings_.data();
+    run(bind_, 0, nullptr, {}, nullptr, context);
+  }
+
+  std::size_t num_states() const override { return state_names_.size(); }
+  void initial_state(double* x) const override {
+    KernelContext context;
+    run(initial_state_, 0, x, {}, nullptr, context);
+  }
+  std::span<const char* const> state_names() const override { return state_names_; }
+
+  const runtime::PlantDescription* plant() const override { return has_plant_ ? &plant_ : nullptr; }
+  void initial_plant_state(double* q, double* v) const override {
+    PlantIO io;
+    io.q = q;
+    io.v = v;
+    KernelContext context;
+    run(initial_plant_state_, 0, nullptr, io, nullptr, context);
+  }
+
+  void evaluate(double t, const double* x, PlantIO& io) override {
+    last_t_ = t;
+    last_x_ = x;
+    last_io_ = io;
+    KernelContext context;
+    run(evaluate_, t, const_cast<double*>(x), io, nullptr, context);
+  }
+  void derivatives(double* dxdt) const override {
+    KernelContext context;
+    run(derivatives_, last_t_, const_cast<double*>(last_x_), last_io_, dxdt, context);
+  }
+
+  void reset() override {
+    if (!has_discrete_time_) return;
+    build_fox_units();
+    KernelContext context;
+    run(reset_, 0, nullptr, {}, nullptr, context);
+  }
+  void set_control_period(double dt) override { control_period_ = dt; }
+  bool update(double t, double* x, bool periodic) override {
+    if (!has_discrete_time_) return false;
+    bools_[static_cast<std::size_t>(layout_.periodic)] = periodic;
+    KernelContext context;
+    context.units = unit_pointers_.data();
+    return run(update_, t, x, {}, nullptr, context) != 0;
+  }
+
+  std::span<const runtime::SignalInfo> signals() const override { return signals_; }
+
+  std::size_t num_zero_crossings() const override { return crossing_.size(); }
+  void zero_crossings(double* g) const override {
+    KernelContext context;
+    run(zero_crossings_, last_t_, const_cast<double*>(last_x_), last_io_, g, context);
+  }
+  void set_crossing_directions(const int* directions) override {
+    for (std::size_t k = 0; k < crossing_.size(); ++k) {
+      crossing_[k] = directions != nullptr ? rising_[k] * directions[k] : 0;
+    }
+  }
+  std::size_t num_time_events() const override { return num_time_events_; }
+  void crossing_time_rates(double* rates) const override {
+    if (num_time_events_ == 0) return;
+    KernelContext context;
+    run(time_rates_, last_t_, const_cast<double*>(last_x_), last_io_, rates, context);
+  }
+
+  std::span<runtime::Learner* const> learners() override { return learners_; }
+
+ private:
+  // Calls a kernel on this network's arrays; rethrows what a callback caught.
+  std::int32_t run(Kernel* kernel, double t, double* x, const PlantIO& io, double* out,
+                   KernelContext& context) const {
+    const std::int32_t result =
+        kernel(reals_.get(), bools_.get(), crossing_.data(), t, x, io.q, io.v, io.tau,
+               io.measurements, out, &context);
+    if (context.error) std::rethrow_exception(context.error);
+    return result;
+  }
+
+  // The names, tables and descriptions the runtime reads, copied out of the IR.
+  void describe(const ir::Network& network) {
+    for (const auto& p : network.parameters) {
+      texts_.push_back(p.name);
+      bindings_.push_back({texts_.back().c_str(), p.type == ir::Type::integer});
+    }
+    for (const auto& s : network.states) state_names_.push_back(text(s.name));
+    for (std::size_t i = 0; i < network.signals.size(); ++i) {
+      const auto& sig = network.signals[i];
+      const Slot& slot = layout_.signals[i];
+      const void* address = slot.boolean
+                                ? static_cast<const void*>(&bools_[static_cast<std::size_t>(slot.index)])
+                                : static_cast<const void*>(&reals_[static_cast<std::size_t>(slot.index)]);
+      signals_.push_back({text(sig.name),
+                          slot.boolean ? runtime::SignalType::boolean : runtime::SignalType::real,
+                          address, text(sig.location.line_string())});
+    }
+    for (const auto& c : network.crossings) {
+      const ir::Op op = c.comparison->op;
+      rising_.push_back(op == ir::Op::greater || op == ir::Op::greater_equal ? 1 : -1);
+      if (c.time_rate) ++num_time_events_;
+    }
+    has_discrete_time_ = !network.discrete_states.empty() || !layout_.reset_states.empty();
+    for (const auto& s : network.states) has_discrete_time_ = has_discrete_time_ || s.lower || s.upper;
+    for (const auto& f : network.foxes) {
+      FoxDescription d{f.name, f.inputs.size(), {}, f.period, f.hold != nullptr};
+      for (const auto& setting : f.settings) d.keys.push_back(setting.first);
+      foxes_.push_back(std::move(d));
+    }
+    units_.resize(foxes_.size());
+    unit_pointers_.resize(foxes_.size(), nullptr);
+    learners_.resize(foxes_.size(), nullptr);
+    if (network.plant) describe_plant(*network.plant);
+  }
+
+  void describe_plant(const ir::Plant& p) {
+    has_plant_ = true;
+    for (const auto& m : p.measurements) measurements_.push_back({text(m.target), text(m.quantity)});
+    plant_ = {text(p.name),
+              text(p.model_display_path),
+              text(p.model_text),
+              static_cast<std::size_t>(p.num_positions),
+              static_cast<std::size_t>(p.num_velocities),
+              measurements_.empty() ? nullptr : measurements_.data(),
+              measurements_.size(),
+              p.terrain_text.empty() ? nullptr : text(p.terrain_display_path),
+              p.terrain_text.empty() ? nullptr : text(p.terrain_text)};
+  }
+
+  // A copy that lives as long as the network (a deque does not move its elements).
+  const char* text(const std::string& s) {
+    texts_.push_back(s);
+    return texts_.back().c_str();
+  }
+
+  // At the first reset, as the generated reset() does: the control period is known then.
+  void build_fox_units() {
+    if (foxes_.empty() || units_.front()) return;
+    std::size_t total = 0;
+    for (const auto& f : foxes_) total += 3 * f.num_inputs + f.keys.size();
+    std::vector<double> values(total);
+    KernelContext context;
+    run(fox_settings_, 0, nullptr, {}, values.data(), context);
+    std::size_t next = 0;
+    for (std::size_t i = 0; i < foxes_.size(); ++i) {
+      const FoxDescription& f = foxes_[i];
+      runtime::fox::FoxConfig config;
+      for (std::size_t k = 0; k < f.num_inputs; ++k) {
+        const double min = values[next++], max = values[next++];
+        config.inputs.push_back({min, max, whole_setting<int>(f.name, "resolution", values[next++])});
+      }
+      config.dt = f.period > 0 ? f.period : control_period_;
+      for (const auto& key : f.keys) {
+        const double v = values[next++];
+        if (key == "n_a") config.num_association_units = whole_setting<int>(f.name, key, v);
+        if (key == "weights") config.num_weights = whole_setting<std::size_t>(f.name, key, v);
+        if (key == "t_max") config.time_constant = v;
+        if (key == "tau") {
+          config.profile = runtime::fox::EligibilityProfile::first_order;
+          config.time_constant = v;
+        }
+        if (key == "alpha1") config.alpha1 = v;
+        if (key == "alpha2") config.alpha2 = v;
+        if (key == "beta") config.beta = v;
+        if (key == "min") config.output_min = v;
+        if (key == "max") config.output_max = v;
+        if (key == "seed") config.seed = whole_setting<std::uint64_t>(f.name, key, v);
+        if (key == "gate_error" && v != 0) config.gating = runtime::fox::FoxGating::error;
+        if (key == "gate_edge" && v != 0) {
+          config.gate_trigger = runtime::fox::FoxGateTrigger::rising_edge;
+        }
+      }
+      config.sample_and_hold = f.hold;
+      units_[i] = runtime::fox::make_fox_unit(f.name, std::move(config));
+      unit_pointers_[i] = units_[i].get();
+      learners_[i] = units_[i].get();
+    }
+  }
+
+  std::string name_;
+  NetworkLayout layout_;
+  std::unique_ptr<double[]> reals_;
+  std::unique_ptr<bool[]> bools_;
+  std::vector<std::int32_t> crossing_;  // forced comparison values (0: as computed)
+  std::vector<int> rising_;             // per crossing: +1 for > and >=, -1 for < and <=
+  std::size_t num_time_events_ = 0;
+  bool has_discrete_time_ = false;
+
+  std::deque<std::string> texts_;  // every name the tables below point into
+  std::vector<ParameterBinding> bindings_;
+  std::vector<const char*> state_names_;
+  std::vector<runtime::SignalInfo> signals_;
+  bool has_plant_ = false;
+  std::vector<runtime::plant::MeasurementRequest> measurements_;
+  runtime::PlantDescription plant_{};
+
+  std::vector<FoxDescription> foxes_;
+  std::vector<std::unique_ptr<runtime::fox::FoxUnit>> units_;
+  std::vector<runtime::fox::FoxUnit*> unit_pointers_;
+  std::vector<runtime::Learner*> learners_;
+  double control_period_ = 0;
+
+  double last_t_ = 0;
+  const double* last_x_ = nullptr;
+  PlantIO last_io_;
+
+  JitEngine engine_;
+  Kernel* bind_ = nullptr;
+  Kernel* initial_state_ = nullptr;
+  Kernel* initial_plant_state_ = nullptr;
+  Kernel* evaluate_ = nullptr;
+  Kernel* derivatives_ = nullptr;
+  Kernel* zero_crossings_ = nullptr;
+  Kernel* time_rates_ = nullptr;
+  Kernel* fox_settings_ = nullptr;
+  Kernel* reset_ = nullptr;
+  Kernel* update_ = nullptr;
+};
+
+}  // namespace
+
+std::unique_ptr<runtime::Network> make_jit_network(const ir::Network& network) {
+  return std::make_unique<JitNetwork>(network);
+}
+
+}  // namespace dyson::compiler::jit
