@@ -21,6 +21,9 @@ add_custom_command(
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
   COMMENT "dyson emit bench/step_controller.dnd")
 target_sources(generated_step_bench PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/step_controller_generated.cpp)
+# ... and compiles the same file in process with the JIT.
+target_link_libraries(generated_step_bench PRIVATE dyson_jit)
+target_compile_definitions(generated_step_bench PRIVATE DYSON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # Compiled as `dyson build` compiles generated code.
 set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/step_controller_generated.cpp PROPERTIES
   COMPILE_OPTIONS "${DYSON_GENERATED_CODE_FLAGS}")

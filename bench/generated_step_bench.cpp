@@ -11,6 +11,8 @@
 // `evaluate()` and copied out by `derivatives()`, only `total` exposed as a signal.
 // BM_HandWrittenTwin is the same arithmetic with no seam at all (one inlined, fused loop over a
 // fixed-size array): BM_GeneratedNetwork / BM_HandWrittenTwin shows what the seam itself costs.
+#include "compiler/driver/compilation.hpp"
+#include "compiler/jit/jit_network.hpp"
 #include "runtime/network.hpp"
 
 #include <benchmark/benchmark.h>
@@ -18,8 +20,10 @@
 #include <cmath>
 #include <memory>
 #include <numbers>
+#include <optional>
 #include <span>
 #include <stdexcept>
+#include <string>
 #include <string_view>
 #include <utility>
 #include <vector>
@@ -156,20 +160,40 @@ BENCHMARK(BM_HandWrittenTwin);
 BENCHMARK_CAPTURE(BM_Stepped, HandWrittenNetwork, make_twin_network)->Name("BM_HandWrittenNetwork");
 BENCHMARK_CAPTURE(BM_Stepped, GeneratedNetwork, dyson_make_network)->Name("BM_GeneratedNetwork");
 
+// The same DND file compiled in process by the JIT (issue 17): BM_JitNetwork / BM_GeneratedNetwork
+// is the goal's figure (at most 1.1).
+std::unique_ptr<dyson::runtime::Network> make_jit_network() {
+  dyson::compiler::CompileOptions options;
+  options.library_path = dyson::compiler::default_library_path();
+  dyson::compiler::Compilation c(options);
+  const std::string file = std::string(DYSON_SOURCE_DIR) + "/bench/step_controller.dnd";
+  std::optional<dyson::compiler::ir::Network> network;
+  if (c.load(file) && c.check()) network = c.network();
+  if (!network) throw std::runtime_error("bench/step_controller.dnd does not compile");
+  return dyson::compiler::jit::make_jit_network(*network);
+}
+BENCHMARK_CAPTURE(BM_Stepped, JitNetwork, make_jit_network)->Name("BM_JitNetwork");
+
 // All three compute the same: the sum of the joint positions after 2,000 steps agrees.
 void BM_SameResult(benchmark::State& state) {
   for (auto _ : state) {
     Twin twin;
     Stepped twin_network(make_twin_network());
     Stepped generated(dyson_make_network());
+    Stepped jit(make_jit_network());
     double before_last = 0;
     for (int k = 0; k < 2000; ++k) {
       before_last = twin.total();
       twin.step(k * kDt);
       twin_network.step(k * kDt);
       generated.step(k * kDt);
+      jit.step(k * kDt);
     }
     const double difference = std::fabs(generated.total_before_last_step() - before_last);
+    // The JIT computes the generated C++'s very bits.
+    if (jit.total_before_last_step() != generated.total_before_last_step()) {
+      state.SkipWithError("the JIT and the generated C++ disagree");
+    }
     const double twin_difference = std::fabs(twin_network.total_before_last_step() - before_last);
     if (difference > 1e-9 * (1 + std::fabs(before_last)) ||
         twin_difference > 1e-9 * (1 + std::fabs(before_last))) {

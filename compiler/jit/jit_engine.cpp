@@ -26,8 +26,8 @@ std::string message(llvm::Error error) {
 }
 
 template <typename T>
-T take(llvm::Expected<T> value, const char* doing) {
-  if (!value) throw JitError(std::string("JIT: ") + doing + ": " + message(value.takeError()));
+T take(llvm::Expected<T> value, const std::string& doing) {
+  if (!value) throw JitError("JIT: " + doing + ": " + message(value.takeError()));
   return std::move(*value);
 }
 
@@ -39,19 +39,53 @@ void initialise_llvm() {
   });
 }
 
+// LLVM's default pipeline at `level`, with the target's cost model.
+llvm::Error optimise(llvm::Module& module, llvm::orc::JITTargetMachineBuilder machine,
+                     llvm::OptimizationLevel level) {
+  auto target = machine.createTargetMachine();
+  if (!target) return target.takeError();
+  llvm::LoopAnalysisManager loops;
+  llvm::FunctionAnalysisManager functions;
+  llvm::CGSCCAnalysisManager cgscc;
+  llvm::ModuleAnalysisManager modules;
+  llvm::PassBuilder builder(target->get());
+  builder.registerModuleAnalyses(modules);
+  builder.registerCGSCCAnalyses(cgscc);
+  builder.registerFunctionAnalyses(functions);
+  builder.registerLoopAnalyses(loops);
+  builder.crossRegisterProxies(loops, functions, cgscc, modules);
+  builder.buildPerModuleDefaultPipeline(level).run(module, modules);
+  return llvm::Error::success();
+}
+
 }  // namespace
 
 struct JitEngine::State {
   std::unique_ptr<llvm::orc::LLJIT> jit;
-  std::unique_ptr<llvm::TargetMachine> target;  // for the optimiser's cost model
 };
 
-JitEngine::JitEngine() : state_(std::make_unique<State>()) {
+JitEngine::JitEngine(const JitSettings& settings) : state_(std::make_unique<State>()) {
   initialise_llvm();
   auto machine = take(llvm::orc::JITTargetMachineBuilder::detectHost(), "detecting the host");
-  state_->target = take(machine.createTargetMachine(), "creating the target machine");
-  state_->jit = take(llvm::orc::LLJITBuilder().setJITTargetMachineBuilder(machine).create(),
+  machine.setCodeGenOptLevel(settings.optimised ? llvm::CodeGenOpt::Default
+                                                : llvm::CodeGenOpt::None);
+  state_->jit = take(llvm::orc::LLJITBuilder()
+                         .setJITTargetMachineBuilder(machine)
+                         .setNumCompileThreads(static_cast<unsigned>(std::max(settings.threads, 0)))
+                         .create(),
                      "creating the JIT");
+  // Each module is optimised on the thread that compiles it.
+  const llvm::OptimizationLevel level =
+      settings.optimised ? llvm::OptimizationLevel::O2 : llvm::OptimizationLevel::O1;
+  state_->jit->getIRTransformLayer().setTransform(
+      [machine, level](llvm::orc::ThreadSafeModule module,
+                       const llvm::orc::MaterializationResponsibility&)
+          -> llvm::Expected<llvm::orc::ThreadSafeModule> {
+        llvm::Error error = module.withModuleDo(
+            [&](llvm::Module& m) { return optimise(m, machine, level); });
+        if (error) return error;
+        return module;
+      });
   // Generated code calls libm and the runtime's C ABI: the process's own symbols.
   state_->jit->getMainJITDylib().addGenerator(
       take(llvm::orc::DynamicLibrarySearchGenerator::GetForCurrentProcess(
@@ -60,32 +94,6 @@ JitEngine::JitEngine() : state_(std::make_unique<State>()) {
 }
 
 JitEngine::~JitEngine() = default;
-
-void JitEngine::add(std::unique_ptr<llvm::Module> module,
-                    std::unique_ptr<llvm::LLVMContext> context) {
-  module->setDataLayout(state_->jit->getDataLayout());
-  module->setTargetTriple(state_->jit->getTargetTriple().str());
-  std::string problems;
-  llvm::raw_string_ostream problem_stream(problems);
-  if (llvm::verifyModule(*module, &problem_stream)) {
-    throw JitError("JIT: the generated module is not valid LLVM IR: " + problem_stream.str());
-  }
-  llvm::LoopAnalysisManager loops;
-  llvm::FunctionAnalysisManager functions;
-  llvm::CGSCCAnalysisManager cgscc;
-  llvm::ModuleAnalysisManager modules;
-  llvm::PassBuilder builder(state_->target.get());
-  builder.registerModuleAnalyses(modules);
-  builder.registerCGSCCAnalyses(cgscc);
-  builder.registerFunctionAnalyses(functions);
-  builder.registerLoopAnalyses(loops);
-  builder.crossRegisterProxies(loops, functions, cgscc, modules);
-  builder.buildPerModuleDefaultPipeline(llvm::OptimizationLevel::O2).run(*module, modules);
-  if (auto error = state_->jit->addIRModule(
-          llvm::orc::ThreadSafeModule(std::move(module), std::move(context)))) {
-    throw JitError("JIT: adding a module: " + message(std::move(error)));
-  }
-}
 
 void JitEngine::define(const std::string& name, void* address) {
   llvm::orc::SymbolMap symbols;
@@ -97,9 +105,35 @@ void JitEngine::define(const std::string& name, void* address) {
   }
 }
 
-void* JitEngine::lookup(const std::string& name) {
-  const auto symbol = take(state_->jit->lookup(name), ("looking up '" + name + "'").c_str());
-  return reinterpret_cast<void*>(symbol.getAddress());
+void JitEngine::add(std::unique_ptr<llvm::Module> module,
+                    std::unique_ptr<llvm::LLVMContext> context) {
+  module->setDataLayout(state_->jit->getDataLayout());
+  module->setTargetTriple(state_->jit->getTargetTriple().str());
+  std::string problems;
+  llvm::raw_string_ostream problem_stream(problems);
+  if (llvm::verifyModule(*module, &problem_stream)) {
+    throw JitError("JIT: the generated module is not valid LLVM IR: " + problem_stream.str());
+  }
+  if (auto error = state_->jit->addIRModule(
+          llvm::orc::ThreadSafeModule(std::move(module), std::move(context)))) {
+    throw JitError("JIT: adding a module: " + message(std::move(error)));
+  }
+}
+
+std::vector<void*> JitEngine::lookup(const std::vector<std::string>& names) {
+  llvm::orc::SymbolLookupSet wanted;
+  for (const auto& name : names) wanted.add(state_->jit->mangleAndIntern(name));
+  auto& session = state_->jit->getExecutionSession();
+  const auto found = take(
+      session.lookup(llvm::orc::makeJITDylibSearchOrder(&state_->jit->getMainJITDylib()), wanted),
+      "compiling the network's kernels");
+  std::vector<void*> addresses;
+  for (const auto& name : names) {
+    const auto symbol = found.find(state_->jit->mangleAndIntern(name));
+    if (symbol == found.end()) throw JitError("JIT: no symbol '" + name + "'");
+    addresses.push_back(reinterpret_cast<void*>(symbol->second.getAddress()));
+  }
+  return addresses;
 }
 
 }  // namespace dyson::compiler::jit

@@ -1,13 +1,16 @@
 // An in-process compiler of LLVM IR to machine code (LLVM 14's ORC LLJIT), for the JIT path of
 // issue 17: modules built by the JIT's code generators are optimised, compiled for the host and
 // linked against the running process (libm, and the runtime's C ABI in runtime/dnd_abi.hpp), so
-// that generated kernels call the very functions the ahead-of-time simulator calls. No LLVM type
-// appears here: callers outside compiler/jit/ see only symbol addresses and JitError.
+// that generated kernels call the very functions the ahead-of-time simulator calls. Modules
+// (each with a context of its own) are optimised and compiled on a pool of threads, one module
+// per task, when their symbols are first looked up. No LLVM type appears here but the module and
+// its context: callers outside compiler/jit/ see only symbol addresses and JitError.
 #pragma once
 
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace llvm {
 class LLVMContext;
@@ -22,22 +25,31 @@ class JitError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+struct JitSettings {
+  // Optimised: LLVM's -O2 pipeline and full instruction selection and scheduling. Otherwise a
+  // quick compile: -O1 and LLVM's fast instruction selector and register allocator.
+  bool optimised = true;
+  int threads = 1;  // compile threads; 0 compiles on the calling thread
+};
+
 class JitEngine {
  public:
   // Targets the host; throws JitError if LLVM cannot.
-  JitEngine();
+  explicit JitEngine(const JitSettings& settings = {});
   ~JitEngine();
   JitEngine(const JitEngine&) = delete;
   JitEngine& operator=(const JitEngine&) = delete;
 
-  // Verifies `module`, optimises it (LLVM's -O2 pipeline: no fast-math, so no contraction of
-  // a * b + c into an FMA) and adds it; its functions are compiled at their first lookup.
-  void add(std::unique_ptr<llvm::Module> module, std::unique_ptr<llvm::LLVMContext> context);
   // Makes `name` resolve to `address` in modules added later (a callback that the process
   // does not export).
   void define(const std::string& name, void* address);
-  // The address of a function of an added module; throws JitError if there is none.
-  void* lookup(const std::string& name);
+  // Verifies `module` and adds it; it is optimised (without fast-math, so no contraction of
+  // a * b + c into an FMA) and compiled when a symbol of it is first looked up.
+  void add(std::unique_ptr<llvm::Module> module, std::unique_ptr<llvm::LLVMContext> context);
+  // The addresses of functions of added modules, in order, compiled together (on the pool's
+  // threads); throws JitError if one is missing or does not compile.
+  std::vector<void*> lookup(const std::vector<std::string>& names);
+  void* lookup(const std::string& name) { return lookup(std::vector<std::string>{name}).front(); }
 
   template <typename F>
   F* function(const std::string& name) {

@@ -7,7 +7,9 @@
 #include "runtime/fox/unit.hpp"
 #include "runtime/run_error.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <thread>
 #include <deque>
 #include <limits>
 #include <string>
@@ -29,6 +31,17 @@ struct FoxDescription {
   bool hold = false;
 };
 
+// The size (statements of the generated C++) up to which a network is compiled with LLVM's full
+// optimisation; a larger one is compiled quickly (-O1, LLVM's fast instruction selection), so
+// that its first step comes soon: 22,000 blocks take 4.2 s of compile time at -O2 and 1.9 s so
+// (bench/jit_bench), and the step is within ?% of -O2's.
+constexpr std::size_t kOptimisedStatements = 4000;
+
+// One compile thread per core, up to 8.
+int compile_threads() {
+  return static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 8u));
+}
+
 // static_cast<T>(value) where the generated code writes it, refused where it would be undefined.
 template <typename T>
 T whole_setting(const std::string& unit, const std::string& key, double value) {
@@ -49,22 +62,27 @@ class JitNetwork final : public runtime::Network {
         bools_(std::make_unique<bool[]>(static_cast<std::size_t>(layout_.num_bools))),
         crossing_(network.crossings.size(), 0) {
     describe(network);
-    auto context = std::make_unique<llvm::LLVMContext>();
-    auto module = network_kernels(network, layout_, *context);
+    const int threads = compile_threads();
+    NetworkKernels kernels = network_kernels(network, layout_, threads);
+    JitSettings settings;
+    settings.threads = threads;
+    settings.optimised = kernels.statements <= kOptimisedStatements;
+    engine_ = std::make_unique<JitEngine>(settings);
     std::size_t count = 0;
     const Callback* callbacks = kernel_callbacks(count);
-    for (std::size_t k = 0; k < count; ++k) engine_.define(callbacks[k].name, callbacks[k].address);
-    engine_.add(std::move(module), std::move(context));
-    bind_ = engine_.function<Kernel>(kernel::bind);
-    initial_state_ = engine_.function<Kernel>(kernel::initial_state);
-    initial_plant_state_ = engine_.function<Kernel>(kernel::initial_plant_state);
-    evaluate_ = engine_.function<Kernel>(kernel::evaluate);
-    derivatives_ = engine_.function<Kernel>(kernel::derivatives);
-    zero_crossings_ = engine_.function<Kernel>(kernel::zero_crossings);
-    time_rates_ = engine_.function<Kernel>(kernel::time_rates);
-    fox_settings_ = engine_.function<Kernel>(kernel::fox_settings);
-    reset_ = engine_.function<Kernel>(kernel::reset);
-    update_ = engine_.function<Kernel>(kernel::update);
+    for (std::size_t k = 0; k < count; ++k) engine_->define(callbacks[k].name, callbacks[k].address);
+    for (auto& m : kernels.modules) engine_->add(std::move(m.module), std::move(m.context));
+    const auto addresses = engine_->lookup(
+        {kernel::bind, kernel::initial_state, kernel::initial_plant_state, kernel::evaluate,
+         kernel::derivatives, kernel::zero_crossings, kernel::time_rates, kernel::fox_settings,
+         kernel::reset, kernel::update});
+    Kernel** kernels_in_order[] = {&bind_,           &initial_state_,  &initial_plant_state_,
+                                   &evaluate_,       &derivatives_,    &zero_crossings_,
+                                   &time_rates_,     &fox_settings_,   &reset_,
+                                   &update_};
+    for (std::size_t k = 0; k < addresses.size(); ++k) {
+      *kernels_in_order[k] = reinterpret_cast<Kernel*>(addresses[k]);
+    }
   }
 
   const char* name() const override { return name_.c_str(); }
@@ -277,7 +295,7 @@ class JitNetwork final : public runtime::Network {
   const double* last_x_ = nullptr;
   PlantIO last_io_;
 
-  JitEngine engine_;
+  std::unique_ptr<JitEngine> engine_;  // owns the kernels' code
   Kernel* bind_ = nullptr;
   Kernel* initial_state_ = nullptr;
   Kernel* initial_plant_state_ = nullptr;

@@ -4,6 +4,8 @@
 
 #include <llvm/IR/Intrinsics.h>
 
+#include <numbers>
+
 namespace dyson::compiler::jit {
 
 namespace {
@@ -65,6 +67,11 @@ llvm::Value* LlvmExpression::function(Function f, const std::vector<llvm::Value*
     case Function::ceil: exact = llvm::Intrinsic::ceil; break;
     case Function::to_int: exact = llvm::Intrinsic::trunc; break;
     case Function::pow: return power(as_double(arguments.at(0)), as_double(arguments.at(1)));
+    case Function::sgn:
+    case Function::sign:
+    case Function::clamp:
+    case Function::deg:
+    case Function::rad: return inline_runtime(f, arguments);
     default: return call(function_symbol(f), arguments);
   }
   return builder_.CreateUnaryIntrinsic(exact, as_double(arguments.at(0)));
@@ -81,6 +88,29 @@ llvm::Value* LlvmExpression::call(const char* name, const std::vector<llvm::Valu
   // zero of either sign differs from libm's fmin(0, -0) (tests/compiler/jit).
   result->addFnAttr(llvm::Attribute::NoBuiltin);
   return result;
+}
+
+llvm::Value* LlvmExpression::inline_runtime(Function f, const std::vector<llvm::Value*>& arguments) {
+  // runtime/dnd_math.hpp's inline functions, operation for operation, as the C++ compilers
+  // inline them into the generated code.
+  const auto real = [&](double v) { return llvm::ConstantFP::get(builder_.getDoubleTy(), v); };
+  llvm::Value* x = as_double(arguments.at(0));
+  switch (f) {
+    case Function::sgn: return builder_.CreateSelect(builder_.CreateFCmpOLT(x, real(0.0)), real(-1.0), real(1.0));
+    case Function::sign:
+      return builder_.CreateSelect(
+          builder_.CreateFCmpOGT(x, real(0.0)), real(1.0),
+          builder_.CreateSelect(builder_.CreateFCmpOLT(x, real(0.0)), real(-1.0), real(0.0)));
+    case Function::clamp: {
+      llvm::Value* lo = as_double(arguments.at(1));
+      llvm::Value* hi = as_double(arguments.at(2));
+      return builder_.CreateSelect(builder_.CreateFCmpOLT(x, lo), lo,
+                                   builder_.CreateSelect(builder_.CreateFCmpOGT(x, hi), hi, x));
+    }
+    case Function::deg: return builder_.CreateFMul(x, real(180.0 / std::numbers::pi));
+    case Function::rad: return builder_.CreateFMul(x, real(std::numbers::pi / 180.0));
+    default: throw InternalError("JIT: not an inline runtime function");
+  }
 }
 
 llvm::Value* LlvmExpression::power(llvm::Value* a, llvm::Value* b) {

@@ -41,6 +41,7 @@ class LlvmExpression {
   llvm::Value* node(const ir::Expr& e, const std::vector<llvm::Value*>& operands);
   llvm::Value* binary(ir::Op op, llvm::Value* a, llvm::Value* b);
   llvm::Value* function(ir::Function f, const std::vector<llvm::Value*>& arguments);
+  llvm::Value* inline_runtime(ir::Function f, const std::vector<llvm::Value*>& arguments);
   llvm::Value* power(llvm::Value* a, llvm::Value* b);
   llvm::Value* call(const char* name, const std::vector<llvm::Value*>& arguments);
 

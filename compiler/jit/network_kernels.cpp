@@ -6,6 +6,7 @@
 #include <llvm/IR/IRBuilder.h>
 
 #include <functional>
+#include <cstdlib>
 #include <unordered_map>
 
 namespace dyson::compiler::jit {
@@ -23,30 +24,41 @@ constexpr unsigned kNumArgs = kContext + 1;
 // function of tens of thousands of statements.
 constexpr int kPartStatements = 512;
 
+// One module of the kernels, with its own context, so that shards compile on threads of their
+// own (jit_engine.hpp).
+struct Shard {
+  explicit Shard(int k)
+      : context(std::make_unique<llvm::LLVMContext>()),
+        module(std::make_unique<llvm::Module>("dyson_network_" + std::to_string(k), *context)),
+        builder(*context) {
+    // Typed pointers (LLVM 14): doubles, bools as bytes, ints, and the opaque context.
+    std::vector<llvm::Type*> args(kNumArgs, llvm::Type::getDoublePtrTy(*context));
+    args[kBools] = builder.getInt8PtrTy();
+    args[kCrossing] = llvm::Type::getInt32PtrTy(*context);
+    args[kTime] = builder.getDoubleTy();
+    args[kContext] = builder.getInt8PtrTy();
+    kernel_type = llvm::FunctionType::get(builder.getInt32Ty(), args, false);
+  }
+  std::unique_ptr<llvm::LLVMContext> context;
+  std::unique_ptr<llvm::Module> module;
+  llvm::IRBuilder<> builder;
+  llvm::FunctionType* kernel_type = nullptr;
+};
+
 class KernelWriter {
  public:
-  KernelWriter(const ir::Network& network, const NetworkLayout& layout, llvm::LLVMContext& context)
-      : network_(network),
-        layout_(layout),
-        context_(context),
-        module_(std::make_unique<llvm::Module>("dyson_network", context)),
-        builder_(context) {
+  KernelWriter(const ir::Network& network, const NetworkLayout& layout, int shards)
+      : network_(network), layout_(layout) {
+    for (int k = 0; k < std::max(shards, 1); ++k) shards_.push_back(std::make_unique<Shard>(k));
     for (std::size_t k = 0; k < network.crossings.size(); ++k) {
       crossing_index_.emplace(network.crossings[k].comparison.get(), static_cast<int>(k));
       for (const auto& copy : network.crossings[k].copies) {
         crossing_index_.emplace(copy.get(), static_cast<int>(k));
       }
     }
-    // Typed pointers (LLVM 14): doubles, bools as bytes, ints, and the opaque context.
-    std::vector<llvm::Type*> args(kNumArgs, llvm::Type::getDoublePtrTy(context));
-    args[kBools] = builder_.getInt8PtrTy();
-    args[kCrossing] = llvm::Type::getInt32PtrTy(context);
-    args[kTime] = builder_.getDoubleTy();
-    args[kContext] = builder_.getInt8PtrTy();
-    kernel_type_ = llvm::FunctionType::get(builder_.getInt32Ty(), args, false);
   }
 
-  std::unique_ptr<llvm::Module> run() {
+  NetworkKernels run() {
     bind();
     initial_state();
     initial_plant_state();
@@ -57,16 +69,21 @@ class KernelWriter {
     fox_settings();
     reset();
     update();
-    return std::move(module_);
+    NetworkKernels result;
+    result.statements = total_statements_;
+    for (auto& shard : shards_) {
+      if (shard->module->empty()) continue;
+      result.modules.push_back({std::move(shard->context), std::move(shard->module)});
+    }
+    return result;
   }
 
  private:
   // --- Kernels and their parts -----------------------------------------------------------------
 
-  llvm::Function* function(const std::string& name, bool internal) {
-    auto* f = llvm::Function::Create(
-        kernel_type_, internal ? llvm::Function::InternalLinkage : llvm::Function::ExternalLinkage,
-        name, *module_);
+  llvm::Function* function(Shard& shard, const std::string& name) {
+    auto* f = llvm::Function::Create(shard.kernel_type, llvm::Function::ExternalLinkage, name,
+                                     *shard.module);
     // The arrays are distinct objects, so the optimiser may keep values in registers across
     // stores to the others; the runtime never passes overlapping arrays.
     for (unsigned k = 0; k < kNumArgs; ++k) {
@@ -77,69 +94,92 @@ class KernelWriter {
   }
 
   void begin(const char* name) {
-    kernel_ = function(name, false);
+    kernel_name_ = name;
     parts_.clear();
     part_ = nullptr;
     statements_ = 0;
   }
 
-  // Before each statement: the current part, or a new one when it is full.
+  // Before each statement: the current part, or a new one when it is full. Parts go to the
+  // shards in turn.
   void statement() {
+    ++total_statements_;
     if (part_ && statements_ < kPartStatements) {
       ++statements_;
       return;
     }
-    if (part_) builder_.CreateRet(builder_.getInt32(0));
-    part_ = function(kernel_->getName().str() + "_part" + std::to_string(parts_.size()), true);
-    parts_.push_back(part_);
-    // A part is called once: the inliner would put every part back into one function.
-    part_->addFnAttr(llvm::Attribute::NoInline);
-    builder_.SetInsertPoint(llvm::BasicBlock::Create(context_, "entry", part_));
+    if (part_) builder_->CreateRet(builder_->getInt32(0));
+    Shard& shard = *shards_[next_shard_];
+    next_shard_ = (next_shard_ + 1) % shards_.size();
+    use(shard);
+    part_ = function(shard, kernel_name_ + "_part" + std::to_string(parts_.size()));
+    parts_.push_back(part_->getName().str());
+    builder_->SetInsertPoint(llvm::BasicBlock::Create(*context_, "entry", part_));
     statements_ = 1;
   }
 
-  // Closes the kernel: it calls its parts in order and returns `result` (a bool slot) or 0.
+  void use(Shard& shard) {
+    context_ = shard.context.get();
+    module_ = shard.module.get();
+    builder_ = &shard.builder;
+  }
+
+  // Closes the kernel: a kernel of one part is that part; else it calls its parts in order. It
+  // returns `result` (a bool slot) or 0.
   void end(int result_slot = -1) {
-    if (part_) builder_.CreateRet(builder_.getInt32(0));
-    builder_.SetInsertPoint(llvm::BasicBlock::Create(context_, "entry", kernel_));
-    std::vector<llvm::Value*> args;
-    for (auto& a : kernel_->args()) args.push_back(&a);
-    for (llvm::Function* part : parts_) builder_.CreateCall(part, args);
-    if (result_slot >= 0) {
-      builder_.CreateRet(builder_.CreateZExt(
-          builder_.CreateLoad(builder_.getInt8Ty(), bool_address(result_slot)),
-          builder_.getInt32Ty()));
-    } else {
-      builder_.CreateRet(builder_.getInt32(0));
+    const auto result = [&] {
+      if (result_slot < 0) return static_cast<llvm::Value*>(builder_->getInt32(0));
+      return builder_->CreateZExt(
+          builder_->CreateLoad(builder_->getInt8Ty(), bool_address(result_slot)),
+          builder_->getInt32Ty());
+    };
+    if (parts_.size() == 1) {
+      builder_->CreateRet(result());
+      part_->setName(kernel_name_);
+      part_ = nullptr;
+      return;
     }
+    if (part_) builder_->CreateRet(builder_->getInt32(0));
+    Shard& first = *shards_.front();
+    use(first);
+    llvm::Function* kernel = function(first, kernel_name_);
+    builder_->SetInsertPoint(llvm::BasicBlock::Create(*context_, "entry", kernel));
+    std::vector<llvm::Value*> args;
+    for (auto& a : kernel->args()) args.push_back(&a);
+    for (const std::string& name : parts_) {
+      // A part is called once; in another shard it is only declared here.
+      auto callee = module_->getOrInsertFunction(name, first.kernel_type);
+      builder_->CreateCall(callee, args);
+    }
+    builder_->CreateRet(result());
     part_ = nullptr;
   }
 
-  llvm::Value* arg(Arg k) { return builder_.GetInsertBlock()->getParent()->getArg(k); }
+  llvm::Value* arg(Arg k) { return builder_->GetInsertBlock()->getParent()->getArg(k); }
 
   // --- Values ------------------------------------------------------------------------------------
 
   llvm::Value* real_address(Arg array, int index) {
-    return builder_.CreateConstGEP1_64(builder_.getDoubleTy(), arg(array),
+    return builder_->CreateConstGEP1_64(builder_->getDoubleTy(), arg(array),
                                        static_cast<std::uint64_t>(index));
   }
   llvm::Value* bool_address(int index) {
-    return builder_.CreateConstGEP1_64(builder_.getInt8Ty(), arg(kBools),
+    return builder_->CreateConstGEP1_64(builder_->getInt8Ty(), arg(kBools),
                                        static_cast<std::uint64_t>(index));
   }
   llvm::Value* load_real(Arg array, int index) {
-    return builder_.CreateLoad(builder_.getDoubleTy(), real_address(array, index));
+    return builder_->CreateLoad(builder_->getDoubleTy(), real_address(array, index));
   }
   llvm::Value* load_bool(int index) {
     // A bool holds 0 or 1, as C++ stores it.
-    return builder_.CreateTrunc(builder_.CreateLoad(builder_.getInt8Ty(), bool_address(index)),
-                                builder_.getInt1Ty());
+    return builder_->CreateTrunc(builder_->CreateLoad(builder_->getInt8Ty(), bool_address(index)),
+                                builder_->getInt1Ty());
   }
   void store_real(Arg array, int index, llvm::Value* value) {
-    builder_.CreateStore(as_double(value), real_address(array, index));
+    builder_->CreateStore(as_double(value), real_address(array, index));
   }
   void store_bool(int index, llvm::Value* value) {
-    builder_.CreateStore(builder_.CreateZExt(as_bool(value), builder_.getInt8Ty()),
+    builder_->CreateStore(builder_->CreateZExt(as_bool(value), builder_->getInt8Ty()),
                          bool_address(index));
   }
   llvm::Value* load(const Slot& s) {
@@ -152,20 +192,20 @@ class KernelWriter {
       store_real(kReals, s.index, value);
     }
   }
-  llvm::Value* zero() { return llvm::ConstantFP::get(builder_.getDoubleTy(), 0.0); }
+  llvm::Value* zero() { return llvm::ConstantFP::get(builder_->getDoubleTy(), 0.0); }
   llvm::Value* as_double(llvm::Value* v) {
-    return v->getType()->isIntegerTy(1) ? builder_.CreateUIToFP(v, builder_.getDoubleTy()) : v;
+    return v->getType()->isIntegerTy(1) ? builder_->CreateUIToFP(v, builder_->getDoubleTy()) : v;
   }
   // C++'s conversion of a double to bool: x != 0 (NaN is true).
   llvm::Value* as_bool(llvm::Value* v) {
-    return v->getType()->isIntegerTy(1) ? v : builder_.CreateFCmpUNE(v, zero());
+    return v->getType()->isIntegerTy(1) ? v : builder_->CreateFCmpUNE(v, zero());
   }
 
   // `e` at the insertion point. A fresh LlvmExpression per statement: a statement reads the
   // slots as the statements before it left them, as the C++ reads its fields.
   llvm::Value* value(const ir::Expr& e) {
     LlvmExpression expression(
-        builder_, *module_, [this](const ir::Expr& ref) { return reference(ref); },
+        *builder_, *module_, [this](const ir::Expr& ref) { return reference(ref); },
         [this](const ir::Expr& comparison, llvm::Value* computed) {
           return crossing(comparison, computed);
         });
@@ -206,33 +246,33 @@ class KernelWriter {
   llvm::Value* crossing(const ir::Expr& comparison, llvm::Value* computed) {
     const auto found = crossing_index_.find(&comparison);
     if (found == crossing_index_.end()) return computed;
-    llvm::Value* forced = builder_.CreateLoad(
-        builder_.getInt32Ty(), builder_.CreateConstGEP1_64(builder_.getInt32Ty(), arg(kCrossing),
+    llvm::Value* forced = builder_->CreateLoad(
+        builder_->getInt32Ty(), builder_->CreateConstGEP1_64(builder_->getInt32Ty(), arg(kCrossing),
                                                            static_cast<std::uint64_t>(found->second)));
-    return builder_.CreateSelect(builder_.CreateICmpEQ(forced, builder_.getInt32(0)), computed,
-                                 builder_.CreateICmpSGT(forced, builder_.getInt32(0)));
+    return builder_->CreateSelect(builder_->CreateICmpEQ(forced, builder_->getInt32(0)), computed,
+                                 builder_->CreateICmpSGT(forced, builder_->getInt32(0)));
   }
 
   // if (condition) { body }, within the current statement.
   void if_then(llvm::Value* condition, const std::function<void()>& body) {
-    llvm::Function* f = builder_.GetInsertBlock()->getParent();
-    auto* then = llvm::BasicBlock::Create(context_, "then", f);
-    auto* done = llvm::BasicBlock::Create(context_, "done", f);
-    builder_.CreateCondBr(as_bool(condition), then, done);
-    builder_.SetInsertPoint(then);
+    llvm::Function* f = builder_->GetInsertBlock()->getParent();
+    auto* then = llvm::BasicBlock::Create(*context_, "then", f);
+    auto* done = llvm::BasicBlock::Create(*context_, "done", f);
+    builder_->CreateCondBr(as_bool(condition), then, done);
+    builder_->SetInsertPoint(then);
     body();
-    builder_.CreateBr(done);
-    builder_.SetInsertPoint(done);
+    builder_->CreateBr(done);
+    builder_->SetInsertPoint(done);
   }
 
   llvm::Value* call(const char* name, llvm::Type* result, const std::vector<llvm::Value*>& args) {
     std::vector<llvm::Type*> types;
     for (auto* a : args) types.push_back(a->getType());
     auto callee = module_->getOrInsertFunction(name, llvm::FunctionType::get(result, types, false));
-    return builder_.CreateCall(callee, args);
+    return builder_->CreateCall(callee, args);
   }
 
-  llvm::Value* int32(int v) { return builder_.getInt32(static_cast<std::uint32_t>(v)); }
+  llvm::Value* int32(int v) { return builder_->getInt32(static_cast<std::uint32_t>(v)); }
   llvm::Value* real_pointer(Arg array, int index) { return real_address(array, index); }
 
   // --- The kernels, as codegen/cpp_emitter writes them ------------------------------------------
@@ -243,7 +283,7 @@ class KernelWriter {
       const auto& p = network_.parameters[i];
       statement();
       llvm::Value* fallback = p.default_value ? as_double(value(*p.default_value)) : zero();
-      llvm::Value* bound = call("dyson_jit_parameter", builder_.getDoubleTy(),
+      llvm::Value* bound = call("dyson_jit_parameter", builder_->getDoubleTy(),
                                 {arg(kContext), int32(static_cast<int>(i)), fallback});
       store(layout_.parameters[i], bound);
     }
@@ -281,7 +321,7 @@ class KernelWriter {
             for (int slot : slots) args.push_back(parameter(slot));
             args.push_back(real_pointer(kQ, joint.q_index));
             args.push_back(real_pointer(kV, joint.v_index));
-            call("dyson_floating_base_state", builder_.getVoidTy(), args);
+            call("dyson_floating_base_state", builder_->getVoidTy(), args);
             break;
           }
           case ir::JointKind::spherical: break;  // identity, at rest (the neutral q)
@@ -355,7 +395,7 @@ class KernelWriter {
   void reset() {
     begin(kernel::reset);
     statement();
-    store_bool(layout_.started, builder_.getFalse());
+    store_bool(layout_.started, builder_->getFalse());
     for (std::size_t i = 0; i < network_.discrete_states.size(); ++i) {
       statement();
       store(layout_.discrete[i], value(*network_.discrete_states[i].initial));
@@ -372,11 +412,11 @@ class KernelWriter {
       for (std::size_t k = 0; k < f.inputs.size(); ++k) {
         store_real(kReals, first + static_cast<int>(k), value(*f.inputs[k].value));
       }
-      llvm::Value* sample = f.hold ? as_bool(value(*f.hold)) : builder_.getTrue();
+      llvm::Value* sample = f.hold ? as_bool(value(*f.hold)) : builder_->getTrue();
       store_real(kReals, next,
-                 call("dyson_jit_fox_output", builder_.getDoubleTy(),
+                 call("dyson_jit_fox_output", builder_->getDoubleTy(),
                       {arg(kContext), int32(d.fox), real_pointer(kReals, first),
-                       builder_.CreateZExt(sample, builder_.getInt32Ty())}));
+                       builder_->CreateZExt(sample, builder_->getInt32Ty())}));
     };
     if (d.when) {
       store_real(kReals, next, load(layout_.discrete[i]));
@@ -391,7 +431,7 @@ class KernelWriter {
   void update() {
     begin(kernel::update);
     statement();
-    store_bool(layout_.changed, builder_.CreateNot(load_bool(layout_.started)));
+    store_bool(layout_.changed, builder_->CreateNot(load_bool(layout_.started)));
     for (std::size_t i = 0; i < network_.discrete_states.size(); ++i) {
       const auto& d = network_.discrete_states[i];
       statement();
@@ -407,7 +447,7 @@ class KernelWriter {
           next = as_double(next);
           held = as_double(held);
         }
-        next = builder_.CreateSelect(as_bool(value(*d.when)), next, held);
+        next = builder_->CreateSelect(as_bool(value(*d.when)), next, held);
       }
       store_real(kReals, layout_.next[i], next);
     }
@@ -422,15 +462,15 @@ class KernelWriter {
       const auto& f = network_.foxes[k];
       statement();
       llvm::Value* learns = load_bool(layout_.periodic);
-      if (f.tick) learns = builder_.CreateAnd(learns, as_bool(value(*f.tick)));
+      if (f.tick) learns = builder_->CreateAnd(learns, as_bool(value(*f.tick)));
       if_then(learns, [&] {
-        call("dyson_jit_fox_learn", builder_.getVoidTy(),
+        call("dyson_jit_fox_learn", builder_->getVoidTy(),
              {arg(kContext), int32(static_cast<int>(k)), as_double(value(*f.error)),
-              builder_.CreateZExt(as_bool(value(*f.gate)), builder_.getInt32Ty())});
+              builder_->CreateZExt(as_bool(value(*f.gate)), builder_->getInt32Ty())});
       });
     }
     const auto mark_changed = [&](llvm::Value* c) {
-      store_bool(layout_.changed, builder_.CreateOr(load_bool(layout_.changed), c));
+      store_bool(layout_.changed, builder_->CreateOr(load_bool(layout_.changed), c));
     };
     for (std::size_t i = 0; i < network_.discrete_states.size(); ++i) {
       const auto& d = network_.discrete_states[i];
@@ -440,7 +480,7 @@ class KernelWriter {
       llvm::Value* v = d.type == Type::boolean ? as_bool(next) : next;
       if (d.read_by_solver) {
         llvm::Value* old = load(slot);
-        mark_changed(slot.boolean ? builder_.CreateICmpNE(v, old) : builder_.CreateFCmpUNE(v, old));
+        mark_changed(slot.boolean ? builder_->CreateICmpNE(v, old) : builder_->CreateFCmpUNE(v, old));
       }
       store(slot, v);
     }
@@ -448,7 +488,7 @@ class KernelWriter {
       statement();
       if_then(load_bool(layout_.reset_flag[j]), [&] {
         store_real(kStates, layout_.reset_states[j], load_real(kReals, layout_.reset_to[j]));
-        store_bool(layout_.changed, builder_.getTrue());
+        store_bool(layout_.changed, builder_->getTrue());
       });
     }
     for (std::size_t i = 0; i < network_.states.size(); ++i) {
@@ -459,38 +499,40 @@ class KernelWriter {
         statement();
         llvm::Value* v = as_double(value(*bound));
         llvm::Value* now = load_real(kStates, x);
-        if_then(lower ? builder_.CreateFCmpOLT(now, v) : builder_.CreateFCmpOGT(now, v), [&] {
+        if_then(lower ? builder_->CreateFCmpOLT(now, v) : builder_->CreateFCmpOGT(now, v), [&] {
           store_real(kStates, x, v);
-          store_bool(layout_.changed, builder_.getTrue());
+          store_bool(layout_.changed, builder_->getTrue());
         });
       };
       limit(st.lower, true);
       limit(st.upper, false);
     }
     statement();
-    store_bool(layout_.started, builder_.getTrue());
+    store_bool(layout_.started, builder_->getTrue());
     end(layout_.changed);
   }
 
   const ir::Network& network_;
   const NetworkLayout& layout_;
-  llvm::LLVMContext& context_;
-  std::unique_ptr<llvm::Module> module_;
-  llvm::IRBuilder<> builder_;
-  llvm::FunctionType* kernel_type_ = nullptr;
+  std::vector<std::unique_ptr<Shard>> shards_;
+  std::size_t next_shard_ = 0;
+  // The shard being written to.
+  llvm::LLVMContext* context_ = nullptr;
+  llvm::Module* module_ = nullptr;
+  llvm::IRBuilder<>* builder_ = nullptr;
   std::unordered_map<const ir::Expr*, int> crossing_index_;
-  llvm::Function* kernel_ = nullptr;  // being written
-  llvm::Function* part_ = nullptr;    // its part being written
-  std::vector<llvm::Function*> parts_;  // of the kernel, in order
-  int statements_ = 0;
+  std::string kernel_name_;         // being written
+  llvm::Function* part_ = nullptr;  // its part being written
+  std::vector<std::string> parts_;  // of the kernel, in order
+  int statements_ = 0;              // in the part
+  std::size_t total_statements_ = 0;
 };
 
 }  // namespace
 
-std::unique_ptr<llvm::Module> network_kernels(const ir::Network& network,
-                                              const NetworkLayout& layout,
-                                              llvm::LLVMContext& context) {
-  return KernelWriter(network, layout, context).run();
+NetworkKernels network_kernels(const ir::Network& network, const NetworkLayout& layout,
+                               int shards) {
+  return KernelWriter(network, layout, shards).run();
 }
 
 }  // namespace dyson::compiler::jit

@@ -12,6 +12,7 @@
 #include <llvm/IR/Module.h>
 
 #include <memory>
+#include <vector>
 
 namespace dyson::compiler::jit {
 
@@ -30,9 +31,20 @@ inline constexpr const char* reset = "dyson_kernel_reset";
 inline constexpr const char* update = "dyson_kernel_update";
 }  // namespace kernel
 
-// Every kernel above, for any network (a kernel with nothing to do is empty).
-std::unique_ptr<llvm::Module> network_kernels(const ir::Network& network,
-                                              const NetworkLayout& layout,
-                                              llvm::LLVMContext& context);
+struct KernelModule {
+  std::unique_ptr<llvm::LLVMContext> context;
+  std::unique_ptr<llvm::Module> module;
+};
+
+struct NetworkKernels {
+  std::vector<KernelModule> modules;  // the kernels are in the first
+  std::size_t statements = 0;         // how many the C++ emitter would write: the network's size
+};
+
+// Every kernel above, for any network (a kernel with nothing to do is empty). A long kernel is
+// cut into parts, functions called in order, dealt to `shards` modules in turn, so that
+// several threads can compile them.
+NetworkKernels network_kernels(const ir::Network& network, const NetworkLayout& layout,
+                               int shards);
 
 }  // namespace dyson::compiler::jit
