@@ -12,6 +12,7 @@ foreach(src ${bench_sources})
   target_link_libraries(${name} PRIVATE dyson_dynamics dyson_runtime benchmark::benchmark dyson_warnings)
 endforeach()
 target_link_libraries(compiler_bench PRIVATE dyson_compiler)
+target_include_directories(compiler_bench PRIVATE ${PROJECT_SOURCE_DIR})
 # generated_step_bench links the controller `dyson emit` generates from step_controller.dnd.
 add_custom_command(
   OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/step_controller_generated.cpp
@@ -39,6 +40,12 @@ add_custom_command(
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
   COMMENT "dyson emit examples/hopper/hopper.dnd")
 target_sources(recording_bench PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/hopper_generated.cpp)
+# jit_bench links it too, against the same network compiled by the JIT.
+target_sources(jit_bench PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/hopper_generated.cpp)
+target_link_libraries(jit_bench PRIVATE dyson_jit)
+target_compile_definitions(jit_bench PRIVATE DYSON_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                             DYSON_EXECUTABLE="$<TARGET_FILE:dyson>")
+add_dependencies(jit_bench dyson)
 # Generated code is not held to the project's warnings (`dyson build` compiles it without them):
 # the hopper's signal `c` shadows a local of the generated reset().
 set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/hopper_generated.cpp PROPERTIES

@@ -4,6 +4,7 @@
 // (0.30 s for 2,200 nodes, 10.8 s for 22,000; g++ 50 s on its 28,000-line output). The baseline in
 // the same run is the smallest size: compare the `s_per_block` counters (seconds per block) across
 // the three sizes.
+#include "bench/chain_network.hpp"
 #include "compiler/codegen/cpp_sections.hpp"
 #include "compiler/driver/compilation.hpp"
 #include "compiler/driver/process.hpp"
@@ -23,38 +24,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// One stage: 10 flat signals (ports included), an integrator, a discrete block, comparisons.
-constexpr const char* kStage = R"(module Stage(k: real = 0.5) {
-  input u: real;
-  input fb: real;
-  signal e: real = u - fb;
-  signal p: real = k * e;
-  signal i: real = integrate(e, init = 0);
-  signal d: real = 0.1 * (e - pre(e));
-  signal s: real = clamp(p + 0.2 * i + d, -1, 1);
-  signal big: bool = abs(s) > 0.5;
-  output y: real = if big then s * 0.9 else s;
-  output z: real = sin(y) + cos(e);
-}
-)";
-
-constexpr int kSignalsPerStage = 10;
-
-// A chain of stages, each fed by the one before: a network of about `blocks` flat signals.
-fs::path make_network(int blocks) {
-  const fs::path path =
-      fs::temp_directory_path() / ("dyson_bench_" + std::to_string(blocks) + ".dnd");
-  std::ofstream out(path);
-  out << kStage << "\nsystem Chain(level: real = 1) {\n";
-  const int stages = blocks / kSignalsPerStage;
-  for (int n = 0; n < stages; ++n) {
-    const std::string prev = n == 0 ? "" : "s" + std::to_string(n - 1);
-    out << "  instance s" << n << " = Stage(k = 0.5)(" << (n == 0 ? "level" : prev + ".y") << ", "
-        << (n == 0 ? "0" : prev + ".z") << ");\n";
-  }
-  out << "  output last: real = s" << stages - 1 << ".y;\n}\n";
-  return path;
-}
+using dyson::bench::make_chain_network;
 
 struct Compiled {
   std::string cpp;
@@ -72,7 +42,7 @@ Compiled compile(const fs::path& file) {
 // Parse, check, elaborate, schedule and emit: the whole `dyson emit`, in process.
 void BM_DndToCpp(benchmark::State& state) {
   const int blocks = static_cast<int>(state.range(0));
-  const fs::path file = make_network(blocks);
+  const fs::path file = make_chain_network(blocks);
   std::size_t signals = 0;
   for (auto _ : state) {
     Compiled c = compile(file);
@@ -90,7 +60,7 @@ BENCHMARK(BM_DndToCpp)->Arg(2200)->Arg(7300)->Arg(22000)->Unit(benchmark::kMilli
 // compiled in parallel, one per core, with the generated-code flags, then the link), into a fresh
 // cache each time. This is the goal's figure.
 void BM_DysonBuild(benchmark::State& state) {
-  const fs::path file = make_network(static_cast<int>(state.range(0)));
+  const fs::path file = make_chain_network(static_cast<int>(state.range(0)));
   const Compiled c = compile(file);
   const fs::path cache = fs::temp_directory_path() / "dyson_bench_cache";
   setenv("DYSON_CACHE_DIR", cache.c_str(), 1);
@@ -107,7 +77,7 @@ BENCHMARK(BM_DysonBuild)->Arg(22000)->Iterations(1)->Unit(benchmark::kSecond)->U
 // For comparison, one g++ -c of the whole generated file as a single translation unit (the file
 // compiled without DYSON_SECTION defines everything), with the same flags, wall time.
 void BM_GppOnGeneratedOneUnit(benchmark::State& state) {
-  const fs::path file = make_network(static_cast<int>(state.range(0)));
+  const fs::path file = make_chain_network(static_cast<int>(state.range(0)));
   const Compiled c = compile(file);
   const fs::path source = fs::temp_directory_path() / "dyson_bench_generated.cpp";
   std::ofstream(source) << c.cpp;

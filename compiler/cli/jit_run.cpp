@@ -3,6 +3,7 @@
 #include <iostream>
 #include <string>
 
+#include "compiler/driver/simulator_build.hpp"
 #include "compiler/jit/jit_engine.hpp"
 #include "compiler/jit/jit_network.hpp"
 #include "runtime/simulation/exit_status.hpp"
@@ -15,7 +16,7 @@ std::optional<int> run_jit(const compiler::ir::Network& network,
                            const runtime::simulation::RunOptions& options, std::ostream& err) {
   std::unique_ptr<runtime::Network> compiled;
   try {
-    compiled = compiler::jit::make_jit_network(network);
+    compiled = compiler::jit::make_jit_network(network, {compiler::cache_directory() / "jit"});
   } catch (const compiler::jit::JitError& e) {
     err << "dyson: internal error: the JIT refused system '" << network.name << "' ("
         << network.location.line_string() << "): " << e.what()

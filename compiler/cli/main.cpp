@@ -220,7 +220,7 @@ int dyson_main(int argc, char** argv, std::string& activity) {
   graph->add_flag("--no-legend", graph_options.no_legend, "leave the legend out");
   graph->add_flag("--lowered", graph_options.lowered,
                   "draw the compiler's flat network instead (a node per lowered signal)");
-  auto* run = app.add_subcommand("run", "build (or reuse) a DND system's simulator and run it");
+  auto* run = app.add_subcommand("run", "compile a DND system (in process, with LLVM) and run it");
   add_common(*run, common);
   dyson::runtime::simulation::add_run_options(*run, run_options);
   bool aot = false;

@@ -1,5 +1,8 @@
 #include "compiler/jit/jit_engine.hpp"
 
+#include "compiler/jit/object_cache.hpp"
+
+#include <llvm/ExecutionEngine/Orc/CompileUtils.h>
 #include <llvm/ExecutionEngine/Orc/ExecutionUtils.h>
 #include <llvm/ExecutionEngine/Orc/JITTargetMachineBuilder.h>
 #include <llvm/ExecutionEngine/Orc/LLJIT.h>
@@ -61,7 +64,9 @@ llvm::Error optimise(llvm::Module& module, llvm::orc::JITTargetMachineBuilder ma
 }  // namespace
 
 struct JitEngine::State {
+  std::unique_ptr<ObjectCache> cache;  // outlives the JIT, whose compilers store into it
   std::unique_ptr<llvm::orc::LLJIT> jit;
+  int cached_modules = 0;
 };
 
 JitEngine::JitEngine(const JitSettings& settings) : state_(std::make_unique<State>()) {
@@ -69,11 +74,19 @@ JitEngine::JitEngine(const JitSettings& settings) : state_(std::make_unique<Stat
   auto machine = take(llvm::orc::JITTargetMachineBuilder::detectHost(), "detecting the host");
   machine.setCodeGenOptLevel(settings.optimised ? llvm::CodeGenOpt::Default
                                                 : llvm::CodeGenOpt::None);
-  state_->jit = take(llvm::orc::LLJITBuilder()
-                         .setJITTargetMachineBuilder(machine)
-                         .setNumCompileThreads(static_cast<unsigned>(std::max(settings.threads, 0)))
-                         .create(),
-                     "creating the JIT");
+  llvm::orc::LLJITBuilder builder;
+  builder.setJITTargetMachineBuilder(machine).setNumCompileThreads(
+      static_cast<unsigned>(std::max(settings.threads, 0)));
+  if (!settings.cache_directory.empty()) {
+    state_->cache = std::make_unique<ObjectCache>(
+        settings.cache_directory, settings.optimised ? "optimised" : "quick");
+    builder.setCompileFunctionCreator(
+        [cache = state_->cache.get()](llvm::orc::JITTargetMachineBuilder target)
+            -> llvm::Expected<std::unique_ptr<llvm::orc::IRCompileLayer::IRCompiler>> {
+          return std::make_unique<llvm::orc::ConcurrentIRCompiler>(std::move(target), cache);
+        });
+  }
+  state_->jit = take(builder.create(), "creating the JIT");
   // Each module is optimised on the thread that compiles it.
   const llvm::OptimizationLevel level =
       settings.optimised ? llvm::OptimizationLevel::O2 : llvm::OptimizationLevel::O1;
@@ -109,6 +122,15 @@ void JitEngine::add(std::unique_ptr<llvm::Module> module,
                     std::unique_ptr<llvm::LLVMContext> context) {
   module->setDataLayout(state_->jit->getDataLayout());
   module->setTargetTriple(state_->jit->getTargetTriple().str());
+  if (state_->cache) {
+    if (auto object = state_->cache->find(state_->cache->key(*module))) {
+      if (auto error = state_->jit->addObjectFile(std::move(object))) {
+        throw JitError("JIT: adding a cached object: " + message(std::move(error)));
+      }
+      ++state_->cached_modules;
+      return;
+    }
+  }
   std::string problems;
   llvm::raw_string_ostream problem_stream(problems);
   if (llvm::verifyModule(*module, &problem_stream)) {
@@ -118,6 +140,10 @@ void JitEngine::add(std::unique_ptr<llvm::Module> module,
           llvm::orc::ThreadSafeModule(std::move(module), std::move(context)))) {
     throw JitError("JIT: adding a module: " + message(std::move(error)));
   }
+}
+
+int JitEngine::cached_modules() const {
+  return state_->cached_modules;
 }
 
 std::vector<void*> JitEngine::lookup(const std::vector<std::string>& names) {

@@ -7,6 +7,7 @@
 // its context: callers outside compiler/jit/ see only symbol addresses and JitError.
 #pragma once
 
+#include <filesystem>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -30,6 +31,8 @@ struct JitSettings {
   // quick compile: -O1 and LLVM's fast instruction selector and register allocator.
   bool optimised = true;
   int threads = 1;  // compile threads; 0 compiles on the calling thread
+  // Where compiled modules are kept and found again (object_cache.hpp); empty: nowhere.
+  std::filesystem::path cache_directory;
 };
 
 class JitEngine {
@@ -44,11 +47,14 @@ class JitEngine {
   // does not export).
   void define(const std::string& name, void* address);
   // Verifies `module` and adds it; it is optimised (without fast-math, so no contraction of
-  // a * b + c into an FMA) and compiled when a symbol of it is first looked up.
+  // a * b + c into an FMA) and compiled when a symbol of it is first looked up. With a cache, a
+  // module compiled before is loaded from it instead.
   void add(std::unique_ptr<llvm::Module> module, std::unique_ptr<llvm::LLVMContext> context);
   // The addresses of functions of added modules, in order, compiled together (on the pool's
   // threads); throws JitError if one is missing or does not compile.
   std::vector<void*> lookup(const std::vector<std::string>& names);
+  // How many added modules came from the cache.
+  int cached_modules() const;
   void* lookup(const std::string& name) { return lookup(std::vector<std::string>{name}).front(); }
 
   template <typename F>

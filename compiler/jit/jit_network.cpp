@@ -55,7 +55,7 @@ T whole_setting(const std::string& unit, const std::string& key, double value) {
 
 class JitNetwork final : public runtime::Network {
  public:
-  explicit JitNetwork(const ir::Network& network)
+  JitNetwork(const ir::Network& network, const JitNetworkOptions& options)
       : name_(network.name),
         layout_(network),
         reals_(std::make_unique<double[]>(static_cast<std::size_t>(layout_.num_reals))),
@@ -67,6 +67,7 @@ class JitNetwork final : public runtime::Network {
     JitSettings settings;
     settings.threads = threads;
     settings.optimised = kernels.statements <= kOptimisedStatements;
+    settings.cache_directory = options.cache_directory;
     engine_ = std::make_unique<JitEngine>(settings);
     std::size_t count = 0;
     const Callback* callbacks = kernel_callbacks(count);
@@ -310,8 +311,9 @@ class JitNetwork final : public runtime::Network {
 
 }  // namespace
 
-std::unique_ptr<runtime::Network> make_jit_network(const ir::Network& network) {
-  return std::make_unique<JitNetwork>(network);
+std::unique_ptr<runtime::Network> make_jit_network(const ir::Network& network,
+                                                   const JitNetworkOptions& options) {
+  return std::make_unique<JitNetwork>(network, options);
 }
 
 }  // namespace dyson::compiler::jit

@@ -7,12 +7,19 @@
 #include "compiler/ir/network.hpp"
 #include "runtime/network.hpp"
 
+#include <filesystem>
 #include <memory>
 
 namespace dyson::compiler::jit {
 
+struct JitNetworkOptions {
+  // Where compiled code is cached (object_cache.hpp); empty: not cached.
+  std::filesystem::path cache_directory;
+};
+
 // Compiles `network` (which need not outlive the result). Throws JitError when LLVM fails:
 // a bug in Dyson, which the caller reports (or answers by building ahead of time).
-std::unique_ptr<runtime::Network> make_jit_network(const ir::Network& network);
+std::unique_ptr<runtime::Network> make_jit_network(const ir::Network& network,
+                                                   const JitNetworkOptions& options = {});
 
 }  // namespace dyson::compiler::jit
