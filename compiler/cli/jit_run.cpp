@@ -20,8 +20,7 @@ std::optional<int> run_jit(const compiler::ir::Network& network,
   } catch (const compiler::jit::JitError& e) {
     err << "dyson: internal error: the JIT refused system '" << network.name << "' ("
         << network.location.line_string() << "): " << e.what()
-        << "\nPlease report this as a bug in Dyson. Building it ahead of time instead (as "
-           "--aot does).\n";
+        << "\nPlease report this as a bug in Dyson.\n";
     return std::nullopt;
   }
   const std::string activity = "running network '" + network.name + "'";

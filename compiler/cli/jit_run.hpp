@@ -12,8 +12,7 @@
 namespace dyson::cli {
 
 // The run's exit status, or nullopt when the JIT refused the network: that is a bug in Dyson,
-// reported on `err` with the advice that follows it (the caller then builds the simulator
-// ahead of time, as `--aot` would).
+// reported on `err` (`dyson run` then builds the simulator ahead of time, as `--aot` would).
 std::optional<int> run_jit(const compiler::ir::Network& network,
                            const runtime::simulation::RunOptions& options, std::ostream& err);
 

@@ -167,17 +167,39 @@ dyson::compiler::SimulatorBuild build(const std::string& cpp, const std::string&
   return result;
 }
 
+// A system elaborated into its flat network, with the compilation its plant lives in.
+struct ElaboratedSystem {
+  std::unique_ptr<Compilation> compilation;
+  dyson::compiler::ir::Network network;
+};
+
+// Parses, checks and elaborates; prints diagnostics. Null after an error. With `read`, also the
+// files it read (the main file whatever happened), for `run --watch`.
+std::shared_ptr<const ElaboratedSystem> elaborate(const CommonOptions& o,
+                                                  std::vector<fs::path>* read = nullptr) {
+  auto c = std::make_unique<Compilation>(compile_options(o));
+  std::optional<dyson::compiler::ir::Network> network;
+  if (c->load(o.file) && c->check()) network = c->network();
+  if (read) {
+    *read = c->read_files();
+    read->emplace_back(o.file);
+  }
+  c->diagnostics().print(std::cerr);
+  if (c->diagnostics().has_errors() || !network) return nullptr;
+  return std::make_shared<const ElaboratedSystem>(
+      ElaboratedSystem{std::move(c), std::move(*network)});
+}
+
 // `dyson run` without --aot: the system compiled by the JIT and run in this process; nullopt if
 // the JIT refused it (reported), to be built ahead of time instead.
 std::optional<int> run_in_process(const CommonOptions& o,
                                   const dyson::runtime::simulation::RunOptions& options) {
-  Compilation c(compile_options(o));
-  std::optional<dyson::compiler::ir::Network> network;
-  if (c.load(o.file) && c.check()) network = c.network();
-  c.diagnostics().print(std::cerr);
-  if (c.diagnostics().has_errors() || !network) return 1;
+  const auto system = elaborate(o);
+  if (!system) return 1;
   std::cout.flush();
-  return dyson::cli::run_jit(*network, options, std::cerr);
+  const auto status = dyson::cli::run_jit(system->network, options, std::cerr);
+  if (!status) std::cerr << "dyson: building it ahead of time instead (as --aot does)\n";
+  return status;
 }
 
 }  // namespace
@@ -185,7 +207,9 @@ std::optional<int> run_in_process(const CommonOptions& o,
 namespace {
 
 // `activity` says what is being done, for an internal error's message.
-dyson::cli::WatchedBuild watched_build(const CommonOptions& o);
+dyson::cli::WatchedBuild watched_build(const CommonOptions& o,
+                                       const dyson::runtime::simulation::RunOptions& options,
+                                       bool aot);
 
 int dyson_main(int argc, char** argv, std::string& activity) {
   activity = "reading the command line";
@@ -272,8 +296,7 @@ int dyson_main(int argc, char** argv, std::string& activity) {
     }
     if (run->parsed() && watch) {
       dyson::runtime::simulation::validate(run_options);
-      return dyson::cli::run_watching([&] { return watched_build(common); },
-                                      dyson::runtime::simulation::to_arguments(run_options),
+      return dyson::cli::run_watching([&] { return watched_build(common, run_options, aot); },
                                       std::cerr);
     }
     if (run->parsed() && !aot) {
@@ -319,17 +342,27 @@ int dyson_main(int argc, char** argv, std::string& activity) {
   }
 }
 
-// One compilation for `dyson run --watch`: the simulator, if the sources compile (else their
-// diagnostics, printed), and every file it read, to watch.
-dyson::cli::WatchedBuild watched_build(const CommonOptions& o) {
+// One compilation for `dyson run --watch`: how to start its run, if the sources compile (else
+// their diagnostics, printed), and every file it read, to watch. The JIT compiles in the forked
+// child, so that this process never starts LLVM's threads and forks safely.
+dyson::cli::WatchedBuild watched_build(const CommonOptions& o,
+                                       const dyson::runtime::simulation::RunOptions& options,
+                                       bool aot) {
   dyson::cli::WatchedBuild out;
   std::vector<fs::path> read;
-  try {
-    if (const auto cpp = compile(o, true, Output::cpp, true, &read)) {
-      out.simulator = build(*cpp, o.file).executable;
+  if (aot) {
+    try {
+      if (const auto cpp = compile(o, true, Output::cpp, true, &read)) {
+        out.start = dyson::cli::simulator_process(
+            build(*cpp, o.file).executable, dyson::runtime::simulation::to_arguments(options));
+      }
+    } catch (const dyson::compiler::BuildError& e) {
+      std::cerr << "dyson: error: " << e.what() << "\n";
     }
-  } catch (const dyson::compiler::BuildError& e) {
-    std::cerr << "dyson: error: " << e.what() << "\n";
+  } else if (auto system = elaborate(o, &read)) {
+    out.start = dyson::cli::forked_run([system, options] {
+      return dyson::cli::run_jit(system->network, options, std::cerr).value_or(2);
+    });
   }
   std::set<fs::path> sources;  // one entry per file, however its path was written
   for (const auto& p : read) sources.insert(fs::weakly_canonical(p));

@@ -8,7 +8,9 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdio>
 #include <cstring>
+#include <iostream>
 #include <map>
 #include <ostream>
 #include <set>
@@ -41,23 +43,6 @@ Stamp stamp_of(const fs::path& p) {
   return s;
 }
 
-// The simulator, started with `arguments`; -1 if it could not be.
-pid_t start(const fs::path& simulator, const std::vector<std::string>& arguments,
-            std::ostream& err) {
-  std::vector<std::string> words{simulator.string()};
-  words.insert(words.end(), arguments.begin(), arguments.end());
-  std::vector<char*> argv;
-  for (auto& w : words) argv.push_back(w.data());
-  argv.push_back(nullptr);
-  pid_t pid = -1;
-  const int error = posix_spawn(&pid, argv[0], nullptr, nullptr, argv.data(), environ);
-  if (error != 0) {
-    err << "dyson: error: cannot run '" << words[0] << "': " << std::strerror(error) << "\n";
-    return -1;
-  }
-  return pid;
-}
-
 // Stops a run still going and waits for it (its handler leaves its files whole).
 void stop(pid_t& pid) {
   if (pid <= 0) return;
@@ -70,8 +55,46 @@ void stop(pid_t& pid) {
 
 }  // namespace
 
-int run_watching(const std::function<WatchedBuild()>& build,
-                 const std::vector<std::string>& arguments, std::ostream& err) {
+RunStarter simulator_process(fs::path simulator, std::vector<std::string> arguments) {
+  return [simulator = std::move(simulator), arguments = std::move(arguments)](std::ostream& err) {
+    std::vector<std::string> words{simulator.string()};
+    words.insert(words.end(), arguments.begin(), arguments.end());
+    std::vector<char*> argv;
+    for (auto& w : words) argv.push_back(w.data());
+    argv.push_back(nullptr);
+    pid_t pid = -1;
+    const int error = posix_spawn(&pid, argv[0], nullptr, nullptr, argv.data(), environ);
+    if (error != 0) {
+      err << "dyson: error: cannot run '" << words[0] << "': " << std::strerror(error) << "\n";
+      return static_cast<pid_t>(-1);
+    }
+    return pid;
+  };
+}
+
+RunStarter forked_run(std::function<int()> run) {
+  return [run = std::move(run)](std::ostream& err) {
+    // What is buffered here must not be written twice.
+    err.flush();
+    std::cout.flush();
+    std::fflush(nullptr);
+    const pid_t pid = fork();
+    if (pid < 0) {
+      err << "dyson: error: cannot start a run: " << std::strerror(errno) << "\n";
+      return static_cast<pid_t>(-1);
+    }
+    if (pid > 0) return pid;
+    const int status = run();
+    std::cout.flush();
+    std::cerr.flush();
+    std::fflush(nullptr);
+    // Not exit(): the child shares this process's static objects, which are the parent's to
+    // destroy.
+    _exit(status);
+  };
+}
+
+int run_watching(const std::function<WatchedBuild()>& build, std::ostream& err) {
   simulation::install_stop_handlers();
   // Every file any compilation read: an import stays watched while a mistake in the file that
   // imports it keeps it from being read.
@@ -86,8 +109,7 @@ int run_watching(const std::function<WatchedBuild()>& build,
       stamps[p] = stamp_of(p);
       changed_meanwhile |= stamps[p].size >= 0 && stamps[p].time >= started;
     }
-    pid_t pid =
-        built.simulator && !changed_meanwhile ? start(*built.simulator, arguments, err) : -1;
+    pid_t pid = built.start && !changed_meanwhile ? built.start(err) : -1;
     if (!changed_meanwhile) {
       err << "dyson: watching " << stamps.size() << " file" << (stamps.size() == 1 ? "" : "s")
           << "; save one to run again, Ctrl-C to stop" << std::endl;

@@ -214,10 +214,11 @@ TEST(Pendulum, FreePendulumConservesEnergy) {
 }
 
 // A second identical `dyson run` reuses the simulator the first compiled into the cache.
+// (The ahead-of-time path; the JIT's cache: tests/compiler/jit/jit_cache_test.cpp.)
 TEST(Pendulum, SecondIdenticalRunReusesCachedSimulator) {
   WorkDirectory work;
   const fs::path cache = work.file("cache");  // fresh: nothing compiled yet
-  const std::vector<std::string> args = {"--until", "0.1", "--quiet"};
+  const std::vector<std::string> args = {"--until", "0.1", "--quiet", "--aot"};
   const RunResult first = work.run("examples/pendulum/free_pendulum.dnd", args, cache);
   ASSERT_EQ(first.exit_code, 0) << first.stderr_text;
   EXPECT_NE(first.stderr_text.find("dyson: compiled"), std::string::npos) << first.stderr_text;
