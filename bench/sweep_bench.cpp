@@ -68,7 +68,7 @@ const std::vector<std::string> kShortRun{"--dt", "0.001", "--until", "0.001"};
 sweep::SweepPlan plan(const std::string& name, const std::string& grid,
                       const std::vector<std::string>& run, std::size_t jobs) {
   sweep::SweepPlan p;
-  p.simulator = hopper_simulator();
+  p.program = {hopper_simulator().string()};
   p.network_fingerprint = "bench";
   p.source = "examples/hopper/hopper.dnd";
   p.grids = {sweep::parse_grid(grid)};

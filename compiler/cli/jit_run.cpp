@@ -12,17 +12,22 @@
 
 namespace dyson::cli {
 
-std::optional<int> run_jit(const compiler::ir::Network& network,
-                           const runtime::simulation::RunOptions& options, std::ostream& err) {
-  std::unique_ptr<runtime::Network> compiled;
+std::unique_ptr<runtime::Network> jit_compile(const compiler::ir::Network& network,
+                                              std::ostream& err) {
   try {
-    compiled = compiler::jit::make_jit_network(network, {compiler::cache_directory() / "jit"});
+    return compiler::jit::make_jit_network(network, {compiler::cache_directory() / "jit"});
   } catch (const compiler::jit::JitError& e) {
     err << "dyson: internal error: the JIT refused system '" << network.name << "' ("
         << network.location.line_string() << "): " << e.what()
         << "\nPlease report this as a bug in Dyson.\n";
-    return std::nullopt;
+    return nullptr;
   }
+}
+
+std::optional<int> run_jit(const compiler::ir::Network& network,
+                           const runtime::simulation::RunOptions& options, std::ostream& err) {
+  const std::unique_ptr<runtime::Network> compiled = jit_compile(network, err);
+  if (!compiled) return std::nullopt;
   const std::string activity = "running network '" + network.name + "'";
   return runtime::simulation::exit_status_of(
       [&] {

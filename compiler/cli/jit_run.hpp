@@ -4,12 +4,19 @@
 #pragma once
 
 #include <iosfwd>
+#include <memory>
 #include <optional>
 
 #include "compiler/ir/network.hpp"
+#include "runtime/network.hpp"
 #include "runtime/simulation/run_options.hpp"
 
 namespace dyson::cli {
+
+// The network compiled by the JIT, its code cached (compiler::cache_directory()/jit); null when
+// the JIT refused it: a bug in Dyson, reported on `err`.
+std::unique_ptr<runtime::Network> jit_compile(const compiler::ir::Network& network,
+                                              std::ostream& err);
 
 // The run's exit status, or nullopt when the JIT refused the network: that is a bug in Dyson,
 // reported on `err` (`dyson run` then builds the simulator ahead of time, as `--aot` would).

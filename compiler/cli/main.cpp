@@ -176,7 +176,8 @@ struct ElaboratedSystem {
 // Parses, checks and elaborates; prints diagnostics. Null after an error. With `read`, also the
 // files it read (the main file whatever happened), for `run --watch`.
 std::shared_ptr<const ElaboratedSystem> elaborate(const CommonOptions& o,
-                                                  std::vector<fs::path>* read = nullptr) {
+                                                  std::vector<fs::path>* read = nullptr,
+                                                  bool report = true) {
   auto c = std::make_unique<Compilation>(compile_options(o));
   std::optional<dyson::compiler::ir::Network> network;
   if (c->load(o.file) && c->check()) network = c->network();
@@ -184,10 +185,40 @@ std::shared_ptr<const ElaboratedSystem> elaborate(const CommonOptions& o,
     *read = c->read_files();
     read->emplace_back(o.file);
   }
-  c->diagnostics().print(std::cerr);
+  if (report) c->diagnostics().print(std::cerr);
   if (c->diagnostics().has_errors() || !network) return nullptr;
   return std::make_shared<const ElaboratedSystem>(
       ElaboratedSystem{std::move(c), std::move(*network)});
+}
+
+// The command line of `dyson run` for the file of `o` (the sweep's cells' program).
+std::vector<std::string> run_command_line(const CommonOptions& o) {
+  std::vector<std::string> words{fs::read_symlink("/proc/self/exe").string(), "run",
+                                 fs::absolute(o.file).string()};
+  if (!o.system.empty()) words.insert(words.end(), {"--system", o.system});
+  for (const auto& p : o.library_path) words.insert(words.end(), {"-I", fs::absolute(p).string()});
+  return words;
+}
+
+// `dyson sweep`'s network: each cell runs `dyson run FILE`, whose JIT finds the code compiled
+// here in its cache; with `aot` (or should the JIT refuse it) the simulator built ahead of time.
+// The fingerprint is the generated C++'s either way, so that --resume means the same network.
+std::optional<dyson::cli::CompiledNetwork> sweep_network(const CommonOptions& o, bool aot,
+                                                         bool report) {
+  const auto system = elaborate(o, nullptr, report);
+  if (!system) return std::nullopt;
+  const std::string cpp = system->compilation->emit(system->network);
+  dyson::cli::CompiledNetwork network{{}, fmt::format("{:016x}", std::hash<std::string>{}(cpp)),
+                                      o.file};
+  if (!aot) {
+    if (dyson::cli::jit_compile(system->network, std::cerr)) {
+      network.program = run_command_line(o);
+      return network;
+    }
+    std::cerr << "dyson: building it ahead of time instead (as --aot does)\n";
+  }
+  network.program = {build(cpp, o.file).executable.string()};
+  return network;
 }
 
 // `dyson run` without --aot: the system compiled by the JIT and run in this process; nullopt if
@@ -282,11 +313,7 @@ int dyson_main(int argc, char** argv, std::string& activity) {
     if (check->parsed()) return compile(common, false) ? 0 : 1;
     if (sweep->parsed()) {
       const auto compile_network = [&](bool report) -> std::optional<dyson::cli::CompiledNetwork> {
-        const auto cpp = compile(common, true, Output::cpp, report);
-        if (!cpp) return std::nullopt;
-        return dyson::cli::CompiledNetwork{build(*cpp, common.file).executable,
-                                           fmt::format("{:016x}", std::hash<std::string>{}(*cpp)),
-                                           common.file};
+        return sweep_network(common, sweep_options.aot, report);
       };
       return dyson::cli::run_sweep_command(sweep_options, compile_network, std::cout, std::cerr);
     }

@@ -86,6 +86,9 @@ CLI::App* add_sweep_command(CLI::App& app, SweepCommandOptions& options) {
                 "Continue the sweep in --out: run only the cells sweep.csv has no row for");
   cmd->add_flag("--keep", options.keep,
                 "Keep each cell's folder, DIR/cells/N/: its summary, checkpoint and output");
+  cmd->add_flag("--aot", options.aot,
+                "Run each cell with a simulator built by the C++ compiler, instead of `dyson run` "
+                "with the JIT (compiled once, then loaded from its cache)");
   cmd->add_option("--replicate", options.replicates,
                   "A grid the table takes the success rate over (default: grids named seed or "
                   "*.seed)")
@@ -144,7 +147,7 @@ int run_sweep_command(const SweepCommandOptions& options,
   if (!rank0) network = compile(false);
   if (!network) return 1;
 
-  plan.simulator = network->simulator;
+  plan.program = network->program;
   plan.network_fingerprint = network->fingerprint;
   plan.source = network->source;
   plan.run_arguments = runtime::simulation::to_arguments(options.run);

@@ -22,13 +22,15 @@ struct SweepCommandOptions {
   std::size_t jobs = 0;  // 0: every core (one per rank under MPI)
   bool resume = false;
   bool keep = false;
+  bool aot = false;  // cells run a simulator built ahead of time, not `dyson run` (the JIT)
   std::vector<std::string> replicates;  // default: the grids named seed or *.seed
   runtime::simulation::RunOptions run;  // forwarded to every cell
 };
 
-// The network, compiled: its simulator and a fingerprint of its generated code.
+// The network, compiled: the command that runs it (sweep::CellCommand::program) and a
+// fingerprint of its generated code.
 struct CompiledNetwork {
-  std::filesystem::path simulator;
+  std::vector<std::string> program;
   std::string fingerprint;
   std::string source;
 };

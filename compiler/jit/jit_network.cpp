@@ -31,11 +31,11 @@ struct FoxDescription {
   bool hold = false;
 };
 
-// The size (statements of the generated C++) up to which a network is compiled with LLVM's full
-// optimisation; a larger one is compiled quickly (-O1, LLVM's fast instruction selection), so
-// that its first step comes soon: 22,000 blocks take 4.2 s of compile time at -O2 and 1.9 s so
-// (bench/jit_bench), and the step is within ?% of -O2's.
-constexpr std::size_t kOptimisedStatements = 4000;
+// The size (expression nodes) up to which a network is compiled with LLVM's full optimisation;
+// a larger one is compiled quickly (-O1, LLVM's fast instruction selection), so that its first
+// step comes soon (docs/jit.md has the figures). The hopper has about 1,000 nodes, the biped
+// 2,600, the 2,200-block chain 11,000, the 22,000-block one 108,000.
+constexpr std::size_t kOptimisedNodes = 20000;
 
 // One compile thread per core, up to 8.
 int compile_threads() {
@@ -62,11 +62,11 @@ class JitNetwork final : public runtime::Network {
         bools_(std::make_unique<bool[]>(static_cast<std::size_t>(layout_.num_bools))),
         crossing_(network.crossings.size(), 0) {
     describe(network);
-    const int threads = compile_threads();
+    const int threads = options.threads < 0 ? compile_threads() : options.threads;
     NetworkKernels kernels = network_kernels(network, layout_, threads);
     JitSettings settings;
     settings.threads = threads;
-    settings.optimised = kernels.statements <= kOptimisedStatements;
+    settings.optimised = kernels.nodes <= kOptimisedNodes;
     settings.cache_directory = options.cache_directory;
     engine_ = std::make_unique<JitEngine>(settings);
     std::size_t count = 0;

@@ -15,6 +15,8 @@ namespace dyson::compiler::jit {
 struct JitNetworkOptions {
   // Where compiled code is cached (object_cache.hpp); empty: not cached.
   std::filesystem::path cache_directory;
+  // Compile threads; -1: one per core (up to 8); 0: the calling thread only.
+  int threads = -1;
 };
 
 // Compiles `network` (which need not outlive the result). Throws JitError when LLVM fails:

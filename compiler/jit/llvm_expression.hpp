@@ -34,6 +34,8 @@ class LlvmExpression {
   // recursion (a chain of a million terms is a tree a million deep); a subtree shared by two
   // parents, or by two calls, is emitted once, so one LlvmExpression serves one function.
   llvm::Value* emit(const ir::Expr& e);
+  // How many nodes have been emitted.
+  std::size_t size() const { return done_.size(); }
   // `v` as a double (a bool as 0 or 1).
   llvm::Value* as_double(llvm::Value* v);
 

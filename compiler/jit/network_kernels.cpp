@@ -70,7 +70,7 @@ class KernelWriter {
     reset();
     update();
     NetworkKernels result;
-    result.statements = total_statements_;
+    result.nodes = nodes_;
     for (auto& shard : shards_) {
       if (shard->module->empty()) continue;
       result.modules.push_back({std::move(shard->context), std::move(shard->module)});
@@ -103,7 +103,6 @@ class KernelWriter {
   // Before each statement: the current part, or a new one when it is full. Parts go to the
   // shards in turn.
   void statement() {
-    ++total_statements_;
     if (part_ && statements_ < kPartStatements) {
       ++statements_;
       return;
@@ -209,7 +208,9 @@ class KernelWriter {
         [this](const ir::Expr& comparison, llvm::Value* computed) {
           return crossing(comparison, computed);
         });
-    return expression.emit(e);
+    llvm::Value* v = expression.emit(e);
+    nodes_ += expression.size();
+    return v;
   }
 
   llvm::Value* reference(const ir::Expr& e) {
@@ -525,7 +526,7 @@ class KernelWriter {
   llvm::Function* part_ = nullptr;  // its part being written
   std::vector<std::string> parts_;  // of the kernel, in order
   int statements_ = 0;              // in the part
-  std::size_t total_statements_ = 0;
+  std::size_t nodes_ = 0;           // expression nodes emitted
 };
 
 }  // namespace

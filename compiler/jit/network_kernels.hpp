@@ -38,7 +38,7 @@ struct KernelModule {
 
 struct NetworkKernels {
   std::vector<KernelModule> modules;  // the kernels are in the first
-  std::size_t statements = 0;         // how many the C++ emitter would write: the network's size
+  std::size_t nodes = 0;  // expression nodes: the network's size, which compile time follows
 };
 
 // Every kernel above, for any network (a kernel with nothing to do is empty). A long kernel is

@@ -132,7 +132,7 @@ std::optional<CellResult> run_cell(const CellCommand& command, std::size_t cell,
   fs::create_directories(directory);
   const fs::path summary = directory / "summary.csv";
 
-  std::vector<std::string> argv{command.simulator.string()};
+  std::vector<std::string> argv = command.program;
   argv.insert(argv.end(), command.run_arguments.begin(), command.run_arguments.end());
   for (std::size_t g = 0; g < command.grids.size(); ++g) {
     argv.push_back("--set");

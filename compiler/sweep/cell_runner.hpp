@@ -1,4 +1,5 @@
-// Runs one cell of a sweep: the compiled simulator as a child process, with the sweep's run
+// Runs one cell of a sweep: the compiled network (`dyson run FILE`, or the simulator built ahead
+// of time) as a child process, with the sweep's run
 // options, `--set NAME=VALUE` for each grid and its own iteration summary, in DIR/cells/N/
 // (removed afterwards unless --keep). A child process, not a thread: a cell that crashes, hangs
 // in an allocation or aborts takes nothing else with it, and it dies with the sweep (Linux's
@@ -15,7 +16,9 @@
 namespace dyson::compiler::sweep {
 
 struct CellCommand {
-  std::filesystem::path simulator;
+  // The command that runs the network (argv words before the run options): `dyson run FILE
+  // ...`, which compiles it with the JIT (found in its cache), or the simulator's path (--aot).
+  std::vector<std::string> program;
   std::vector<std::string> run_arguments;  // the run options as argv words
   std::vector<std::string> grids;          // the grids' parameter names
   std::filesystem::path cells_directory;   // DIR/cells

@@ -104,7 +104,7 @@ std::string describe(const CellResult& r, const std::vector<Grid>& grids) {
 
 CellCommand cell_command(const SweepPlan& plan) {
   CellCommand command;
-  command.simulator = plan.simulator;
+  command.program = plan.program;
   command.run_arguments = plan.run_arguments;
   for (const Grid& grid : plan.grids) command.grids.push_back(grid.name);
   command.cells_directory = plan.out / "cells";

@@ -18,7 +18,7 @@
 namespace dyson::compiler::sweep {
 
 struct SweepPlan {
-  std::filesystem::path simulator;  // the compiled network
+  std::vector<std::string> program;  // runs the compiled network (CellCommand::program)
   std::string network_fingerprint;  // of its generated code
   std::string source;               // the DND file, for sweep.json and messages
   std::vector<Grid> grids;
