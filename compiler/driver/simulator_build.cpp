@@ -1,6 +1,7 @@
 #include "compiler/driver/simulator_build.hpp"
 
 #include "compiler/codegen/cpp_sections.hpp"
+#include "compiler/driver/content_hash.hpp"
 #include "compiler/driver/process.hpp"
 #include "compiler/toolchain_paths.hpp"
 #include "compiler/version.hpp"
@@ -20,22 +21,6 @@ namespace dyson::compiler {
 namespace fs = std::filesystem;
 
 namespace {
-
-// 64-bit FNV-1a: a cache key, not a security measure.
-std::uint64_t fnv1a(std::string_view text, std::uint64_t h = 0xcbf29ce484222325ULL) {
-  for (unsigned char c : text) {
-    h ^= c;
-    h *= 0x100000001b3ULL;
-  }
-  return h;
-}
-
-std::string hex(std::uint64_t v) {
-  static const char* digits = "0123456789abcdef";
-  std::string s(16, '0');
-  for (int i = 15; i >= 0; --i, v >>= 4) s[static_cast<std::size_t>(i)] = digits[v & 15];
-  return s;
-}
 
 // A library's identity for the cache: rebuilding it changes its size or time.
 std::string file_stamp(const fs::path& p) {

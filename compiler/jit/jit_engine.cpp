@@ -14,6 +14,8 @@
 #include <llvm/Support/TargetSelect.h>
 #include <llvm/Support/raw_ostream.h>
 #include <llvm/Target/TargetMachine.h>
+#include <llvm/Transforms/InstCombine/InstCombine.h>
+#include <llvm/Transforms/Scalar/EarlyCSE.h>
 
 #include <mutex>
 
@@ -42,9 +44,12 @@ void initialise_llvm() {
   });
 }
 
-// LLVM's default pipeline at `level`, with the target's cost model.
+// LLVM's -O2 pipeline, with the target's cost model; or, for a quick compile, only what
+// removes the loads a statement repeats of what the statements before it stored (early CSE)
+// and folds the rest (instcombine): on the 22,000-block chain that compiles in 0.05 s instead
+// of -O1's 1.1 s, for steps as fast (docs/jit.md).
 llvm::Error optimise(llvm::Module& module, llvm::orc::JITTargetMachineBuilder machine,
-                     llvm::OptimizationLevel level) {
+                     bool optimised) {
   auto target = machine.createTargetMachine();
   if (!target) return target.takeError();
   llvm::LoopAnalysisManager loops;
@@ -57,7 +62,16 @@ llvm::Error optimise(llvm::Module& module, llvm::orc::JITTargetMachineBuilder ma
   builder.registerFunctionAnalyses(functions);
   builder.registerLoopAnalyses(loops);
   builder.crossRegisterProxies(loops, functions, cgscc, modules);
-  builder.buildPerModuleDefaultPipeline(level).run(module, modules);
+  if (optimised) {
+    builder.buildPerModuleDefaultPipeline(llvm::OptimizationLevel::O2).run(module, modules);
+    return llvm::Error::success();
+  }
+  llvm::FunctionPassManager quick;
+  quick.addPass(llvm::EarlyCSEPass(/*UseMemorySSA=*/true));
+  quick.addPass(llvm::InstCombinePass());
+  llvm::ModulePassManager pipeline;
+  pipeline.addPass(llvm::createModuleToFunctionPassAdaptor(std::move(quick)));
+  pipeline.run(module, modules);
   return llvm::Error::success();
 }
 
@@ -88,14 +102,12 @@ JitEngine::JitEngine(const JitSettings& settings) : state_(std::make_unique<Stat
   }
   state_->jit = take(builder.create(), "creating the JIT");
   // Each module is optimised on the thread that compiles it.
-  const llvm::OptimizationLevel level =
-      settings.optimised ? llvm::OptimizationLevel::O2 : llvm::OptimizationLevel::O1;
   state_->jit->getIRTransformLayer().setTransform(
-      [machine, level](llvm::orc::ThreadSafeModule module,
-                       const llvm::orc::MaterializationResponsibility&)
+      [machine, optimised = settings.optimised](llvm::orc::ThreadSafeModule module,
+                                                const llvm::orc::MaterializationResponsibility&)
           -> llvm::Expected<llvm::orc::ThreadSafeModule> {
         llvm::Error error = module.withModuleDo(
-            [&](llvm::Module& m) { return optimise(m, machine, level); });
+            [&](llvm::Module& m) { return optimise(m, machine, optimised); });
         if (error) return error;
         return module;
       });

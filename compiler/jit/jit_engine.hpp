@@ -28,7 +28,8 @@ class JitError : public std::runtime_error {
 
 struct JitSettings {
   // Optimised: LLVM's -O2 pipeline and full instruction selection and scheduling. Otherwise a
-  // quick compile: -O1 and LLVM's fast instruction selector and register allocator.
+  // quick compile: early CSE and instcombine, and LLVM's fast instruction selector and
+  // register allocator.
   bool optimised = true;
   int threads = 1;  // compile threads; 0 compiles on the calling thread
   // Where compiled modules are kept and found again (object_cache.hpp); empty: nowhere.

@@ -32,7 +32,7 @@ struct FoxDescription {
 };
 
 // The size (expression nodes) up to which a network is compiled with LLVM's full optimisation;
-// a larger one is compiled quickly (-O1, LLVM's fast instruction selection), so that its first
+// a larger one is compiled quickly (jit_engine.hpp's quick compile), so that its first
 // step comes soon (docs/jit.md has the figures). The hopper has about 1,000 nodes, the biped
 // 2,600, the 2,200-block chain 11,000, the 22,000-block one 108,000.
 constexpr std::size_t kOptimisedNodes = 20000;
@@ -73,15 +73,20 @@ class JitNetwork final : public runtime::Network {
     const Callback* callbacks = kernel_callbacks(count);
     for (std::size_t k = 0; k < count; ++k) engine_->define(callbacks[k].name, callbacks[k].address);
     for (auto& m : kernels.modules) engine_->add(std::move(m.module), std::move(m.context));
-    const auto addresses = engine_->lookup(
-        {kernel::bind, kernel::initial_state, kernel::initial_plant_state, kernel::evaluate,
-         kernel::derivatives, kernel::zero_crossings, kernel::time_rates, kernel::fox_settings,
-         kernel::reset, kernel::update});
+    std::vector<std::string> wanted{kernel::bind,        kernel::initial_state,
+                                    kernel::initial_plant_state, kernel::evaluate,
+                                    kernel::derivatives, kernel::zero_crossings,
+                                    kernel::time_rates,  kernel::fox_settings,
+                                    kernel::reset,       kernel::update};
+    for (const auto& f : kernels.functions) {
+      if (std::find(wanted.begin(), wanted.end(), f) == wanted.end()) wanted.push_back(f);
+    }
+    const auto addresses = engine_->lookup(wanted);
     Kernel** kernels_in_order[] = {&bind_,           &initial_state_,  &initial_plant_state_,
                                    &evaluate_,       &derivatives_,    &zero_crossings_,
                                    &time_rates_,     &fox_settings_,   &reset_,
                                    &update_};
-    for (std::size_t k = 0; k < addresses.size(); ++k) {
+    for (std::size_t k = 0; k < std::size(kernels_in_order); ++k) {
       *kernels_in_order[k] = reinterpret_cast<Kernel*>(addresses[k]);
     }
   }

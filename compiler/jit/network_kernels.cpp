@@ -72,6 +72,9 @@ class KernelWriter {
     NetworkKernels result;
     result.nodes = nodes_;
     for (auto& shard : shards_) {
+      for (const auto& f : *shard->module) {
+        if (!f.isDeclaration()) result.functions.push_back(f.getName().str());
+      }
       if (shard->module->empty()) continue;
       result.modules.push_back({std::move(shard->context), std::move(shard->module)});
     }

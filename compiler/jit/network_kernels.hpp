@@ -38,6 +38,9 @@ struct KernelModule {
 
 struct NetworkKernels {
   std::vector<KernelModule> modules;  // the kernels are in the first
+  // Every function the modules define: looked up at once, so that all modules compile at once
+  // (a module whose functions are only called from another would wait for it).
+  std::vector<std::string> functions;
   std::size_t nodes = 0;  // expression nodes: the network's size, which compile time follows
 };
 

@@ -1,7 +1,9 @@
 #include "compiler/jit/object_cache.hpp"
 
+#include "compiler/driver/content_hash.hpp"
 #include "compiler/version.hpp"
 
+#include <llvm/Bitcode/BitcodeWriter.h>
 #include <llvm/Config/llvm-config.h>
 #include <llvm/Object/ObjectFile.h>
 #include <llvm/Support/Host.h>
@@ -17,15 +19,6 @@ namespace dyson::compiler::jit {
 namespace fs = std::filesystem;
 
 namespace {
-
-// 64-bit FNV-1a: a cache key, not a security measure.
-std::uint64_t fnv1a(std::string_view text, std::uint64_t h = 0xcbf29ce484222325ULL) {
-  for (unsigned char c : text) {
-    h ^= c;
-    h *= 0x100000001b3ULL;
-  }
-  return h;
-}
 
 std::string host() {
   std::string text = llvm::sys::getHostCPUName().str();
@@ -44,14 +37,12 @@ ObjectCache::ObjectCache(fs::path directory, std::string settings)
                 host()) {}
 
 std::string ObjectCache::key(llvm::Module& module) const {
-  std::string text;
-  llvm::raw_string_ostream out(text);
-  module.print(out, nullptr);
-  out.flush();
-  char hex[17];
-  std::snprintf(hex, sizeof hex, "%016llx",
-                static_cast<unsigned long long>(fnv1a(text, fnv1a(settings_))));
-  const std::string k = std::string(hex) + "-" + std::to_string(text.size());
+  // The module as bitcode: all of it, written several times faster than as text.
+  llvm::SmallVector<char, 0> bitcode;
+  llvm::raw_svector_ostream out(bitcode);
+  llvm::WriteBitcodeToFile(module, out);
+  const std::string_view text(bitcode.data(), bitcode.size());
+  const std::string k = hex(fnv1a(text, fnv1a(settings_))) + "-" + std::to_string(text.size());
   module.setModuleIdentifier(k);
   return k;
 }
