@@ -11,12 +11,15 @@
 #include <llvm/IR/Module.h>
 #include <llvm/IR/Verifier.h>
 #include <llvm/Passes/PassBuilder.h>
+#include <llvm/Support/ErrorHandling.h>
 #include <llvm/Support/TargetSelect.h>
 #include <llvm/Support/raw_ostream.h>
 #include <llvm/Target/TargetMachine.h>
 #include <llvm/Transforms/InstCombine/InstCombine.h>
 #include <llvm/Transforms/Scalar/EarlyCSE.h>
 
+#include <cstdio>
+#include <cstdlib>
 #include <mutex>
 
 namespace dyson::compiler::jit {
@@ -36,9 +39,28 @@ T take(llvm::Expected<T> value, const std::string& doing) {
   return std::move(*value);
 }
 
+// What the JIT is compiling, for a fatal error's message (set by JitEngine's owner).
+std::mutex subject_mutex;
+std::string subject = "a network";
+
+// LLVM ends the process on an error it cannot return (its fatal errors; exceptions cannot
+// cross its frames): then say what failed and where, as an internal error (exit status 2),
+// instead of aborting.
+void on_fatal_error(void*, const char* reason, bool) {
+  std::string text = "dyson: internal error: LLVM failed while compiling ";
+  {
+    std::lock_guard lock(subject_mutex);
+    text += subject;
+  }
+  text += std::string(": ") + reason + "\nPlease report this as a bug in Dyson (`--aot` runs it without the JIT).\n";
+  std::fwrite(text.data(), 1, text.size(), stderr);
+  std::_Exit(2);
+}
+
 void initialise_llvm() {
   static std::once_flag once;
   std::call_once(once, [] {
+    llvm::install_fatal_error_handler(on_fatal_error, nullptr);
     llvm::InitializeNativeTarget();
     llvm::InitializeNativeTargetAsmPrinter();
   });
@@ -119,6 +141,11 @@ JitEngine::JitEngine(const JitSettings& settings) : state_(std::make_unique<Stat
 }
 
 JitEngine::~JitEngine() = default;
+
+void JitEngine::set_subject(const std::string& what) {
+  std::lock_guard lock(subject_mutex);
+  subject = what;
+}
 
 void JitEngine::define(const std::string& name, void* address) {
   llvm::orc::SymbolMap symbols;

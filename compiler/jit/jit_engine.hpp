@@ -44,6 +44,9 @@ class JitEngine {
   JitEngine(const JitEngine&) = delete;
   JitEngine& operator=(const JitEngine&) = delete;
 
+  // What is being compiled ("system 'Hopper' (hopper.dnd:12)"), for the message of an error
+  // LLVM cannot return: it then prints that as an internal error and exits with status 2.
+  static void set_subject(const std::string& what);
   // Makes `name` resolve to `address` in modules added later (a callback that the process
   // does not export).
   void define(const std::string& name, void* address);

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <thread>
 #include <deque>
 #include <limits>
@@ -62,6 +63,12 @@ class JitNetwork final : public runtime::Network {
         bools_(std::make_unique<bool[]>(static_cast<std::size_t>(layout_.num_bools))),
         crossing_(network.crossings.size(), 0) {
     describe(network);
+    JitEngine::set_subject("system '" + network.name + "' (" + network.location.line_string() +
+                           ")");
+    // A test's way to see what a user sees when the JIT refuses a network (docs/jit.md).
+    if (std::getenv("DYSON_JIT_FAULT") != nullptr) {
+      throw JitError("JIT: refused on purpose ($DYSON_JIT_FAULT is set)");
+    }
     const int threads = options.threads < 0 ? compile_threads() : options.threads;
     NetworkKernels kernels = network_kernels(network, layout_, threads);
     JitSettings settings;

@@ -104,3 +104,28 @@ TEST(JitIdentity, CvodeEventsAreTheSame) {
 }
 
 }  // namespace
+
+namespace {
+
+// A network the JIT refuses (a bug in Dyson; $DYSON_JIT_FAULT makes it refuse on purpose) is
+// reported as an internal error naming the system, then run ahead of time: same exit status,
+// same trace.
+TEST(JitIdentity, ARefusedNetworkIsReportedAndRunAheadOfTime) {
+  WorkDirectory work;
+  const std::string file = "examples/pendulum/pendulum.dnd";
+  const auto normal = work.run(file, {"--until", "0.5", "--trace", work.file("a.csv").string()});
+  ASSERT_EQ(normal.exit_code, 0) << normal.stderr_text;
+  ASSERT_EQ(setenv("DYSON_JIT_FAULT", "1", 1), 0);
+  const auto refused = work.run(file, {"--until", "0.5", "--trace", work.file("b.csv").string()});
+  ASSERT_EQ(unsetenv("DYSON_JIT_FAULT"), 0);
+  ASSERT_EQ(refused.exit_code, 0) << refused.stderr_text;
+  EXPECT_NE(refused.stderr_text.find("internal error: the JIT refused system 'Pendulum' "
+                                     "(examples/pendulum/pendulum.dnd:5)"),
+            std::string::npos)
+      << refused.stderr_text;
+  EXPECT_NE(refused.stderr_text.find("building it ahead of time instead"), std::string::npos)
+      << refused.stderr_text;
+  EXPECT_TRUE(read_text(work.file("a.csv")) == read_text(work.file("b.csv")));
+}
+
+}  // namespace
