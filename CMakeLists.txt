@@ -50,6 +50,14 @@ target_compile_options(dyson_warnings INTERFACE $<$<CXX_COMPILER_ID:GNU>:-Wno-re
 target_compile_options(dyson_warnings INTERFACE
                        $<$<AND:$<CXX_COMPILER_ID:GNU>,$<CONFIG:Sanitize>>:-Wno-maybe-uninitialized>)
 
+# The install tree (cmake/DysonInstall.cmake): headers under include/dyson (as `runtime/...` and
+# `dynamics/...`, the paths Dyson's own code includes them by), the block library and the viewer
+# under share/dyson.
+include(GNUInstallDirs)
+set(DYSON_INSTALL_INCLUDEDIR ${CMAKE_INSTALL_INCLUDEDIR}/dyson)
+set(DYSON_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/dyson)
+set(DYSON_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/Dyson)
+
 # The parts, in dependency order: the compiler checks plant bindings against dynamics models,
 # and `dyson view` serves the viewer's bundle.
 foreach(part dynamics runtime viewer compiler)

@@ -9,6 +9,7 @@
 #include "compiler/driver/compilation.hpp"
 #include "compiler/driver/process.hpp"
 #include "compiler/driver/simulator_build.hpp"
+#include "compiler/driver/toolchain_layout.hpp"
 #include "compiler/toolchain_paths.hpp"
 
 #include <benchmark/benchmark.h>
@@ -86,9 +87,10 @@ void BM_GppOnGeneratedOneUnit(benchmark::State& state) {
   for (auto _ : state) {
     std::vector<std::string> command{dyson::compiler::kCxxCompiler, "-std=c++20"};
     for (const char* flag : dyson::compiler::kGeneratedCodeFlags) command.emplace_back(flag);
-    command.insert(command.end(),
-                   {"-w", "-c", "-I" + std::string(dyson::compiler::kSourceRoot), source.string(),
-                    "-o", (fs::temp_directory_path() / "dyson_bench_generated.o").string()});
+    command.insert(
+        command.end(),
+        {"-w", "-c", "-I" + dyson::compiler::toolchain_layout().include_directory.string(),
+         source.string(), "-o", (fs::temp_directory_path() / "dyson_bench_generated.o").string()});
     const int status = dyson::compiler::run_process(command);
     if (status != 0) state.SkipWithError("g++ failed on the generated code");
   }

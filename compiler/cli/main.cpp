@@ -6,8 +6,10 @@
 #include "compiler/cli/view_command.hpp"
 #include "compiler/cli/watch_command.hpp"
 #include "compiler/driver/compilation.hpp"
+#include "compiler/driver/depfile.hpp"
 #include "compiler/driver/process.hpp"
 #include "compiler/driver/simulator_build.hpp"
+#include "compiler/git_revision.hpp"
 #include "compiler/version.hpp"
 #include "runtime/run_error.hpp"
 #include "runtime/simulation/run_options.hpp"
@@ -154,6 +156,23 @@ int draw_graph(const std::string& dot, const std::string& output) {
   return status == 0 ? 0 : 1;
 }
 
+// `dyson emit -o OUTPUT --depfile DEPFILE`: the C++, then what it was made from (on an error in
+// the DND, neither: the build system's step fails with the diagnostics).
+int emit_with_depfile(const CommonOptions& o, const std::string& output,
+                      const std::string& depfile) {
+  std::vector<fs::path> read;
+  const auto cpp = compile(o, true, Output::cpp, true, &read);
+  if (!cpp) return 1;
+  const auto text = dyson::compiler::make_depfile(output, read);
+  if (!text) {
+    std::cerr << "dyson: error: cannot write the depfile '" << depfile
+              << "': a path it would list holds a line break\n";
+    return 1;
+  }
+  if (write_file(output, *cpp) != 0) return 1;
+  return write_file(depfile, *text);
+}
+
 dyson::compiler::SimulatorBuild build(const std::string& cpp, const std::string& file) {
   const auto start = std::chrono::steady_clock::now();
   const std::string name = fs::path(file).stem().string();
@@ -245,7 +264,8 @@ dyson::cli::WatchedBuild watched_build(const CommonOptions& o,
 int dyson_main(int argc, char** argv, std::string& activity) {
   activity = "reading the command line";
   CLI::App app{"Dyson: DND block diagrams compiled into robot simulators", "dyson"};
-  app.set_version_flag("--version", std::string("dyson ") + dyson::compiler::kVersion);
+  app.set_version_flag("--version", std::string("dyson ") + dyson::compiler::kVersion + " (git " +
+                                        dyson::compiler::kGitRevision + ")");
   app.require_subcommand(1);
 
   CommonOptions common;
@@ -257,6 +277,11 @@ int dyson_main(int argc, char** argv, std::string& activity) {
   auto* emit = app.add_subcommand("emit", "write the C++ generated for a DND system");
   add_common(*emit, common);
   emit->add_option("-o,--output", output, "output file (default: standard output)");
+  std::string depfile;
+  emit->add_option("--depfile", depfile,
+                   "also write a Make-style depfile: the output's dependencies (the DND file, its "
+                   "imports, the plants' models), for build systems")
+      ->needs(emit->get_option("--output"));
   auto* build_cmd = app.add_subcommand("build", "compile a DND system into a simulator executable");
   add_common(*build_cmd, common);
   build_cmd->add_option("-o,--output", output, "the simulator executable to write")->required();
@@ -330,6 +355,7 @@ int dyson_main(int argc, char** argv, std::string& activity) {
       dyson::runtime::simulation::validate(run_options);
       if (const auto status = run_in_process(common, run_options)) return *status;
     }
+    if (emit->parsed() && !depfile.empty()) return emit_with_depfile(common, output, depfile);
     auto cpp = compile(common, true);
     if (!cpp) return 1;
     if (emit->parsed()) return write_file(output, *cpp);

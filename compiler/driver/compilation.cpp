@@ -2,6 +2,7 @@
 
 #include "compiler/codegen/cpp_emitter.hpp"
 #include "compiler/codegen/dot_emitter.hpp"
+#include "compiler/driver/toolchain_layout.hpp"
 #include "compiler/parser/grammar.hpp"
 #include "compiler/passes/elaborate.hpp"
 #include "compiler/passes/events.hpp"
@@ -40,7 +41,7 @@ std::vector<fs::path> default_library_path() {
       if (!item.empty()) path.emplace_back(item);
     }
   }
-  path.emplace_back(kLibraryDirectory);
+  path.push_back(toolchain_layout().block_library);
   return path;
 }
 

@@ -3,6 +3,7 @@
 #include "compiler/codegen/cpp_sections.hpp"
 #include "compiler/driver/content_hash.hpp"
 #include "compiler/driver/process.hpp"
+#include "compiler/driver/toolchain_layout.hpp"
 #include "compiler/toolchain_paths.hpp"
 #include "compiler/version.hpp"
 
@@ -44,14 +45,16 @@ std::vector<std::string> compiler_and_flags() {
   }
   cmd.insert(cmd.end(), kSanitizerFlags.begin(), kSanitizerFlags.end());
   cmd.insert(cmd.end(), {"-w",  // generated code is Dyson's responsibility, not the user's
-                         "-I" + std::string(kSourceRoot)});
+                         "-I" + toolchain_layout().include_directory.string()});
   return cmd;
 }
 
 std::vector<std::string> libraries() {
-  return {kSimulatorMainLibrary, kRuntimeLibrary, kDynamicsLibrary, "-lfmt",
-          "-Wl,-rpath," + fs::path(kRuntimeLibrary).parent_path().string() + ":" +
-              fs::path(kDynamicsLibrary).parent_path().string()};
+  const ToolchainLayout& layout = toolchain_layout();
+  return {layout.simulator_main_library.string(), layout.runtime_library.string(),
+          layout.dynamics_library.string(), "-lfmt",
+          "-Wl,-rpath," + layout.runtime_library.parent_path().string() + ":" +
+              layout.dynamics_library.parent_path().string()};
 }
 
 // The commands that build the simulator `output` from the generated C++ in `source`, in order:
@@ -113,7 +116,9 @@ SimulatorBuild build_simulator(const std::string& cpp, const std::string& system
   for (const auto& command : build_commands("network.cpp", sections, "simulator", ".o")) {
     for (const auto& word : command) key_text.append("\n").append(word);
   }
-  for (const char* lib : {kSimulatorMainLibrary, kRuntimeLibrary, kDynamicsLibrary}) {
+  const ToolchainLayout& layout = toolchain_layout();
+  for (const fs::path& lib :
+       {layout.simulator_main_library, layout.runtime_library, layout.dynamics_library}) {
     key_text.append("\n").append(file_stamp(lib));
   }
   key_text.append("\n").append(kVersion);

@@ -5,8 +5,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "compiler/driver/toolchain_layout.hpp"
 #include "compiler/view/view_error.hpp"
-#include "compiler/viewer_paths.hpp"
 #include "runtime/recording/base64.hpp"
 
 namespace dyson::compiler::view {
@@ -54,10 +54,7 @@ std::string escape_closing(std::string text, std::string_view tag) {
 
 fs::path viewer_directory() {
   if (const char* dir = std::getenv("DYSON_VIEWER_DIR"); dir != nullptr && *dir != '\0') return dir;
-  if (fs::exists(fs::path(kBuildViewerDir) / "index.html")) return kBuildViewerDir;
-  std::error_code error;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", error);
-  return exe.parent_path().parent_path() / "share" / "dyson" / "viewer";
+  return toolchain_layout().viewer_directory;
 }
 
 ViewerPage load_viewer_page() {
