@@ -21,7 +21,9 @@ add_library(dyson_dynamics SHARED
   urdf_extension.cpp
   urdf_loader.cpp
 )
-target_include_directories(dyson_dynamics PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(dyson_dynamics PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                                                 $<INSTALL_INTERFACE:${DYSON_INSTALL_INCLUDEDIR}>)
+set_target_properties(dyson_dynamics PROPERTIES EXPORT_NAME dynamics)
 target_link_libraries(dyson_dynamics
   PUBLIC Eigen3::Eigen
   PRIVATE urdfdom::urdfdom_model tinyxml2::tinyxml2 nlohmann_json::nlohmann_json dyson_warnings)

@@ -6,6 +6,7 @@ find_package(SUNDIALS 6 REQUIRED)
 
 add_library(dyson_runtime SHARED
   dnd_abi.cpp
+  embedding/controller.cpp
   fox/cmac.cpp
   fox/slots.cpp
   fox/trace_table.cpp
@@ -42,7 +43,10 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
   set_source_files_properties(fox/slots_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-ffp-contract=off")
   target_compile_definitions(dyson_runtime PUBLIC DYSON_FOX_AVX2)
 endif()
-target_include_directories(dyson_runtime PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(dyson_runtime PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                                                $<INSTALL_INTERFACE:${DYSON_INSTALL_INCLUDEDIR}>)
+# Installed beside libdyson_dynamics.so, which it finds there wherever the prefix is moved.
+set_target_properties(dyson_runtime PROPERTIES EXPORT_NAME runtime INSTALL_RPATH "$ORIGIN")
 target_link_libraries(dyson_runtime PUBLIC dyson_dynamics PRIVATE dyson_warnings fmt::fmt CLI11::CLI11
                                                                nlohmann_json::nlohmann_json)
 target_link_libraries(dyson_runtime PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial

@@ -8,6 +8,7 @@ target_link_libraries(runtime_test_simulator PRIVATE dyson_simulator_main dyson_
 add_executable(runtime_tests
   allocation_counter.cpp
   dnd_math_test.cpp
+  embedding/controller_test.cpp
   fox/cmac_test.cpp
   fox/eligibility_test.cpp
   fox/slots_test.cpp
