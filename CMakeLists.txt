@@ -66,6 +66,8 @@ foreach(part dynamics runtime viewer compiler)
   endif()
 endforeach()
 
+include(cmake/DysonInstall.cmake)
+
 option(DYSON_BUILD_TESTS "Build the test suite" ON)
 if(DYSON_BUILD_TESTS)
   enable_testing()
