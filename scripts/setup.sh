@@ -6,7 +6,8 @@
 # `dyson graph`; gnuplot the quick start's plot; Chromium and ffmpeg render `dyson movie` (and
 # run the viewer's browser tests); Node.js bundles the viewer from viewer/package-lock.json;
 # clang 14 and its libFuzzer build the fuzz targets (scripts/fuzz.sh); LLVM 14 is the in-process
-# JIT's (compiler/jit/); Open MPI runs `dyson sweep` across ranks (docs/sweeps.md).
+# JIT's (compiler/jit/); Open MPI runs `dyson sweep` across ranks (docs/sweeps.md); dpkg-dev
+# (dpkg-shlibdeps) and file are what `cpack -G DEB` reads the libraries' dependencies with.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 
@@ -20,6 +21,7 @@ packages=(
   chromium ffmpeg
   clang-14 libclang-rt-14-dev llvm-14-dev
   libopenmpi-dev openmpi-bin
+  dpkg-dev file
 )
 # Node.js and npm: the machine's own if it has them (a newer Node.js than Debian's), else Debian's.
 command -v node >/dev/null && command -v npm >/dev/null || packages+=(nodejs npm)

@@ -74,6 +74,21 @@ TEST(InstallTree, VersionNamesTheRevision) {
             std::string("dyson ") + DYSON_VERSION + " (git " + DYSON_GIT_REVISION + ")\n");
 }
 
+// `dyson view --html` from the moved prefix: the viewer's bundle found in share/dyson/viewer.
+TEST(InstallTree, ViewerPageFromTheMovedPrefix) {
+  const fs::path work = work_directory();
+  const std::string dyson = quote(moved_prefix() / "bin" / "dyson");
+  const auto out = shell(clean_environment() + "cd " + quote(DYSON_SOURCE_DIR) + " && " + dyson +
+                             " run examples/pendulum/pendulum.dnd --until 0.2 --record " +
+                             quote(work / "run.dysonrec") + " && " + dyson + " view " +
+                             quote(work / "run.dysonrec") + " --html " + quote(work / "run.html"),
+                         work / "view.log");
+  ASSERT_EQ(out.exit_code, 0) << out.text;
+  const std::string html = dyson::test_install::read_text(work / "run.html");
+  EXPECT_NE(html.find("id=\"dyson-recording\""), std::string::npos);
+  EXPECT_GT(html.size(), 10000u);  // the bundle inlined
+}
+
 // examples/embedding (the pendulum's controller in a program of its own, with a pendulum model
 // written by hand) against `dyson run` of examples/pendulum/pendulum.dnd, both from the moved
 // prefix: the same controller, the same physics, the same RK4 on the same grid.
