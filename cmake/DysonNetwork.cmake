@@ -2,7 +2,7 @@
 #
 # Compiles a DND system into C++ at build time (`dyson emit`) and adds it to TARGET, which then
 # links Dyson::runtime. The generated file defines the network's class and dyson_make_network()
-# (runtime/network.hpp), so a target holds one network. `dyson emit --depfile` lists the DND
+# (runtime/network.hpp), a global function, so a program holds one network. `dyson emit --depfile` lists the DND
 # file, every file it imports and the plants' models, so an edit to any of them emits again; an
 # error in them fails the build with dyson's `file:line:col: error:` messages. Relative paths are
 # taken from the current source directory; IMPORT_DIRS are searched before $DYSON_PATH and the
@@ -17,6 +17,12 @@ function(dyson_add_network target file)
   endif()
   cmake_path(ABSOLUTE_PATH file BASE_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR} NORMALIZE
              OUTPUT_VARIABLE source)
+  get_target_property(existing ${target} DYSON_NETWORK)
+  if(existing)
+    message(FATAL_ERROR "dyson_add_network: '${target}' already holds the network of ${existing}; "
+                        "each defines dyson_make_network(), so a program holds one")
+  endif()
+  set_target_properties(${target} PROPERTIES DYSON_NETWORK ${source})
   cmake_path(GET source STEM name)
   set(options)
   if(arg_SYSTEM)
