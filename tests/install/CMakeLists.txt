@@ -16,9 +16,8 @@ target_compile_definitions(install_tests PRIVATE
   # For tests/support/dyson_run.hpp (its trace reader).
   DYSON_EXECUTABLE="$<TARGET_FILE:dyson>"
   DYSON_TEST_CACHE_DIR="${CMAKE_BINARY_DIR}/dyson-cache"
-  # A user's project links the installed libraries without -fsanitize; a sanitized Dyson's
-  # libraries need the sanitizers' runtime, so those tests skip in the Sanitize build.
-  $<$<CONFIG:Sanitize>:DYSON_SANITIZED_BUILD>
+  # A user's project against a sanitized Dyson compiles and links with its -fsanitize flags.
+  DYSON_SANITIZER_FLAGS="$<$<CONFIG:Sanitize>:${sanitizer_flags}>"
   # -g: the debug information names the source files, so the install tree holds their paths.
   $<$<CONFIG:Sanitize,Debug,RelWithDebInfo>:DYSON_DEBUG_INFO>)
 # They install what the build made: everything `cmake --install` copies must exist.

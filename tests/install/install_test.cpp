@@ -30,9 +30,14 @@ class RemoveWorkWhenPassed : public ::testing::Environment {
 [[maybe_unused]] const auto* const remove_work =
     ::testing::AddGlobalTestEnvironment(new RemoveWorkWhenPassed);
 
-// Configures and builds a CMake project against the moved prefix; returns the build's output.
-dyson::test_install::Output build_project(const fs::path& source, const fs::path& build,
-                                          const std::string& extra = "") {
+// Configures and builds a CMake project against the moved prefix; returns the build's output. A
+// sanitized Dyson's libraries need the sanitizers' runtime: the project then compiles and links
+// with the same -fsanitize flags, as `dyson build` does.
+dyson::test_install::Output build_project(const fs::path& source, const fs::path& build) {
+  const std::string flags = DYSON_SANITIZER_FLAGS;
+  const std::string extra = flags.empty() ? std::string()
+                                          : "-DCMAKE_CXX_FLAGS=" + quote(flags) +
+                                                " -DCMAKE_EXE_LINKER_FLAGS=" + quote(flags);
   const std::string configure = std::string(quote(DYSON_CMAKE)) + " -S " + quote(source) + " -B " +
                                 quote(build) +
                                 " -G Ninja -DCMAKE_MAKE_PROGRAM=" + quote(DYSON_MAKE_PROGRAM) +
@@ -93,9 +98,6 @@ TEST(InstallTree, ViewerPageFromTheMovedPrefix) {
 // written by hand) against `dyson run` of examples/pendulum/pendulum.dnd, both from the moved
 // prefix: the same controller, the same physics, the same RK4 on the same grid.
 TEST(InstallTree, EmbeddedControllerMatchesTheSimulator) {
-#ifdef DYSON_SANITIZED_BUILD
-  GTEST_SKIP() << "a user's project links the sanitized libraries without -fsanitize";
-#endif
   const fs::path work = work_directory();
   const auto built =
       build_project(fs::path(DYSON_SOURCE_DIR) / "examples" / "embedding", work / "embedding");
@@ -136,9 +138,6 @@ TEST(InstallTree, EmbeddedControllerMatchesTheSimulator) {
 // A user's project: dyson_add_network() with an import from IMPORT_DIRS. An edit to the import
 // emits and builds again; an error in the DND file fails the build with dyson's message.
 TEST(InstallTree, AddNetworkFollowsImportsAndReportsErrors) {
-#ifdef DYSON_SANITIZED_BUILD
-  GTEST_SKIP() << "a user's project links the sanitized libraries without -fsanitize";
-#endif
   const fs::path project = work_directory() / "project";
   const fs::path build = work_directory() / "project-build";
   fs::create_directories(project / "blocks");
