@@ -38,6 +38,11 @@ struct FoxDescription {
 // 2,600, the 2,200-block chain 11,000, the 22,000-block one 108,000.
 constexpr std::size_t kOptimisedNodes = 20000;
 
+// Modules per compile thread: smaller modules balance the threads and hold less memory at once
+// (the 22,000-block chain: 1.24 s and 227 MB with one module per thread, 1.06 s and 171 MB with
+// four).
+constexpr int kShardsPerThread = 4;
+
 // One compile thread per core, up to 8.
 int compile_threads() {
   return static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 8u));
@@ -70,7 +75,8 @@ class JitNetwork final : public runtime::Network {
       throw JitError("JIT: refused on purpose ($DYSON_JIT_FAULT is set)");
     }
     const int threads = options.threads < 0 ? compile_threads() : options.threads;
-    NetworkKernels kernels = network_kernels(network, layout_, threads);
+    NetworkKernels kernels =
+        network_kernels(network, layout_, std::max(threads, 1) * kShardsPerThread);
     JitSettings settings;
     settings.threads = threads;
     settings.optimised = kernels.nodes <= kOptimisedNodes;
