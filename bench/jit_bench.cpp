@@ -39,8 +39,8 @@ const std::string kHopper = std::string(DYSON_SOURCE_DIR) + "/examples/hopper/ho
 // Runs `dyson run file --until 0.001 --quiet [extra]` with an empty simulator cache; returns the
 // child's peak memory in MB, or -1 if it failed.
 double run_dyson(const std::string& file, const std::vector<std::string>& extra) {
-  const fs::path cache = fs::temp_directory_path() / ("dyson_jit_bench_cache_" +
-                                                      std::to_string(::getpid()));
+  const fs::path cache =
+      fs::temp_directory_path() / ("dyson_jit_bench_cache_" + std::to_string(::getpid()));
   fs::remove_all(cache);
   std::vector<std::string> words{DYSON_EXECUTABLE, "run", file, "--until", "0.001", "--quiet"};
   words.insert(words.end(), extra.begin(), extra.end());
@@ -66,15 +66,15 @@ double run_dyson(const std::string& file, const std::vector<std::string>& extra)
 
 // Arg 0: the hopper; else a chain of that many blocks. Arg 1: 1 for --aot.
 void BM_EditToFirstStep(benchmark::State& state) {
-  const std::string file = state.range(0) == 0
-                               ? kHopper
-                               : dyson::bench::make_chain_network(static_cast<int>(state.range(0)))
-                                     .string();
+  const std::string file =
+      state.range(0) == 0
+          ? kHopper
+          : dyson::bench::make_chain_network(static_cast<int>(state.range(0))).string();
   const bool aot = state.range(1) != 0;
   double peak = 0;
   for (auto _ : state) {
-    const double mb = run_dyson(file, aot ? std::vector<std::string>{"--aot"}
-                                          : std::vector<std::string>{});
+    const double mb =
+        run_dyson(file, aot ? std::vector<std::string>{"--aot"} : std::vector<std::string>{});
     if (mb < 0) {
       state.SkipWithError("dyson run failed");
       break;

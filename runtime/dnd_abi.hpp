@@ -11,5 +11,5 @@ double dyson_wrap(double x);
 double dyson_deg(double x);
 double dyson_rad(double x);
 void dyson_floating_base_state(double x, double y, double z, double roll, double pitch, double yaw,
-                                double vx, double vy, double vz, double* q, double* v);
+                               double vx, double vy, double vz, double* q, double* v);
 }

@@ -227,8 +227,8 @@ std::optional<dyson::cli::CompiledNetwork> sweep_network(const CommonOptions& o,
   const auto system = elaborate(o, nullptr, report);
   if (!system) return std::nullopt;
   const std::string cpp = system->compilation->emit(system->network);
-  dyson::cli::CompiledNetwork network{{}, fmt::format("{:016x}", std::hash<std::string>{}(cpp)),
-                                      o.file};
+  dyson::cli::CompiledNetwork network{
+      {}, fmt::format("{:016x}", std::hash<std::string>{}(cpp)), o.file};
   if (!aot) {
     if (dyson::cli::jit_compile(system->network, std::cerr)) {
       network.program = run_command_line(o);

@@ -52,7 +52,8 @@ void on_fatal_error(void*, const char* reason, bool) {
     std::lock_guard lock(subject_mutex);
     text += subject;
   }
-  text += std::string(": ") + reason + "\nPlease report this as a bug in Dyson (`--aot` runs it without the JIT).\n";
+  text += std::string(": ") + reason +
+          "\nPlease report this as a bug in Dyson (`--aot` runs it without the JIT).\n";
   std::fwrite(text.data(), 1, text.size(), stderr);
   std::_Exit(2);
 }
@@ -114,8 +115,8 @@ JitEngine::JitEngine(const JitSettings& settings) : state_(std::make_unique<Stat
   builder.setJITTargetMachineBuilder(machine).setNumCompileThreads(
       static_cast<unsigned>(std::max(settings.threads, 0)));
   if (!settings.cache_directory.empty()) {
-    state_->cache = std::make_unique<ObjectCache>(
-        settings.cache_directory, settings.optimised ? "optimised" : "quick");
+    state_->cache = std::make_unique<ObjectCache>(settings.cache_directory,
+                                                  settings.optimised ? "optimised" : "quick");
     builder.setCompileFunctionCreator(
         [cache = state_->cache.get()](llvm::orc::JITTargetMachineBuilder target)
             -> llvm::Expected<std::unique_ptr<llvm::orc::IRCompileLayer::IRCompiler>> {
@@ -128,8 +129,8 @@ JitEngine::JitEngine(const JitSettings& settings) : state_(std::make_unique<Stat
       [machine, optimised = settings.optimised](llvm::orc::ThreadSafeModule module,
                                                 const llvm::orc::MaterializationResponsibility&)
           -> llvm::Expected<llvm::orc::ThreadSafeModule> {
-        llvm::Error error = module.withModuleDo(
-            [&](llvm::Module& m) { return optimise(m, machine, optimised); });
+        llvm::Error error =
+            module.withModuleDo([&](llvm::Module& m) { return optimise(m, machine, optimised); });
         if (error) return error;
         return module;
       });
@@ -149,9 +150,9 @@ void JitEngine::set_subject(const std::string& what) {
 
 void JitEngine::define(const std::string& name, void* address) {
   llvm::orc::SymbolMap symbols;
-  symbols[state_->jit->mangleAndIntern(name)] = llvm::JITEvaluatedSymbol(
-      llvm::pointerToJITTargetAddress(address),
-      llvm::JITSymbolFlags::Exported | llvm::JITSymbolFlags::Callable);
+  symbols[state_->jit->mangleAndIntern(name)] =
+      llvm::JITEvaluatedSymbol(llvm::pointerToJITTargetAddress(address),
+                               llvm::JITSymbolFlags::Exported | llvm::JITSymbolFlags::Callable);
   if (auto error = state_->jit->getMainJITDylib().define(llvm::orc::absoluteSymbols(symbols))) {
     throw JitError("JIT: defining '" + name + "': " + message(std::move(error)));
   }

@@ -10,10 +10,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
-#include <thread>
 #include <deque>
 #include <limits>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace dyson::compiler::jit {
@@ -84,21 +84,21 @@ class JitNetwork final : public runtime::Network {
     engine_ = std::make_unique<JitEngine>(settings);
     std::size_t count = 0;
     const Callback* callbacks = kernel_callbacks(count);
-    for (std::size_t k = 0; k < count; ++k) engine_->define(callbacks[k].name, callbacks[k].address);
+    for (std::size_t k = 0; k < count; ++k)
+      engine_->define(callbacks[k].name, callbacks[k].address);
     for (auto& m : kernels.modules) engine_->add(std::move(m.module), std::move(m.context));
-    std::vector<std::string> wanted{kernel::bind,        kernel::initial_state,
-                                    kernel::initial_plant_state, kernel::evaluate,
-                                    kernel::derivatives, kernel::zero_crossings,
-                                    kernel::time_rates,  kernel::fox_settings,
-                                    kernel::reset,       kernel::update};
+    std::vector<std::string> wanted{
+        kernel::bind,       kernel::initial_state, kernel::initial_plant_state,
+        kernel::evaluate,   kernel::derivatives,   kernel::zero_crossings,
+        kernel::time_rates, kernel::fox_settings,  kernel::reset,
+        kernel::update};
     for (const auto& f : kernels.functions) {
       if (std::find(wanted.begin(), wanted.end(), f) == wanted.end()) wanted.push_back(f);
     }
     const auto addresses = engine_->lookup(wanted);
-    Kernel** kernels_in_order[] = {&bind_,           &initial_state_,  &initial_plant_state_,
-                                   &evaluate_,       &derivatives_,    &zero_crossings_,
-                                   &time_rates_,     &fox_settings_,   &reset_,
-                                   &update_};
+    Kernel** kernels_in_order[] = {
+        &bind_,           &initial_state_, &initial_plant_state_, &evaluate_, &derivatives_,
+        &zero_crossings_, &time_rates_,    &fox_settings_,        &reset_,    &update_};
     for (std::size_t k = 0; k < std::size(kernels_in_order); ++k) {
       *kernels_in_order[k] = reinterpret_cast<Kernel*>(addresses[k]);
     }
@@ -181,9 +181,8 @@ class JitNetwork final : public runtime::Network {
   // Calls a kernel on this network's arrays; rethrows what a callback caught.
   std::int32_t run(Kernel* kernel, double t, double* x, const PlantIO& io, double* out,
                    KernelContext& context) const {
-    const std::int32_t result =
-        kernel(reals_.get(), bools_.get(), crossing_.data(), t, x, io.q, io.v, io.tau,
-               io.measurements, out, &context);
+    const std::int32_t result = kernel(reals_.get(), bools_.get(), crossing_.data(), t, x, io.q,
+                                       io.v, io.tau, io.measurements, out, &context);
     if (context.error) std::rethrow_exception(context.error);
     return result;
   }
@@ -198,9 +197,9 @@ class JitNetwork final : public runtime::Network {
     for (std::size_t i = 0; i < network.signals.size(); ++i) {
       const auto& sig = network.signals[i];
       const Slot& slot = layout_.signals[i];
-      const void* address = slot.boolean
-                                ? static_cast<const void*>(&bools_[static_cast<std::size_t>(slot.index)])
-                                : static_cast<const void*>(&reals_[static_cast<std::size_t>(slot.index)]);
+      const void* address =
+          slot.boolean ? static_cast<const void*>(&bools_[static_cast<std::size_t>(slot.index)])
+                       : static_cast<const void*>(&reals_[static_cast<std::size_t>(slot.index)]);
       signals_.push_back({text(sig.name),
                           slot.boolean ? runtime::SignalType::boolean : runtime::SignalType::real,
                           address, text(sig.location.line_string())});
@@ -211,7 +210,8 @@ class JitNetwork final : public runtime::Network {
       if (c.time_rate) ++num_time_events_;
     }
     has_discrete_time_ = !network.discrete_states.empty() || !layout_.reset_states.empty();
-    for (const auto& s : network.states) has_discrete_time_ = has_discrete_time_ || s.lower || s.upper;
+    for (const auto& s : network.states)
+      has_discrete_time_ = has_discrete_time_ || s.lower || s.upper;
     for (const auto& f : network.foxes) {
       FoxDescription d{f.name, f.inputs.size(), {}, f.period, f.hold != nullptr};
       for (const auto& setting : f.settings) d.keys.push_back(setting.first);
@@ -225,7 +225,8 @@ class JitNetwork final : public runtime::Network {
 
   void describe_plant(const ir::Plant& p) {
     has_plant_ = true;
-    for (const auto& m : p.measurements) measurements_.push_back({text(m.target), text(m.quantity)});
+    for (const auto& m : p.measurements)
+      measurements_.push_back({text(m.target), text(m.quantity)});
     plant_ = {text(p.name),
               text(p.model_display_path),
               text(p.model_text),
@@ -257,7 +258,8 @@ class JitNetwork final : public runtime::Network {
       runtime::fox::FoxConfig config;
       for (std::size_t k = 0; k < f.num_inputs; ++k) {
         const double min = values[next++], max = values[next++];
-        config.inputs.push_back({min, max, whole_setting<int>(f.name, "resolution", values[next++])});
+        config.inputs.push_back(
+            {min, max, whole_setting<int>(f.name, "resolution", values[next++])});
       }
       config.dt = f.period > 0 ? f.period : control_period_;
       for (const auto& key : f.keys) {

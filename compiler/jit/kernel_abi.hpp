@@ -41,7 +41,7 @@ struct KernelContext {
   dyson::runtime::ParameterSource* source = nullptr;
   const ParameterBinding* parameters = nullptr;
   // update() only: the FOX units, by index.
-  dyson::runtime::fox::FoxUnit* const* units = nullptr;   // update() only
+  dyson::runtime::fox::FoxUnit* const* units = nullptr;  // update() only
   std::exception_ptr error;
 };
 

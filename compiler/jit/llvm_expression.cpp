@@ -90,13 +90,15 @@ llvm::Value* LlvmExpression::call(const char* name, const std::vector<llvm::Valu
   return result;
 }
 
-llvm::Value* LlvmExpression::inline_runtime(Function f, const std::vector<llvm::Value*>& arguments) {
+llvm::Value* LlvmExpression::inline_runtime(Function f,
+                                            const std::vector<llvm::Value*>& arguments) {
   // runtime/dnd_math.hpp's inline functions, operation for operation, as the C++ compilers
   // inline them into the generated code.
   const auto real = [&](double v) { return llvm::ConstantFP::get(builder_.getDoubleTy(), v); };
   llvm::Value* x = as_double(arguments.at(0));
   switch (f) {
-    case Function::sgn: return builder_.CreateSelect(builder_.CreateFCmpOLT(x, real(0.0)), real(-1.0), real(1.0));
+    case Function::sgn:
+      return builder_.CreateSelect(builder_.CreateFCmpOLT(x, real(0.0)), real(-1.0), real(1.0));
     case Function::sign:
       return builder_.CreateSelect(
           builder_.CreateFCmpOGT(x, real(0.0)), real(1.0),
@@ -119,7 +121,9 @@ llvm::Value* LlvmExpression::power(llvm::Value* a, llvm::Value* b) {
   // these), any other exponent the library's pow.
   if (const auto* exponent = llvm::dyn_cast<llvm::ConstantFP>(b)) {
     const llvm::APFloat& e = exponent->getValueAPF();
-    const auto is = [&](double v) { return e.compare(llvm::APFloat(v)) == llvm::APFloat::cmpEqual; };
+    const auto is = [&](double v) {
+      return e.compare(llvm::APFloat(v)) == llvm::APFloat::cmpEqual;
+    };
     if (is(2.0)) return builder_.CreateFMul(a, a);
     if (is(-1.0)) return builder_.CreateFDiv(llvm::ConstantFP::get(builder_.getDoubleTy(), 1.0), a);
     if (is(1.0)) return a;

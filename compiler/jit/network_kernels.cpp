@@ -5,8 +5,8 @@
 
 #include <llvm/IR/IRBuilder.h>
 
-#include <functional>
 #include <cstdlib>
+#include <functional>
 #include <unordered_map>
 
 namespace dyson::compiler::jit {
@@ -163,11 +163,11 @@ class KernelWriter {
 
   llvm::Value* real_address(Arg array, int index) {
     return builder_->CreateConstGEP1_64(builder_->getDoubleTy(), arg(array),
-                                       static_cast<std::uint64_t>(index));
+                                        static_cast<std::uint64_t>(index));
   }
   llvm::Value* bool_address(int index) {
     return builder_->CreateConstGEP1_64(builder_->getInt8Ty(), arg(kBools),
-                                       static_cast<std::uint64_t>(index));
+                                        static_cast<std::uint64_t>(index));
   }
   llvm::Value* load_real(Arg array, int index) {
     return builder_->CreateLoad(builder_->getDoubleTy(), real_address(array, index));
@@ -175,14 +175,14 @@ class KernelWriter {
   llvm::Value* load_bool(int index) {
     // A bool holds 0 or 1, as C++ stores it.
     return builder_->CreateTrunc(builder_->CreateLoad(builder_->getInt8Ty(), bool_address(index)),
-                                builder_->getInt1Ty());
+                                 builder_->getInt1Ty());
   }
   void store_real(Arg array, int index, llvm::Value* value) {
     builder_->CreateStore(as_double(value), real_address(array, index));
   }
   void store_bool(int index, llvm::Value* value) {
     builder_->CreateStore(builder_->CreateZExt(as_bool(value), builder_->getInt8Ty()),
-                         bool_address(index));
+                          bool_address(index));
   }
   llvm::Value* load(const Slot& s) {
     return s.boolean ? load_bool(s.index) : load_real(kReals, s.index);
@@ -251,10 +251,11 @@ class KernelWriter {
     const auto found = crossing_index_.find(&comparison);
     if (found == crossing_index_.end()) return computed;
     llvm::Value* forced = builder_->CreateLoad(
-        builder_->getInt32Ty(), builder_->CreateConstGEP1_64(builder_->getInt32Ty(), arg(kCrossing),
-                                                           static_cast<std::uint64_t>(found->second)));
+        builder_->getInt32Ty(),
+        builder_->CreateConstGEP1_64(builder_->getInt32Ty(), arg(kCrossing),
+                                     static_cast<std::uint64_t>(found->second)));
     return builder_->CreateSelect(builder_->CreateICmpEQ(forced, builder_->getInt32(0)), computed,
-                                 builder_->CreateICmpSGT(forced, builder_->getInt32(0)));
+                                  builder_->CreateICmpSGT(forced, builder_->getInt32(0)));
   }
 
   // if (condition) { body }, within the current statement.
@@ -484,7 +485,8 @@ class KernelWriter {
       llvm::Value* v = d.type == Type::boolean ? as_bool(next) : next;
       if (d.read_by_solver) {
         llvm::Value* old = load(slot);
-        mark_changed(slot.boolean ? builder_->CreateICmpNE(v, old) : builder_->CreateFCmpUNE(v, old));
+        mark_changed(slot.boolean ? builder_->CreateICmpNE(v, old)
+                                  : builder_->CreateFCmpUNE(v, old));
       }
       store(slot, v);
     }

@@ -47,7 +47,6 @@ struct NetworkKernels {
 // Every kernel above, for any network (a kernel with nothing to do is empty). A long kernel is
 // cut into parts, functions called in order, dealt to `shards` modules in turn, so that
 // several threads can compile them.
-NetworkKernels network_kernels(const ir::Network& network, const NetworkLayout& layout,
-                               int shards);
+NetworkKernels network_kernels(const ir::Network& network, const NetworkLayout& layout, int shards);
 
 }  // namespace dyson::compiler::jit

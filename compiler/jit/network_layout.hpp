@@ -21,11 +21,11 @@ struct NetworkLayout {
   explicit NetworkLayout(const ir::Network& network);
 
   std::vector<Slot> parameters, signals, discrete;
-  std::vector<int> next;             // per discrete state: its next value (a double)
-  std::vector<int> reset_states;     // the states with a reset, in order
-  std::vector<int> reset_flag;       // per reset_states entry: bool slot of reset_[j]
-  std::vector<int> reset_to;         // per reset_states entry: double slot of reset_to_[j]
-  std::vector<int> fox_inputs;       // per FOX unit: the double slot of its first input
+  std::vector<int> next;          // per discrete state: its next value (a double)
+  std::vector<int> reset_states;  // the states with a reset, in order
+  std::vector<int> reset_flag;    // per reset_states entry: bool slot of reset_[j]
+  std::vector<int> reset_to;      // per reset_states entry: double slot of reset_to_[j]
+  std::vector<int> fox_inputs;    // per FOX unit: the double slot of its first input
   int started = 0, changed = 0, periodic = 0;  // bool slots
   int num_reals = 0, num_bools = 0;
 };

@@ -19,8 +19,8 @@ namespace dyson::compiler::sweep {
 
 struct SweepPlan {
   std::vector<std::string> program;  // runs the compiled network (CellCommand::program)
-  std::string network_fingerprint;  // of its generated code
-  std::string source;               // the DND file, for sweep.json and messages
+  std::string network_fingerprint;   // of its generated code
+  std::string source;                // the DND file, for sweep.json and messages
   std::vector<Grid> grids;
   std::vector<std::string> run_arguments;  // forwarded to every cell
   std::vector<std::string> summary_signals;

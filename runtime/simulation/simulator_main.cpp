@@ -41,6 +41,6 @@ int simulator_main(int argc, char** argv, std::string& activity) {
 int main(int argc, char** argv) {
   namespace simulation = dyson::runtime::simulation;
   std::string activity = "starting";
-  return simulation::exit_status_of([&] { return simulation::simulator_main(argc, argv, activity); },
-                                    activity);
+  return simulation::exit_status_of(
+      [&] { return simulation::simulator_main(argc, argv, activity); }, activity);
 }

@@ -23,7 +23,8 @@ using dyson::test_support::WorkDirectory;
 std::vector<std::string> systems() {
   std::vector<std::string> found;
   for (const char* folder : {"examples", "tests/compiler/golden", "tests/compiler/trace"}) {
-    for (const auto& entry : fs::recursive_directory_iterator(fs::path(DYSON_SOURCE_DIR) / folder)) {
+    for (const auto& entry :
+         fs::recursive_directory_iterator(fs::path(DYSON_SOURCE_DIR) / folder)) {
       if (entry.path().extension() != ".dnd") continue;
       if (entry.path().filename().string().starts_with("fail_")) continue;
       std::ifstream in(entry.path());
@@ -77,11 +78,11 @@ INSTANTIATE_TEST_SUITE_P(Systems, JitIdentity, ::testing::ValuesIn(systems()), t
 
 TEST(JitIdentity, EveryFolderHasSystems) {
   const auto all = systems();
-  for (const char* folder : {"examples/hopper", "examples/biped", "tests/compiler/golden/",
-                             "tests/compiler/trace/"}) {
-    EXPECT_TRUE(std::any_of(all.begin(), all.end(),
-                            [&](const std::string& f) { return f.starts_with(folder); }))
-        << folder;
+  for (const char* folder :
+       {"examples/hopper", "examples/biped", "tests/compiler/golden/", "tests/compiler/trace/"}) {
+    EXPECT_TRUE(std::any_of(all.begin(), all.end(), [&](const std::string& f) {
+      return f.starts_with(folder);
+    })) << folder;
   }
 }
 

@@ -63,14 +63,15 @@ double jit_value(const std::string& name, const std::string& text, double a) {
 TEST(JitLimits, HundredThousandTermSumAddsLeftToRight) {
   std::string sum = "a";
   for (int i = 1; i < 100000; ++i) sum += " + a";
-  EXPECT_EQ(jit_value("sum.dnd", "system S(a: real = 1) {\n  output x: real = " + sum + ";\n}\n",
-                      0.1),
-            10000.000000018848);
+  EXPECT_EQ(
+      jit_value("sum.dnd", "system S(a: real = 1) {\n  output x: real = " + sum + ";\n}\n", 0.1),
+      10000.000000018848);
 }
 
 TEST(JitLimits, HundredThousandSignalChain) {
   const int n = 100000;
-  std::string text = "system S(a: real = 1) {\n  output x: real = s" + std::to_string(n - 1) + ";\n";
+  std::string text =
+      "system S(a: real = 1) {\n  output x: real = s" + std::to_string(n - 1) + ";\n";
   for (int i = n - 1; i > 0; --i) {
     text += "  signal s" + std::to_string(i) + ": real = s" + std::to_string(i - 1) + " + 1;\n";
   }
