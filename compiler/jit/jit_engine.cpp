@@ -187,8 +187,13 @@ int JitEngine::cached_modules() const {
 }
 
 std::vector<void*> JitEngine::lookup(const std::vector<std::string>& names) {
+  // Each name once: ORC's lookup does not expect a symbol twice in one set.
   llvm::orc::SymbolLookupSet wanted;
-  for (const auto& name : names) wanted.add(state_->jit->mangleAndIntern(name));
+  llvm::DenseSet<llvm::orc::SymbolStringPtr> seen;
+  for (const auto& name : names) {
+    auto symbol = state_->jit->mangleAndIntern(name);
+    if (seen.insert(symbol).second) wanted.add(std::move(symbol));
+  }
   auto& session = state_->jit->getExecutionSession();
   const auto found = take(
       session.lookup(llvm::orc::makeJITDylibSearchOrder(&state_->jit->getMainJITDylib()), wanted),

@@ -54,8 +54,8 @@ class JitEngine {
   // a * b + c into an FMA) and compiled when a symbol of it is first looked up. With a cache, a
   // module compiled before is loaded from it instead.
   void add(std::unique_ptr<llvm::Module> module, std::unique_ptr<llvm::LLVMContext> context);
-  // The addresses of functions of added modules, in order, compiled together (on the pool's
-  // threads); throws JitError if one is missing or does not compile.
+  // The addresses of functions of added modules, in order (a name may come twice), compiled
+  // together (on the pool's threads); throws JitError if one is missing or does not compile.
   std::vector<void*> lookup(const std::vector<std::string>& names);
   // How many added modules came from the cache.
   int cached_modules() const;

@@ -92,9 +92,7 @@ class JitNetwork final : public runtime::Network {
         kernel::evaluate,   kernel::derivatives,   kernel::zero_crossings,
         kernel::time_rates, kernel::fox_settings,  kernel::reset,
         kernel::update};
-    for (const auto& f : kernels.functions) {
-      if (std::find(wanted.begin(), wanted.end(), f) == wanted.end()) wanted.push_back(f);
-    }
+    wanted.insert(wanted.end(), kernels.functions.begin(), kernels.functions.end());
     const auto addresses = engine_->lookup(wanted);
     Kernel** kernels_in_order[] = {
         &bind_,           &initial_state_, &initial_plant_state_, &evaluate_, &derivatives_,

@@ -5,7 +5,6 @@
 
 #include <llvm/IR/IRBuilder.h>
 
-#include <cstdlib>
 #include <functional>
 #include <unordered_map>
 
