@@ -54,34 +54,60 @@ CompileOptions compile_options(const CommonOptions& o) {
 
 enum class Output { cpp, graph };
 
+// A system elaborated into its flat network, with the compilation its plant lives in.
+struct ElaboratedSystem {
+  std::unique_ptr<Compilation> compilation;
+  dyson::compiler::ir::Network network;
+};
+
+// Parses, checks and elaborates; prints diagnostics. Null after an error. With `read`, also the
+// files it read (the main file whatever happened), for `run --watch`.
+std::shared_ptr<const ElaboratedSystem> elaborate(const CommonOptions& o,
+                                                  std::vector<fs::path>* read = nullptr,
+                                                  bool report = true) {
+  auto c = std::make_unique<Compilation>(compile_options(o));
+  std::optional<dyson::compiler::ir::Network> network;
+  if (c->load(o.file) && c->check()) network = c->network();
+  if (read) {
+    *read = c->read_files();
+    read->emplace_back(o.file);
+  }
+  if (report) c->diagnostics().print(std::cerr);
+  if (c->diagnostics().has_errors() || !network) return nullptr;
+  return std::make_shared<const ElaboratedSystem>(
+      ElaboratedSystem{std::move(c), std::move(*network)});
+}
+
 // Parses, checks, elaborates; prints diagnostics. Returns the generated C++ (or the DOT graph)
-// of the system, or "" for a file without one when `need_system` is false.
-// With `read`, also the files it read (the main file whatever happened), for `run --watch`.
+// of the system, or "" for a file without one when `need_system` is false (`dyson check` of a
+// file of modules). With `read`, also the files it read, as elaborate() says.
 std::optional<std::string> compile(const CommonOptions& o, bool need_system,
                                    Output kind = Output::cpp, bool report = true,
                                    std::vector<fs::path>* read = nullptr) {
+  if (need_system) {
+    const auto system = elaborate(o, read, report);
+    if (!system) return std::nullopt;
+    return kind == Output::cpp ? system->compilation->emit(system->network)
+                               : system->compilation->emit_graph(system->network);
+  }
   Compilation c(compile_options(o));
   bool ok = c.load(o.file) && c.check();
-  std::optional<std::string> cpp;
+  bool has_system = false;
   if (ok) {
-    bool has_system = false;
     for (const auto& m : c.program().modules) {
       has_system |= m->is_system && m->location.file->display_name() == o.file;
     }
-    if (need_system || has_system) {
-      auto network = c.network();
-      if (network) cpp = kind == Output::cpp ? c.emit(*network) : c.emit_graph(*network);
-    } else {
-      cpp = std::string();
-    }
   }
-  if (read) {
-    *read = c.read_files();
-    read->emplace_back(o.file);
+  // A file's own system is elaborated and emitted too, so that its errors are found.
+  bool built = true;
+  if (ok && has_system) {
+    const auto network = c.network();
+    if (network) c.emit(*network);
+    built = network.has_value();
   }
   if (report) c.diagnostics().print(std::cerr);
-  if (c.diagnostics().has_errors()) return std::nullopt;
-  return cpp;
+  if (c.diagnostics().has_errors() || !built) return std::nullopt;
+  return std::string();
 }
 
 // `dyson graph`'s own options.
@@ -184,30 +210,6 @@ dyson::compiler::SimulatorBuild build(const std::string& cpp, const std::string&
               << seconds << " s\n";
   }
   return result;
-}
-
-// A system elaborated into its flat network, with the compilation its plant lives in.
-struct ElaboratedSystem {
-  std::unique_ptr<Compilation> compilation;
-  dyson::compiler::ir::Network network;
-};
-
-// Parses, checks and elaborates; prints diagnostics. Null after an error. With `read`, also the
-// files it read (the main file whatever happened), for `run --watch`.
-std::shared_ptr<const ElaboratedSystem> elaborate(const CommonOptions& o,
-                                                  std::vector<fs::path>* read = nullptr,
-                                                  bool report = true) {
-  auto c = std::make_unique<Compilation>(compile_options(o));
-  std::optional<dyson::compiler::ir::Network> network;
-  if (c->load(o.file) && c->check()) network = c->network();
-  if (read) {
-    *read = c->read_files();
-    read->emplace_back(o.file);
-  }
-  if (report) c->diagnostics().print(std::cerr);
-  if (c->diagnostics().has_errors() || !network) return nullptr;
-  return std::make_shared<const ElaboratedSystem>(
-      ElaboratedSystem{std::move(c), std::move(*network)});
 }
 
 // The command line of `dyson run` for the file of `o` (the sweep's cells' program).

@@ -440,8 +440,7 @@ class Emitter {
     out_ << "void " << cls << "::set_crossing_directions(const int* directions_) {\n"
          << "  static constexpr int kRising[] = {";
     for (std::size_t k = 0; k < network_.crossings.size(); ++k) {
-      const ir::Op op = network_.crossings[k].comparison->op;
-      out_ << (k ? ", " : "") << (op == ir::Op::greater || op == ir::Op::greater_equal ? 1 : -1);
+      out_ << (k ? ", " : "") << ir::rising_direction(network_.crossings[k]);
     }
     out_ << "};\n"
          << "  for (std::size_t k_ = 0; k_ < std::size(crossing_); ++k_) {\n"
@@ -529,13 +528,7 @@ class Emitter {
          << "    learners_[" << index << "] = " << unit << ".get();\n  }\n";
   }
 
-  bool has_discrete_time() const {
-    if (!network_.discrete_states.empty() || !reset_slots_.empty()) return true;
-    for (const auto& s : network_.states) {
-      if (s.lower || s.upper) return true;
-    }
-    return false;
-  }
+  bool has_discrete_time() const { return ir::has_discrete_time(network_); }
 
   // reset() and update(): discrete blocks step together at each step boundary (every next value
   // is computed from the signals into next_ before any is stored), and integrator limits are

@@ -94,4 +94,20 @@ struct Network {
   std::vector<Crossing> crossings;    // set by passes/events
 };
 
+// Whether the network has a discrete part (discrete blocks, integrator resets or limits): what
+// reset() and update() of the generated class (codegen/) and of the JIT's network (jit/) do.
+inline bool has_discrete_time(const Network& network) {
+  if (!network.discrete_states.empty()) return true;
+  for (const auto& s : network.states) {
+    if (s.reset || s.lower || s.upper) return true;
+  }
+  return false;
+}
+
+// A crossing's comparison holds just past a rising root (+1: > and >=) or a falling one (-1).
+inline int rising_direction(const Crossing& crossing) {
+  const Op op = crossing.comparison->op;
+  return op == Op::greater || op == Op::greater_equal ? 1 : -1;
+}
+
 }  // namespace dyson::compiler::ir

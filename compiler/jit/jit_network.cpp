@@ -82,10 +82,7 @@ class JitNetwork final : public runtime::Network {
     settings.optimised = kernels.nodes <= kOptimisedNodes;
     settings.cache_directory = options.cache_directory;
     engine_ = std::make_unique<JitEngine>(settings);
-    std::size_t count = 0;
-    const Callback* callbacks = kernel_callbacks(count);
-    for (std::size_t k = 0; k < count; ++k)
-      engine_->define(callbacks[k].name, callbacks[k].address);
+    for (const Callback& c : kernel_callbacks()) engine_->define(c.name, c.address);
     for (auto& m : kernels.modules) engine_->add(std::move(m.module), std::move(m.context));
     std::vector<std::string> wanted{
         kernel::bind,       kernel::initial_state, kernel::initial_plant_state,
@@ -188,8 +185,7 @@ class JitNetwork final : public runtime::Network {
   // The names, tables and descriptions the runtime reads, copied out of the IR.
   void describe(const ir::Network& network) {
     for (const auto& p : network.parameters) {
-      texts_.push_back(p.name);
-      bindings_.push_back({texts_.back().c_str(), p.type == ir::Type::integer});
+      bindings_.push_back({text(p.name), p.type == ir::Type::integer});
     }
     for (const auto& s : network.states) state_names_.push_back(text(s.name));
     for (std::size_t i = 0; i < network.signals.size(); ++i) {
@@ -203,13 +199,10 @@ class JitNetwork final : public runtime::Network {
                           address, text(sig.location.line_string())});
     }
     for (const auto& c : network.crossings) {
-      const ir::Op op = c.comparison->op;
-      rising_.push_back(op == ir::Op::greater || op == ir::Op::greater_equal ? 1 : -1);
+      rising_.push_back(ir::rising_direction(c));
       if (c.time_rate) ++num_time_events_;
     }
-    has_discrete_time_ = !network.discrete_states.empty() || !layout_.reset_states.empty();
-    for (const auto& s : network.states)
-      has_discrete_time_ = has_discrete_time_ || s.lower || s.upper;
+    has_discrete_time_ = ir::has_discrete_time(network);
     for (const auto& f : network.foxes) {
       FoxDescription d{f.name, f.inputs.size(), {}, f.period, f.hold != nullptr};
       for (const auto& setting : f.settings) d.keys.push_back(setting.first);

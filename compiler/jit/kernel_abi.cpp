@@ -58,8 +58,7 @@ const Callback kCallbacks[] = {
 
 }  // namespace
 
-const Callback* kernel_callbacks(std::size_t& count) {
-  count = std::size(kCallbacks);
+std::span<const Callback> kernel_callbacks() {
   return kCallbacks;
 }
 

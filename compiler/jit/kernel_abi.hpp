@@ -16,6 +16,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <exception>
+#include <span>
 
 namespace dyson::runtime {
 class ParameterSource;
@@ -50,6 +51,6 @@ struct Callback {
   const char* name;
   void* address;
 };
-const Callback* kernel_callbacks(std::size_t& count);
+std::span<const Callback> kernel_callbacks();
 
 }  // namespace dyson::compiler::jit
