@@ -59,8 +59,8 @@ set(DYSON_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/dyson)
 set(DYSON_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/Dyson)
 
 # The parts, in dependency order: the compiler checks plant bindings against dynamics models,
-# and `dyson view` serves the viewer's bundle.
-foreach(part dynamics runtime viewer compiler)
+# and the `dyson` tool (cli/) drives the compiler and serves the viewer's bundle.
+foreach(part dynamics runtime viewer compiler cli)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()

@@ -22,13 +22,13 @@
 #include "compiler/driver/compilation.hpp"
 #include "compiler/driver/process.hpp"
 #include "compiler/driver/simulator_build.hpp"
-#include "compiler/sweep/results_file.hpp"
-#include "compiler/sweep/sweep.hpp"
+#include "cli/sweep/results_file.hpp"
+#include "cli/sweep/sweep.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
-namespace sweep = dyson::compiler::sweep;
+namespace sweep = dyson::cli::sweep;
 
 const fs::path& hopper_simulator() {
   static const fs::path simulator = [] {

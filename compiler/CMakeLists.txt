@@ -1,5 +1,5 @@
 # dyson_compiler: DND text -> AST (parser/) -> IR (ir/, passes/) -> C++ (codegen/), driven by
-# driver/; and the `dyson` command-line tool (cli/).
+# driver/; dyson_jit: the same IR compiled in process (jit/). The `dyson` tool is cli/.
 configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/compiler/version.hpp @ONLY)
 # `dyson --version` names the commit it was built from; CMake runs again when HEAD moves.
 find_package(Git QUIET)
@@ -75,8 +75,6 @@ cmake_path(RELATIVE_PATH CMAKE_INSTALL_FULL_LIBDIR BASE_DIRECTORY ${CMAKE_INSTAL
            OUTPUT_VARIABLE libdir_in_prefix)
 cmake_path(RELATIVE_PATH CMAKE_INSTALL_PREFIX BASE_DIRECTORY ${CMAKE_INSTALL_FULL_BINDIR}
            OUTPUT_VARIABLE prefix_from_bindir)
-cmake_path(RELATIVE_PATH CMAKE_INSTALL_FULL_LIBDIR BASE_DIRECTORY ${CMAKE_INSTALL_FULL_BINDIR}
-           OUTPUT_VARIABLE libdir_from_bindir)
 target_compile_definitions(dyson_installed_layout PRIVATE
   DYSON_LAYOUT_INSTALLED
   DYSON_LAYOUT_PREFIX_FROM_BINDIR="${prefix_from_bindir}"
@@ -148,35 +146,6 @@ target_link_libraries(dyson_compiler PUBLIC dyson_parser dyson_runtime dyson_dyn
 # `dyson build` needs the libraries it links simulators against to exist.
 add_dependencies(dyson_compiler dyson_simulator_main)
 
-# Showing recordings: the web server (Boost.Beast), the page, headless Chromium and ffmpeg.
-add_library(dyson_view STATIC
-  view/browser_session.cpp
-  view/http_server.cpp
-  view/movie.cpp
-  view/viewer_page.cpp)
-target_include_directories(dyson_view PUBLIC ${PROJECT_SOURCE_DIR}
-                                             ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(dyson_view PUBLIC dyson_runtime nlohmann_json::nlohmann_json
-                                 PRIVATE Boost::headers fmt::fmt dyson_warnings)
-add_dependencies(dyson_view dyson_viewer)
-
-# `dyson sweep`: grids of training runs on every core and, under mpirun or srun, on every rank.
-# Open MPI's C API (Debian: libopenmpi-dev), from C++ without the deprecated C++ bindings; only
-# sweep/dispatch.cpp sees it.
-set(MPI_CXX_SKIP_MPICXX ON)
-find_package(MPI REQUIRED COMPONENTS CXX)
-add_library(dyson_sweep STATIC
-  sweep/cell_runner.cpp
-  sweep/dispatch.cpp
-  sweep/grid.cpp
-  sweep/results_file.cpp
-  sweep/success_table.cpp
-  sweep/sweep.cpp)
-target_include_directories(dyson_sweep PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(dyson_sweep PUBLIC dyson_compiler dyson_runtime
-                                  PRIVATE MPI::MPI_CXX fmt::fmt nlohmann_json::nlohmann_json
-                                          dyson_warnings)
-
 # The in-process JIT (issue 17): LLVM 14's ORC LLJIT (Debian: llvm-14-dev), linked
 # as Debian's one shared libLLVM; only jit/ sees LLVM's headers, as system headers.
 find_package(LLVM 14 REQUIRED CONFIG)
@@ -192,18 +161,3 @@ target_include_directories(dyson_jit PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(dyson_jit SYSTEM PUBLIC ${LLVM_INCLUDE_DIRS})
 target_compile_definitions(dyson_jit PRIVATE ${LLVM_DEFINITIONS})
 target_link_libraries(dyson_jit PUBLIC dyson_compiler dyson_runtime LLVM PRIVATE dyson_warnings)
-
-# The CLI's code once, linked twice: `dyson` of the build tree, and the one `cmake --install`
-# installs (installed/dyson), which differs only in its toolchain layout.
-set(cli_libraries dyson_compiler dyson_jit dyson_sweep dyson_view CLI11::CLI11
-                  nlohmann_json::nlohmann_json fmt::fmt)
-add_library(dyson_cli OBJECT cli/main.cpp cli/dynamics_command.cpp cli/jit_run.cpp
-                             cli/sweep_command.cpp cli/view_command.cpp cli/watch_command.cpp)
-target_link_libraries(dyson_cli PRIVATE ${cli_libraries} dyson_warnings)
-add_executable(dyson $<TARGET_OBJECTS:dyson_cli>)
-target_link_libraries(dyson PRIVATE ${cli_libraries})
-add_executable(dyson_installed $<TARGET_OBJECTS:dyson_installed_layout> $<TARGET_OBJECTS:dyson_cli>)
-target_link_libraries(dyson_installed PRIVATE ${cli_libraries})
-set_target_properties(dyson_installed PROPERTIES
-  OUTPUT_NAME dyson RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/installed
-  INSTALL_RPATH "$ORIGIN/${libdir_from_bindir}")

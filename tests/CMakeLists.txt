@@ -2,7 +2,7 @@
 # docs/ checks the documentation against the code; install/ the install tree and the Debian
 # package; fuzz/ holds the libFuzzer targets, which a fuzz build (DYSON_FUZZ) builds alone.
 include(GoogleTest)
-set(test_parts dynamics runtime compiler docs examples install viewer fuzz)
+set(test_parts dynamics runtime compiler cli docs examples install viewer fuzz)
 if(DYSON_FUZZ)
   set(test_parts fuzz)
 endif()

@@ -43,7 +43,7 @@ for w in "${weights[@]}"; do
       *) for v in ${variant//+/ }; do set_variant+=(--set "$v"); done ;;
     esac
     trace="$out/$name-${variant//[=+]/}.csv"
-    build/compiler/dyson run examples/biped/biped.dnd --dt 0.0005 --until "$until" --no-learning \
+    build/bin/dyson run examples/biped/biped.dnd --dt 0.0005 --until "$until" --no-learning \
       --fail-when fell --quiet --set world_frame=1 --set ramp=5 --set "seed=$seed" "${load[@]}" \
       "${set_variant[@]}" --trace "$trace" --trace-every 100 \
       --signals x,y,phi,theta,psi,offset,s3,marker_dx,marker_dy "$@"

@@ -31,7 +31,7 @@ if [[ "${1:-}" =~ ^[0-9]+$ ]]; then
   shift
 fi
 cd "$root"
-build/compiler/dyson run examples/biped/biped.dnd --dt 0.0005 --iterations "$iterations" \
+build/bin/dyson run examples/biped/biped.dnd --dt 0.0005 --iterations "$iterations" \
   --iteration-time 300 --stop-after-successes 1 --fail-when fell --set world_frame=1 --set ramp=5 \
   --set rate_G1=0 --set rate_G2=0 --set rate_f7=0 --set rate_f5=0.0005 \
   --summary "$out/summary.csv" --summary-signals x,y,psi --save "$out/weights.fox" \
@@ -40,14 +40,14 @@ build/compiler/dyson run examples/biped/biped.dnd --dt 0.0005 --iterations "$ite
   --record "$out/training.dysonrec" --record-rate 30 \
   "$@"
 echo "summary: $out/summary.csv"
-echo "watch it: build/compiler/dyson view $out/training.dysonrec"
+echo "watch it: build/bin/dyson view $out/training.dysonrec"
 # The out-takes of training (as the thesis' movies show them): the last 3 s of every fall, up to
 # eight of them spread over the training, in a row.
 falls=$(awk -F, 'NR > 1 && $3 == "failed" {print $1}' "$out/summary.csv")
 if [ -n "$falls" ]; then
   picked=$(echo "$falls" | awk '{f[NR] = $1} END {n = NR < 8 ? NR : 8;
     for (i = 0; i < n; ++i) printf "%s%s", (i ? "," : ""), f[1 + int(i * (NR - 1) / (n > 1 ? n - 1 : 1))]}')
-  if build/compiler/dyson movie "$out/training.dysonrec" --outtakes "$picked" --quality fast \
+  if build/bin/dyson movie "$out/training.dysonrec" --outtakes "$picked" --quality fast \
       --size 960x540 -o "$out/outtakes.mp4"; then
     echo "out-takes (iterations $picked): $out/outtakes.mp4"
   else

@@ -20,7 +20,7 @@ for unit in f1 f2 f3 f4 f5 f6 f7 f8 G1 G2; do
     [ "$u" = "$unit" ] && r=$(scaled "${rate[$u]}")
     args+=(--set "rate_$u=$r")
   done
-  build/compiler/dyson run examples/biped/biped.dnd --dt 0.0005 --iterations 60 \
+  build/bin/dyson run examples/biped/biped.dnd --dt 0.0005 --iterations 60 \
     --iteration-time 300 --fail-when fell --summary "$out/$unit.csv" --quiet "${args[@]}" "$@" ||
     echo "$unit: the run stopped early (its summary holds the iterations before)"
   awk -F, -v unit="$unit" -v mult="$mult" '

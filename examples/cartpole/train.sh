@@ -14,7 +14,7 @@ name=summary recording=training
 extra=()
 if [ "${1:-}" = "--no-learning" ]; then name=ablation recording=ablation; extra=(--no-learning); fi
 cd "$root"
-build/compiler/dyson run examples/cartpole/cartpole.dnd --dt 0.02 --iterations 100 \
+build/bin/dyson run examples/cartpole/cartpole.dnd --dt 0.02 --iterations 100 \
   --iteration-time 200 --stop-after-successes 3 --fail-when fell \
   --summary "$out/$name.csv" --summary-signals theta,x --save "$out/weights.fox" \
   --signals theta --quiet --record "$out/$recording.dysonrec" --record-signals theta,x,v,force \
@@ -36,4 +36,4 @@ GNUPLOT
   echo "plot: $out/$name.png"
 fi
 echo "summary: $out/$name.csv"
-echo "watch it: build/compiler/dyson view $out/$recording.dysonrec"
+echo "watch it: build/bin/dyson view $out/$recording.dysonrec"

@@ -27,7 +27,7 @@ if [ "${1:-}" = "--no-learning" ]; then
   shift
 fi
 cd "$root"
-build/compiler/dyson run examples/hopper/hopper.dnd --dt 0.001 --iterations "$iterations" \
+build/bin/dyson run examples/hopper/hopper.dnd --dt 0.001 --iterations "$iterations" \
   --iteration-time 300 --stop-after-successes 1 --fail-when fell --succeed-when done \
   --summary "$out/$name.csv" --summary-signals laps,x,y,k1,k4 --save "$out/weights.fox" \
   --trace "$out/$trace.csv" --trace-every 50 \
@@ -37,13 +37,13 @@ build/compiler/dyson run examples/hopper/hopper.dnd --dt 0.001 --iterations "$it
 echo "summary: $out/$name.csv"
 # A still of the last iteration at its end: its whole path over the course, from high up.
 last_duration=$(tail -n 1 "$out/$name.csv" | cut -d, -f2)
-if build/compiler/dyson movie "$out/$recording.dysonrec" -o "$out/${pictures}last.png" \
+if build/bin/dyson movie "$out/$recording.dysonrec" -o "$out/${pictures}last.png" \
      --png "$last_duration" --camera course --size 1280x720 > /dev/null; then
   echo "still: $out/${pictures}last.png"
 else
   echo "no still: dyson movie failed (is Debian's chromium installed?)"
 fi
-echo "watch it: build/compiler/dyson view $out/$recording.dysonrec"
+echo "watch it: build/bin/dyson view $out/$recording.dysonrec"
 command -v gnuplot >/dev/null || { echo "gnuplot not found: no pictures"; exit 0; }
 # The last iteration's rows (the trace's first column is the iteration).
 last=$(tail -n 1 "$out/$name.csv" | cut -d, -f1)

@@ -4,9 +4,7 @@ file(GLOB compiler_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_
 add_executable(compiler_tests ${compiler_test_sources})
 # generated_programs_test.cpp draws its programs from the fuzz targets' generator.
 target_sources(compiler_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/fuzz/dnd_generator.cpp)
-# cli/dynamics_command_test.cpp tests `dyson dynamics`, which is compiled into the executable.
-target_sources(compiler_tests PRIVATE ${PROJECT_SOURCE_DIR}/compiler/cli/dynamics_command.cpp)
-target_link_libraries(compiler_tests PRIVATE dyson_compiler dyson_jit dyson_sweep dyson_view CLI11::CLI11
+target_link_libraries(compiler_tests PRIVATE dyson_compiler dyson_jit CLI11::CLI11
                                              nlohmann_json::nlohmann_json GTest::gtest_main
                                              dyson_warnings)
 target_compile_definitions(compiler_tests PRIVATE

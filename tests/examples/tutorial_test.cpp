@@ -90,7 +90,7 @@ class Tutorial : public ::testing::Test {
   static int run(const std::string& arguments) {
     const std::string command = "cd " + shell_quote(dir_->string()) +
                                 " && DYSON_CACHE_DIR=" + shell_quote(DYSON_TEST_CACHE_DIR) +
-                                " build/compiler/dyson " + arguments + " >> out.txt 2>> err.txt";
+                                " build/bin/dyson " + arguments + " >> out.txt 2>> err.txt";
     return std::system(command.c_str());
   }
   static std::string output() { return read_text(*dir_ / "out.txt"); }

@@ -45,7 +45,7 @@ dyson_fuzz_target(dnd_programs SOURCES dnd_generator.cpp LIBRARIES dyson_compile
 dyson_fuzz_target(urdf LIBRARIES dyson_dynamics)
 dyson_fuzz_target(terrain LIBRARIES dyson_dynamics)
 # `dyson dynamics` is compiled into the dyson executable, not a library: the target compiles it.
-dyson_fuzz_target(dynamics_state SOURCES ${PROJECT_SOURCE_DIR}/compiler/cli/dynamics_command.cpp
+dyson_fuzz_target(dynamics_state SOURCES ${PROJECT_SOURCE_DIR}/cli/dynamics_command.cpp
                   LIBRARIES dyson_dynamics CLI11::CLI11 nlohmann_json::nlohmann_json)
 dyson_fuzz_target(checkpoint LIBRARIES dyson_runtime)
 dyson_fuzz_target(recording LIBRARIES dyson_runtime)

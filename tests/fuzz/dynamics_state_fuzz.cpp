@@ -14,7 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "compiler/cli/dynamics_command.hpp"
+#include "cli/dynamics_command.hpp"
 #include "dynamics/model.hpp"
 #include "dynamics/urdf_loader.hpp"
 

@@ -9,13 +9,13 @@
 #include <string>
 #include <string_view>
 
-#include "compiler/sweep/cell_runner.hpp"
-#include "compiler/sweep/results_file.hpp"
+#include "cli/sweep/cell_runner.hpp"
+#include "cli/sweep/results_file.hpp"
 #include "tests/fuzz/scratch_folder.hpp"
 
 namespace {
 
-namespace sweep = dyson::compiler::sweep;
+namespace sweep = dyson::cli::sweep;
 
 const sweep::ResultsLayout kLayout{{"learn.seed", "learn.k1_max"}, {"laps", "k1"}};
 
