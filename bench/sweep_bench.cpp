@@ -19,11 +19,11 @@
 #include <sstream>
 #include <string>
 
+#include "cli/sweep/results_file.hpp"
+#include "cli/sweep/sweep.hpp"
 #include "compiler/driver/compilation.hpp"
 #include "compiler/driver/process.hpp"
 #include "compiler/driver/simulator_build.hpp"
-#include "cli/sweep/results_file.hpp"
-#include "cli/sweep/sweep.hpp"
 
 namespace {
 

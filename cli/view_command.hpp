@@ -24,7 +24,6 @@ CLI::App* add_view_command(CLI::App& app, ViewCommandOptions& options);
 int run_view_command(const ViewCommandOptions& options, std::ostream& out, std::ostream& err);
 
 CLI::App* add_movie_command(CLI::App& app, cli::view::MovieOptions& options);
-int run_movie_command(const cli::view::MovieOptions& options, std::ostream& out,
-                      std::ostream& err);
+int run_movie_command(const cli::view::MovieOptions& options, std::ostream& out, std::ostream& err);
 
 }  // namespace dyson::cli

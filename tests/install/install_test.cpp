@@ -141,10 +141,15 @@ TEST(InstallTree, AddNetworkFollowsImportsAndReportsErrors) {
   const fs::path project = work_directory() / "project";
   const fs::path build = work_directory() / "project-build";
   fs::create_directories(project / "blocks");
-  const auto write = [](const fs::path& path, const std::string& text) {
+  // The first files as they are written; an edit dated past the last build, whatever the file
+  // system's time resolution. (Dating the first files ahead too would leave a fast build's
+  // outputs older than their inputs, and CMake's own input ahead of the build.ninja it
+  // generates has ninja re-run CMake until it gives up.)
+  const auto write = [](const fs::path& path, const std::string& text, bool edit = false) {
     std::ofstream(path, std::ios::binary | std::ios::trunc) << text;
-    // A second past the last build, whatever the file system's time resolution.
-    fs::last_write_time(path, fs::file_time_type::clock::now() + std::chrono::seconds(2));
+    if (edit) {
+      fs::last_write_time(path, fs::file_time_type::clock::now() + std::chrono::seconds(2));
+    }
   };
   write(project / "CMakeLists.txt",
         "cmake_minimum_required(VERSION 3.25)\nproject(user LANGUAGES CXX)\n"
@@ -185,7 +190,8 @@ TEST(InstallTree, AddNetworkFollowsImportsAndReportsErrors) {
   EXPECT_NE(ninja_dry_run().find("no work to do"), std::string::npos);
 
   write(project / "blocks" / "scale.dnd",
-        "module Scale(k: real = 3) {\n  input u: real;\n  output y: real;\n  y = k * u + 1;\n}\n");
+        "module Scale(k: real = 3) {\n  input u: real;\n  output y: real;\n  y = k * u + 1;\n}\n",
+        true);
   EXPECT_NE(ninja_dry_run().find("dyson emit"), std::string::npos);
   out = shell(std::string(quote(DYSON_CMAKE)) + " --build " + quote(build),
               work_directory() / "rebuild.log");
@@ -201,7 +207,8 @@ TEST(InstallTree, AddNetworkFollowsImportsAndReportsErrors) {
         "  output ramp: real = integrate(rate);\n"
         "  instance s = Scale()(u = 1);\n"
         "  output y: real = sy;\n"
-        "}\n");
+        "}\n",
+        true);
   out = shell(std::string(quote(DYSON_CMAKE)) + " --build " + quote(build),
               work_directory() / "error.log");
   EXPECT_NE(out.exit_code, 0);
