@@ -22,6 +22,7 @@ packages=(
   clang-14 libclang-rt-14-dev llvm-14-dev
   libopenmpi-dev openmpi-bin
   dpkg-dev file
+  ccache
 )
 # Node.js and npm: the machine's own if it has them (a newer Node.js than Debian's), else Debian's.
 command -v node >/dev/null && command -v npm >/dev/null || packages+=(nodejs npm)
@@ -51,6 +52,10 @@ extra=()
 if [ "${BUILD_TYPE:-}" = Sanitize ]; then
   build_dir="$root/build-sanitize"
   extra=(-DDYSON_BUILD_BENCHMARKS=OFF)
+fi
+# ccache: a second set-up rebuilds only what changed (its cache is ~/.cache/ccache).
+if command -v ccache >/dev/null; then
+  extra+=(-DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 fi
 cmake -S "$root" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE="${BUILD_TYPE:-Release}" "${extra[@]}"
 cmake --build "$build_dir" -j "$(nproc)"
