@@ -208,7 +208,7 @@ bool draw_table(const SuccessTable& table, const std::filesystem::path& director
   }
   try {
     // The folder is the shell's argument, not part of its script.
-    const int status = run_process(
+    const int status = compiler::run_process(
         {"sh", "-c", "cd \"$1\" && exec gnuplot table.gnuplot", "sh", directory.string()});
     if (status != 0) {
       errors << "dyson sweep: gnuplot could not draw " << (directory / "table.png").string()
@@ -216,7 +216,7 @@ bool draw_table(const SuccessTable& table, const std::filesystem::path& director
              << "; is gnuplot installed? Debian: apt-get install gnuplot-nox)\n";
       return false;
     }
-  } catch (const ProcessError& e) {
+  } catch (const compiler::ProcessError& e) {
     errors << "dyson sweep: no picture: " << e.what() << "\n";
     return false;
   }

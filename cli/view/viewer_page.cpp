@@ -54,7 +54,7 @@ std::string escape_closing(std::string text, std::string_view tag) {
 
 fs::path viewer_directory() {
   if (const char* dir = std::getenv("DYSON_VIEWER_DIR"); dir != nullptr && *dir != '\0') return dir;
-  return toolchain_layout().viewer_directory;
+  return compiler::toolchain_layout().viewer_directory;
 }
 
 ViewerPage load_viewer_page() {
