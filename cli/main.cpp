@@ -287,7 +287,8 @@ int dyson_main(int argc, char** argv, std::string& activity) {
   auto* build_cmd = app.add_subcommand("build", "compile a DND system into a simulator executable");
   add_common(*build_cmd, common);
   build_cmd->add_option("-o,--output", output, "the simulator executable to write")->required();
-  auto* graph = app.add_subcommand("graph", "draw a DND system as a block diagram (Graphviz)");
+  auto* graph = app.add_subcommand(
+      "graph", "draw a DND system (or a file's modules) as a block diagram (Graphviz)");
   add_common(*graph, common);
   graph->add_option("-o,--output", output, "OUT.svg, .png, .pdf (drawn by dot) or .dot")
       ->required();

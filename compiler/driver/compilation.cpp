@@ -241,6 +241,29 @@ std::optional<std::string> Compilation::source_graph(const std::string& module,
                                                      const graph::DotOptions& dot) {
   if (diagnostics_.has_errors()) return std::nullopt;
   const ir::Module* root = nullptr;
+  if (module.empty() && options_.system.empty()) {
+    // A file of modules has no system to draw: its modules, each on its own, one beside the
+    // other (what a reader of a block library wants to see), rather than an error about
+    // simulators.
+    std::vector<const ir::Module*> modules;
+    bool has_system = false;
+    for (const auto& m : program_.modules) {
+      if (m->location.file != main_) continue;
+      has_system |= m->is_system;
+      modules.push_back(m.get());
+    }
+    if (!has_system) {
+      if (modules.empty()) {
+        diagnostics_.error(main_->location(0), "nothing to draw: " + main_->display_name() +
+                                                   " has no system and no module");
+        return std::nullopt;
+      }
+      return graph::write_dot(
+          graph::modules_diagram(files_, program_, modules, "modules of " + main_->display_name(),
+                                 options),
+          dot);
+    }
+  }
   if (module.empty()) {
     // The system as a simulator would build it, so that what cannot run is not drawn either.
     if (!built_ && !network()) return std::nullopt;

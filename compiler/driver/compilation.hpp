@@ -47,7 +47,9 @@ class Compilation {
   // The lowered network's block diagram in Graphviz DOT (`dyson graph --lowered`).
   std::string emit_graph(const ir::Network& network) const;
   // The block diagram as the source writes it (`dyson graph`), in DOT: of `module`, or, if it
-  // is "", of the system network() builds (which must then build). nullopt after an error.
+  // is "", of the system network() builds (which must then build), or, for a main file without
+  // a system (and no --system asked for), of every module of that file, side by side. nullopt
+  // after an error.
   std::optional<std::string> source_graph(const std::string& module,
                                           const graph::SourceDiagramOptions& options,
                                           const graph::DotOptions& dot);

@@ -66,7 +66,8 @@ struct Edge {
   int to_cluster = -1;  // >= 0: the edge ends at this cluster's border (a machine that reads it)
 };
 
-enum class ClusterKind { system, instance, machine };
+// module: one of the modules of a file without a system, each drawn on its own beside the others.
+enum class ClusterKind { system, module, instance, machine };
 
 struct Cluster {
   ClusterKind kind = ClusterKind::instance;

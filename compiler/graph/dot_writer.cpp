@@ -161,6 +161,17 @@ const char* edge_style(EdgeKind kind) {
   return "";
 }
 
+const char* cluster_style(ClusterKind kind) {
+  switch (kind) {
+    case ClusterKind::machine: return "fontsize=10; style=\"rounded,dashed\"; color=\"#c58b00\";";
+    // A module of a file drawn beside the others: a frame that stands out from its instances'.
+    case ClusterKind::module: return "fontsize=12; style=rounded; color=\"#555555\"; penwidth=1.5;";
+    case ClusterKind::system:
+    case ClusterKind::instance: return "fontsize=10; style=rounded; color=\"#999999\";";
+  }
+  return "fontsize=10;";
+}
+
 class Writer {
  public:
   Writer(const Diagram& diagram, const DotOptions& options)
@@ -215,21 +226,21 @@ class Writer {
     struct Open {
       int cluster;
       std::size_t next_child;
+      std::size_t depth;  // 1: a root
     };
     std::vector<Open> stack;
-    for (auto it = roots.rbegin(); it != roots.rend(); ++it) stack.push_back({*it, 0});
+    for (auto it = roots.rbegin(); it != roots.rend(); ++it) stack.push_back({*it, 0, 1});
     std::vector<bool> opened(diagram_.clusters.size(), false);
     while (!stack.empty()) {
       Open& top = stack.back();
       const auto k = static_cast<std::size_t>(top.cluster);
-      const std::string indent(2 * stack.size(), ' ');
+      const std::string indent(2 * top.depth, ' ');
       if (!opened[k]) {
         opened[k] = true;
         const Cluster& c = diagram_.clusters[k];
         out_ << indent << "subgraph cluster_" << k << " {\n"
-             << indent << "  label=\"" << quoted(c.label) << "\"; fontsize=10; "
-             << (c.kind == ClusterKind::machine ? "style=\"rounded,dashed\"; color=\"#c58b00\";\n"
-                                                : "style=rounded; color=\"#999999\";\n");
+             << indent << "  label=\"" << quoted(c.label) << "\"; " << cluster_style(c.kind)
+             << "\n";
         for (int i : members_[k]) {
           node(i, indent + "  ");
           if (anchor_[k] < 0 ||
@@ -243,7 +254,7 @@ class Writer {
       }
       if (top.next_child < children_[k].size()) {
         const int child = children_[k][top.next_child++];
-        stack.push_back({child, 0});
+        stack.push_back({child, 0, top.depth + 1});
         continue;
       }
       out_ << indent << "}\n";

@@ -53,20 +53,49 @@ class SourceDrawing {
     if (found == modules_.end()) return diagram_;
     diagram_.title = std::string(root.is_system ? "system " : "module ") + root.name + " (" +
                      found->second.file->display_name() + ")";
-    DrawingScope top;
-    top.syntax = found->second.syntax;
-    top.file = found->second.file;
-    top.module = &root;
-    scopes_.push_back(std::move(top));
-    machines_.emplace_back();
-    for (std::size_t i = 0; i < scopes_.size(); ++i) {
-      declare(i);
-      connect(i);
+    add_root(root, found->second, -1);
+    draw_scopes();
+    return std::move(diagram_);
+  }
+
+  Diagram run(const std::vector<const ir::Module*>& roots, std::string title) {
+    diagram_.title = std::move(title);
+    // Last first: dot stacks the clusters of a left-to-right diagram from the bottom up in the
+    // order they come, and the picture should read top-down in the order the file writes them.
+    for (auto it = roots.rbegin(); it != roots.rend(); ++it) {
+      const ir::Module* root = *it;
+      const auto found = modules_.find(root->name);
+      if (found == modules_.end()) continue;
+      Cluster c;
+      c.kind = ClusterKind::module;
+      c.label = "module " + root->name;
+      add_root(*root, found->second, diagram_.add(std::move(c)));
     }
+    draw_scopes();
     return std::move(diagram_);
   }
 
  private:
+  // A module drawn at the top of the diagram (in `cluster`, or at the top level for -1), its
+  // ports made by declare() like any other declaration.
+  void add_root(const ir::Module& root, const ModuleSyntax& syntax, int cluster) {
+    DrawingScope top;
+    top.syntax = syntax.syntax;
+    top.file = syntax.file;
+    top.module = &root;
+    top.cluster = cluster;
+    scopes_.push_back(std::move(top));
+    machines_.emplace_back();
+  }
+
+  // Every scope, the instances' that drawing them queues included.
+  void draw_scopes() {
+    for (std::size_t i = 0; i < scopes_.size(); ++i) {
+      declare(i);
+      connect(i);
+    }
+  }
+
   int add_node(NodeKind kind, std::string label, int cluster) {
     return diagram_.add_node(kind, std::move(label), cluster);
   }
@@ -387,6 +416,12 @@ class SourceDrawing {
 Diagram source_diagram(const std::vector<passes::ParsedFile>& files, const ir::Program& program,
                        const ir::Module& root, const SourceDiagramOptions& options) {
   return SourceDrawing(files, program, options).run(root);
+}
+
+Diagram modules_diagram(const std::vector<passes::ParsedFile>& files, const ir::Program& program,
+                        const std::vector<const ir::Module*>& modules, std::string title,
+                        const SourceDiagramOptions& options) {
+  return SourceDrawing(files, program, options).run(modules, std::move(title));
 }
 
 }  // namespace dyson::compiler::graph

@@ -10,9 +10,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <regex>
 #include <set>
 #include <string>
@@ -224,6 +226,85 @@ TEST(SourceDiagram, OneModuleOnItsOwn) {
   ASSERT_GE(gain, 0);
   EXPECT_EQ(from(d, into(d, gain).at(0)).label, "x");
   EXPECT_TRUE(find(d, NodeKind::output, "y"));
+}
+
+// The modules of a file without a system (the block library), each in a cluster of its own
+// with its ports and blocks inside: what a file of modules is drawn as.
+TEST(SourceDiagram, AFileOfModulesIsDrawnModuleByModule) {
+  fs::current_path(DYSON_SOURCE_DIR);
+  Compilation c({default_library_path(), ""});
+  ASSERT_TRUE(c.load("lib/blocks.dnd") && c.check());
+  const auto dot = c.source_graph("", {0}, {});
+  std::string errors;
+  for (const auto& d : c.diagnostics().all()) errors += format_diagnostic(d) + "\n";
+  ASSERT_TRUE(dot.has_value()) << errors;
+  EXPECT_TRUE(errors.empty()) << errors;
+  EXPECT_NE(dot->find("label=\"modules of lib/blocks.dnd\""), std::string::npos) << *dot;
+  // Each top-level cluster (indented by two spaces) up to its closing brace.
+  std::vector<std::string> names;
+  std::map<std::string, std::string> body;
+  const std::regex cluster("\n  subgraph cluster_[0-9]+ \\{\n    label=\"module ([A-Za-z]+)\"");
+  for (auto it = std::sregex_iterator(dot->begin(), dot->end(), cluster);
+       it != std::sregex_iterator(); ++it) {
+    const std::string name = (*it)[1].str();
+    const auto start = static_cast<std::size_t>(it->position(0));
+    names.push_back(name);
+    body[name] = dot->substr(start, dot->find("\n  }\n", start) - start);
+  }
+  std::sort(names.begin(), names.end());  // the order drawn: the next test
+  EXPECT_EQ(names, (std::vector<std::string>{"DeadZone", "Hysteresis", "Lag", "Limiter", "PID",
+                                             "RateLimiter"}));
+  const auto port = [](const std::string& kind, const std::string& name) {
+    return "shape=cds, style=filled, fillcolor=\"" +
+           std::string(kind == "in" ? "#dbe9f7" : "#d6ead0") + "\", label=\"" + name + "\"";
+  };
+  for (const char* in : {"ref", "y"})
+    EXPECT_NE(body["PID"].find(port("in", in)), std::string::npos);
+  EXPECT_NE(body["PID"].find(port("out", "u")), std::string::npos) << body["PID"];
+  EXPECT_NE(body["Lag"].find(port("in", "u")), std::string::npos) << body["Lag"];
+  EXPECT_NE(body["Lag"].find("label=\"\u222b"), std::string::npos)
+      << body["Lag"];                                                 // its integrator
+  EXPECT_EQ(body["Lag"].find(port("in", "ref")), std::string::npos);  // PID's, not Lag's
+
+  // --module still draws one module alone; a file of nothing to draw is an error.
+  const auto pid = c.source_graph("PID", {0}, {});
+  ASSERT_TRUE(pid.has_value());
+  EXPECT_EQ(pid->find("module Lag"), std::string::npos);
+  test_support::WorkDirectory work;
+  std::ofstream(work.file("empty.dnd")) << "const g = 9.81;\n";
+  Compilation empty({default_library_path(), ""});
+  ASSERT_TRUE(empty.load(work.file("empty.dnd")) && empty.check());
+  EXPECT_FALSE(empty.source_graph("", {0}, {}).has_value());
+  ASSERT_EQ(empty.diagnostics().all().size(), 1u);
+  EXPECT_NE(empty.diagnostics().all()[0].message.find("has no system and no module"),
+            std::string::npos);
+}
+
+// `dyson graph` of a file of modules: exit status 0, no diagnostic, and a picture with every
+// module, top-down in the order written (the error it gave before, "a simulator needs one
+// 'system'", was of no use).
+TEST(SourceDiagram, TheGraphCommandDrawsAFileOfModules) {
+  test_support::WorkDirectory work;
+  const fs::path svg = work.file("blocks.svg");
+  const fs::path err = work.file("stderr.txt");
+  const std::string command =
+      "cd " + test_support::shell_quote(DYSON_SOURCE_DIR) + " && " +
+      test_support::shell_quote(DYSON_EXECUTABLE) + " graph lib/blocks.dnd -o " +
+      test_support::shell_quote(svg.string()) + " 2> " + test_support::shell_quote(err.string());
+  ASSERT_EQ(std::system(command.c_str()), 0) << command << "\n" << test_support::read_text(err);
+  EXPECT_EQ(test_support::read_text(err), "");
+  const std::string picture = test_support::read_text(svg);
+  double above = -1e9;
+  for (const char* name : {"Lag", "PID", "Limiter", "RateLimiter", "DeadZone", "Hysteresis"}) {
+    std::smatch title;
+    ASSERT_TRUE(std::regex_search(
+        picture, title,
+        std::regex("<text[^>]* y=\"([-0-9.]+)\"[^>]*>module " + std::string(name) + "</text>")))
+        << name;
+    const double y = std::stod(title[1].str());
+    EXPECT_GT(y, above) << name << " is not below the module before it";
+    above = y;
+  }
 }
 
 // Labels from the source (a plant's path, expressions) are data: quotes, backslashes, HTML
