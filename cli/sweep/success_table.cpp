@@ -166,12 +166,22 @@ bool draw_table(const SuccessTable& table, const std::filesystem::path& director
                             : numeric_x ? fmt::format("'{}'", table.columns[0])
                                         : fmt::format("'{}'", join(table.columns, ", "));
   std::string labels;
-  if (!numeric_x && k > 0) {
+  if (numeric_x) {
+    // The tics are the grid's values as written (gnuplot's own would put 1.5 between the
+    // values 1 and 2 of a grid of whole numbers), at their places on the axis.
+    labels = ":xticlabels(strcol(1))";
+  } else if (k > 0) {
     // Row labels from the CSV itself: values are data, never part of the script.
     std::vector<std::string> parts;
     for (std::size_t c = 1; c <= k; ++c) parts.push_back(fmt::format("strcol({})", c));
     labels = fmt::format(":xticlabels({})", join(parts, ".' '."));
   }
+  // The median first success is an iteration: whole-number tics, about eight at most.
+  double largest_median = 0.0;
+  for (const TableRow& row : table.rows) {
+    largest_median = std::max(largest_median, row.median_first_success.value_or(0.0));
+  }
+  const int median_step = std::max(1, static_cast<int>(std::ceil(largest_median / 8.0)));
   const std::filesystem::path script = directory / "table.gnuplot";
   const bool medians = std::any_of(table.rows.begin(), table.rows.end(), [](const TableRow& row) {
     return row.median_first_success.has_value();
@@ -190,8 +200,9 @@ bool draw_table(const SuccessTable& table, const std::filesystem::path& director
         << (k > 1 ? "set xtics rotate by 45 right\n" : "")
         << "set ylabel 'cells that learned (rate, Wilson 95% interval)'\n"
         << "set title 'dyson sweep: success rate'\n"
-        << (medians ? "set y2label 'median iteration of the first success'\nset y2tics\n"
-                      "set ytics nomirror\nset y2range [0:*]\n"
+        << (medians ? fmt::format("set y2label 'median iteration of the first success'\n"
+                                  "set y2tics {}\nset ytics nomirror\nset y2range [0:*]\n",
+                                  median_step)
                     : "")
         << fmt::format(
                "plot 'table.csv' skip 1 using {0}:{1}:{2}:{3}{4} with yerrorbars pt 7 lw 2 "

@@ -82,10 +82,13 @@ set terminal pngcairo size 900,500 noenhanced
 set datafile separator ","
 set grid
 set output "$out/durations.png"
+call "$root/examples/iteration_axis.gnuplot" "$out/summary.csv"
 set xlabel "iteration"
 set ylabel "iteration duration (s)"
 set title "examples/biped: iteration durations (an iteration ends at a fall or after 300 s)"
 plot "$out/summary.csv" using 1:2 with linespoints lw 2 pt 7 title "duration"
+set autoscale x
+set xtics autofreq
 set xlabel "time (s)"
 set ylabel "joint angle (rad)"
 $(joints "$out/first_cycles.csv" "$out/joints_first.png" "left leg, iteration 1, three cycles after the ramp")

@@ -25,6 +25,7 @@ if command -v gnuplot >/dev/null; then
 set terminal pngcairo size 900,500 noenhanced
 set output "$out/$name.png"
 set datafile separator ","
+call "$root/examples/iteration_axis.gnuplot" "$out/$name.csv"
 set xlabel "iteration"
 set ylabel "time balanced (s)"
 set yrange [0:210]

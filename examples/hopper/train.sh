@@ -57,12 +57,15 @@ set terminal pngcairo size 900,500 noenhanced
 set datafile separator ","
 set grid
 set output "$out/${pictures}durations.png"
+call "$root/examples/iteration_axis.gnuplot" "$out/$name.csv"
 set xlabel "iteration"
 set ylabel "iteration duration (s)"
 set title "examples/hopper: FOX learning k1 and k4 (an iteration ends at a fall or after 3 laps)"
 plot "$out/$name.csv" using 1:2 with linespoints lw 2 pt 7 title "duration", \
      "" using 1:(\$4 * 20) with impulses lw 4 title "laps x 20"
 set output "$out/${pictures}path.png"
+set autoscale x
+set xtics autofreq
 set size ratio -1
 set xlabel "x (m)"
 set ylabel "y (m)"

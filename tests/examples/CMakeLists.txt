@@ -1,7 +1,9 @@
 # examples_tests: the shipped examples run end to end through `dyson run` (parse, generate, compile,
 # simulate, trace) and are checked against analytic physics, never against recorded outputs.
-add_executable(examples_tests biped_test.cpp cartpole_test.cpp hopper_test.cpp pendulum_test.cpp
-                              recording_test.cpp tutorial_test.cpp)
+# (iteration_axis_test.cpp: the training scripts' plots, drawn by gnuplot.)
+add_executable(examples_tests biped_test.cpp cartpole_test.cpp hopper_test.cpp
+                              iteration_axis_test.cpp pendulum_test.cpp recording_test.cpp
+                              tutorial_test.cpp)
 target_link_libraries(examples_tests PRIVATE dyson_runtime GTest::gtest_main dyson_warnings)
 target_compile_definitions(examples_tests PRIVATE
   DYSON_EXECUTABLE="$<TARGET_FILE:dyson>"

@@ -2,6 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <regex>
 #include <sstream>
 
 namespace dyson::cli::sweep {
@@ -84,6 +89,53 @@ TEST(SweepSuccessTable, RowsFollowTheGridsOrderWhenAReplicateComesFirst) {
   EXPECT_EQ(table.rows[1].values[0], "0.1");
   EXPECT_EQ(table.rows[2].values[0], "0.2");
   EXPECT_EQ(table.rows[2].cells, 2u);
+}
+
+// table.png's axes, drawn to SVG (whose tic labels are text) from the script draw_table writes:
+// a numeric grid's tics are its values as written, and the median first success, an iteration,
+// has whole-number tics (gnuplot's own were 0.5, 1, 1.5, ... on both axes).
+TEST(SweepSuccessTable, ThePicturesTicsAreTheGridsValuesAndWholeIterations) {
+  const std::vector<Grid> grids{{"n_a", {"1", "2", "3"}}, {"seed", {"1", "2"}}};
+  const std::vector<CellResult> results{cell(1, {"1", "1"}, 2), cell(2, {"1", "2"}, 2),
+                                        cell(3, {"2", "1"}, 3), cell(4, {"2", "2"}, 4),
+                                        cell(5, {"3", "1"}, 1), cell(6, {"3", "2"}, std::nullopt)};
+  const SuccessTable table = success_table(grids, {"seed"}, results);
+  ASSERT_EQ(table.rows.at(1).median_first_success, 3.5);
+  const std::filesystem::path dir =
+      std::filesystem::path(DYSON_TEST_WORK_DIR) / "success_table_tics";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  write_table_csv(table, dir / "table.csv");
+  std::ostringstream errors;
+  ASSERT_TRUE(draw_table(table, dir, errors)) << errors.str();
+  EXPECT_TRUE(std::filesystem::exists(dir / "table.png"));
+
+  std::ifstream in(dir / "table.gnuplot");
+  std::string script((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  script = std::regex_replace(script, std::regex("set terminal pngcairo"), "set terminal svg");
+  script = std::regex_replace(script, std::regex("'table\\.png'"), "'table.svg'");
+  std::ofstream(dir / "svg.gnuplot") << script;
+  const std::string command = "cd '" + dir.string() + "' && gnuplot svg.gnuplot";
+  ASSERT_EQ(std::system(command.c_str()), 0) << command;
+  std::ifstream svg_file(dir / "table.svg");
+  const std::string svg((std::istreambuf_iterator<char>(svg_file)),
+                        std::istreambuf_iterator<char>());
+  // gnuplot's SVG: each text in a group anchored "middle" (x tics, titles), "end" (y tics, the
+  // key) or "start" (y2 tics).
+  std::vector<std::string> x_tics, y2_tics;
+  const std::regex text("text-anchor=\"(middle|start)\"[^>]*>\\s*<text>\\s*([^<]*?)\\s*</text>");
+  const std::regex number("[0-9.]+");
+  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), text); it != std::sregex_iterator();
+       ++it) {
+    const std::string label = (*it)[2].str();
+    if (!std::regex_match(label, number)) continue;  // a title
+    ((*it)[1].str() == "middle" ? x_tics : y2_tics).push_back(label);
+  }
+  EXPECT_EQ(x_tics, (std::vector<std::string>{"1", "2", "3"}));
+  ASSERT_GE(y2_tics.size(), 3u);
+  for (const auto& label : y2_tics) {
+    EXPECT_TRUE(std::regex_match(label, std::regex("[0-9]+"))) << label;
+  }
 }
 
 }  // namespace
