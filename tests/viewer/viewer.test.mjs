@@ -67,6 +67,33 @@ const magic = Buffer.from(bytes);
 magic.write("NOTDYSON", 0, "latin1");
 writeFileSync(magicPath, magic);
 
+// A variant whose first real signal stays 0 and second stays 2.5 in every frame.
+const realSignals = parsed.header.signals
+  .map((s, i) => [s, i])
+  .filter(([s]) => s.type === "real")
+  .map(([s, i]) => ({ name: s.name, index: i }));
+const constantSignals = realSignals
+  .slice(0, 2)
+  .map((s, k) => ({ ...s, value: [0, 2.5][k] }));
+const constantPath = join(scratch, "constant.dysonrec");
+const constant = Buffer.from(bytes);
+{
+  const signalOffset =
+    Math.ceil((16 + 4 * (7 * parsed.B + 8 * parsed.C + parsed.Q)) / 8) * 8;
+  let o = 16 + constant.readUInt32LE(12);
+  while (o + 8 <= constant.length) {
+    const tag = constant.readUInt32LE(o);
+    const length = constant.readUInt32LE(o + 4);
+    if (o + 8 + length > constant.length) break;
+    if (tag === 1) {
+      for (const s of constantSignals)
+        constant.writeDoubleLE(s.value, o + 8 + signalOffset + 8 * s.index);
+    }
+    o += 8 + length;
+  }
+}
+writeFileSync(constantPath, constant);
+
 let dist;
 let server;
 let browser;
@@ -79,6 +106,7 @@ before(async () => {
     "/truncated.dysonrec": truncatedPath,
     "/future.dysonrec": futurePath,
     "/magic.dysonrec": magicPath,
+    "/constant.dysonrec": constantPath,
   });
   browser = await launch();
   const opened = await openViewer(browser, `${server.url}/`);
@@ -423,6 +451,62 @@ test("movie mode shows only the canvas, filling the window", async () => {
   assert.equal(await p.textContent("#caption"), "iteration 2");
   await p.close();
 });
+
+test(
+  "the plot of a constant signal spans a small range around it",
+  { skip: constantSignals.length === 0 },
+  async () => {
+    const check = parseForTest(constantPath);
+    for (const s of constantSignals) {
+      assert.ok(check.frames.every((f) => f.signal(s.index) === s.value));
+    }
+    const { page: p, error } = await openViewer(
+      browser,
+      `${server.url}/?recording=constant.dysonrec`,
+    );
+    assert.equal(error, null);
+    for (const s of constantSignals) {
+      const range = await p.evaluate(
+        (name) => window.dysonViewer.plotRange(name),
+        s.name,
+      );
+      // Not uPlot's 0 to 100 for a signal at 0 (nor 0 to 5 for one at 2.5): -1 to 1 around
+      // 0, the value -+ 10 % otherwise.
+      const expected = s.value === 0 ? [-1, 1] : [2.25, 2.75];
+      assert.equal(range.length, 2, `${s.name}: ${range}`);
+      for (const k of [0, 1]) {
+        assert.ok(
+          Math.abs(range[k] - expected[k]) < 1e-9,
+          `${s.name} = ${s.value}: range ${range}, expected ${expected}`,
+        );
+      }
+    }
+    // A signal that varies keeps uPlot's own range: its values, padded.
+    const varying = realSignals.find((s) => {
+      const values = check.frames
+        .filter((f) => f.iteration === check.frames[0].iteration)
+        .map((f) => f.signal(s.index));
+      return Math.max(...values) - Math.min(...values) > 1e-6;
+    });
+    if (varying) {
+      const values = check.frames
+        .filter((f) => f.iteration === check.frames[0].iteration)
+        .map((f) => f.signal(varying.index));
+      const range = await p.evaluate(
+        ([k, name]) => {
+          window.dysonViewer.setIteration(k);
+          return window.dysonViewer.plotRange(name);
+        },
+        [check.frames[0].iteration, varying.name],
+      );
+      assert.ok(
+        range[0] <= Math.min(...values) && range[1] >= Math.max(...values),
+        `${varying.name}: range ${range}`,
+      );
+    }
+    await p.close();
+  },
+);
 
 test("a truncated file opens up to its last complete frame, with a notice", async () => {
   const expected = parseForTest(truncatedPath).frames.length;

@@ -27,6 +27,7 @@
 //   readout()             {time, body, position: [x, y, z], quaternion: [x, y, z, w],
 //                         joints: {name: [values]}}: the frame at or before the current time
 //   plotValueAt(signal)   the value the plot of that signal shows at the cursor
+//   plotRange(signal)     Promise of [min, max]: the y range of that signal's plot
 //   iterationChart()      [{iteration, duration}] as the iteration chart shows them
 //   renderStats(n)        renders n frames advancing time by 1/60 s; {meanMs, medianMs, maxMs,
 //                         updateMeanMs, submitMeanMs, cpuMeanMs, frames, ...} (viewer.js)
@@ -131,6 +132,18 @@ function bodyIndex(name) {
   return i;
 }
 
+/** The index of a signal (by name or index), plotted (added to the plots if it was not). */
+function plotted(signal) {
+  const v = need();
+  const i = typeof signal === 'number' ? signal : v.rec.header.signals.findIndex((s) => s.name === signal);
+  if (i < 0) throw new Error(`unknown signal ${signal}`);
+  if (!v.plots.selected.includes(i)) {
+    v.plots.setSignals([...v.plots.selected, i].sort((a, b) => a - b));
+    v.render();
+  }
+  return i;
+}
+
 const api = {
   ready: null,
   info() {
@@ -180,14 +193,13 @@ const api = {
     return { time: r.time, body: r.body, position: r.position, quaternion: r.quaternion, joints: r.joints };
   },
   plotValueAt(signal) {
-    const v = need();
-    const i = typeof signal === 'number' ? signal : v.rec.header.signals.findIndex((s) => s.name === signal);
-    if (i < 0) throw new Error(`unknown signal ${signal}`);
-    if (!v.plots.selected.includes(i)) {
-      v.plots.setSignals([...v.plots.selected, i].sort((a, b) => a - b));
-      v.render();
-    }
-    return v.plots.valueAt(i);
+    return need().plots.valueAt(plotted(signal));
+  },
+  async plotRange(signal) {
+    const i = plotted(signal);
+    // uPlot sets its scales in a microtask after it is built: read them once that ran.
+    await new Promise((resolve) => setTimeout(resolve, 0));
+    return need().plots.yRangeOf(i);
   },
   iterationChart() {
     const v = need();

@@ -12,6 +12,21 @@ function format(v) {
   return v.toFixed(4);
 }
 
+/**
+ * The y range of a signal's plot: uPlot's own (the data, padded) for a signal that varies; for
+ * one that stays constant, where uPlot would span 0 to 100 for 0 (and 0 to 2v for v), a small
+ * range centred on it: -1 to 1 around 0, v -+ 10 % of |v| otherwise, so that the line sits in
+ * the middle and the tics read its value.
+ */
+export function signalRange(min, max) {
+  if (min == null || max == null) return [-1, 1]; // no finite value to show
+  const size = Math.max(Math.abs(min), Math.abs(max));
+  if (!(max - min <= 1e-12 * size)) return uPlot.rangeNum(min, max, 0.1, true);
+  const centre = (min + max) / 2;
+  const half = centre === 0 ? 1 : 0.1 * Math.abs(centre);
+  return [centre - half, centre + half];
+}
+
 export class Plots {
   constructor(container, rec, onScrub) {
     this.container = container;
@@ -67,7 +82,7 @@ export class Plots {
           legend: { show: false },
           cursor: { show: false, drag: { x: false, y: false } },
           select: { show: false },
-          scales: { x: { time: false } },
+          scales: { x: { time: false }, y: { range: (self, min, max) => signalRange(min, max) } },
           axes: [
             {
               size: 22,
@@ -127,6 +142,12 @@ export class Plots {
       c.line.style.transform = `translateX(${x}px)`;
       c.value.textContent = format(this.rec.signals[c.signal][frame]);
     }
+  }
+
+  /** The y range the plot of a signal shows ([min, max]), or null if it is not plotted. */
+  yRangeOf(signal) {
+    const chart = this.charts.find((c) => c.signal === signal);
+    return chart ? [chart.u.scales.y.min, chart.u.scales.y.max] : null;
   }
 
   /** The value the plot of a signal shows at the cursor. */
