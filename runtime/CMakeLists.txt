@@ -8,6 +8,7 @@ add_library(dyson_runtime SHARED
   dnd_abi.cpp
   embedding/controller.cpp
   fox/cmac.cpp
+  fox/fox_settings.cpp
   fox/slots.cpp
   fox/trace_table.cpp
   fox/unit.cpp

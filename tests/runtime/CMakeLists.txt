@@ -11,6 +11,7 @@ add_executable(runtime_tests
   embedding/controller_test.cpp
   fox/cmac_test.cpp
   fox/eligibility_test.cpp
+  fox/fox_settings_test.cpp
   fox/slots_test.cpp
   fox/trace_table_test.cpp
   fox/unit_test.cpp
