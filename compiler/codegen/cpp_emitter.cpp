@@ -6,6 +6,7 @@
 #include "compiler/codegen/cpp_sections.hpp"
 #include "compiler/codegen/cpp_text.hpp"
 #include "compiler/diagnostics.hpp"
+#include "runtime/fox/fox_settings.hpp"
 
 #include <algorithm>
 #include <sstream>
@@ -78,7 +79,7 @@ class Emitter {
          << cpp_comment_text(network_.name) << ").\n"
          << "// Do not edit: change the DND source and run `dyson emit` again.\n"
          << "#include \"runtime/dnd_math.hpp\"\n"
-         << (network_.foxes.empty() ? "" : "#include \"runtime/fox/unit.hpp\"\n")
+         << (network_.foxes.empty() ? "" : "#include \"runtime/fox/fox_settings.hpp\"\n")
          << "#include \"runtime/network.hpp\"\n\n"
          << "#include <cmath>\n\n"
          << (sectioned ? "namespace dyson_generated {\n\n" : "namespace {\n\n")
@@ -482,49 +483,39 @@ class Emitter {
     end_definition();
   }
 
-  // The FoxConfig of a unit, from its (constant) settings.
+  // A unit built from its (constant) settings: the generated code only lists their values, and
+  // the runtime's fox_config() (fox_settings.hpp) applies the rules, as it does for the JIT.
   void fox_construction(const ir::FlatFox& f, std::size_t index) {
-    // The config's name ends in '_', as no DND name does: the settings' expressions may read a
+    // The locals' names end in '_', as no DND name does: the settings' expressions may read a
     // parameter of any name.
     const std::string& unit = names_.fox_unit(static_cast<int>(index));
     out_ << "  if (!" << unit << ") {  // " << where(f.location) << "\n"
-         << "    dyson::runtime::fox::FoxConfig config_;\n    config_.inputs = {";
-    for (std::size_t i = 0; i < f.inputs.size(); ++i) {
-      const auto& in = f.inputs[i];
-      out_ << (i ? ", " : "") << "{" << expressions_.emit(*in.min) << ", "
-           << expressions_.emit(*in.max) << ", static_cast<int>("
-           << expressions_.emit(*in.resolution) << ")}";
+         << "    namespace fox_ = dyson::runtime::fox;\n";
+    if (!f.inputs.empty()) {
+      out_ << "    const fox_::FoxInputSetting inputs_[] = {";
+      for (std::size_t i = 0; i < f.inputs.size(); ++i) {
+        const auto& in = f.inputs[i];
+        out_ << (i ? ", " : "") << "{" << expressions_.emit(*in.min) << ", "
+             << expressions_.emit(*in.max) << ", " << expressions_.emit(*in.resolution) << "}";
+      }
+      out_ << "};\n";
     }
-    out_ << "};\n    config_.dt = "
-         << (f.period > 0 ? cpp_real_literal(f.period) : "control_period_") << ";\n";
-    for (const auto& [key, value] : f.settings) {
-      const std::string v = expressions_.emit(*value);
-      if (key == "n_a")
-        out_ << "    config_.num_association_units = static_cast<int>(" << v << ");\n";
-      if (key == "weights")
-        out_ << "    config_.num_weights = static_cast<std::size_t>(" << v << ");\n";
-      if (key == "t_max") out_ << "    config_.time_constant = " << v << ";\n";
-      if (key == "tau") {
-        out_ << "    config_.profile = dyson::runtime::fox::EligibilityProfile::first_order;\n"
-             << "    config_.time_constant = " << v << ";\n";
+    if (!f.settings.empty()) {
+      out_ << "    const fox_::FoxSettingValue settings_[] = {\n";
+      for (const auto& [key, value] : f.settings) {
+        if (!runtime::fox::find_fox_setting(key)) {
+          throw InternalError("FOX unit '" + f.name + "' has no setting '" + key + "'");
+        }
+        // The enumerators are spelt as the settings are in DND.
+        out_ << "        {fox_::FoxSetting::" << key << ", " << expressions_.emit(*value) << "},\n";
       }
-      if (key == "alpha1") out_ << "    config_.alpha1 = " << v << ";\n";
-      if (key == "alpha2") out_ << "    config_.alpha2 = " << v << ";\n";
-      if (key == "beta") out_ << "    config_.beta = " << v << ";\n";
-      if (key == "min") out_ << "    config_.output_min = " << v << ";\n";
-      if (key == "max") out_ << "    config_.output_max = " << v << ";\n";
-      if (key == "seed") out_ << "    config_.seed = static_cast<std::uint64_t>(" << v << ");\n";
-      if (key == "gate_error") {
-        out_ << "    if (" << v << ") config_.gating = dyson::runtime::fox::FoxGating::error;\n";
-      }
-      if (key == "gate_edge") {
-        out_ << "    if (" << v
-             << ") config_.gate_trigger = dyson::runtime::fox::FoxGateTrigger::rising_edge;\n";
-      }
+      out_ << "    };\n";
     }
-    if (f.hold) out_ << "    config_.sample_and_hold = true;\n";
-    out_ << "    " << unit << " = dyson::runtime::fox::make_fox_unit(" << quoted(f.name)
-         << ", std::move(config_));\n"
+    out_ << "    " << unit << " = fox_::make_fox_unit(\n        " << quoted(f.name)
+         << ", fox_::fox_config(" << quoted(f.name) << ", " << (f.inputs.empty() ? "{}" : "inputs_")
+         << ", " << (f.settings.empty() ? "{}" : "settings_") << ", "
+         << (f.period > 0 ? cpp_real_literal(f.period) : "control_period_") << ", "
+         << (f.hold ? "true" : "false") << "));\n"
          << "    learners_[" << index << "] = " << unit << ".get();\n  }\n";
   }
 

@@ -57,8 +57,8 @@ struct DiscreteState {
 
 // A FOX learning unit (runtime/fox/unit.hpp, docs/fox.md). At each step boundary its output is
 // recalled at `inputs` (held while `hold` is false, when given), then it learns from `error`
-// under `gate`. Settings are constants: n_a, weights, t_max or tau, alpha1, alpha2, beta, min,
-// max, seed, gate_error, gate_edge.
+// under `gate`. Settings are constants, by their DND names (runtime/fox/fox_settings.hpp's
+// table): n_a, weights, t_max or tau, alpha1, alpha2, beta, min, max, seed, gate_error, gate_edge.
 struct FoxBlock {
   std::string name;
   struct Input {

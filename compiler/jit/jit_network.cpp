@@ -1,17 +1,15 @@
 #include "compiler/jit/jit_network.hpp"
 
+#include "compiler/diagnostics.hpp"
 #include "compiler/jit/jit_engine.hpp"
 #include "compiler/jit/kernel_abi.hpp"
 #include "compiler/jit/network_kernels.hpp"
 #include "compiler/jit/network_layout.hpp"
-#include "runtime/fox/unit.hpp"
-#include "runtime/run_error.hpp"
+#include "runtime/fox/fox_settings.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <cstdlib>
 #include <deque>
-#include <limits>
 #include <string>
 #include <thread>
 #include <vector>
@@ -23,11 +21,11 @@ namespace {
 using runtime::PlantIO;
 
 // What reset() needs to build a FOX unit as the generated code does (cpp_emitter's
-// fox_construction): its settings' names in the order fox_settings writes their values.
+// fox_construction): its settings in the order the fox_settings kernel writes their values.
 struct FoxDescription {
   std::string name;
   std::size_t num_inputs = 0;
-  std::vector<std::string> keys;
+  std::vector<runtime::fox::FoxSetting> settings;
   double period = 0;  // > 0: under a module sample rate
   bool hold = false;
 };
@@ -46,17 +44,6 @@ constexpr int kShardsPerThread = 4;
 // One compile thread per core, up to 8.
 int compile_threads() {
   return static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 8u));
-}
-
-// static_cast<T>(value) where the generated code writes it, refused where it would be undefined.
-template <typename T>
-T whole_setting(const std::string& unit, const std::string& key, double value) {
-  if (!(value >= static_cast<double>(std::numeric_limits<T>::min()) &&
-        value < static_cast<double>(std::numeric_limits<T>::max()))) {
-    throw runtime::RunError("FOX unit '" + unit + "': setting " + key + " = " +
-                            std::to_string(value) + " is out of range");
-  }
-  return static_cast<T>(value);
 }
 
 class JitNetwork final : public runtime::Network {
@@ -205,7 +192,11 @@ class JitNetwork final : public runtime::Network {
     has_discrete_time_ = ir::has_discrete_time(network);
     for (const auto& f : network.foxes) {
       FoxDescription d{f.name, f.inputs.size(), {}, f.period, f.hold != nullptr};
-      for (const auto& setting : f.settings) d.keys.push_back(setting.first);
+      for (const auto& [key, value] : f.settings) {
+        const auto setting = runtime::fox::find_fox_setting(key);
+        if (!setting) throw InternalError("JIT: FOX unit '" + f.name + "' has no setting " + key);
+        d.settings.push_back(*setting);
+      }
       foxes_.push_back(std::move(d));
     }
     units_.resize(foxes_.size());
@@ -235,46 +226,30 @@ class JitNetwork final : public runtime::Network {
     return texts_.back().c_str();
   }
 
-  // At the first reset, as the generated reset() does: the control period is known then.
+  // At the first reset, as the generated reset() does: the control period is known then. The
+  // fox_settings kernel writes each unit's input ranges (min, max, resolution per input), then
+  // its settings' values; fox_config() takes them from there.
   void build_fox_units() {
     if (foxes_.empty() || units_.front()) return;
     std::size_t total = 0;
-    for (const auto& f : foxes_) total += 3 * f.num_inputs + f.keys.size();
+    for (const auto& f : foxes_) total += 3 * f.num_inputs + f.settings.size();
     std::vector<double> values(total);
     KernelContext context;
     run(fox_settings_, 0, nullptr, {}, values.data(), context);
     std::size_t next = 0;
     for (std::size_t i = 0; i < foxes_.size(); ++i) {
       const FoxDescription& f = foxes_[i];
-      runtime::fox::FoxConfig config;
-      for (std::size_t k = 0; k < f.num_inputs; ++k) {
-        const double min = values[next++], max = values[next++];
-        config.inputs.push_back(
-            {min, max, whole_setting<int>(f.name, "resolution", values[next++])});
+      std::vector<runtime::fox::FoxInputSetting> inputs;
+      for (std::size_t k = 0; k < f.num_inputs; ++k, next += 3) {
+        inputs.push_back({values[next], values[next + 1], values[next + 2]});
       }
-      config.dt = f.period > 0 ? f.period : control_period_;
-      for (const auto& key : f.keys) {
-        const double v = values[next++];
-        if (key == "n_a") config.num_association_units = whole_setting<int>(f.name, key, v);
-        if (key == "weights") config.num_weights = whole_setting<std::size_t>(f.name, key, v);
-        if (key == "t_max") config.time_constant = v;
-        if (key == "tau") {
-          config.profile = runtime::fox::EligibilityProfile::first_order;
-          config.time_constant = v;
-        }
-        if (key == "alpha1") config.alpha1 = v;
-        if (key == "alpha2") config.alpha2 = v;
-        if (key == "beta") config.beta = v;
-        if (key == "min") config.output_min = v;
-        if (key == "max") config.output_max = v;
-        if (key == "seed") config.seed = whole_setting<std::uint64_t>(f.name, key, v);
-        if (key == "gate_error" && v != 0) config.gating = runtime::fox::FoxGating::error;
-        if (key == "gate_edge" && v != 0) {
-          config.gate_trigger = runtime::fox::FoxGateTrigger::rising_edge;
-        }
+      std::vector<runtime::fox::FoxSettingValue> settings;
+      for (const runtime::fox::FoxSetting setting : f.settings) {
+        settings.emplace_back(setting, values[next++]);
       }
-      config.sample_and_hold = f.hold;
-      units_[i] = runtime::fox::make_fox_unit(f.name, std::move(config));
+      const double dt = f.period > 0 ? f.period : control_period_;
+      units_[i] = runtime::fox::make_fox_unit(
+          f.name, runtime::fox::fox_config(f.name, inputs, settings, dt, f.hold));
       unit_pointers_[i] = units_[i].get();
       learners_[i] = units_[i].get();
     }

@@ -1,8 +1,9 @@
 #include "compiler/passes/lower_fox.hpp"
 
+#include "runtime/fox/fox_settings.hpp"
 #include "runtime/simulation/name_suggestions.hpp"
 
-#include <array>
+#include <algorithm>
 
 namespace dyson::compiler::passes {
 
@@ -11,22 +12,6 @@ namespace {
 using ir::ExprPtr;
 using ir::RefKind;
 using ir::Type;
-
-// The settings a FOX unit takes (docs/language.md), and their types.
-constexpr std::array<std::pair<std::string_view, Type>, 12> kSettings{{
-    {"n_a", Type::real},
-    {"weights", Type::real},
-    {"t_max", Type::real},
-    {"tau", Type::real},
-    {"alpha1", Type::real},
-    {"alpha2", Type::real},
-    {"beta", Type::real},
-    {"min", Type::real},
-    {"max", Type::real},
-    {"seed", Type::real},
-    {"gate_error", Type::boolean},
-    {"gate_edge", Type::boolean},
-}};
 
 }  // namespace
 
@@ -57,11 +42,13 @@ void define_fox(const SourceFile& file, const ast::Fox& syntax, ir::Module& modu
       ok = false;
       continue;
     }
-    const auto it = std::find_if(kSettings.begin(), kSettings.end(),
-                                 [&](const auto& s) { return s.first == a.name->name; });
-    if (it == kSettings.end()) {
+    // The runtime's table (fox_settings.hpp): the names fox_config() takes.
+    const auto& settings = runtime::fox::fox_setting_names;
+    const auto it = std::find_if(settings.begin(), settings.end(),
+                                 [&](const auto& s) { return s.name == a.name->name; });
+    if (it == settings.end()) {
       std::vector<std::string_view> names;
-      for (const auto& s : kSettings) names.push_back(s.first);
+      for (const auto& s : settings) names.push_back(s.name);
       diagnostics.error(located(file, *a.name),
                         "a FOX unit has no setting '" + a.name->name + "'" +
                             runtime::simulation::did_you_mean(a.name->name, names));
@@ -73,13 +60,21 @@ void define_fox(const SourceFile& file, const ast::Fox& syntax, ir::Module& modu
         diagnostics.error(located(file, *a.name), "setting '" + given + "' is given twice");
         ok = false;
       }
+      // fox_config() refuses the two as well; here the mistake is shown where it is written.
+      if ((given == "t_max" && a.name->name == "tau") ||
+          (given == "tau" && a.name->name == "t_max")) {
+        diagnostics.error(located(file, *a.name),
+                          "FOX unit " + name + " has both t_max (a second-order eligibility) " +
+                              "and tau (a first-order one): give one");
+        ok = false;
+      }
     }
     ExprPtr value = scope.lower_constant(a.value, all_parameters);
     if (!value) {
       ok = false;
       continue;
     }
-    if (it->second == Type::boolean && value->type != Type::boolean) {
+    if (it->boolean && value->type != Type::boolean) {
       diagnostics.error(located(file, a.value), "setting '" + a.name->name + "' is bool");
       ok = false;
       continue;

@@ -7,7 +7,10 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdint>
+#include <cstring>
 #include <fstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -92,6 +95,119 @@ TEST(JitIdentity, TrainingGivesTheSameWeights) {
   expect_same(work, "examples/hopper/hopper.dnd",
               {"--iterations", "3", "--iteration-time", "4", "--fail-when", "fell", "--quiet"},
               {{"--trace", "trace.csv"}, {"--summary", "summary.csv"}, {"--save", "w.fox"}});
+}
+
+// The learners' configurations in a checkpoint (runtime/training/checkpoint.hpp's format version
+// 2), one "learner: setting = value" line each, in the file's order.
+std::vector<std::string> checkpoint_configurations(const std::string& bytes) {
+  std::size_t at = 0;
+  const auto take = [&](std::size_t n) {
+    if (at + n > bytes.size()) throw std::runtime_error("the checkpoint ends early");
+    const std::string part = bytes.substr(at, n);
+    at += n;
+    return part;
+  };
+  const auto u32 = [&] {
+    std::uint32_t v = 0;
+    std::memcpy(&v, take(4).data(), 4);  // little-endian, as this machine
+    return v;
+  };
+  const auto text = [&] { return take(u32()); };
+  if (take(8) != "DYSONCKP" || u32() != 2) throw std::runtime_error("not a version 2 checkpoint");
+  text();           // the network's name
+  take(8 + 8 + 8);  // the training progress
+  const std::uint32_t learners = u32();
+  std::vector<std::string> lines;
+  for (std::uint32_t l = 0; l < learners; ++l) {
+    const std::string learner = text();
+    take(8);  // the weight count
+    const std::uint32_t settings = u32();
+    for (std::uint32_t k = 0; k < settings; ++k) {
+      const std::string name = text();
+      lines.push_back(learner + ": " + name + " = " + text());
+    }
+  }
+  return lines;
+}
+
+// Every setting a DND `fox` block takes, none at its default, on a unit at the control period and
+// one under a module sample rate with `hold`: both paths build the same units (the same
+// checkpoint, configurations and weights, byte for byte), and each setting reached its unit.
+TEST(JitIdentity, EveryFoxSettingConfiguresTheUnitsAlike) {
+  WorkDirectory work;
+  expect_same(work, "tests/compiler/jit/fox_every_setting.dnd", {"--until", "2", "--dt", "0.005"},
+              {{"--trace", "trace.csv"}, {"--save", "w.fox"}});
+  const auto lines = checkpoint_configurations(read_text(work.file("jit_w.fox")));
+  const std::string all = [&] {
+    std::string joined;
+    for (const auto& line : lines) joined += line + "\n";
+    return joined;
+  }();
+  for (const char* expected : {
+           "fast: the number of inputs = 2",
+           "fast: input 1 = in [-1, 1] / 41",
+           "fast: input 2 = in [0, 4] / 97",
+           "fast: n_a = 11",
+           "fast: weights = 5003",
+           "fast: seed = 5",
+           "fast: the control period = 0.005 s",
+           "fast: the eligibility = second order (t_max)",
+           "fast: t_max = 0.25 s",
+           "fast: alpha2 = 0.01",
+           "fast: alpha1 = 0.005",
+           "fast: beta = 0.002",
+           "fast: min = -1",
+           "fast: max = 2",
+           "fast: gate_error = false",
+           "fast: gate_edge = true",
+           "fast: hold = false",
+           "r.slow: the number of inputs = 2",
+           "r.slow: input 1 = in [-2, 2] / 37",
+           "r.slow: input 2 = in [-1, 1.25] / 23",
+           "r.slow: n_a = 9",
+           "r.slow: weights = 4099",
+           "r.slow: seed = 7",
+           "r.slow: the control period = 0.02 s",
+           "r.slow: the eligibility = first order (tau)",
+           "r.slow: tau = 0.3 s",
+           "r.slow: alpha2 = 0.02",
+           "r.slow: alpha1 = 0.005",
+           "r.slow: beta = 0.001",
+           "r.slow: min = -0.75",
+           "r.slow: max = 1.5",
+           "r.slow: gate_error = true",
+           "r.slow: gate_edge = false",
+           "r.slow: hold = true",
+       }) {
+    EXPECT_NE(all.find(std::string(expected) + "\n"), std::string::npos)
+        << "missing '" << expected << "' in\n"
+        << all;
+  }
+}
+
+// A count that is not a whole number (or out of its range), given through --set, is refused by
+// both paths with the same message, naming the unit and the setting.
+TEST(JitIdentity, NonWholeFoxSettingsAreRefusedAlike) {
+  const std::pair<const char*, const char*> cases[] = {
+      {"n=11.5", "error: FOX unit 'fast': setting n_a = 11.5 is not a whole number"},
+      {"size=5003.25", "error: FOX unit 'fast': setting weights = 5003.25 is not a whole number"},
+      {"res=40.5", "error: FOX unit 'fast': input 1's resolution = 40.5 is not a whole number"},
+      {"seed=5.5", "error: FOX unit 'fast': setting seed = 5.5 is not a whole number"},
+      {"seed=-3",
+       "error: FOX unit 'fast': setting seed = -3 is out of range (0 to 18446744073709551615)"},
+  };
+  for (const auto& [set, message] : cases) {
+    WorkDirectory work;
+    const std::vector<std::string> args{"--until", "0.1", "--set", set};
+    std::vector<std::string> aot = args;
+    aot.push_back("--aot");
+    const auto jit_run = work.run("tests/compiler/jit/fox_every_setting.dnd", args);
+    const auto aot_run = work.run("tests/compiler/jit/fox_every_setting.dnd", aot);
+    EXPECT_EQ(jit_run.exit_code, 1) << set << "\n" << jit_run.stderr_text;
+    EXPECT_EQ(aot_run.exit_code, 1) << set << "\n" << aot_run.stderr_text;
+    EXPECT_NE(jit_run.stderr_text.find(message), std::string::npos) << jit_run.stderr_text;
+    EXPECT_NE(aot_run.stderr_text.find(message), std::string::npos) << aot_run.stderr_text;
+  }
 }
 
 // Variable steps and located events: zero crossings, forced comparisons, time events.
