@@ -98,6 +98,22 @@ llvm::Error optimise(llvm::Module& module, llvm::orc::JITTargetMachineBuilder ma
   return llvm::Error::success();
 }
 
+// A module's aliases (network_kernels' ABI names) become the JIT's own, ORC re-exports of the
+// functions they name, and leave the module: the compiled code then has one symbol per
+// function, under its own name, which is the one perf and gdb show (of two symbols at one
+// address, gdb shows either).
+llvm::Error move_aliases(llvm::orc::LLJIT& jit, llvm::Module& module) {
+  llvm::orc::SymbolAliasMap aliases;
+  for (auto& alias : llvm::make_early_inc_range(module.aliases())) {
+    aliases[jit.mangleAndIntern(alias.getName())] = {
+        jit.mangleAndIntern(alias.getAliaseeObject()->getName()),
+        llvm::JITSymbolFlags::fromGlobalValue(alias)};
+    alias.eraseFromParent();
+  }
+  if (aliases.empty()) return llvm::Error::success();
+  return jit.getMainJITDylib().define(llvm::orc::symbolAliases(std::move(aliases)));
+}
+
 }  // namespace
 
 struct JitEngine::State {
@@ -162,6 +178,9 @@ void JitEngine::add(std::unique_ptr<llvm::Module> module,
                     std::unique_ptr<llvm::LLVMContext> context) {
   module->setDataLayout(state_->jit->getDataLayout());
   module->setTargetTriple(state_->jit->getTargetTriple().str());
+  if (auto error = move_aliases(*state_->jit, *module)) {
+    throw JitError("JIT: defining a module's aliases: " + message(std::move(error)));
+  }
   if (state_->cache) {
     if (auto object = state_->cache->find(state_->cache->key(*module))) {
       if (auto error = state_->jit->addObjectFile(std::move(object))) {

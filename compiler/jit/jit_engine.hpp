@@ -52,7 +52,8 @@ class JitEngine {
   void define(const std::string& name, void* address);
   // Verifies `module` and adds it; it is optimised (without fast-math, so no contraction of
   // a * b + c into an FMA) and compiled when a symbol of it is first looked up. With a cache, a
-  // module compiled before is loaded from it instead.
+  // module compiled before is loaded from it instead. The module's aliases are defined in the
+  // JIT rather than in the code (each function keeps one name, for profilers).
   void add(std::unique_ptr<llvm::Module> module, std::unique_ptr<llvm::LLVMContext> context);
   // The addresses of functions of added modules, in order (a name may come twice), compiled
   // together (on the pool's threads); throws JitError if one is missing or does not compile.

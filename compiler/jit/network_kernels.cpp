@@ -6,6 +6,7 @@
 #include <llvm/IR/IRBuilder.h>
 
 #include <functional>
+#include <string_view>
 #include <unordered_map>
 
 namespace dyson::compiler::jit {
@@ -22,6 +23,9 @@ constexpr unsigned kNumArgs = kContext + 1;
 // the kernel calls in order: LLVM's optimiser, like g++'s, slows down more than linearly on one
 // function of tens of thousands of statements.
 constexpr int kPartStatements = 512;
+
+// What every kernel's ABI name (network_kernels.hpp) starts with.
+constexpr std::string_view kAbiPrefix = "dyson_kernel_";
 
 // One module of the kernels, with its own context, so that shards compile on threads of their
 // own (jit_engine.hpp).
@@ -95,8 +99,15 @@ class KernelWriter {
     return f;
   }
 
-  void begin(const char* name) {
-    kernel_name_ = name;
+  // A kernel is defined under the name a profiler or debugger shows, the network's and then
+  // the kernel's ("Hopper.evaluate", its parts "Hopper.evaluate.part3": docs/jit.md), and
+  // exported under its ABI name too (an alias, which the JIT keeps out of the code:
+  // jit_engine.hpp's add()).
+  void begin(const char* abi_name) {
+    const std::string_view abi(abi_name);
+    if (!abi.starts_with(kAbiPrefix)) throw InternalError("JIT: a kernel name without its prefix");
+    kernel_name_ = abi_name;
+    display_name_ = network_.name + "." + std::string(abi.substr(kAbiPrefix.size()));
     parts_.clear();
     part_ = nullptr;
     statements_ = 0;
@@ -113,7 +124,7 @@ class KernelWriter {
     Shard& shard = *shards_[next_shard_];
     next_shard_ = (next_shard_ + 1) % shards_.size();
     use(shard);
-    part_ = function(shard, kernel_name_ + "_part" + std::to_string(parts_.size()));
+    part_ = function(shard, display_name_ + ".part" + std::to_string(parts_.size()));
     parts_.push_back(part_->getName().str());
     builder_->SetInsertPoint(llvm::BasicBlock::Create(*context_, "entry", part_));
     statements_ = 1;
@@ -136,14 +147,15 @@ class KernelWriter {
     };
     if (parts_.size() == 1) {
       builder_->CreateRet(result());
-      part_->setName(kernel_name_);
+      part_->setName(display_name_);
+      export_kernel(part_);
       part_ = nullptr;
       return;
     }
     if (part_) builder_->CreateRet(builder_->getInt32(0));
     Shard& first = *shards_.front();
     use(first);
-    llvm::Function* kernel = function(first, kernel_name_);
+    llvm::Function* kernel = function(first, display_name_);
     builder_->SetInsertPoint(llvm::BasicBlock::Create(*context_, "entry", kernel));
     std::vector<llvm::Value*> args;
     for (auto& a : kernel->args()) args.push_back(&a);
@@ -153,7 +165,13 @@ class KernelWriter {
       builder_->CreateCall(callee, args);
     }
     builder_->CreateRet(result());
+    export_kernel(kernel);
     part_ = nullptr;
+  }
+
+  // The ABI name, which jit_network looks up, for `kernel`.
+  void export_kernel(llvm::Function* kernel) {
+    llvm::GlobalAlias::create(llvm::GlobalValue::ExternalLinkage, kernel_name_, kernel);
   }
 
   llvm::Value* arg(Arg k) { return builder_->GetInsertBlock()->getParent()->getArg(k); }
@@ -526,7 +544,8 @@ class KernelWriter {
   llvm::Module* module_ = nullptr;
   llvm::IRBuilder<>* builder_ = nullptr;
   std::unordered_map<const ir::Expr*, int> crossing_index_;
-  std::string kernel_name_;         // being written
+  std::string kernel_name_;         // being written: its ABI name (kernel::...)
+  std::string display_name_;        // and the name it is defined under
   llvm::Function* part_ = nullptr;  // its part being written
   std::vector<std::string> parts_;  // of the kernel, in order
   int statements_ = 0;              // in the part

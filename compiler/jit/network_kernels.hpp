@@ -16,8 +16,10 @@
 
 namespace dyson::compiler::jit {
 
-// The kernels' symbols. bind: bind_parameters(); fox_settings writes, per FOX unit in order,
-// each input's min, max and resolution and then each setting's value, as doubles, into `out`.
+// The kernels' symbols (their ABI; each kernel is defined as NETWORK.KERNEL, e.g.
+// "Hopper.evaluate", which profilers show, and exported under this name too). bind:
+// bind_parameters(); fox_settings writes, per FOX unit in order, each input's min, max and
+// resolution and then each setting's value, as doubles, into `out`.
 namespace kernel {
 inline constexpr const char* bind = "dyson_kernel_bind";
 inline constexpr const char* initial_state = "dyson_kernel_initial_state";
