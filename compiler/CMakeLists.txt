@@ -187,7 +187,8 @@ add_library(dyson_jit STATIC
   jit/llvm_expression.cpp
   jit/network_kernels.cpp
   jit/network_layout.cpp
-  jit/object_cache.cpp)
+  jit/object_cache.cpp
+  jit/profiler_listener.cpp)
 target_include_directories(dyson_jit PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(dyson_jit SYSTEM PUBLIC ${LLVM_INCLUDE_DIRS})
 target_compile_definitions(dyson_jit PRIVATE ${LLVM_DEFINITIONS})

@@ -140,6 +140,7 @@ JitEngine::JitEngine(const JitSettings& settings) : state_(std::make_unique<Stat
         });
   }
   state_->jit = take(builder.create(), "creating the JIT");
+  attach_profilers(*state_->jit, settings.profiling);
   // Each module is optimised on the thread that compiles it.
   state_->jit->getIRTransformLayer().setTransform(
       [machine, optimised = settings.optimised](llvm::orc::ThreadSafeModule module,

@@ -7,6 +7,8 @@
 // its context: callers outside compiler/jit/ see only symbol addresses and JitError.
 #pragma once
 
+#include "compiler/jit/profiler_listener.hpp"
+
 #include <filesystem>
 #include <memory>
 #include <stdexcept>
@@ -34,6 +36,9 @@ struct JitSettings {
   int threads = 1;  // compile threads; 0 compiles on the calling thread
   // Where compiled modules are kept and found again (object_cache.hpp); empty: nowhere.
   std::filesystem::path cache_directory;
+  // Which profilers are told where the compiled functions are and what they are called
+  // (profiler_listener.hpp); by default what $DYSON_JIT_PROFILE asks for, usually none.
+  JitProfiling profiling = JitProfiling::from_environment();
 };
 
 class JitEngine {
