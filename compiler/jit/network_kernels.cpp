@@ -96,6 +96,9 @@ class KernelWriter {
       if (k != kTime) f->addParamAttr(k, llvm::Attribute::NoAlias);
     }
     f->addFnAttr(llvm::Attribute::NoUnwind);
+    // Unwind tables all the same (call frame information, no code): with them a debugger walks
+    // the stack through a kernel's frame to its caller (gdb's backtraces ended there).
+    f->setHasUWTable();
     return f;
   }
 
