@@ -1,8 +1,8 @@
 // The JIT's code as a profiler sees it (compiler/jit/profiler_listener.hpp): with perf's map asked
-// for, /tmp/perf-<pid>.map names every function of the hopper's kernels, "Hopper.KERNEL[.partN]",
-// at the address the JIT runs it from, inside executable memory, whether the code was compiled
-// or loaded from the cache; through `dyson run` as a user asks for it with $DYSON_JIT_PROFILE;
-// and without the variable no map is written.
+// for, /tmp/perf-<pid>.map names every function of the hopper's kernels ("Hopper.evaluate") and
+// of a long kernel's parts ("Chain.evaluate.part2") at the address the JIT runs it from, inside
+// executable memory, whether the code was compiled or loaded from the cache; through `dyson run`
+// as a user asks for it with $DYSON_JIT_PROFILE; and without the variable no map is written.
 #include "compiler/driver/compilation.hpp"
 #include "compiler/jit/jit_engine.hpp"
 #include "compiler/jit/kernel_abi.hpp"
@@ -19,7 +19,9 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -74,21 +76,28 @@ bool in_executable_memory(const Range& r) {
   return false;
 }
 
-jit::NetworkKernels hopper_kernels(const dyson::compiler::ir::Network& network) {
-  const jit::NetworkLayout layout(network);
-  return jit::network_kernels(network, layout, 2);  // two modules: parts across modules too
-}
+// The flat network of `file`'s system, with the compilation it points into.
+struct LoadedNetwork {
+  explicit LoadedNetwork(const fs::path& file) {
+    EXPECT_TRUE(compilation.load(file) && compilation.check()) << file;
+    network = compilation.network();
+    if (!network) throw std::runtime_error("no network in " + file.string());
+  }
+  dyson::compiler::Compilation compilation{{dyson::compiler::default_library_path(), ""}};
+  std::optional<dyson::compiler::ir::Network> network;
+};
 
-// An engine with the hopper's kernels added and compiled (or loaded), telling perf's map.
-struct HopperEngine {
-  HopperEngine(const dyson::compiler::ir::Network& network, const fs::path& cache) {
+// An engine with a network's kernels added and compiled (or loaded), telling perf's map.
+struct KernelEngine {
+  KernelEngine(const dyson::compiler::ir::Network& network, const fs::path& cache) {
     jit::JitSettings settings;
     settings.threads = 0;
     settings.cache_directory = cache;
     settings.profiling.perf_map = true;
     engine = std::make_unique<jit::JitEngine>(settings);
     for (const auto& c : jit::kernel_callbacks()) engine->define(c.name, c.address);
-    auto kernels = hopper_kernels(network);
+    const jit::NetworkLayout layout(network);
+    auto kernels = jit::network_kernels(network, layout, 2);  // parts in two modules
     functions = kernels.functions;
     for (auto& m : kernels.modules) engine->add(std::move(m.module), std::move(m.context));
     const auto addresses = engine->lookup(functions);
@@ -110,45 +119,66 @@ struct HopperEngine {
   std::map<std::string, std::uint64_t> abi;      // of each kernel's ABI name
 };
 
+// That the map names each of `e`'s functions where it runs, each kernel by the network's name.
+void expect_named(const KernelEngine& e, const std::string& network) {
+  const auto ranges = read_perf_map(perf_map(::getpid()));
+  for (const auto& name : e.functions) {
+    SCOPED_TRACE(name);
+    const auto found = ranges.find(name);
+    ASSERT_NE(found, ranges.end()) << "not in the map";
+    EXPECT_EQ(found->second.start, e.address.at(name));
+    EXPECT_GT(found->second.size, 0u);
+    EXPECT_LT(found->second.size, 1u << 20);
+    EXPECT_TRUE(in_executable_memory(found->second));
+  }
+  // Each kernel's ABI name runs the function the map names by the network and the kernel
+  // (dyson_kernel_evaluate: Hopper.evaluate), and is not a line of its own.
+  for (const auto& [abi_name, address] : e.abi) {
+    const std::string name = network + "." + abi_name.substr(std::string("dyson_kernel_").size());
+    SCOPED_TRACE(name);
+    ASSERT_TRUE(ranges.count(name)) << "not in the map";
+    EXPECT_EQ(ranges.at(name).start, address);
+    EXPECT_FALSE(ranges.count(abi_name));
+  }
+}
+
 TEST(PerfMap, NamesEveryFunctionOfTheHopperWhereItRunsCompiledOrCached) {
-  dyson::compiler::Compilation c({dyson::compiler::default_library_path(), ""});
-  ASSERT_TRUE(c.load(kHopper) && c.check());
-  const auto network = c.network();
-  ASSERT_TRUE(network);
+  const LoadedNetwork hopper(kHopper);
+  const auto& network = *hopper.network;
   const fs::path cache = fs::path(DYSON_TEST_WORK_DIR) / "perf_map_cache";
   fs::remove_all(cache);
-
-  const HopperEngine compiled(*network, cache);
+  const KernelEngine compiled(network, cache);
   ASSERT_EQ(compiled.engine->cached_modules(), 0);
-  const auto check = [&](const HopperEngine& e) {
-    const auto ranges = read_perf_map(perf_map(::getpid()));
-    for (const auto& name : e.functions) {
-      SCOPED_TRACE(name);
-      const auto found = ranges.find(name);
-      ASSERT_NE(found, ranges.end()) << "not in the map";
-      EXPECT_EQ(found->second.start, e.address.at(name));
-      EXPECT_GT(found->second.size, 0u);
-      EXPECT_LT(found->second.size, 1u << 20);
-      EXPECT_TRUE(in_executable_memory(found->second));
-    }
-    // Each kernel's ABI name runs the function the map names by the network and the kernel
-    // (dyson_kernel_evaluate: Hopper.evaluate), and is not a line of its own.
-    for (const auto& [abi_name, address] : e.abi) {
-      const std::string name = "Hopper." + abi_name.substr(std::string("dyson_kernel_").size());
-      SCOPED_TRACE(name);
-      ASSERT_TRUE(ranges.count(name)) << "not in the map";
-      EXPECT_EQ(ranges.at(name).start, address);
-      EXPECT_FALSE(ranges.count(abi_name));
-    }
-  };
-  check(compiled);
+  expect_named(compiled, "Hopper");
   // Beside the first (so at other addresses), from the cache the first filled.
-  const HopperEngine cached(*network, cache);
+  const KernelEngine cached(network, cache);
   EXPECT_GT(cached.engine->cached_modules(), 0);
   EXPECT_NE(cached.abi.at(jit::kernel::evaluate), compiled.abi.at(jit::kernel::evaluate));
-  check(cached);
+  expect_named(cached, "Hopper");
   fs::remove(perf_map(::getpid()));
   fs::remove_all(cache);
+}
+
+// A long kernel's parts (network_kernels.hpp cuts at 512 statements): Chain.evaluate.part0, ...
+TEST(PerfMap, NamesThePartsOfALongKernel) {
+  const fs::path file = fs::path(DYSON_TEST_WORK_DIR) / "perf_map_chain.dnd";
+  fs::create_directories(file.parent_path());
+  const int n = 1100;
+  std::string text = "system Chain(a: real = 1) {\n  output x: real = s" + std::to_string(n - 1) +
+                     ";\n  signal s0: real = a;\n";
+  for (int i = 1; i < n; ++i) {
+    text += "  signal s" + std::to_string(i) + ": real = s" + std::to_string(i - 1) + " + 1;\n";
+  }
+  std::ofstream(file) << text << "}\n";
+  const LoadedNetwork loaded(file);
+  const KernelEngine chain(*loaded.network, {});
+  for (const char* part :
+       {"Chain.evaluate.part0", "Chain.evaluate.part1", "Chain.evaluate.part2"}) {
+    EXPECT_TRUE(chain.address.count(part)) << part << " is not a function of the kernels";
+  }
+  expect_named(chain, "Chain");
+  fs::remove(perf_map(::getpid()));
+  fs::remove(file);
 }
 
 // `dyson run` of the hopper from the source folder, with $DYSON_JIT_PROFILE set to `profile`
