@@ -7,6 +7,8 @@
 // its context: callers outside compiler/jit/ see only symbol addresses and JitError.
 #pragma once
 
+#include "compiler/jit/profiler_listener.hpp"
+
 #include <filesystem>
 #include <memory>
 #include <stdexcept>
@@ -34,6 +36,9 @@ struct JitSettings {
   int threads = 1;  // compile threads; 0 compiles on the calling thread
   // Where compiled modules are kept and found again (object_cache.hpp); empty: nowhere.
   std::filesystem::path cache_directory;
+  // Which profilers are told where the compiled functions are and what they are called
+  // (profiler_listener.hpp); by default what $DYSON_JIT_PROFILE asks for, usually none.
+  JitProfiling profiling = JitProfiling::from_environment();
 };
 
 class JitEngine {
@@ -52,7 +57,8 @@ class JitEngine {
   void define(const std::string& name, void* address);
   // Verifies `module` and adds it; it is optimised (without fast-math, so no contraction of
   // a * b + c into an FMA) and compiled when a symbol of it is first looked up. With a cache, a
-  // module compiled before is loaded from it instead.
+  // module compiled before is loaded from it instead. The module's aliases are defined in the
+  // JIT rather than in the code (each function keeps one name, for profilers).
   void add(std::unique_ptr<llvm::Module> module, std::unique_ptr<llvm::LLVMContext> context);
   // The addresses of functions of added modules, in order (a name may come twice), compiled
   // together (on the pool's threads); throws JitError if one is missing or does not compile.
