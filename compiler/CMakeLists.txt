@@ -137,6 +137,7 @@ add_library(dyson_compiler STATIC
   graph/dot_writer.cpp
   graph/expression_blocks.cpp
   graph/source_diagram.cpp
+  driver/cache_directory.cpp
   driver/compilation.cpp
   driver/process.cpp
   driver/simulator_build.cpp

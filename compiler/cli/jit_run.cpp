@@ -3,7 +3,7 @@
 #include <iostream>
 #include <string>
 
-#include "compiler/driver/simulator_build.hpp"
+#include "compiler/driver/cache_directory.hpp"
 #include "compiler/jit/jit_engine.hpp"
 #include "compiler/jit/jit_network.hpp"
 #include "runtime/simulation/exit_status.hpp"
@@ -15,7 +15,7 @@ namespace dyson::cli {
 std::unique_ptr<runtime::Network> jit_compile(const compiler::ir::Network& network,
                                               std::ostream& err) {
   try {
-    return compiler::jit::make_jit_network(network, {compiler::cache_directory() / "jit"});
+    return compiler::jit::make_jit_network(network, {compiler::cache_directory()});
   } catch (const compiler::jit::JitError& e) {
     err << "dyson: internal error: the JIT refused system '" << network.name << "' ("
         << network.location.line_string() << "): " << e.what()

@@ -22,6 +22,7 @@
 #include <cstring>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <optional>
 #include <set>
 
@@ -230,7 +231,7 @@ std::optional<dyson::cli::CompiledNetwork> sweep_network(const CommonOptions& o,
   if (!system) return std::nullopt;
   const std::string cpp = system->compilation->emit(system->network);
   dyson::cli::CompiledNetwork network{
-      {}, fmt::format("{:016x}", std::hash<std::string>{}(cpp)), o.file};
+      {}, fmt::format("{:016x}", std::hash<std::string>{}(cpp)), o.file, {}};
   if (!aot) {
     if (dyson::cli::jit_compile(system->network, std::cerr)) {
       network.program = run_command_line(o);
@@ -238,7 +239,9 @@ std::optional<dyson::cli::CompiledNetwork> sweep_network(const CommonOptions& o,
     }
     std::cerr << "dyson: building it ahead of time instead (as --aot does)\n";
   }
-  network.program = {build(cpp, o.file).executable.string()};
+  auto simulator = build(cpp, o.file);
+  network.program = {simulator.executable.string()};
+  network.program_lease = std::move(simulator.lease);
   return network;
 }
 
@@ -408,8 +411,11 @@ dyson::cli::WatchedBuild watched_build(const CommonOptions& o,
   if (aot) {
     try {
       if (const auto cpp = compile(o, true, Output::cpp, true, &read)) {
-        out.start = dyson::cli::simulator_process(
-            build(*cpp, o.file).executable, dyson::runtime::simulation::to_arguments(options));
+        // The lease goes with the starter: the simulator stays in the cache until it has run.
+        auto simulator = std::make_shared<dyson::compiler::SimulatorBuild>(build(*cpp, o.file));
+        auto start = dyson::cli::simulator_process(
+            simulator->executable, dyson::runtime::simulation::to_arguments(options));
+        out.start = [simulator, start = std::move(start)](std::ostream& err) { return start(err); };
       }
     } catch (const dyson::compiler::BuildError& e) {
       std::cerr << "dyson: error: " << e.what() << "\n";

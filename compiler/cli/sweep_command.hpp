@@ -12,6 +12,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "compiler/driver/cache_directory.hpp"
 #include "runtime/simulation/run_options.hpp"
 
 namespace dyson::cli {
@@ -33,6 +34,9 @@ struct CompiledNetwork {
   std::vector<std::string> program;
   std::string fingerprint;
   std::string source;
+  // A program built ahead of time is held in the cache for the whole sweep (not evicted by
+  // other processes' builds while cells still start it).
+  compiler::EntryLease program_lease;
 };
 
 // Registers `sweep` on `app` with the file options of the other commands bound by the caller

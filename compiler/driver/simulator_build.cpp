@@ -1,19 +1,18 @@
 #include "compiler/driver/simulator_build.hpp"
 
 #include "compiler/codegen/cpp_sections.hpp"
+#include "compiler/driver/cache_directory.hpp"
 #include "compiler/driver/content_hash.hpp"
 #include "compiler/driver/process.hpp"
 #include "compiler/driver/toolchain_layout.hpp"
 #include "compiler/toolchain_paths.hpp"
 #include "compiler/version.hpp"
 
-#include <unistd.h>
-
-#include <cerrno>
 #include <cstdlib>
-#include <cstring>
 #include <fstream>
+#include <iostream>
 #include <iterator>
+#include <optional>
 #include <thread>
 #include <vector>
 
@@ -90,16 +89,17 @@ std::vector<std::vector<std::string>> build_commands(const fs::path& source, std
   return commands;
 }
 
-}  // namespace
-
-fs::path cache_directory() {
-  if (const char* d = std::getenv("DYSON_CACHE_DIR"); d && *d) return d;
-  if (const char* d = std::getenv("XDG_CACHE_HOME"); d && *d) return fs::path(d) / "dyson";
-  if (const char* home = std::getenv("HOME"); home && *home) {
-    return fs::path(home) / ".cache" / "dyson";
-  }
-  return fs::temp_directory_path() / "dyson-cache";
+// The simulator of `entry`, held, if the cache has it.
+std::optional<SimulatorBuild> cached_simulator(const fs::path& entry,
+                                               const std::string& system_name) {
+  auto lease = EntryLease::take(entry);
+  std::error_code ec;
+  if (!lease || !fs::is_regular_file(entry / system_name, ec)) return std::nullopt;
+  mark_used(entry);
+  return SimulatorBuild{entry / system_name, true, std::move(*lease)};
 }
+
+}  // namespace
 
 SimulatorBuild build_simulator(const std::string& cpp, const std::string& system_name) {
   // Absolute, so that no path handed to the compiler starts with '-' or '@' (an option or a
@@ -124,48 +124,77 @@ SimulatorBuild build_simulator(const std::string& cpp, const std::string& system
   key_text.append("\n").append(kVersion);
   const std::string key = hex(fnv1a(key_text)) + hex(fnv1a(key_text, 0x84222325cbf29ce4ULL));
   const fs::path entry = dir / (system_name + "-" + key.substr(0, 24));
-  const fs::path executable = entry / system_name;
+  const CacheDirectory cache(dir, cache_size_limit(std::cerr));
 
-  std::error_code ec;
-  if (fs::is_regular_file(executable, ec)) return {executable, true};
-  fs::create_directories(entry, ec);
-  if (ec)
-    throw BuildError("cannot create the build cache '" + entry.string() + "': " + ec.message());
-
-  const fs::path source = entry / "network.cpp";
-  {
-    std::ofstream out(source, std::ios::binary | std::ios::trunc);
-    out << cpp;
-    out.close();
-    if (!out) throw BuildError("cannot write '" + source.string() + "'");
+  // Each try: the cache's entry if it is there, else a build published as that entry, unless
+  // another process published the same build first (then its entry, at the next try).
+  for (int attempt = 0;; ++attempt) {
+    if (auto found = cached_simulator(entry, system_name)) return std::move(*found);
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    // Built in a folder of its own, then renamed: no other process sees a build in progress,
+    // and the entry appears whole; held from the start, so that no trim evicts it before the
+    // caller has run it.
+    const fs::path partial = partial_path(entry);
+    fs::create_directory(partial, ec);
+    auto lease = EntryLease::take(partial);
+    if (ec || !lease) {
+      throw BuildError("cannot create the build cache '" + partial.string() +
+                       "': " + (ec ? ec.message() : std::string("it vanished")));
+    }
+    const fs::path source = partial / "network.cpp";
+    {
+      std::ofstream out(source, std::ios::binary | std::ios::trunc);
+      out << cpp;
+      out.close();
+      if (!out) {
+        fs::remove_all(partial, ec);
+        throw BuildError("cannot write '" + source.string() + "'");
+      }
+    }
+    const auto commands = build_commands(source, sections, partial / system_name, ".o");
+    int status = 0;
+    try {
+      // The sections compile in parallel, one per core; then the link, which needs them all.
+      const std::vector<std::vector<std::string>> compiles(commands.begin(), commands.end() - 1);
+      const auto cores = static_cast<std::size_t>(std::thread::hardware_concurrency());
+      for (int s : run_processes(compiles, cores)) status = status != 0 ? status : s;
+      if (status == 0) status = run_process(commands.back());
+    } catch (const ProcessError& e) {
+      fs::remove_all(partial, ec);
+      throw BuildError(std::string("cannot run the C++ compiler: ") + e.what());
+    }
+    for (std::size_t k = 0; sections > 1 && k < sections; ++k) {
+      fs::remove(partial / ("section" + std::to_string(k) + ".o"), ec);
+    }
+    if (status != 0) {
+      // Kept for the report (trimming deletes it after a day).
+      throw BuildError("internal error: the generated C++ did not compile (status " +
+                       std::to_string(status) + "); it is in " + source.string() +
+                       ". Please report this as a bug in Dyson.");
+    }
+    std::uintmax_t bytes = 0;
+    for (const fs::path& file : {source, partial / system_name}) {
+      if (const auto size = fs::file_size(file, ec); !ec) bytes += size;
+    }
+    fs::rename(partial, entry, ec);
+    if (!ec) {
+      cache.added(entry, bytes);
+      return {entry / system_name, false, std::move(*lease)};
+    }
+    std::error_code remove_ec;
+    fs::remove_all(partial, remove_ec);
+    if (attempt == 2) {
+      throw BuildError("cannot move the simulator into the cache '" + entry.string() +
+                       "': " + ec.message());
+    }
+    // A folder without the simulator (a crash of an older Dyson, which built in place) is in
+    // the way: moved aside, to be replaced at the next try.
+    if (!fs::is_regular_file(entry / system_name, remove_ec)) {
+      const fs::path aside = partial_path(entry);
+      if (fs::rename(entry, aside, remove_ec); !remove_ec) fs::remove_all(aside, remove_ec);
+    }
   }
-  // Compile to a private name and rename: a concurrent or interrupted build never leaves a
-  // half-written executable where the cache would find it.
-  const fs::path partial = entry / (system_name + ".partial." + std::to_string(getpid()));
-  const std::string suffix = ".partial." + std::to_string(getpid()) + ".o";
-  const auto commands = build_commands(source, sections, partial, suffix);
-  int status = 0;
-  try {
-    // The sections compile in parallel, one per core; then the link, which needs them all.
-    const std::vector<std::vector<std::string>> compiles(commands.begin(), commands.end() - 1);
-    const auto cores = static_cast<std::size_t>(std::thread::hardware_concurrency());
-    for (int s : run_processes(compiles, cores)) status = status != 0 ? status : s;
-    if (status == 0) status = run_process(commands.back());
-  } catch (const ProcessError& e) {
-    throw BuildError(std::string("cannot run the C++ compiler: ") + e.what());
-  }
-  for (std::size_t k = 0; sections > 1 && k < sections; ++k) {
-    fs::remove(entry / ("section" + std::to_string(k) + suffix), ec);
-  }
-  if (status != 0) {
-    fs::remove(partial, ec);
-    throw BuildError("internal error: the generated C++ did not compile (status " +
-                     std::to_string(status) + "); it is in " + source.string() +
-                     ". Please report this as a bug in Dyson.");
-  }
-  fs::rename(partial, executable, ec);
-  if (ec) throw BuildError("cannot move the simulator into the cache: " + ec.message());
-  return {executable, false};
 }
 
 }  // namespace dyson::compiler

@@ -4,6 +4,8 @@
 // generated code against the same libraries is compiled once.
 #pragma once
 
+#include "compiler/driver/cache_directory.hpp"
+
 #include <filesystem>
 #include <stdexcept>
 #include <string>
@@ -15,15 +17,16 @@ class BuildError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// $DYSON_CACHE_DIR, else $XDG_CACHE_HOME/dyson, else ~/.cache/dyson.
-std::filesystem::path cache_directory();
-
 struct SimulatorBuild {
   std::filesystem::path executable;  // inside the cache
   bool reused = false;               // true when nothing had changed
+  // Keeps the cache (cache_directory.hpp) from evicting the simulator while this lives: keep it
+  // until the simulator has been run (exec'd, or spawned for the last time) or copied.
+  EntryLease lease;
 };
 
-// Compiles `cpp` (a generated network named `system_name`) unless the cache has it.
+// Compiles `cpp` (a generated network named `system_name`) unless the cache has it; a new
+// build may evict the least recently used entries to keep the cache to its bound.
 // Throws BuildError when the C++ compiler cannot be run or fails.
 SimulatorBuild build_simulator(const std::string& cpp, const std::string& system_name);
 

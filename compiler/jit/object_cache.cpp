@@ -9,10 +9,7 @@
 #include <llvm/Support/Host.h>
 #include <llvm/Support/raw_ostream.h>
 
-#include <unistd.h>
-
-#include <atomic>
-#include <fstream>
+#include <iostream>
 
 namespace dyson::compiler::jit {
 
@@ -32,7 +29,8 @@ std::string host() {
 }  // namespace
 
 ObjectCache::ObjectCache(fs::path directory, std::string settings)
-    : directory_(std::move(directory)),
+    : cache_(std::move(directory), cache_size_limit(std::cerr)),
+      folder_(cache_.root() / kJitFolder),
       settings_(std::move(settings) + " llvm " LLVM_VERSION_STRING " dyson " + kVersion + " " +
                 host()) {}
 
@@ -48,7 +46,8 @@ std::string ObjectCache::key(llvm::Module& module) const {
 }
 
 std::unique_ptr<llvm::MemoryBuffer> ObjectCache::find(const std::string& key) const {
-  auto buffer = llvm::MemoryBuffer::getFile((directory_ / (key + ".o")).string());
+  const fs::path path = folder_ / (key + ".o");
+  auto buffer = llvm::MemoryBuffer::getFile(path.string());
   if (!buffer) return nullptr;
   // A file that is no object file (damaged by hand) is no entry.
   auto object = llvm::object::ObjectFile::createObjectFile((*buffer)->getMemBufferRef());
@@ -56,29 +55,19 @@ std::unique_ptr<llvm::MemoryBuffer> ObjectCache::find(const std::string& key) co
     llvm::consumeError(object.takeError());
     return nullptr;
   }
+  mark_used(path);
   return std::move(*buffer);
 }
 
 void ObjectCache::notifyObjectCompiled(const llvm::Module* module, llvm::MemoryBufferRef object) {
-  static std::atomic<unsigned> counter{0};
   const std::string key = module->getModuleIdentifier();
   if (key.empty()) return;
   std::error_code ec;
-  fs::create_directories(directory_, ec);
-  const fs::path final_path = directory_ / (key + ".o");
-  const fs::path partial = directory_ / (key + ".o." + std::to_string(::getpid()) + "." +
-                                         std::to_string(counter++) + ".partial");
-  {
-    std::ofstream out(partial, std::ios::binary | std::ios::trunc);
-    out.write(object.getBufferStart(), static_cast<std::streamsize>(object.getBufferSize()));
-    out.close();
-    if (!out) {
-      fs::remove(partial, ec);
-      return;
-    }
+  fs::create_directories(folder_, ec);
+  const fs::path entry = folder_ / (key + ".o");
+  if (write_entry_file(entry, {object.getBufferStart(), object.getBufferSize()})) {
+    cache_.added(entry, object.getBufferSize());
   }
-  fs::rename(partial, final_path, ec);
-  if (ec) fs::remove(partial, ec);
 }
 
 }  // namespace dyson::compiler::jit
