@@ -180,6 +180,34 @@ target_link_libraries(dyson_sweep PUBLIC dyson_compiler dyson_runtime
 # The in-process JIT (issue 17): LLVM 14's ORC LLJIT (Debian: llvm-14-dev), linked
 # as Debian's one shared libLLVM; only jit/ sees LLVM's headers, as system headers.
 find_package(LLVM 14 REQUIRED CONFIG)
+# The runtime's math as LLVM bitcode (jit/runtime_bitcode.hpp, docs/jit.md): runtime/dnd_abi.cpp
+# compiled by clang 14, whose bitcode LLVM 14 reads, with what keeps its arithmetic the generated
+# C++'s (no contraction into FMAs, no fast-math); neither the build's compiler nor its flags
+# (a Sanitize build's -fsanitize) take part. Exceptions stay on only because dnd_math.hpp's
+# whole_parameter throws: the C functions call nothing that throws, so they come out nounwind.
+find_program(DYSON_BITCODE_CLANG NAMES clang++-14 clang++ HINTS ${LLVM_TOOLS_BINARY_DIR} REQUIRED
+             DOC "clang 14, which compiles the runtime's math to LLVM bitcode for the JIT")
+execute_process(COMMAND ${DYSON_BITCODE_CLANG} --version OUTPUT_VARIABLE bitcode_clang_version)
+if(NOT bitcode_clang_version MATCHES "clang version 14\\.")
+  message(FATAL_ERROR "${DYSON_BITCODE_CLANG} is not clang 14, whose bitcode LLVM 14 reads "
+                      "(set DYSON_BITCODE_CLANG; Debian: clang-14)")
+endif()
+set(runtime_bitcode ${CMAKE_CURRENT_BINARY_DIR}/generated/compiler/jit/dnd_abi.bc)
+add_custom_command(
+  OUTPUT ${runtime_bitcode}
+  COMMAND ${DYSON_BITCODE_CLANG} -std=c++20 -O2 -ffp-contract=off -fno-fast-math -emit-llvm
+          -Wall -Wextra -Werror -I${PROJECT_SOURCE_DIR} -MD -MF ${runtime_bitcode}.d
+          -c ${PROJECT_SOURCE_DIR}/runtime/dnd_abi.cpp -o ${runtime_bitcode}
+  DEPENDS ${PROJECT_SOURCE_DIR}/runtime/dnd_abi.cpp
+  DEPFILE ${runtime_bitcode}.d
+  COMMENT "Compiling the runtime's math to LLVM bitcode")
+set(runtime_bitcode_bytes ${CMAKE_CURRENT_BINARY_DIR}/generated/compiler/jit/runtime_bitcode_bytes.cpp)
+add_custom_command(
+  OUTPUT ${runtime_bitcode_bytes}
+  COMMAND ${CMAKE_COMMAND} -DINPUT=${runtime_bitcode} -DOUTPUT=${runtime_bitcode_bytes}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/jit/embed_bitcode.cmake
+  DEPENDS ${runtime_bitcode} jit/embed_bitcode.cmake
+  COMMENT "Embedding the runtime's bitcode")
 add_library(dyson_jit STATIC
   jit/jit_engine.cpp
   jit/jit_network.cpp
@@ -187,7 +215,9 @@ add_library(dyson_jit STATIC
   jit/llvm_expression.cpp
   jit/network_kernels.cpp
   jit/network_layout.cpp
-  jit/object_cache.cpp)
+  jit/object_cache.cpp
+  jit/runtime_bitcode.cpp
+  ${runtime_bitcode_bytes})
 target_include_directories(dyson_jit PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(dyson_jit SYSTEM PUBLIC ${LLVM_INCLUDE_DIRS})
 target_compile_definitions(dyson_jit PRIVATE ${LLVM_DEFINITIONS})

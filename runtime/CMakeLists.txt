@@ -5,7 +5,6 @@
 find_package(SUNDIALS 6 REQUIRED)
 
 add_library(dyson_runtime SHARED
-  dnd_abi.cpp
   embedding/controller.cpp
   fox/cmac.cpp
   fox/slots.cpp

@@ -1,3 +1,6 @@
+// Compiled to LLVM bitcode for the JIT (compiler/CMakeLists.txt), with clang 14, not by the
+// build's compiler: only <cmath> and dnd_math.hpp's inline functions, so that what the JIT
+// inlines is exactly dnd_math.hpp's code.
 #include "runtime/dnd_abi.hpp"
 
 #include "runtime/dnd_math.hpp"
@@ -20,9 +23,5 @@ double dyson_deg(double x) {
 }
 double dyson_rad(double x) {
   return dyson::runtime::rad(x);
-}
-void dyson_floating_base_state(double x, double y, double z, double roll, double pitch, double yaw,
-                               double vx, double vy, double vz, double* q, double* v) {
-  dyson::runtime::floating_base_state(x, y, z, roll, pitch, yaw, vx, vy, vz, q, v);
 }
 }

@@ -1,6 +1,7 @@
 #include "compiler/jit/jit_engine.hpp"
 
 #include "compiler/jit/object_cache.hpp"
+#include "compiler/jit/runtime_bitcode.hpp"
 
 #include <llvm/ExecutionEngine/Orc/CompileUtils.h>
 #include <llvm/ExecutionEngine/Orc/ExecutionUtils.h>
@@ -15,6 +16,7 @@
 #include <llvm/Support/TargetSelect.h>
 #include <llvm/Support/raw_ostream.h>
 #include <llvm/Target/TargetMachine.h>
+#include <llvm/Transforms/IPO/AlwaysInliner.h>
 #include <llvm/Transforms/InstCombine/InstCombine.h>
 #include <llvm/Transforms/Scalar/EarlyCSE.h>
 
@@ -70,7 +72,8 @@ void initialise_llvm() {
 // LLVM's -O2 pipeline, with the target's cost model; or, for a quick compile, only what
 // removes the loads a statement repeats of what the statements before it stored (early CSE)
 // and folds the rest (instcombine): on the 22,000-block chain that compiles in 0.05 s instead
-// of -O1's 1.1 s, for steps as fast (docs/jit.md).
+// of -O1's 1.1 s, for steps as fast (docs/jit.md). Both inline the runtime's functions
+// (runtime_bitcode.hpp): -O2's inliner, or the quick compile's always-inliner first.
 llvm::Error optimise(llvm::Module& module, llvm::orc::JITTargetMachineBuilder machine,
                      bool optimised) {
   auto target = machine.createTargetMachine();
@@ -93,6 +96,7 @@ llvm::Error optimise(llvm::Module& module, llvm::orc::JITTargetMachineBuilder ma
   quick.addPass(llvm::EarlyCSEPass(/*UseMemorySSA=*/true));
   quick.addPass(llvm::InstCombinePass());
   llvm::ModulePassManager pipeline;
+  pipeline.addPass(llvm::AlwaysInlinerPass(/*InsertLifetimeIntrinsics=*/false));
   pipeline.addPass(llvm::createModuleToFunctionPassAdaptor(std::move(quick)));
   pipeline.run(module, modules);
   return llvm::Error::success();
@@ -115,8 +119,11 @@ JitEngine::JitEngine(const JitSettings& settings) : state_(std::make_unique<Stat
   builder.setJITTargetMachineBuilder(machine).setNumCompileThreads(
       static_cast<unsigned>(std::max(settings.threads, 0)));
   if (!settings.cache_directory.empty()) {
-    state_->cache = std::make_unique<ObjectCache>(settings.cache_directory,
-                                                  settings.optimised ? "optimised" : "quick");
+    // The key hashes a module before the runtime is linked into it: the runtime's own hash
+    // stands for it.
+    state_->cache = std::make_unique<ObjectCache>(
+        settings.cache_directory, std::string(settings.optimised ? "optimised" : "quick") +
+                                      " runtime " + runtime_bitcode_hash());
     builder.setCompileFunctionCreator(
         [cache = state_->cache.get()](llvm::orc::JITTargetMachineBuilder target)
             -> llvm::Expected<std::unique_ptr<llvm::orc::IRCompileLayer::IRCompiler>> {
@@ -124,17 +131,20 @@ JitEngine::JitEngine(const JitSettings& settings) : state_(std::make_unique<Stat
         });
   }
   state_->jit = take(builder.create(), "creating the JIT");
-  // Each module is optimised on the thread that compiles it.
+  // Each module gets the runtime's functions it calls, and is optimised, on the thread that
+  // compiles it.
   state_->jit->getIRTransformLayer().setTransform(
       [machine, optimised = settings.optimised](llvm::orc::ThreadSafeModule module,
                                                 const llvm::orc::MaterializationResponsibility&)
           -> llvm::Expected<llvm::orc::ThreadSafeModule> {
-        llvm::Error error =
-            module.withModuleDo([&](llvm::Module& m) { return optimise(m, machine, optimised); });
+        llvm::Error error = module.withModuleDo([&](llvm::Module& m) -> llvm::Error {
+          if (auto linked = link_runtime(m)) return linked;
+          return optimise(m, machine, optimised);
+        });
         if (error) return error;
         return module;
       });
-  // Generated code calls libm and the runtime's C ABI: the process's own symbols.
+  // Generated code calls libm: the process's own symbols.
   state_->jit->getMainJITDylib().addGenerator(
       take(llvm::orc::DynamicLibrarySearchGenerator::GetForCurrentProcess(
                state_->jit->getDataLayout().getGlobalPrefix()),

@@ -1,10 +1,11 @@
 // An in-process compiler of LLVM IR to machine code (LLVM 14's ORC LLJIT), for the JIT path of
 // issue 17: modules built by the JIT's code generators are optimised, compiled for the host and
-// linked against the running process (libm, and the runtime's C ABI in runtime/dnd_abi.hpp), so
-// that generated kernels call the very functions the ahead-of-time simulator calls. Modules
-// (each with a context of its own) are optimised and compiled on a pool of threads, one module
-// per task, when their symbols are first looked up. No LLVM type appears here but the module and
-// its context: callers outside compiler/jit/ see only symbol addresses and JitError.
+// linked against the running process (libm), so that generated kernels call the very functions
+// the ahead-of-time simulator calls; the runtime's own functions (runtime/dnd_abi.hpp) are linked
+// into each module from their bitcode and inlined, as g++ inlines them (runtime_bitcode.hpp).
+// Modules (each with a context of its own) are optimised and compiled on a pool of threads, one
+// module per task, when their symbols are first looked up. No LLVM type appears here but the module
+// and its context: callers outside compiler/jit/ see only symbol addresses and JitError.
 #pragma once
 
 #include <filesystem>

@@ -1,6 +1,5 @@
 #include "compiler/jit/kernel_abi.hpp"
 
-#include "runtime/dnd_abi.hpp"
 #include "runtime/dnd_math.hpp"
 #include "runtime/fox/unit.hpp"
 #include "runtime/network.hpp"
@@ -48,12 +47,23 @@ void dyson_jit_fox_learn(void* context, std::int32_t unit, double error, std::in
   guarded(context, [&] { context_of(context).units[unit]->learn(error, gate != 0); });
 }
 
+// A floating base's initial coordinates (dnd_math.hpp), as the generated initial_plant_state()
+// computes them. Called, not inlined from the runtime's bitcode (runtime_bitcode.hpp) as the
+// math is: it runs once per reset, and its body inlined into the kernel (a dozen libm calls and
+// some eighty products and sums) made the hopper's compile 4% more instructions.
+void dyson_jit_floating_base_state(double x, double y, double z, double roll, double pitch,
+                                   double yaw, double vx, double vy, double vz, double* q,
+                                   double* v) {
+  dyson::runtime::floating_base_state(x, y, z, roll, pitch, yaw, vx, vy, vz, q, v);
+}
+
 }  // extern "C"
 
 const Callback kCallbacks[] = {
     {"dyson_jit_parameter", reinterpret_cast<void*>(&dyson_jit_parameter)},
     {"dyson_jit_fox_output", reinterpret_cast<void*>(&dyson_jit_fox_output)},
     {"dyson_jit_fox_learn", reinterpret_cast<void*>(&dyson_jit_fox_learn)},
+    {"dyson_jit_floating_base_state", reinterpret_cast<void*>(&dyson_jit_floating_base_state)},
 };
 
 }  // namespace

@@ -4,8 +4,6 @@
 
 #include <llvm/IR/Intrinsics.h>
 
-#include <numbers>
-
 namespace dyson::compiler::jit {
 
 namespace {
@@ -14,7 +12,8 @@ using ir::Function;
 using ir::Op;
 
 // The function the generated C++ calls for each DND function (std::sin is libm's sin, ...);
-// the runtime's own by their C ABI names (runtime/dnd_abi.hpp).
+// the runtime's own by their C names (runtime/dnd_abi.hpp), whose definitions the engine links
+// into the module from the runtime's bitcode and inlines (runtime_bitcode.hpp).
 const char* function_symbol(Function f) {
   switch (f) {
     case Function::sin: return "sin";
@@ -70,49 +69,30 @@ llvm::Value* LlvmExpression::function(Function f, const std::vector<llvm::Value*
     case Function::sgn:
     case Function::sign:
     case Function::clamp:
+    case Function::wrap:
     case Function::deg:
-    case Function::rad: return inline_runtime(f, arguments);
+    case Function::rad: return call_runtime(function_symbol(f), arguments);
     default: return call(function_symbol(f), arguments);
   }
   return builder_.CreateUnaryIntrinsic(exact, as_double(arguments.at(0)));
 }
 
-llvm::Value* LlvmExpression::call(const char* name, const std::vector<llvm::Value*>& arguments) {
+llvm::CallInst* LlvmExpression::call_runtime(const char* name,
+                                             const std::vector<llvm::Value*>& arguments) {
   std::vector<llvm::Type*> types(arguments.size(), builder_.getDoubleTy());
   auto* type = llvm::FunctionType::get(builder_.getDoubleTy(), types, false);
   const llvm::FunctionCallee callee = module_.getOrInsertFunction(name, type);
   std::vector<llvm::Value*> doubles;
   for (auto* a : arguments) doubles.push_back(as_double(a));
-  llvm::CallInst* result = builder_.CreateCall(callee, doubles);
+  return builder_.CreateCall(callee, doubles);
+}
+
+llvm::Value* LlvmExpression::call(const char* name, const std::vector<llvm::Value*>& arguments) {
+  llvm::CallInst* result = call_runtime(name, arguments);
   // The library's function itself, never LLVM's idea of it: LLVM turns fmin into minnum, whose
   // zero of either sign differs from libm's fmin(0, -0) (tests/compiler/jit).
   result->addFnAttr(llvm::Attribute::NoBuiltin);
   return result;
-}
-
-llvm::Value* LlvmExpression::inline_runtime(Function f,
-                                            const std::vector<llvm::Value*>& arguments) {
-  // runtime/dnd_math.hpp's inline functions, operation for operation, as the C++ compilers
-  // inline them into the generated code.
-  const auto real = [&](double v) { return llvm::ConstantFP::get(builder_.getDoubleTy(), v); };
-  llvm::Value* x = as_double(arguments.at(0));
-  switch (f) {
-    case Function::sgn:
-      return builder_.CreateSelect(builder_.CreateFCmpOLT(x, real(0.0)), real(-1.0), real(1.0));
-    case Function::sign:
-      return builder_.CreateSelect(
-          builder_.CreateFCmpOGT(x, real(0.0)), real(1.0),
-          builder_.CreateSelect(builder_.CreateFCmpOLT(x, real(0.0)), real(-1.0), real(0.0)));
-    case Function::clamp: {
-      llvm::Value* lo = as_double(arguments.at(1));
-      llvm::Value* hi = as_double(arguments.at(2));
-      return builder_.CreateSelect(builder_.CreateFCmpOLT(x, lo), lo,
-                                   builder_.CreateSelect(builder_.CreateFCmpOGT(x, hi), hi, x));
-    }
-    case Function::deg: return builder_.CreateFMul(x, real(180.0 / std::numbers::pi));
-    case Function::rad: return builder_.CreateFMul(x, real(std::numbers::pi / 180.0));
-    default: throw InternalError("JIT: not an inline runtime function");
-  }
 }
 
 llvm::Value* LlvmExpression::power(llvm::Value* a, llvm::Value* b) {

@@ -1,8 +1,9 @@
 // Internal to compiler/jit/: Dyson IR expressions as LLVM IR, computing exactly what the
 // generated C++ computes (codegen/cpp_expression): doubles for real and int values, i1 for
 // bools (0 or 1 where a number is needed, as C++ promotes them), C++'s comparisons (ordered,
-// but != unordered), the same libm functions and the runtime's functions through their C ABI
-// (runtime/dnd_abi.hpp). No fast-math flags, so no contraction and no reassociation.
+// but != unordered), the same libm functions, and the runtime's functions by their C names
+// (runtime/dnd_abi.hpp), which the engine links in from the runtime's bitcode and inlines
+// (runtime_bitcode.hpp). No fast-math flags, so no contraction and no reassociation.
 #pragma once
 
 #include "compiler/ir/expr.hpp"
@@ -43,9 +44,10 @@ class LlvmExpression {
   llvm::Value* node(const ir::Expr& e, const std::vector<llvm::Value*>& operands);
   llvm::Value* binary(ir::Op op, llvm::Value* a, llvm::Value* b);
   llvm::Value* function(ir::Function f, const std::vector<llvm::Value*>& arguments);
-  llvm::Value* inline_runtime(ir::Function f, const std::vector<llvm::Value*>& arguments);
   llvm::Value* power(llvm::Value* a, llvm::Value* b);
+  // A call of libm's `name`, never as LLVM's builtin; of the runtime's, by its C name.
   llvm::Value* call(const char* name, const std::vector<llvm::Value*>& arguments);
+  llvm::CallInst* call_runtime(const char* name, const std::vector<llvm::Value*>& arguments);
 
   llvm::IRBuilder<>& builder_;
   llvm::Module& module_;

@@ -325,7 +325,7 @@ class KernelWriter {
             for (int slot : slots) args.push_back(parameter(slot));
             args.push_back(real_pointer(kQ, joint.q_index));
             args.push_back(real_pointer(kV, joint.v_index));
-            call("dyson_floating_base_state", builder_->getVoidTy(), args);
+            call("dyson_jit_floating_base_state", builder_->getVoidTy(), args);
             break;
           }
           case ir::JointKind::spherical: break;  // identity, at rest (the neutral q)
