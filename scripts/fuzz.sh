@@ -18,8 +18,12 @@ for package in clang-14 libclang-rt-14-dev; do
   dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" ||
     { bash "$root/scripts/setup.sh"; break; }
 done
+launcher=()
+if command -v ccache >/dev/null; then
+  launcher=(-DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+fi
 cmake -S "$root" -B "$build_dir" -G Ninja -DCMAKE_CXX_COMPILER=clang++-14 \
-  -DCMAKE_BUILD_TYPE=Sanitize -DDYSON_FUZZ=ON -DDYSON_BUILD_BENCHMARKS=OFF \
+  -DCMAKE_BUILD_TYPE=Sanitize -DDYSON_FUZZ=ON -DDYSON_BUILD_BENCHMARKS=OFF "${launcher[@]}" \
   -DDYSON_FUZZ_SECONDS="${DYSON_FUZZ_SECONDS:-20}" >/dev/null
 cmake --build "$build_dir" --target dyson_fuzzers -j "$(nproc)"
 

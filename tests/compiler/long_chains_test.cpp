@@ -7,6 +7,7 @@
 #include "compiler/driver/simulator_build.hpp"
 #include "compiler/toolchain_paths.hpp"
 #include "tests/compiler/small_stack.hpp"
+#include "tests/support/sanitizer_build.hpp"
 
 #include <gtest/gtest.h>
 
@@ -69,9 +70,11 @@ std::string system_with(const std::string& expression, const std::string& type =
 
 // A million terms of each chain check and emit; the C++ keeps the chain's left-to-right
 // grouping without parentheses (and `^`, which groups from the right, as nested calls), cut
-// into temporaries a few hundred levels deep so that g++ can compile it.
+// into temporaries a few hundred levels deep so that g++ can compile it. Under the sanitizers
+// 200,000 terms (a minute there otherwise): as far past what recursion on the small stack
+// survives, whose frames the sanitizers make larger still.
 TEST(LongChains, MillionTermChainsCheckAndEmit) {
-  const int n = 1000000;
+  const int n = dyson::test_support::kSanitizerBuild ? 200000 : 1000000;
   struct Chain {
     const char* name;
     std::string text;
@@ -90,7 +93,7 @@ TEST(LongChains, MillionTermChainsCheckAndEmit) {
     EXPECT_NE(out.cpp.find("x = [&] { const volatile auto " + chain.emitted_start),
               std::string::npos)
         << chain.name;
-    EXPECT_NE(out.cpp.find("t4000 = "), std::string::npos) << chain.name;
+    EXPECT_NE(out.cpp.find("t" + std::to_string(n / 250) + " = "), std::string::npos) << chain.name;
     EXPECT_GT(out.cpp.size(), static_cast<std::size_t>(n) * 4) << chain.name;
     EXPECT_NE(out.dot.find("digraph"), std::string::npos) << chain.name;
     EXPECT_NE(out.source_dot.find("digraph"), std::string::npos) << chain.name;

@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include "tests/support/dyson_run.hpp"
+#include "tests/support/sanitizer_build.hpp"
 
 namespace dyson::examples {
 namespace {
@@ -146,11 +147,19 @@ std::string trained_weights(WorkDirectory& work) {
 }
 
 // Frozen, the checkpoint's weights walk on where the untrained controller falls (after 85.5 s).
+// The sanitizers' short form loads the checkpoint and walks 10 s on it; the contrast with the
+// untrained controller, whose fall comes after 85.5 s, is the Release build's.
 TEST(Biped, TrainedWeightsWalkWhereTheUntrainedFall) {
   WorkDirectory work;
   const std::string weights = trained_weights(work);
   ASSERT_FALSE(weights.empty());
   const std::vector<std::string> world{"--set", "world_frame=1", "--set", "ramp=5"};
+  if (test_support::kSanitizerBuild) {
+    std::vector<std::string> trained = world;
+    trained.insert(trained.end(), {"--load", weights});
+    EXPECT_NEAR(first_iteration(work, trained, "10"), 10.0, 1e-9);
+    return;
+  }
   const double untrained = first_iteration(work, world, "120");
   EXPECT_LT(untrained, 120.0);
   EXPECT_GT(untrained, 15.0);
@@ -159,10 +168,51 @@ TEST(Biped, TrainedWeightsWalkWhereTheUntrainedFall) {
   EXPECT_NEAR(first_iteration(work, trained, "120"), 120.0, 1e-9);
 }
 
+// The training of ShortTrainingLengthensTheIterationsUntilOneWalks, with `extra` options.
+std::vector<std::string> biped_training(const WorkDirectory& work, std::vector<std::string> extra) {
+  std::vector<std::string> args{"--dt",           "0.0005",    "--fail-when",
+                                "fell",           "--set",     "world_frame=1",
+                                "--set",          "ramp=5",    "--set",
+                                "rate_G1=0",      "--set",     "rate_G2=0",
+                                "--set",          "rate_f7=0", "--set",
+                                "rate_f5=0.0005", "--summary", work.file("train.csv").string(),
+                                "--quiet"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  return args;
+}
+
+// The sanitizers' short form of the training below (whose 354 simulated seconds take minutes
+// there): the units learn on line from the first step, so 5 s of the first iteration with
+// learning leave the walk different from the same 5 s without, and neither falls. That it learns
+// to walk is the Release build's test.
+TEST(Biped, LearningOnLineChangesTheFirstSecondsOfTheWalk) {
+  WorkDirectory work;
+  const auto first_seconds = [&](bool learning, const std::string& trace) {
+    std::vector<std::string> extra{
+        "--iterations", "1", "--iteration-time", "5", "--trace", work.file(trace).string()};
+    if (!learning) extra.push_back("--no-learning");
+    const auto run = work.run(kBiped, biped_training(work, extra));
+    EXPECT_EQ(run.exit_code, 0) << run.stderr_text;
+    EXPECT_NE(read_text(work.file("train.csv")).find("time_limit"), std::string::npos)
+        << "it fell within 5 s, learning " << (learning ? "on" : "off");
+    return read_trace(work.file(trace));
+  };
+  const auto learned = first_seconds(true, "learning.csv");
+  const auto fixed = first_seconds(false, "fixed.csv");
+  ASSERT_EQ(learned.columns, fixed.columns);
+  ASSERT_EQ(learned.rows.size(), fixed.rows.size());
+  ASSERT_FALSE(learned.rows.empty());
+  // The first row is before any learning step; the last has moved away.
+  EXPECT_EQ(learned.rows.front(), fixed.rows.front());
+  EXPECT_NE(learned.rows.back(), fixed.rows.back());
+}
+
 // Figure 7.12's first iterations: train.sh's training (seed 1, from zero weights) for up to 10
 // iterations of at most 100 s. Measured: 43.4, 38.6, 36.3, 35.9, 30.7 and 70.4 s (falls; learning
-// shortens them at first, as f5 and f2 move away from zero), then 100 s without a fall.
+// shortens them at first, as f5 and f2 move away from zero), then 100 s without a fall. Release
+// only (LearningOnLineChangesTheFirstSecondsOfTheWalk is the sanitizers' short form).
 TEST(Biped, ShortTrainingLengthensTheIterationsUntilOneWalks) {
+  if (test_support::kSanitizerBuild) GTEST_SKIP() << "the sanitizers run the short form";
   WorkDirectory work;
   const auto run = work.run(kBiped, {"--dt",
                                      "0.0005",
@@ -258,7 +308,11 @@ TEST(Biped, WithoutHipSideCompensationTheBodyRocksSideToSide) {
 // marker 3 m to the right, and anticlockwise round one to the left, while on the straight path
 // the heading stays near 0 (docs/biped.md, "The circle task"). Measured after 30 s: psi 0.07
 // straight, -1.64 and +1.51 rad round the markers.
+// Not under the sanitizers: its three 30 s walks take minutes there, and what it runs (a
+// checkpoint loaded, frozen weights walking) is TrainedWeightsWalkWhereTheUntrainedFall's short
+// form there; the circle only changes the references.
 TEST(Biped, TheCircleTaskTurnsTheTrainedWalkerRoundTheMarker) {
+  if (test_support::kSanitizerBuild) GTEST_SKIP() << "Release only: minutes under the sanitizers";
   WorkDirectory work;
   const std::string weights = trained_weights(work);
   ASSERT_FALSE(weights.empty());

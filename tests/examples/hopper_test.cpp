@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "tests/support/dyson_run.hpp"
+#include "tests/support/sanitizer_build.hpp"
 
 namespace dyson::examples {
 namespace {
@@ -72,9 +73,11 @@ std::vector<Iteration> train(WorkDirectory& work, const std::string& summary, in
 }
 
 // The untrained hopper falls within seconds; for at least kMinSuccesses of kSeeds seeds, one of
-// the first 20 iterations does three laps (and training stops there).
+// the first 20 iterations does three laps (and training stops there). The sanitizers' short form
+// trains 3 seeds, and each must learn.
 TEST(Hopper, LearnsThreeLapsWithinTwentyIterationsForMostSeeds) {
-  constexpr int kSeeds = 12, kMinSuccesses = 11;
+  constexpr int kSeeds = test_support::kSanitizerBuild ? 3 : 12;
+  constexpr int kMinSuccesses = test_support::kSanitizerBuild ? 3 : 11;
   int successes = 0;
   std::string record;
   for (int seed = 1; seed <= kSeeds; ++seed) {

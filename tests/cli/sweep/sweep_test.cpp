@@ -234,10 +234,11 @@ int wait_status(pid_t pid) {
 }
 
 std::vector<std::string> slow_cells(const fs::path& out) {
-  // A cell that learns, then goes on for 1000 s at 0.1 ms in its last iteration: long enough
-  // (about a second) to be killed.
+  // A cell that learns, then goes on for 300 s at 0.1 ms in its last iteration: long enough to be
+  // killed (about 1.5 s in Release, 3 million steps), short enough for both kill tests to run
+  // the whole sweep three times well within a minute, under the sanitizers too.
   return with({"--grid", "seed=1:4:1", "--out", out.string(), "--jobs", "2"},
-              training("0.0001", "1000"));
+              training("0.0001", "300"));
 }
 
 // The slow sweep run to its end in "reference", and started again in "killed" in the background,

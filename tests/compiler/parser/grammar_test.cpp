@@ -5,6 +5,7 @@
 
 #include "compiler/driver/compilation.hpp"
 #include "tests/compiler/small_stack.hpp"
+#include "tests/support/sanitizer_build.hpp"
 
 #include <gtest/gtest.h>
 
@@ -127,9 +128,10 @@ TEST(ParserLimits, DeepestNestingFitsASmallStack) {
 }
 
 // A million terms of each left-to-right chain, `^` included, and a million arguments parse on
-// a small stack: chains are flat lists, never recursion.
+// a small stack: chains are flat lists, never recursion. Under the sanitizers 100,000 (40 s
+// there otherwise), still far deeper than recursion on a 2 MiB stack could go.
 TEST(ParserLimits, MillionTermChainsParseWithoutRecursion) {
-  const int n = 1000000;
+  const int n = dyson::test_support::kSanitizerBuild ? 100000 : 1000000;
   const std::vector<std::string> programs{
       system_with("a" + repeated(" + a", n - 1)),
       system_with("a" + repeated(" * a", n - 1)),
