@@ -10,7 +10,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 # Sanitize: AddressSanitizer + UndefinedBehaviorSanitizer on all of Dyson's code, any UB fatal
-# (`BUILD_TYPE=Sanitize bash scripts/test.sh` builds it in build-sanitize/ and runs the suite).
+# (`bash scripts/test.sh --sanitize` builds it in build-sanitize/ and runs the suite there).
 # Simulators that `dyson build` compiles get the same -fsanitize flags (compiler/CMakeLists.txt).
 set(DYSON_SANITIZER_FLAGS -fsanitize=address,undefined -fno-omit-frame-pointer
                           -fno-sanitize-recover=undefined)

@@ -163,11 +163,16 @@ if(NOT bitcode_clang_version MATCHES "clang version 14\\.")
                       "(set DYSON_BITCODE_CLANG; Debian: clang-14)")
 endif()
 set(runtime_bitcode ${CMAKE_CURRENT_BINARY_DIR}/generated/compiler/jit/dnd_abi.bc)
+# The source is read from stdin so that the bitcode names no file ("-"): an installed dyson
+# holds no path of the build (tests/install), and the bitcode, whose hash is in the JIT cache's
+# keys, is the same whichever folder the sources are in.
 add_custom_command(
   OUTPUT ${runtime_bitcode}
-  COMMAND ${DYSON_BITCODE_CLANG} -std=c++20 -O2 -ffp-contract=off -fno-fast-math -emit-llvm
-          -Wall -Wextra -Werror -I${PROJECT_SOURCE_DIR} -MD -MF ${runtime_bitcode}.d
-          -c ${PROJECT_SOURCE_DIR}/runtime/dnd_abi.cpp -o ${runtime_bitcode}
+  COMMAND sh -c "exec \"$0\" -std=c++20 -O2 -ffp-contract=off -fno-fast-math -emit-llvm -Wall \
+-Wextra -Werror -I\"$1\" -MD -MF \"$3.d\" -MT \"$3\" -x c++ -c - -o \"$3\" < \"$2\""
+          ${DYSON_BITCODE_CLANG} ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/runtime/dnd_abi.cpp
+          ${runtime_bitcode}
+  VERBATIM
   DEPENDS ${PROJECT_SOURCE_DIR}/runtime/dnd_abi.cpp
   DEPFILE ${runtime_bitcode}.d
   COMMENT "Compiling the runtime's math to LLVM bitcode")
