@@ -1,5 +1,6 @@
 // `dyson`: the command-line tool. check, emit, build, run, graph and sweep a DND file; dynamics,
-// view and movie.
+// view, movie and diff (two traces).
+#include "cli/diff_command.hpp"
 #include "cli/dynamics_command.hpp"
 #include "cli/jit_run.hpp"
 #include "cli/sweep_command.hpp"
@@ -328,8 +329,16 @@ int dyson_main(int argc, char** argv, std::string& activity) {
   auto* view = dyson::cli::add_view_command(app, view_options);
   dyson::cli::view::MovieOptions movie_options;
   auto* movie = dyson::cli::add_movie_command(app, movie_options);
+  dyson::cli::DiffCommandOptions diff_options;
+  auto* diff = dyson::cli::add_diff_command(app, diff_options);
 
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // `dyson diff` promises exit status 2 on any error, a bad option too (CLI11's own are 100+).
+    const int status = app.exit(e);
+    return status != 0 && diff->parsed() ? 2 : status;
+  }
   for (const CLI::App* command : app.get_subcommands()) {
     activity = "running `dyson " + command->get_name() +
                (common.file.empty() ? std::string() : " " + common.file) + "`";
@@ -337,6 +346,7 @@ int dyson_main(int argc, char** argv, std::string& activity) {
   if (dynamics->parsed()) {
     return dyson::cli::run_dynamics_command(dynamics_options, std::cout, std::cerr);
   }
+  if (diff->parsed()) return dyson::cli::run_diff_command(diff_options, std::cout, std::cerr);
   if (view->parsed()) return dyson::cli::run_view_command(view_options, std::cout, std::cerr);
   if (movie->parsed()) return dyson::cli::run_movie_command(movie_options, std::cout, std::cerr);
 
