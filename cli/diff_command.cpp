@@ -6,7 +6,9 @@
 #include <map>
 #include <optional>
 #include <ostream>
+#include <span>
 #include <stdexcept>
+#include <utility>
 
 #include "cli/trace_compare/trace_table.hpp"
 #include "cli/trace_compare/tube.hpp"
@@ -178,6 +180,7 @@ int run_diff_command(const DiffCommandOptions& options, std::ostream& out, std::
           "dyson diff: error: {} is a training run's trace (an `iteration` column) but {} is not",
           with.path, without.path));
     }
+    if (a.time.empty()) throw DiffError(a.path + ": error: the reference trace has no rows");
     const auto names = compared_signals(options, a, b, out);
     // Checked first, so that an error leaves no half report.
     std::vector<SignalResult> results;
