@@ -82,6 +82,25 @@ TEST(Tube, GainChangedByOnePercentFailsTighterTolerancesAndPassesLooserOnes) {
   EXPECT_NEAR(r.max_difference_time, 1.57, 0.01);
 }
 
+// Inside the window, the reference's samples count as well as its values at the window's ends:
+// a peak within `time` of an instant widens the tube there, upwards only.
+TEST(Tube, ReferenceSamplesInsideTheWindowWidenTheTube) {
+  const Samples peak{{0, 0.5, 1, 1.5, 2}, {0, 0, 1, 0, 0}};
+  const Samples high{{1.25}, {0.9}};
+  EXPECT_TRUE(check_tube(peak.curve(), high.curve(), {0, 0, 0.5}).inside());
+  const auto narrow = check_tube(peak.curve(), high.curve(), {0, 0, 0.125});
+  ASSERT_TRUE(narrow.first_violation);
+  EXPECT_EQ(narrow.first_violation->lower, 0.25);  // the window's ends, interpolated
+  EXPECT_EQ(narrow.first_violation->upper, 0.75);
+  EXPECT_NEAR(narrow.first_violation->distance, 0.15, 1e-12);
+  const Samples low{{1.25}, {-0.1}};
+  const auto below = check_tube(peak.curve(), low.curve(), {0, 0, 0.5});
+  ASSERT_TRUE(below.first_violation);
+  EXPECT_EQ(below.first_violation->lower, 0.0);
+  EXPECT_EQ(below.first_violation->upper, 1.0);
+  EXPECT_NEAR(below.first_violation->distance, 0.1, 1e-12);
+}
+
 // The relative tolerance is a fraction of |reference value|: 1% of 100 covers 0.5, 1% of 1
 // does not, and a negative value is measured by its magnitude.
 TEST(Tube, RelativeToleranceScalesWithTheValue) {
